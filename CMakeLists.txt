@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.16...3.25)
+
+# The version is defined once, in include/proxemics/version.hpp.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/proxemics/version.hpp" _proxemics_version_lines
+     REGEX "#define PROXEMICS_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(_line IN LISTS _proxemics_version_lines)
+  string(REGEX MATCH "PROXEMICS_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" _m "${_line}")
+  set(_proxemics_${CMAKE_MATCH_1} "${CMAKE_MATCH_2}")
+endforeach()
+
+project(proxemics
+  VERSION ${_proxemics_MAJOR}.${_proxemics_MINOR}.${_proxemics_PATCH}
+  DESCRIPTION "Learning proxemics for personalized human-robot social interaction"
+  LANGUAGES CXX)
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(PROXEMICS_IS_TOP_LEVEL ON)
+else()
+  set(PROXEMICS_IS_TOP_LEVEL OFF)
+endif()
+
+option(PROXEMICS_BUILD_TESTS "Build the unit tests" ${PROXEMICS_IS_TOP_LEVEL})
+option(PROXEMICS_BUILD_EXAMPLES "Build the example programs" ${PROXEMICS_IS_TOP_LEVEL})
+option(PROXEMICS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${PROXEMICS_IS_TOP_LEVEL})
+option(PROXEMICS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(PROXEMICS_WERROR "Warnings are errors in tests, examples and benchmarks" ${PROXEMICS_IS_TOP_LEVEL})
+option(PROXEMICS_BENCH_NATIVE "Build the benchmarks with -march=native" ON)
+option(PROXEMICS_SANITIZE "Build tests and examples with -fsanitize=address,undefined" OFF)
+option(PROXEMICS_INSTALL "Generate the install rules" ON)
+set(PROXEMICS_WITH_OMPL "AUTO" CACHE STRING "Build the optional OMPL component: AUTO, ON or OFF")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# ---- The core: an INTERFACE target. No warning flags, no CMAKE_CXX_STANDARD here.
+add_library(proxemics INTERFACE)
+add_library(proxemics::proxemics ALIAS proxemics)
+target_compile_features(proxemics INTERFACE cxx_std_17)
+target_include_directories(proxemics INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(proxemics INTERFACE Eigen3::Eigen)
+
+# ---- The optional OMPL component. Its absence never makes the core unavailable.
+set(PROXEMICS_HAVE_OMPL OFF)
+if(NOT PROXEMICS_WITH_OMPL STREQUAL "OFF")
+  include(ProxemicsOmpl)
+  proxemics_find_ompl(_proxemics_ompl_found)
+  if(_proxemics_ompl_found)
+    set(PROXEMICS_HAVE_OMPL ON)
+    add_library(proxemics_ompl INTERFACE)
+    add_library(proxemics::ompl ALIAS proxemics_ompl)
+    set_target_properties(proxemics_ompl PROPERTIES EXPORT_NAME ompl)
+    target_link_libraries(proxemics_ompl INTERFACE proxemics proxemics_ompl_dep::ompl)
+  elseif(PROXEMICS_WITH_OMPL STREQUAL "ON")
+    message(FATAL_ERROR "PROXEMICS_WITH_OMPL=ON but OMPL >= 1.5 was not found")
+  endif()
+endif()
+message(STATUS "proxemics ${PROJECT_VERSION}: OMPL component ${PROXEMICS_HAVE_OMPL}")
+
+# ---- Install and package config.
+if(PROXEMICS_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(PROXEMICS_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/cmake/proxemics")
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set(_proxemics_targets proxemics)
+  if(PROXEMICS_HAVE_OMPL)
+    list(APPEND _proxemics_targets proxemics_ompl)
+  endif()
+  install(TARGETS proxemics EXPORT proxemicsTargets)
+  install(EXPORT proxemicsTargets NAMESPACE proxemics:: DESTINATION ${PROXEMICS_CMAKE_DIR})
+  if(PROXEMICS_HAVE_OMPL)
+    # A separate export set, so the core config never needs OMPL to load.
+    install(TARGETS proxemics_ompl EXPORT proxemicsOmplTargets)
+    install(EXPORT proxemicsOmplTargets NAMESPACE proxemics:: DESTINATION ${PROXEMICS_CMAKE_DIR})
+  endif()
+  configure_package_config_file(cmake/proxemicsConfig.cmake.in
+    "${CMAKE_CURRENT_BINARY_DIR}/proxemicsConfig.cmake"
+    INSTALL_DESTINATION ${PROXEMICS_CMAKE_DIR})
+  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/proxemicsConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/proxemicsConfig.cmake"
+                "${CMAKE_CURRENT_BINARY_DIR}/proxemicsConfigVersion.cmake"
+                cmake/ProxemicsOmpl.cmake
+          DESTINATION ${PROXEMICS_CMAKE_DIR})
+endif()
+
+# ---- Tests, examples, benchmarks, fuzzers (top level by default).
+if(PROXEMICS_BUILD_TESTS OR PROXEMICS_BUILD_EXAMPLES OR PROXEMICS_BUILD_BENCHMARKS OR PROXEMICS_BUILD_FUZZERS)
+  include(ProxemicsWarnings)
+endif()
+if(PROXEMICS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PROXEMICS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(PROXEMICS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(PROXEMICS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,16 @@
+# Strict warnings for the project's own programs (tests, examples, benchmarks), never for the
+# interface target that users link.
+set(PROXEMICS_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow)
+if(PROXEMICS_WERROR)
+  list(APPEND PROXEMICS_WARNING_FLAGS -Werror)
+endif()
+set(PROXEMICS_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+
+function(proxemics_strict target)
+  target_compile_options(${target} PRIVATE ${PROXEMICS_WARNING_FLAGS})
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  if(PROXEMICS_SANITIZE)
+    target_compile_options(${target} PRIVATE ${PROXEMICS_SANITIZER_FLAGS})
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

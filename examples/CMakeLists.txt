@@ -1,0 +1,32 @@
+# Example programs: every examples/<name>.cpp becomes the program <name>, built against the
+# package the way a user builds (proxemics::proxemics, plus nlohmann_json and stb for I/O).
+# examples/ompl/<name>.cpp are built only when the OMPL component is available.
+find_package(nlohmann_json 3.10 REQUIRED)
+find_path(PROXEMICS_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
+find_package(Threads REQUIRED)
+
+function(proxemics_add_example src)
+  get_filename_component(_name "${src}" NAME_WE)
+  add_executable(${_name} "${src}")
+  target_link_libraries(${_name} PRIVATE proxemics::proxemics nlohmann_json::nlohmann_json Threads::Threads)
+  if(PROXEMICS_STB_INCLUDE_DIR)
+    target_include_directories(${_name} SYSTEM PRIVATE "${PROXEMICS_STB_INCLUDE_DIR}")
+    target_compile_definitions(${_name} PRIVATE PROXEMICS_HAVE_STB=1)
+  endif()
+  target_compile_definitions(${_name} PRIVATE PROXEMICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  proxemics_strict(${_name})
+  foreach(_extra IN LISTS ARGN)
+    target_link_libraries(${_name} PRIVATE ${_extra})
+  endforeach()
+endfunction()
+
+file(GLOB _examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(_src IN LISTS _examples)
+  proxemics_add_example("${_src}")
+endforeach()
+if(PROXEMICS_HAVE_OMPL)
+  file(GLOB _ompl_examples CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ompl/*.cpp")
+  foreach(_src IN LISTS _ompl_examples)
+    proxemics_add_example("${_src}" proxemics::ompl)
+  endforeach()
+endif()

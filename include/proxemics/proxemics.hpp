@@ -1,0 +1,5 @@
+#pragma once
+/// @file
+/// @brief Umbrella header: every core area of proxemics (not the optional OMPL adapter).
+
+#include <proxemics/version.hpp>

@@ -1,0 +1,29 @@
+# Sourced by the scripts here: installs the Debian packages a job needs, if any is missing.
+# Needs root (or sudo) only when something must be installed.
+proxemics_install_deps() {
+  local missing=()
+  local p
+  for p in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "== installing Debian packages: ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null; then sudo="sudo"; else
+      echo "error: missing packages (${missing[*]}) and not root; install them or rerun as root" >&2
+      return 1
+    fi
+  fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# What building everything needs: the core (Eigen), tests (Catch2), examples (JSON, images,
+# k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang).
+PROXEMICS_BUILD_DEPS=(cmake make g++ libeigen3-dev catch2 nlohmann-json3-dev libstb-dev
+  libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev)
+PROXEMICS_FUZZ_DEPS=(clang-14 libclang-rt-14-dev)
+PROXEMICS_PLOT_DEPS=(python3 python3-matplotlib python3-numpy)

@@ -1,0 +1,83 @@
+# Unit tests: one Catch2 executable per area. Every folder tests/<area>/ that holds .cpp files
+# becomes test_<area>, discovered by CTest; adding a test file needs no CMake edit.
+# tests/ompl/ is built only when the OMPL component is available.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(proxemics_catch_main OBJECT catch_main.cpp)
+target_link_libraries(proxemics_catch_main PUBLIC Catch2::Catch2)
+proxemics_strict(proxemics_catch_main)
+
+find_package(nlohmann_json 3.10 QUIET)
+
+file(GLOB _areas LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(_area IN LISTS _areas)
+  if(NOT IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${_area}")
+    continue()
+  endif()
+  if(_area MATCHES "^(fail|consumer|fuzz|data|cli)$")
+    continue()
+  endif()
+  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_area}/*.cpp")
+  if(NOT _sources)
+    continue()
+  endif()
+  if(_area STREQUAL "ompl" AND NOT PROXEMICS_HAVE_OMPL)
+    continue()
+  endif()
+  set(_t test_${_area})
+  add_executable(${_t} ${_sources} $<TARGET_OBJECTS:proxemics_catch_main>)
+  target_link_libraries(${_t} PRIVATE proxemics::proxemics Catch2::Catch2)
+  if(_area STREQUAL "ompl")
+    target_link_libraries(${_t} PRIVATE proxemics::ompl)
+  endif()
+  if(nlohmann_json_FOUND)
+    target_link_libraries(${_t} PRIVATE nlohmann_json::nlohmann_json)
+  endif()
+  target_compile_definitions(${_t} PRIVATE
+    PROXEMICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PROXEMICS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  proxemics_strict(${_t})
+  catch_discover_tests(${_t} TEST_PREFIX "${_area}: " WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+endforeach()
+
+# ---- Tests of the example programs: tests/cli/<name>.cmake hold add_test() calls that run
+# the examples (targets of examples/). Only when the examples are built.
+if(PROXEMICS_BUILD_EXAMPLES)
+  file(GLOB _cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake")
+  foreach(_cli IN LISTS _cli_tests)
+    include("${_cli}")
+  endforeach()
+endif()
+
+# Build-system tests compile things again; the sanitizer configuration skips them.
+if(PROXEMICS_SANITIZE)
+  return()
+endif()
+
+# ---- Every public header compiles on its own.
+file(GLOB_RECURSE _headers CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/include"
+     "${PROJECT_SOURCE_DIR}/include/proxemics/*.hpp")
+set(_header_sources "")
+foreach(_h IN LISTS _headers)
+  if(_h MATCHES "^proxemics/ompl/" AND NOT PROXEMICS_HAVE_OMPL)
+    continue()
+  endif()
+  string(MAKE_C_IDENTIFIER "${_h}" _id)
+  set(_src "${CMAKE_CURRENT_BINARY_DIR}/standalone/${_id}.cpp")
+  file(GENERATE OUTPUT "${_src}" CONTENT "#include <${_h}>\n#include <${_h}> // twice: include guards\n")
+  list(APPEND _header_sources "${_src}")
+endforeach()
+add_library(proxemics_header_standalone OBJECT ${_header_sources})
+target_link_libraries(proxemics_header_standalone PRIVATE proxemics::proxemics)
+if(PROXEMICS_HAVE_OMPL)
+  target_link_libraries(proxemics_header_standalone PRIVATE proxemics::ompl)
+endif()
+proxemics_strict(proxemics_header_standalone)
+set_target_properties(proxemics_header_standalone PROPERTIES EXCLUDE_FROM_ALL ON)
+add_test(NAME "build: every public header compiles on its own"
+  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target proxemics_header_standalone)
+set_tests_properties("build: every public header compiles on its own" PROPERTIES RESOURCE_LOCK proxemics_build_tree)
+
+add_subdirectory(fail)
+add_subdirectory(consumer)

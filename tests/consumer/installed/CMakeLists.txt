@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.16)
+project(proxemics_installed_consumer LANGUAGES CXX)
+
+find_package(proxemics 0.1 REQUIRED)
+add_executable(consumer ../main.cpp)
+target_link_libraries(consumer PRIVATE proxemics::proxemics)
+
+# The optional component: its absence must not break the core package.
+find_package(proxemics 0.1 QUIET COMPONENTS ompl)
+if(EXPECT_OMPL AND NOT TARGET proxemics::ompl)
+  message(FATAL_ERROR "this install was built with OMPL, but proxemics::ompl is missing")
+endif()
