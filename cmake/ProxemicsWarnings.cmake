@@ -10,7 +10,10 @@ function(proxemics_strict target)
   target_compile_options(${target} PRIVATE ${PROXEMICS_WARNING_FLAGS})
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   if(PROXEMICS_SANITIZE)
-    target_compile_options(${target} PRIVATE ${PROXEMICS_SANITIZER_FLAGS})
+    # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function)
+    # when instrumenting with ASan; the Release build keeps the warning.
+    target_compile_options(${target} PRIVATE ${PROXEMICS_SANITIZER_FLAGS}
+      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
