@@ -5,6 +5,9 @@ find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
 add_library(proxemics_catch_main OBJECT catch_main.cpp)
+# Catch2's runner needs no optimization or debug info, and compiling it is the slowest step of
+# the test build: -O0 -g0 (the last -O/-g wins) cuts that several-fold.
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-g0")
 target_link_libraries(proxemics_catch_main PUBLIC Catch2::Catch2)
 proxemics_strict(proxemics_catch_main)
 
