@@ -4,3 +4,4 @@
 
 #include <proxemics/version.hpp>
 #include <proxemics/planning.hpp>
+#include <proxemics/social.hpp>

@@ -1,0 +1,191 @@
+#pragma once
+/// @file
+/// @brief A person's private-area boundary B_p and quality-interaction boundary B_i: level sets
+/// of f_i (Eq. 2) at two thresholds, as closed polygons; and the approach pose from which a
+/// robot interacts with a person from a given side.
+///
+/// Along a direction at angle α from the facing θ_i, f_i = A exp(−ρ² (k cos²α + k_si sin²α))
+/// (Eq. 2, 4, 9) with k = 1/(2σ_front²) if cos α > 0 else 1/(2σ_f0²), so the level set f_i = τ
+/// lies at ρ(α) = √(ln(A/τ) / (k cos²α + k_si sin²α)): exact, no root finding.
+
+#include <proxemics/social/field.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace proxemics::social {
+
+/// @brief The thresholds of f_i that define the boundaries (absolute values of f_i).
+///
+/// Defaults (docs/model.md): B_p at f_i = e⁻² (ρ = 2σ along each axis when A = 1) and B_i at
+/// f_i = e⁻³ (ρ = √6 σ): the private area inside B_p, the quality-interaction band between them.
+template <class T = double>
+struct BoundaryThresholds {
+  T private_area = T(0.1353352832366127023665);  ///< e⁻²; must lie in (0, A).
+  T interaction = T(0.0497870683678639429793);   ///< e⁻³; must lie in (0, A).
+};
+
+/// @brief A side of a person, relative to their facing (left = counter-clockwise).
+enum class Side { front, front_left, left, back_left, back, back_right, right, front_right };
+
+/// @brief The angle of a side relative to the facing, radians (front 0, left π/2, …).
+template <class T = double>
+T side_angle(Side side) {
+  const T quarter = T(0.7853981633974483096157);  // π/4
+  switch (side) {
+    case Side::front: return T(0);
+    case Side::front_left: return quarter;
+    case Side::left: return T(2) * quarter;
+    case Side::back_left: return T(3) * quarter;
+    case Side::back: return T(4) * quarter;
+    case Side::back_right: return T(-3) * quarter;
+    case Side::right: return T(-2) * quarter;
+    case Side::front_right: return -quarter;
+  }
+  detail::fail("side_angle: unknown side");
+}
+
+/// @brief A planar pose: position (metres) and heading (radians, from the world x axis).
+template <class T = double>
+struct Pose2 {
+  Eigen::Matrix<T, 2, 1> position;
+  T heading;
+};
+
+namespace detail {
+
+template <class T>
+T level_of(const SocialField<T>& field, T threshold, const char* who) {
+  const T amplitude = field.parameters().amplitude;
+  if (!(threshold > T(0) && threshold < amplitude))
+    fail(std::string(who) + ": 'threshold' must lie in (0, amplitude = " +
+         format_value(amplitude) + ") (got " + format_value(threshold) + ")");
+  using std::log;
+  return log(amplitude / threshold);
+}
+
+// ρ along the person-frame direction (ca, sa) = (cos α, sin α).
+template <class T>
+T ray_distance(const PersonTerms<T>& t, T level, T ca, T sa) {
+  using std::sqrt;
+  const T k = ca > T(0) ? t.k_front : t.k_behind;
+  return sqrt(level / (k * ca * ca + t.k_lateral * sa * sa));
+}
+
+template <class T>
+Eigen::Matrix<T, 2, 1> to_world(const PersonTerms<T>& t, T ca, T sa, T rho) {
+  return t.position + rho * Eigen::Matrix<T, 2, 1>(t.cos_facing * ca - t.sin_facing * sa,
+                                                  t.sin_facing * ca + t.cos_facing * sa);
+}
+
+}  // namespace detail
+
+/// @brief The distance from person i, along the direction at `relative_angle` (radians) from
+/// their facing, at which f_i equals `threshold`.
+/// @pre i < field.size(); 0 < threshold < A.
+/// @throws std::invalid_argument for a bad threshold, std::out_of_range for a bad index.
+template <class T>
+T level_set_distance(const SocialField<T>& field, std::size_t i, T relative_angle, T threshold) {
+  const auto& t = field.terms(i);
+  const T level = detail::level_of(field, threshold, "level_set_distance");
+  using std::cos;
+  using std::sin;
+  return detail::ray_distance(t, level, cos(relative_angle), sin(relative_angle));
+}
+
+/// @brief The level set f_i = threshold as a closed polygon (the last vertex joins the first):
+/// `vertices` points, counter-clockwise, vertex 0 straight ahead of the person, at equal angle
+/// steps; each vertex lies exactly on the level set.
+/// @pre i < field.size(); 0 < threshold < A; vertices ≥ 3.
+template <class T>
+std::vector<Eigen::Matrix<T, 2, 1>> level_set_polygon(const SocialField<T>& field, std::size_t i,
+                                                      T threshold, std::size_t vertices = 72) {
+  const auto& t = field.terms(i);
+  const T level = detail::level_of(field, threshold, "level_set_polygon");
+  if (vertices < 3)
+    detail::fail("level_set_polygon: 'vertices' must be at least 3 (got " +
+                 std::to_string(vertices) + ")");
+  std::vector<Eigen::Matrix<T, 2, 1>> polygon;
+  polygon.reserve(vertices);
+  const T step = T(6.283185307179586476925) / T(vertices);
+  using std::cos;
+  using std::sin;
+  for (std::size_t k = 0; k < vertices; ++k) {
+    const T alpha = step * T(k);
+    const T ca = cos(alpha);
+    const T sa = sin(alpha);
+    polygon.push_back(detail::to_world(t, ca, sa, detail::ray_distance(t, level, ca, sa)));
+  }
+  return polygon;
+}
+
+/// @brief B_p, the private-area boundary of person i: level_set_polygon at
+/// thresholds.private_area.
+template <class T>
+std::vector<Eigen::Matrix<T, 2, 1>> private_area_boundary(
+    const SocialField<T>& field, std::size_t i, std::size_t vertices = 72,
+    const BoundaryThresholds<T>& thresholds = {}) {
+  return level_set_polygon(field, i, thresholds.private_area, vertices);
+}
+
+/// @brief B_i, the quality-interaction boundary of person i: level_set_polygon at
+/// thresholds.interaction.
+template <class T>
+std::vector<Eigen::Matrix<T, 2, 1>> interaction_boundary(
+    const SocialField<T>& field, std::size_t i, std::size_t vertices = 72,
+    const BoundaryThresholds<T>& thresholds = {}) {
+  return level_set_polygon(field, i, thresholds.interaction, vertices);
+}
+
+/// @brief Where to stand to interact with person i from the direction at `relative_angle`
+/// (radians from their facing, counter-clockwise): the point of the level set f_i = threshold on
+/// that ray, heading toward the person.
+/// @param threshold the boundary to stand on (default e⁻², B_p: the closest acceptable point).
+/// @pre i < field.size(); 0 < threshold < A.
+template <class T>
+Pose2<T> approach_pose(const SocialField<T>& field, std::size_t i, T relative_angle,
+                       T threshold = BoundaryThresholds<T>{}.private_area) {
+  const auto& t = field.terms(i);
+  const T level = detail::level_of(field, threshold, "approach_pose");
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  const T ca = cos(relative_angle);
+  const T sa = sin(relative_angle);
+  Pose2<T> pose;
+  pose.position = detail::to_world(t, ca, sa, detail::ray_distance(t, level, ca, sa));
+  const Eigen::Matrix<T, 2, 1> to_person = t.position - pose.position;
+  pose.heading = atan2(to_person.y(), to_person.x());
+  return pose;
+}
+
+/// @brief approach_pose from a named side of the person.
+template <class T>
+Pose2<T> approach_pose(const SocialField<T>& field, std::size_t i, Side side,
+                       T threshold = BoundaryThresholds<T>{}.private_area) {
+  return approach_pose(field, i, side_angle<T>(side), threshold);
+}
+
+/// @brief approach_pose on the ray from person i toward the point `from` (metres), e.g. the
+/// robot's current position.
+/// @throws std::invalid_argument if `from` is the person's position or not finite.
+template <class T>
+Pose2<T> approach_pose_from(const SocialField<T>& field, std::size_t i,
+                            const Eigen::Matrix<T, 2, 1>& from,
+                            T threshold = BoundaryThresholds<T>{}.private_area) {
+  const auto& t = field.terms(i);
+  const Eigen::Matrix<T, 2, 1> d = from - t.position;
+  if (!detail::is_finite_value(d.x()) || !detail::is_finite_value(d.y()) || d.isZero(T(0)))
+    detail::fail("approach_pose_from: 'from' must be finite and differ from the position of " +
+                 detail::person_label(i, field.people()[i].id));
+  using std::atan2;
+  const T u = t.cos_facing * d.x() + t.sin_facing * d.y();
+  const T w = t.cos_facing * d.y() - t.sin_facing * d.x();
+  return approach_pose(field, i, atan2(w, u), threshold);
+}
+
+}  // namespace proxemics::social

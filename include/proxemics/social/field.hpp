@@ -1,0 +1,327 @@
+#pragma once
+/// @file
+/// @brief The social force field: Eq. 1 (F = Σ f_i), Eq. 2 (f_i = A exp(−(β_fr + β_si)), the
+/// corrected sign), Eq. 4 (β_fr, front/behind spread) and Eq. 9 (β_si, lateral spread), with the
+/// closed-form gradient.
+///
+/// Units: world coordinates in metres, velocities in m/s, angles in radians, spreads in metres,
+/// γ_f in s/m; f_i and F are dimensionless costs (A = 1 gives f_i ∈ (0, 1]).
+
+#include <proxemics/social/person.hpp>
+#include <proxemics/social/spreads.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace proxemics::social {
+
+/// @brief How the people's terms combine into F.
+enum class Combination {
+  sum,  ///< Eq. 1: F = Σ_i f_i (the paper).
+  max   ///< F = max_i f_i, as ROS-style cost-map layers combine (never exceeds A).
+};
+
+/// @brief The person-independent parameters of the field (Eq. 2 and Eq. 4).
+/// @tparam T the scalar type.
+template <class T = double>
+struct FieldParameters {
+  T amplitude = T(1);   ///< A of Eq. 2 (dimensionless cost at a person's position); > 0.
+  T sigma_f0 = T(0.5);  ///< σ_f0 of Eq. 4, metres: the spread behind, and the frontal base; > 0.
+  T gamma_f = T(1);     ///< γ_f of Eq. 4, s/m (multiplies the speed v_i in m/s).
+  Combination combination = Combination::sum;  ///< Eq. 1 (sum) or the max alternative.
+};
+
+/// @brief The spreads and frame of one person, resolved when the field is built.
+///
+/// k_* = 1 / (2 σ_*²) in 1/m², so that β_fr = k u² and β_si = k_lateral w² with
+/// u = d cos(θ − θ_i), w = d sin(θ − θ_i) (Eq. 4, Eq. 9).
+template <class T = double>
+struct PersonTerms {
+  Eigen::Matrix<T, 2, 1> position;  ///< (x_i, y_i), metres.
+  T cos_facing;                     ///< cos θ_i.
+  T sin_facing;                     ///< sin θ_i.
+  T sigma_front;                    ///< σ in front (cos(θ − θ_i) > 0), metres: the frontal law.
+  T sigma_behind;                   ///< σ behind (cos(θ − θ_i) ≤ 0), metres: σ_f0.
+  T sigma_si;                       ///< lateral σ_si of Eq. 9, metres.
+  T k_front;                        ///< 1 / (2 σ_front²).
+  T k_behind;                       ///< 1 / (2 σ_behind²).
+  T k_lateral;                      ///< 1 / (2 σ_si²).
+};
+
+namespace detail {
+
+template <class T>
+bool is_finite_value(const T& x) {
+  using std::isfinite;
+  return static_cast<bool>(isfinite(x));
+}
+
+inline std::string person_label(std::size_t index, const std::string& id) {
+  std::string label = "person " + std::to_string(index);
+  if (!id.empty()) label += " ('" + id + "')";
+  return label;
+}
+
+template <class T>
+std::string format_value(const T& x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+[[noreturn]] inline void fail(const std::string& message) { throw std::invalid_argument(message); }
+
+template <class T>
+void check_field_parameters(const FieldParameters<T>& p) {
+  if (!(p.amplitude > T(0)) || !is_finite_value(p.amplitude))
+    fail("social field: parameter 'amplitude' must be positive and finite (got " +
+         format_value(p.amplitude) + ")");
+  if (!(p.sigma_f0 > T(0)) || !is_finite_value(p.sigma_f0))
+    fail("social field: parameter 'sigma_f0' must be positive and finite, in metres (got " +
+         format_value(p.sigma_f0) + ")");
+  if (!is_finite_value(p.gamma_f))
+    fail("social field: parameter 'gamma_f' must be finite, in s/m (got " +
+         format_value(p.gamma_f) + ")");
+  if (p.combination != Combination::sum && p.combination != Combination::max)
+    fail("social field: parameter 'combination' must be sum or max");
+}
+
+// A spread σ is usable if σ > 0, finite, and 1/(2σ²) is finite in T.
+template <class T>
+bool usable_spread(const T& sigma) {
+  return sigma > T(0) && is_finite_value(sigma) && is_finite_value(T(1) / (T(2) * sigma * sigma));
+}
+
+}  // namespace detail
+
+/// @brief The social force field F of Eq. 1 over a set of people: a copyable value.
+///
+/// f_i(p) = A exp(−(β_fr + β_si)) (Eq. 2, sign corrected), with, for d = ‖p − p_i‖ and θ the
+/// direction of p seen from person i, u = d cos(θ − θ_i), w = d sin(θ − θ_i):
+/// β_fr = u² / (2 σ²), σ = σ_front if u > 0 else σ_f0 (Eq. 4); β_si = w² / (2 σ_si²) (Eq. 9).
+/// u and w come from rotating p − p_i into the person's frame (no atan2).
+///
+/// The spreads are resolved once, at construction: σ_front by the frontal-spread law from
+/// (σ_f0, γ_f, v_i), σ_si from the person's override or the lateral-spread callable evaluated at
+/// the given robot position. Evaluation is `const`, allocation-free and safe from several
+/// threads. Models the CostField concept (`cost(p)`, docs/concepts.md).
+/// @tparam T the scalar type (float, double).
+template <class T = double>
+class SocialField {
+ public:
+  using Scalar = T;
+  using Vector2 = Eigen::Matrix<T, 2, 1>;
+  using PersonType = Person<T>;
+
+  /// @brief A field without people: F ≡ 0.
+  SocialField() = default;
+
+  /// @brief Builds the field and resolves every person's spreads.
+  /// @tparam LateralSpreadFn models LateralSpread: `T f(const Person<T>&, const Vector2& robot)`,
+  ///   σ_si in metres; called only for people without a `sigma_si` override.
+  /// @tparam FrontalLaw models FrontalSpreadLaw: `T law(sigma_f0, gamma_f, speed)`, metres.
+  /// @param people the people, in order (their index names them in errors and in person_cost).
+  /// @param parameters A, σ_f0, γ_f and the combination.
+  /// @param robot_position the robot position (metres) the lateral spread is measured from.
+  /// @param lateral_spread the source of σ_si.
+  /// @param frontal_law the frontal-spread law (default: the paper's σ_f0 / (1 + γ_f v)).
+  /// @throws std::invalid_argument naming the person and the parameter, for a non-finite
+  ///   position, velocity or facing, a relationship outside [0, 1], a spread that is not
+  ///   positive and finite (e.g. 1 + γ_f v ≤ 0), bad field parameters or a non-finite robot.
+  template <class LateralSpreadFn, class FrontalLaw = PaperFrontalLaw>
+  SocialField(std::vector<Person<T>> people, const FieldParameters<T>& parameters,
+              const Vector2& robot_position, const LateralSpreadFn& lateral_spread,
+              const FrontalLaw& frontal_law = FrontalLaw{})
+      : people_(std::move(people)), parameters_(parameters), robot_position_(robot_position) {
+    static_assert(is_lateral_spread_v<LateralSpreadFn, T>,
+                  "the lateral spread must be callable as `T f(const Person<T>&, const "
+                  "Eigen::Matrix<T, 2, 1>& robot_position) const` (see docs/concepts.md, "
+                  "LateralSpread)");
+    static_assert(is_frontal_spread_law_v<FrontalLaw, T>,
+                  "the frontal-spread law must be callable as `T law(T sigma_f0, T gamma_f, T "
+                  "speed) const` (see docs/concepts.md, FrontalSpreadLaw)");
+    detail::check_field_parameters(parameters_);
+    if (!detail::is_finite_value(robot_position_.x()) ||
+        !detail::is_finite_value(robot_position_.y()))
+      detail::fail("social field: the robot position must be finite (got (" +
+                   detail::format_value(robot_position_.x()) + ", " +
+                   detail::format_value(robot_position_.y()) + "))");
+    terms_.reserve(people_.size());
+    for (std::size_t i = 0; i < people_.size(); ++i)
+      terms_.push_back(resolve(i, people_[i], lateral_spread, frontal_law));
+  }
+
+  /// @brief F(p) (Eq. 1, or the max alternative). @param p a point in metres.
+  T cost(const Vector2& p) const {
+    T total = T(0);
+    for (const auto& t : terms_) {
+      const T f = evaluate(t, p);
+      if (parameters_.combination == Combination::sum)
+        total += f;
+      else if (f > total)
+        total = f;
+    }
+    return total;
+  }
+
+  /// @brief F(p), the same as cost(p).
+  T operator()(const Vector2& p) const { return cost(p); }
+
+  /// @brief f_i(p) (Eq. 2). @pre i < size(). @throws std::out_of_range otherwise.
+  T person_cost(std::size_t i, const Vector2& p) const { return evaluate(at(i), p); }
+
+  /// @brief ∇F(p), closed form. For the max combination, the gradient of the largest term
+  /// (the first one on ties); zero without people.
+  Vector2 gradient(const Vector2& p) const {
+    Vector2 g = Vector2::Zero();
+    if (parameters_.combination == Combination::sum) {
+      for (const auto& t : terms_) g += evaluate_gradient(t, p);
+      return g;
+    }
+    T best = T(0);
+    const PersonTerms<T>* arg = nullptr;
+    for (const auto& t : terms_) {
+      const T f = evaluate(t, p);
+      if (arg == nullptr || f > best) {
+        best = f;
+        arg = &t;
+      }
+    }
+    return arg == nullptr ? g : evaluate_gradient(*arg, p);
+  }
+
+  /// @brief ∇f_i(p), closed form: −f_i (2 k u ∇u + 2 k_lateral w ∇w), ∇u = (cos θ_i, sin θ_i),
+  /// ∇w = (−sin θ_i, cos θ_i). Continuous across u = 0 because u k → 0 on both sides.
+  /// @pre i < size(). @throws std::out_of_range otherwise.
+  Vector2 person_gradient(std::size_t i, const Vector2& p) const {
+    return evaluate_gradient(at(i), p);
+  }
+
+  /// @brief The number of people.
+  std::size_t size() const { return people_.size(); }
+  /// @brief The people, as given.
+  const std::vector<Person<T>>& people() const { return people_; }
+  /// @brief The resolved spreads and frame of person i. @pre i < size().
+  const PersonTerms<T>& terms(std::size_t i) const { return at(i); }
+  /// @brief The resolved spreads and frames of all people, in order.
+  const std::vector<PersonTerms<T>>& terms() const { return terms_; }
+  /// @brief The field parameters.
+  const FieldParameters<T>& parameters() const { return parameters_; }
+  /// @brief The robot position the lateral spreads were measured from, metres.
+  const Vector2& robot_position() const { return robot_position_; }
+
+  /// @brief f for one person's terms: A exp(−(k u² + k_lateral w²)) (Eq. 2, 4, 9).
+  static T evaluate(const PersonTerms<T>& t, T amplitude, const Vector2& p) {
+    using std::exp;
+    const T dx = p.x() - t.position.x();
+    const T dy = p.y() - t.position.y();
+    const T u = t.cos_facing * dx + t.sin_facing * dy;  // d cos(θ − θ_i)
+    const T w = t.cos_facing * dy - t.sin_facing * dx;  // d sin(θ − θ_i)
+    const T k = u > T(0) ? t.k_front : t.k_behind;      // Eq. 4: cos(θ − θ_i) ≤ 0 → behind
+    return amplitude * exp(-(k * u * u + t.k_lateral * w * w));
+  }
+
+ private:
+  const PersonTerms<T>& at(std::size_t i) const {
+    if (i >= terms_.size())
+      throw std::out_of_range("social field: person index " + std::to_string(i) +
+                              " out of range (size " + std::to_string(terms_.size()) + ")");
+    return terms_[i];
+  }
+
+  T evaluate(const PersonTerms<T>& t, const Vector2& p) const {
+    return evaluate(t, parameters_.amplitude, p);
+  }
+
+  Vector2 evaluate_gradient(const PersonTerms<T>& t, const Vector2& p) const {
+    using std::exp;
+    const T dx = p.x() - t.position.x();
+    const T dy = p.y() - t.position.y();
+    const T u = t.cos_facing * dx + t.sin_facing * dy;
+    const T w = t.cos_facing * dy - t.sin_facing * dx;
+    const T k = u > T(0) ? t.k_front : t.k_behind;
+    const T f = parameters_.amplitude * exp(-(k * u * u + t.k_lateral * w * w));
+    const T gu = T(2) * k * u;             // ∂β/∂u
+    const T gw = T(2) * t.k_lateral * w;   // ∂β/∂w
+    Vector2 g;
+    g.x() = -f * (gu * t.cos_facing - gw * t.sin_facing);
+    g.y() = -f * (gu * t.sin_facing + gw * t.cos_facing);
+    return g;
+  }
+
+  template <class LateralSpreadFn, class FrontalLaw>
+  PersonTerms<T> resolve(std::size_t i, const Person<T>& person,
+                         const LateralSpreadFn& lateral_spread,
+                         const FrontalLaw& frontal_law) const {
+    using detail::format_value;
+    using detail::is_finite_value;
+    const std::string who = "social field: " + detail::person_label(i, person.id);
+    if (!is_finite_value(person.position.x()) || !is_finite_value(person.position.y()))
+      detail::fail(who + ": 'position' must be finite (got (" + format_value(person.position.x()) +
+                   ", " + format_value(person.position.y()) + "))");
+    if (!is_finite_value(person.velocity.x()) || !is_finite_value(person.velocity.y()))
+      detail::fail(who + ": 'velocity' must be finite (got (" + format_value(person.velocity.x()) +
+                   ", " + format_value(person.velocity.y()) + "))");
+    if (!is_finite_value(person.facing))
+      detail::fail(who + ": 'facing' must be finite, in radians (got " +
+                   format_value(person.facing) + ")");
+    if (!(person.relationship >= T(0) && person.relationship <= T(1)))
+      detail::fail(who + ": 'relationship' must lie in [0, 1] (got " +
+                   format_value(person.relationship) + ")");
+
+    PersonTerms<T> t;
+    using std::cos;
+    using std::sin;
+    t.position = person.position;
+    t.cos_facing = cos(person.facing);
+    t.sin_facing = sin(person.facing);
+
+    const T speed = person.speed();
+    t.sigma_front = static_cast<T>(frontal_law(parameters_.sigma_f0, parameters_.gamma_f, speed));
+    if (!detail::usable_spread(t.sigma_front))
+      detail::fail(who + ": frontal spread 'sigma_front' = " + format_value(t.sigma_front) +
+                   " m must be positive and finite (sigma_f0 = " +
+                   format_value(parameters_.sigma_f0) + " m, gamma_f = " +
+                   format_value(parameters_.gamma_f) + " s/m, v = " + format_value(speed) +
+                   " m/s, 1 + gamma_f * v = " +
+                   format_value(T(1) + parameters_.gamma_f * speed) + ")");
+    t.sigma_behind = parameters_.sigma_f0;
+
+    if (person.sigma_si) {
+      t.sigma_si = *person.sigma_si;
+      if (!detail::usable_spread(t.sigma_si))
+        detail::fail(who + ": 'sigma_si' override must be positive and finite, in metres (got " +
+                     format_value(t.sigma_si) + ")");
+    } else {
+      t.sigma_si = static_cast<T>(lateral_spread(person, robot_position_));
+      if (!detail::usable_spread(t.sigma_si))
+        detail::fail(who + ": lateral spread 'sigma_si' from the lateral-spread model = " +
+                     format_value(t.sigma_si) + " m must be positive and finite");
+    }
+    t.k_front = T(1) / (T(2) * t.sigma_front * t.sigma_front);
+    t.k_behind = T(1) / (T(2) * t.sigma_behind * t.sigma_behind);
+    t.k_lateral = T(1) / (T(2) * t.sigma_si * t.sigma_si);
+    return t;
+  }
+
+  std::vector<Person<T>> people_;
+  std::vector<PersonTerms<T>> terms_;
+  FieldParameters<T> parameters_{};
+  Vector2 robot_position_ = Vector2::Zero();
+};
+
+using SocialFieldd = SocialField<double>;
+using SocialFieldf = SocialField<float>;
+using FieldParametersd = FieldParameters<double>;
+using FieldParametersf = FieldParameters<float>;
+
+}  // namespace proxemics::social
