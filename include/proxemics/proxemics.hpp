@@ -3,4 +3,5 @@
 /// @brief Umbrella header: every core area of proxemics (not the optional OMPL adapter).
 
 #include <proxemics/version.hpp>
+#include <proxemics/fuzzy.hpp>
 #include <proxemics/planning.hpp>
