@@ -3,3 +3,5 @@
 /// @brief Umbrella header of the planning area: cost-field concepts, T-RRT, path costs, shortcuts.
 
 #include <proxemics/planning/cost_field.hpp>
+#include <proxemics/planning/trrt.hpp>
+#include <proxemics/planning/trrt_settings.hpp>

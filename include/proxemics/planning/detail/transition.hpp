@@ -1,0 +1,153 @@
+#pragma once
+/// @file
+/// @brief The transition test, temperature adaptation, cost normalization and minimum-expansion
+/// control of T-RRT (one instance per tree), and the tree itself.
+
+#include <proxemics/planning/detail/kd_tree.hpp>
+#include <proxemics/planning/trrt_settings.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace proxemics::planning::detail {
+
+/// @brief The state of the transition test of one tree (SPEC §5).
+class TransitionControl {
+ public:
+  explicit TransitionControl(const TrrtSettings& s)
+      : settings_(s),
+        temperature_(s.transition == TransitionTest::devaurs ? s.initial_temperature_devaurs
+                                                             : s.initial_temperature),
+        frontier_threshold_(s.frontier_threshold > 0.0 ? s.frontier_threshold : s.step) {}
+
+  /// @brief Records the cost of a sampled (evaluated) state: updates K and the cost range.
+  void observe_cost(double c) {
+    ++cost_count_;
+    cost_sum_ += std::abs(c);
+    best_cost_ = std::min(best_cost_, c);
+    worst_cost_ = std::max(worst_cost_, c);
+  }
+
+  /// @brief K: the mean absolute sampled cost; 1 if that is 0 (a flat zero field), so that the
+  /// test never divides by zero.
+  double normalization() const noexcept {
+    const double k = cost_count_ > 0 ? cost_sum_ / static_cast<double>(cost_count_) : 0.0;
+    return k > std::numeric_limits<double>::min() ? k : 1.0;
+  }
+  double temperature() const noexcept { return temperature_; }
+
+  /// @brief Minimum-expansion control: may a node whose sample lay `sample_distance` from the
+  /// tree be added to a tree of `nodes` nodes?
+  bool expansion_allowed(double sample_distance, std::size_t nodes) const noexcept {
+    if (settings_.transition == TransitionTest::none || sample_distance > frontier_threshold_)
+      return true;
+    if (settings_.transition == TransitionTest::devaurs)
+      return static_cast<double>(refinement_count_ + 1) / static_cast<double>(frontier_count_ + 1) <=
+             settings_.refinement_ratio;
+    // Jaillet et al. 2010: refinement nodes at most a fraction rho of the tree.
+    return static_cast<double>(refinement_count_ + 1) / static_cast<double>(nodes + 1) <=
+           settings_.refinement_ratio;
+  }
+
+  /// @brief Counts an added node as frontier or refinement.
+  void record_node(double sample_distance) noexcept {
+    if (sample_distance > frontier_threshold_)
+      ++frontier_count_;
+    else
+      ++refinement_count_;
+  }
+
+  /// @brief The transition test for a move from cost `ci` to cost `cj` over a distance `d`.
+  /// Draws a random number only for uphill moves of the jaillet test, so that on a flat field the
+  /// random stream (and hence the tree) is that of plain RRT.
+  template <class Rng>
+  bool accept(double ci, double cj, double d, Rng& rng) {
+    switch (settings_.transition) {
+      case TransitionTest::none: return true;
+      case TransitionTest::devaurs: return accept_devaurs(ci, cj, d);
+      case TransitionTest::jaillet: break;
+    }
+    if (cj <= ci) return true;  // downhill and flat moves always pass
+    double delta = cj - ci;
+    if (settings_.divide_by_step_length) delta /= std::max(d, std::numeric_limits<double>::min());
+    const double p = std::exp(-delta / (normalization() * temperature_));
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    if (uniform(rng) < p) {
+      temperature_ = std::max(temperature_ / settings_.temperature_factor, min_temperature);
+      failures_ = 0;
+      return true;
+    }
+    if (++failures_ >= settings_.max_failures) {
+      temperature_ = std::min(temperature_ * settings_.temperature_factor, max_temperature);
+      failures_ = 0;
+    }
+    return false;
+  }
+
+ private:
+  // Devaurs et al. 2013, as OMPL 1.5's TRRT::transitionTest behaves.
+  bool accept_devaurs(double ci, double cj, double d) {
+    const double work = std::max(0.0, cj - ci) + settings_.path_length_weight * d;
+    if (work < 1e-4) return true;
+    if (std::exp(-work / temperature_) > 0.5) {
+      const double range = worst_cost_ - best_cost_;
+      if (std::abs(range) > 1e-4)
+        temperature_ = std::max(temperature_ / std::exp(work / (0.1 * range)), min_temperature);
+      return true;
+    }
+    temperature_ = std::min(temperature_ * std::exp(settings_.temp_change_factor), max_temperature);
+    return false;
+  }
+
+  // T stays in a range where K·T and Δc/(K·T) remain finite numbers.
+  static constexpr double min_temperature = 1e-300;
+  static constexpr double max_temperature = 1e300;
+
+  TrrtSettings settings_;
+  double temperature_;
+  double frontier_threshold_;
+  std::size_t failures_ = 0;
+  std::size_t cost_count_ = 0;
+  double cost_sum_ = 0.0;
+  double best_cost_ = std::numeric_limits<double>::infinity();
+  double worst_cost_ = -std::numeric_limits<double>::infinity();
+  std::size_t frontier_count_ = 0;
+  std::size_t refinement_count_ = 0;
+};
+
+/// @brief A search tree: points in a nearest-neighbour structure, parents, costs, and its
+/// transition control.
+template <int Dim>
+struct SearchTree {
+  using Point = Eigen::Matrix<double, Dim, 1>;
+  static constexpr std::size_t no_parent = static_cast<std::size_t>(-1);
+
+  explicit SearchTree(const TrrtSettings& s) : control(s) {}
+
+  std::size_t add(const Point& p, double cost, std::size_t parent) {
+    nn.insert(p);
+    parents.push_back(parent);
+    costs.push_back(cost);
+    return parents.size() - 1;
+  }
+  std::size_t size() const noexcept { return parents.size(); }
+  const Point& point(std::size_t i) const { return nn.point(i); }
+  /// @brief Points from the root to node `i`.
+  std::vector<Point> branch(std::size_t i) const {
+    std::vector<Point> out;
+    for (std::size_t k = i; k != no_parent; k = parents[k]) out.push_back(point(k));
+    std::reverse(out.begin(), out.end());
+    return out;
+  }
+
+  KdTree<Dim> nn;
+  std::vector<std::size_t> parents;
+  std::vector<double> costs;
+  TransitionControl control;
+};
+
+}  // namespace proxemics::planning::detail

@@ -1,0 +1,266 @@
+#pragma once
+/// @file
+/// @brief T-RRT (Jaillet, Cortés, Siméon 2008/2010) over any CostField, with OMPL's Devaurs
+/// variant and plain RRT as options (SPEC §5).
+
+#include <proxemics/planning/cost_field.hpp>
+#include <proxemics/planning/detail/transition.hpp>
+#include <proxemics/planning/trrt_settings.hpp>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace proxemics::planning {
+
+namespace detail {
+
+/// @brief What the T-RRT and BiT-RRT planners share: the field, the box, the checker, the
+/// settings, and the state and edge checks.
+template <class Field, int Dim, class Validity>
+class PlannerCore {
+ public:
+  using Point = Eigen::Matrix<double, Dim, 1>;
+
+  PlannerCore(Field field, const Box<Dim>& bounds, const TrrtSettings& settings, Validity validity)
+      : field_(std::move(field)), bounds_(bounds), settings_(settings), validity_(std::move(validity)) {
+    static_assert(Dim > 0, "proxemics::planning: the dimension must be a positive compile-time size");
+    static_assert(assert_cost_field<Field, Point>(), "see docs/concepts.md");
+    static_assert(assert_validity_checker<Validity, Point>(), "see docs/concepts.md");
+    settings_.validate();
+    if (!bounds_.lower.allFinite() || !bounds_.upper.allFinite() ||
+        !(bounds_.upper.array() > bounds_.lower.array()).all())
+      throw std::invalid_argument("Box: bounds must be finite with upper > lower in every dimension");
+  }
+
+  const TrrtSettings& settings() const noexcept { return settings_; }
+  const Box<Dim>& bounds() const noexcept { return bounds_; }
+  const Field& field() const noexcept { return field_; }
+  const Validity& validity() const noexcept { return validity_; }
+
+  /// @brief Replaces the settings (validated first).
+  void set_settings(const TrrtSettings& s) {
+    s.validate();
+    settings_ = s;
+  }
+
+ protected:
+  double cost(const Point& p) const { return static_cast<double>(evaluate_cost(field_, p)); }
+
+  /// @brief Empty if `p` is a valid query state, else the reason it is not.
+  std::string query_problem(const Point& p, const char* which) const {
+    const std::string w(which);
+    if (!p.allFinite()) return w + " has a non-finite coordinate";
+    if (!bounds_.contains(p)) return w + " lies outside the bounds";
+    if (!check_validity(validity_, p)) return w + " is in an obstacle (the validity checker rejects it)";
+    const double c = cost(p);
+    if (!std::isfinite(c)) return w + " has a non-finite cost";
+    if (c > settings_.cost_max) return w + " has a cost above cost_max";
+    return {};
+  }
+
+  /// @brief Validity of the inner points of the segment a→b, at the collision resolution.
+  bool edge_valid(const Point& a, const Point& b) const {
+    if constexpr (std::is_same_v<Validity, AlwaysValid>) {
+      (void)a;
+      (void)b;
+      return true;
+    } else {
+      const double resolution =
+          settings_.collision_resolution > 0.0 ? settings_.collision_resolution : settings_.step / 10.0;
+      const double length = (b - a).norm();
+      const auto n = static_cast<std::size_t>(std::ceil(length / resolution));
+      for (std::size_t k = 1; k < n; ++k) {
+        const double t = static_cast<double>(k) / static_cast<double>(n);
+        if (!check_validity(validity_, Point(a + t * (b - a)))) return false;
+      }
+      return true;
+    }
+  }
+
+  template <class Rng>
+  Point sample(const Point& goal, Rng& rng) const {
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    if (settings_.goal_bias > 0.0 && uniform(rng) < settings_.goal_bias) return goal;
+    Point p;
+    for (int i = 0; i < Dim; ++i) p[i] = bounds_.lower[i] + uniform(rng) * (bounds_.upper[i] - bounds_.lower[i]);
+    return p;
+  }
+
+  enum class Extension { added, invalid, expansion, transition, degenerate };
+
+  /// @brief One T-RRT extension of `tree` towards `target` (Jaillet 2010, Alg. 1 lines 4–9).
+  /// @param[out] added index of the new node when the result is Extension::added.
+  template <class Rng>
+  Extension extend(SearchTree<Dim>& tree, const Point& target, Rng& rng, std::size_t& added,
+                   PlanStatistics& stats) const {
+    const std::size_t near = tree.nn.nearest(target);
+    const Point& from = tree.point(near);
+    const double distance = (target - from).norm();
+    if (!(distance > 0.0)) return Extension::degenerate;
+    const double length = std::min(distance, settings_.step);
+    const Point to = distance > settings_.step ? Point(from + (target - from) * (settings_.step / distance)) : target;
+    if (!check_validity(validity_, to)) return reject(stats, Extension::invalid);
+    const double c = cost(to);
+    // A NaN or infinite cost makes the state invalid; c_max bounds the cost (Jaillet 2010).
+    if (!std::isfinite(c) || c > settings_.cost_max) return reject(stats, Extension::invalid);
+    tree.control.observe_cost(c);
+    if (!edge_valid(from, to)) return reject(stats, Extension::invalid);
+    if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
+    if (!tree.control.accept(tree.costs[near], c, length, rng)) return reject(stats, Extension::transition);
+    added = tree.add(to, c, near);
+    tree.control.record_node(distance);
+    return Extension::added;
+  }
+
+  static Extension reject(PlanStatistics& stats, Extension why) {
+    switch (why) {
+      case Extension::invalid: ++stats.invalid_rejections; break;
+      case Extension::expansion: ++stats.expansion_rejections; break;
+      case Extension::transition: ++stats.transition_rejections; break;
+      default: break;
+    }
+    return why;
+  }
+
+  /// @brief Shared start of a query: checks start and goal; returns false (with the status set)
+  /// if the query ends before any search.
+  bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result) const {
+    if (auto why = query_problem(start, "start"); !why.empty()) {
+      result.status = PlanStatus::start_invalid;
+      result.reason = why;
+      return false;
+    }
+    if (auto why = query_problem(goal, "goal"); !why.empty()) {
+      result.status = PlanStatus::goal_invalid;
+      result.reason = why;
+      return false;
+    }
+    return true;
+  }
+
+  /// @brief Appends the exact goal to a solved path when requested and the last segment is valid.
+  void finish_path(std::vector<Point>& path, const Point& goal) const {
+    if (settings_.append_goal && !path.empty() && path.back() != goal && edge_valid(path.back(), goal))
+      path.push_back(goal);
+  }
+
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  bool out_of_time(Clock::time_point t0) const {
+    return std::isfinite(settings_.max_time) && seconds_since(t0) > settings_.max_time;
+  }
+  std::string budget_reason(Clock::time_point t0, std::size_t iterations) const {
+    if (out_of_time(t0)) return "time budget of " + std::to_string(settings_.max_time) + " s exhausted";
+    return "iteration budget of " + std::to_string(iterations) + " iterations exhausted";
+  }
+
+  Field field_;
+  Box<Dim> bounds_;
+  TrrtSettings settings_;
+  Validity validity_;
+};
+
+}  // namespace detail
+
+/// @brief T-RRT: an RRT whose extensions pass a transition test on the cost field, so that the
+/// tree follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO 2010).
+///
+/// Each iteration samples the box (the goal with probability goal_bias), steers the nearest node
+/// by at most δ, rejects states in obstacles, with a non-finite cost or above c_max, checks the edge
+/// by sub-steps, applies minimum-expansion control and the transition test, and adds the node.
+/// Deterministic for a given seed under the iteration budget. The planner is a copyable value;
+/// solve() is const and may run concurrently if the field and the checker allow concurrent calls.
+/// @tparam Field a CostField over `Eigen::Matrix<double, Dim, 1>` (see docs/concepts.md).
+/// @tparam Dim the dimension of the configuration space (2 for the plane).
+/// @tparam Validity a ValidityChecker (AlwaysValid: no obstacles).
+/// @tparam Rng a UniformRandomBitGenerator; solve(start, goal) seeds it with settings().seed.
+template <class Field, int Dim = 2, class Validity = AlwaysValid, class Rng = std::mt19937_64>
+class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
+  using Core = detail::PlannerCore<Field, Dim, Validity>;
+
+ public:
+  using Point = Eigen::Matrix<double, Dim, 1>;
+  using Result = PlanResult<Dim>;
+
+  /// @brief A planner over `field` inside `bounds`.
+  /// @param field the cost field (copied).
+  /// @param bounds the sampling box.
+  /// @param settings the settings (validated: std::invalid_argument names a setting out of range).
+  /// @param validity the obstacles (copied).
+  Trrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
+      : Core(std::move(field), bounds, settings, std::move(validity)) {}
+
+  /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
+  Result solve(const Point& start, const Point& goal) const {
+    static_assert(std::is_constructible_v<Rng, std::uint64_t>,
+                  "proxemics::planning::Trrt: this Rng cannot be seeded from an integer; "
+                  "call solve(start, goal, rng)");
+    Rng rng(static_cast<typename Rng::result_type>(this->settings_.seed));
+    return solve(start, goal, rng);
+  }
+
+  /// @brief Plans from `start` to `goal`, drawing random numbers from `rng`.
+  /// @pre `rng` models UniformRandomBitGenerator.
+  Result solve(const Point& start, const Point& goal, Rng& rng) const {
+    const auto t0 = Core::Clock::now();
+    const TrrtSettings& s = this->settings_;
+    Result result;
+    detail::SearchTree<Dim> tree(s);
+    auto finish = [&](PlanStatus status, std::string reason) {
+      result.status = status;
+      result.reason = std::move(reason);
+      result.stats.nodes = tree.size();
+      result.stats.final_temperature = tree.control.temperature();
+      result.stats.cost_normalization = tree.control.normalization();
+      result.stats.time_seconds = Core::seconds_since(t0);
+      return result;
+    };
+    if (!this->check_query(start, goal, result)) return finish(result.status, result.reason);
+
+    const double start_cost = this->cost(start);
+    tree.control.observe_cost(start_cost);
+    tree.control.observe_cost(this->cost(goal));
+    tree.add(start, start_cost, detail::SearchTree<Dim>::no_parent);
+    if ((start - goal).norm() <= s.goal_tolerance) {
+      result.path = {start};
+      this->finish_path(result.path, goal);
+      return finish(PlanStatus::solved, "the start is within the goal tolerance");
+    }
+
+    while (result.stats.iterations < s.max_iterations) {
+      if (this->out_of_time(t0)) break;
+      ++result.stats.iterations;
+      const Point target = this->sample(goal, rng);
+      std::size_t added = 0;
+      if (this->extend(tree, target, rng, added, result.stats) != Core::Extension::added) continue;
+      if ((tree.point(added) - goal).norm() <= s.goal_tolerance) {
+        result.path = tree.branch(added);
+        this->finish_path(result.path, goal);
+        return finish(PlanStatus::solved, "reached the goal tolerance");
+      }
+    }
+    return finish(PlanStatus::no_solution, this->budget_reason(t0, result.stats.iterations));
+  }
+};
+
+/// @brief Deduction guides: the dimension comes from the box.
+template <class Field, int Dim>
+Trrt(Field, const Box<Dim>&) -> Trrt<Field, Dim>;
+template <class Field, int Dim>
+Trrt(Field, const Box<Dim>&, const TrrtSettings&) -> Trrt<Field, Dim>;
+template <class Field, int Dim, class Validity>
+Trrt(Field, const Box<Dim>&, const TrrtSettings&, Validity) -> Trrt<Field, Dim, Validity>;
+
+}  // namespace proxemics::planning

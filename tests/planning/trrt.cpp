@@ -1,0 +1,283 @@
+#include <proxemics/planning/trrt.hpp>
+
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+using namespace proxemics::planning;
+using Point = Eigen::Vector2d;
+
+const Box<2> unit_box{Point(0.0, 0.0), Point(10.0, 10.0)};
+
+struct Flat {
+  double cost(const Point& /*p*/) const { return 1.0; }
+};
+
+// A hill of height 10 centred between start and goal: the cheap way goes around it.
+struct Hill {
+  double cost(const Point& p) const { return 10.0 * std::exp(-(p - Point(5.0, 5.0)).squaredNorm() / 4.0); }
+};
+
+// A disc obstacle.
+struct Disc {
+  Point centre;
+  double radius;
+  bool is_valid(const Point& p) const { return (p - centre).norm() > radius; }
+};
+
+// A closed ring around the goal: unreachable.
+struct Ring {
+  bool is_valid(const Point& p) const {
+    const double r = (p - Point(8.0, 8.0)).norm();
+    return r < 1.0 || r > 1.5;
+  }
+};
+
+// Integral of the cost along a polyline, by fine sampling (the tests' own evaluator).
+template <class F>
+double integral_cost(const F& f, const std::vector<Point>& path) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / 0.01)));
+    for (int k = 0; k < n; ++k) {
+      const double t = (k + 0.5) / n;
+      sum += f.cost(Point(path[i - 1] + t * (path[i] - path[i - 1]))) * len / n;
+    }
+  }
+  return sum;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+TEST_CASE("on a flat field T-RRT accepts every extension and builds the RRT tree") {
+  TrrtSettings s;
+  s.refinement_ratio = 1.0;  // no minimum-expansion control: the plain RRT mode has none
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    s.seed = seed;
+    s.transition = TransitionTest::jaillet;
+    const auto trrt = Trrt(Flat{}, unit_box, s).solve(Point(1, 1), Point(9, 9));
+    s.transition = TransitionTest::none;
+    const auto rrt = Trrt(Flat{}, unit_box, s).solve(Point(1, 1), Point(9, 9));
+    REQUIRE(trrt.solved());
+    REQUIRE(rrt.solved());
+    CHECK(trrt.stats.transition_rejections == 0);
+    CHECK(trrt.stats.iterations == rrt.stats.iterations);
+    CHECK(trrt.stats.nodes == rrt.stats.nodes);
+    REQUIRE(trrt.path.size() == rrt.path.size());
+    for (std::size_t i = 0; i < trrt.path.size(); ++i) CHECK(trrt.path[i] == rrt.path[i]);
+  }
+}
+
+TEST_CASE("T-RRT goes around a cost hill that RRT crosses") {
+  std::vector<double> trrt_cost;
+  std::vector<double> rrt_cost;
+  TrrtSettings s;
+  s.step = 0.5;
+  s.goal_tolerance = 0.5;
+  for (std::uint64_t seed = 0; seed < 15; ++seed) {
+    s.seed = seed;
+    s.transition = TransitionTest::jaillet;
+    const auto a = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+    s.transition = TransitionTest::none;
+    const auto b = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+    REQUIRE(a.solved());
+    REQUIRE(b.solved());
+    trrt_cost.push_back(integral_cost(Hill{}, a.path));
+    rrt_cost.push_back(integral_cost(Hill{}, b.path));
+  }
+  INFO("median integral cost: T-RRT " << median(trrt_cost) << ", RRT " << median(rrt_cost));
+  CHECK(median(trrt_cost) < 0.5 * median(rrt_cost));
+}
+
+TEST_CASE("the Devaurs (OMPL) transition test solves and avoids the hill too") {
+  TrrtSettings s;
+  s.transition = TransitionTest::devaurs;
+  std::vector<double> costs;
+  for (std::uint64_t seed = 0; seed < 9; ++seed) {
+    s.seed = seed;
+    const auto r = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+    REQUIRE(r.solved());
+    costs.push_back(integral_cost(Hill{}, r.path));
+  }
+  s.transition = TransitionTest::none;
+  std::vector<double> rrt;
+  for (std::uint64_t seed = 0; seed < 9; ++seed) {
+    s.seed = seed;
+    rrt.push_back(integral_cost(Hill{}, Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5)).path));
+  }
+  CHECK(median(costs) < median(rrt));
+}
+
+TEST_CASE("a run is determined by its seed") {
+  TrrtSettings s;
+  s.seed = 42;
+  const Trrt planner(Hill{}, unit_box, s);
+  const auto a = planner.solve(Point(1, 5), Point(9, 5));
+  const auto b = planner.solve(Point(1, 5), Point(9, 5));
+  REQUIRE(a.solved());
+  REQUIRE(a.path.size() == b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) CHECK(a.path[i] == b.path[i]);
+  CHECK(a.stats.iterations == b.stats.iterations);
+  CHECK(a.stats.final_temperature == b.stats.final_temperature);
+  s.seed = 43;
+  const auto c = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+  CHECK_FALSE((c.path.size() == a.path.size() && c.stats.iterations == a.stats.iterations));
+}
+
+TEST_CASE("any UniformRandomBitGenerator drives the planner") {
+  TrrtSettings s;
+  const Trrt<Hill, 2, AlwaysValid, std::minstd_rand> planner(Hill{}, unit_box, s);
+  std::minstd_rand rng(7);
+  CHECK(planner.solve(Point(1, 5), Point(9, 5), rng).solved());
+}
+
+TEST_CASE("every status, with a reason") {
+  const Disc disc{Point(5, 5), 1.0};
+  const Trrt planner(Flat{}, unit_box, TrrtSettings{}, disc);
+  SECTION("start in an obstacle") {
+    const auto r = planner.solve(Point(5, 5), Point(9, 9));
+    CHECK(r.status == PlanStatus::start_invalid);
+    CHECK_THAT(r.reason, Catch::Matchers::Contains("obstacle"));
+    CHECK(r.path.empty());
+  }
+  SECTION("start outside the bounds") {
+    CHECK(planner.solve(Point(-1, 5), Point(9, 9)).status == PlanStatus::start_invalid);
+  }
+  SECTION("goal outside the bounds or in an obstacle") {
+    const auto r = planner.solve(Point(1, 1), Point(11, 9));
+    CHECK(r.status == PlanStatus::goal_invalid);
+    CHECK_THAT(r.reason, Catch::Matchers::Contains("outside"));
+    CHECK(planner.solve(Point(1, 1), Point(5.5, 5)).status == PlanStatus::goal_invalid);
+  }
+  SECTION("NaN cost makes a query state invalid") {
+    auto nan_at_goal = [](const Point& p) {
+      return p.x() > 8.5 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+    };
+    const auto r = Trrt(nan_at_goal, unit_box).solve(Point(1, 1), Point(9, 9));
+    CHECK(r.status == PlanStatus::goal_invalid);
+    CHECK_THAT(r.reason, Catch::Matchers::Contains("non-finite cost"));
+  }
+  SECTION("solved, trivially, when the start is within the tolerance") {
+    const auto r = planner.solve(Point(1, 1), Point(1.2, 1));
+    CHECK(r.status == PlanStatus::solved);
+    CHECK(r.path.size() == 2);
+  }
+  SECTION("unreachable goal: no solution within the iteration budget") {
+    TrrtSettings s;
+    s.max_iterations = 3000;
+    s.goal_tolerance = 0.1;
+    const auto r = Trrt(Flat{}, unit_box, s, Ring{}).solve(Point(1, 1), Point(8, 8));
+    CHECK(r.status == PlanStatus::no_solution);
+    CHECK(r.stats.iterations == 3000);
+    CHECK_THAT(r.reason, Catch::Matchers::Contains("iteration budget"));
+  }
+  SECTION("unreachable goal: no solution within the time budget") {
+    TrrtSettings s;
+    s.max_iterations = std::numeric_limits<std::size_t>::max();
+    s.max_time = 0.05;
+    s.goal_tolerance = 0.1;
+    const auto r = Trrt(Flat{}, unit_box, s, Ring{}).solve(Point(1, 1), Point(8, 8));
+    CHECK(r.status == PlanStatus::no_solution);
+    CHECK_THAT(r.reason, Catch::Matchers::Contains("time budget"));
+    CHECK(r.stats.time_seconds < 5.0);
+  }
+  CHECK(std::string(to_string(PlanStatus::no_solution)) == "no_solution");
+}
+
+TEST_CASE("invalid settings are rejected with the setting's name") {
+  auto expect = [](TrrtSettings s, const std::string& name) {
+    CHECK_THROWS_WITH(s.validate(), Catch::Matchers::Contains(name));
+    CHECK_THROWS_AS(Trrt(Flat{}, unit_box, s), std::invalid_argument);
+  };
+  TrrtSettings s;
+  s.step = 0.0;
+  expect(s, "step");
+  s = {};
+  s.goal_tolerance = -1.0;
+  expect(s, "goal_tolerance");
+  s = {};
+  s.goal_bias = 1.5;
+  expect(s, "goal_bias");
+  s = {};
+  s.max_iterations = 0;
+  expect(s, "max_iterations");
+  s = {};
+  s.max_time = 0.0;
+  expect(s, "max_time");
+  s = {};
+  s.temperature_factor = 1.0;
+  expect(s, "temperature_factor");
+  s = {};
+  s.initial_temperature = std::numeric_limits<double>::quiet_NaN();
+  expect(s, "initial_temperature");
+  s = {};
+  s.max_failures = 0;
+  expect(s, "max_failures");
+  s = {};
+  s.refinement_ratio = -0.1;
+  expect(s, "refinement_ratio");
+  s = {};
+  s.cost_max = std::numeric_limits<double>::quiet_NaN();
+  expect(s, "cost_max");
+  s = {};
+  s.collision_resolution = -1.0;
+  expect(s, "collision_resolution");
+  s = {};
+  s.temp_change_factor = 0.0;
+  expect(s, "temp_change_factor");
+  CHECK_THROWS_WITH(Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}), Catch::Matchers::Contains("Box"));
+}
+
+TEST_CASE("paths never enter obstacles, edges included") {
+  const Disc disc{Point(5, 5), 2.0};
+  TrrtSettings s;
+  s.collision_resolution = 0.02;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    s.seed = seed;
+    const auto r = Trrt(Hill{}, unit_box, s, disc).solve(Point(1, 5), Point(9, 5));
+    REQUIRE(r.solved());
+    CHECK((r.path.back() - Point(9, 5)).norm() <= s.goal_tolerance);
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      CHECK((r.path[i] - r.path[i - 1]).norm() <= s.step + 1e-12);
+      for (int k = 0; k <= 100; ++k) {
+        const Point p = r.path[i - 1] + (k / 100.0) * (r.path[i] - r.path[i - 1]);
+        CHECK(disc.is_valid(p));
+      }
+    }
+  }
+}
+
+TEST_CASE("cost_max keeps the tree below the limit") {
+  TrrtSettings s;
+  s.cost_max = 2.0;
+  s.transition = TransitionTest::none;  // plain RRT would cross the hill without the limit
+  const auto r = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+  REQUIRE(r.solved());
+  for (const Point& p : r.path) CHECK(Hill{}.cost(p) <= 2.0);
+  CHECK(r.stats.invalid_rejections > 0);
+}
+
+TEST_CASE("T-RRT works in three dimensions") {
+  using P3 = Eigen::Vector3d;
+  auto bowl = [](const P3& p) { return p.squaredNorm(); };
+  const Box<3> box{P3(-5, -5, -5), P3(5, 5, 5)};
+  TrrtSettings s;
+  s.seed = 3;
+  const auto r = Trrt(bowl, box, s).solve(P3(-4, -4, -4), P3(4, 4, 4));
+  REQUIRE(r.solved());
+  CHECK(r.path.front() == P3(-4, -4, -4));
+  CHECK(r.path.back() == P3(4, 4, 4));
+  CHECK(r.stats.nodes > 10);
+}
