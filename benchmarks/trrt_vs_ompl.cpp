@@ -1,0 +1,429 @@
+// trrt_vs_ompl: our T-RRT / BiT-RRT against OMPL's TRRT / BiTRRT on the same cost fields.
+//
+// Every planner gets the same field object, box, start, goal, goal tolerance, step (OMPL
+// "range"), goal bias and time budget; every path is scored by the same evaluator
+// (proxemics/planning/path_cost.hpp). Other settings are each planner's defaults. Prints one
+// table per field: success rate, median time to the first solution (failures counted at the
+// budget), median mechanical work and integral cost of the solved paths, and ratios to OMPL's
+// TRRT; then how time and tree size grow with the iteration budget. Timed: our solve() and OMPL's
+// SimpleSetup::solve() after setup() (building either planner is not timed).
+//
+//   trrt_vs_ompl [--seeds N] [--time-budget S] [--growth MAX_ITERATIONS]
+//
+// Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
+
+#include <proxemics/planning/cost_field.hpp>
+#include <proxemics/planning/path_cost.hpp>
+#include <proxemics/planning/trrt.hpp>
+
+#ifdef PROXEMICS_HAVE_OMPL
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <proxemics/ompl.hpp>
+#endif
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using P2 = Eigen::Vector2d;
+constexpr double pi = 3.14159265358979323846;
+
+// ---- Fields ---------------------------------------------------------------------------------
+
+// An asymmetric Gaussian with the social field's shape (SPEC §2, Eq. 2, 4, 9, v = 0):
+// A·exp(−(β_fr + β_si)), β_fr = (d cos(θ − θ_i))² / (2σ²) with σ = sigma_front ahead and
+// sigma_back behind, β_si = (d sin(θ − θ_i))² / (2 sigma_side²).
+struct Bump {
+  P2 centre;
+  double facing = 0.0;  // θ_i [rad]
+  double sigma_front = 0.5;
+  double sigma_back = 0.5;
+  double sigma_side = 0.3;
+  double amplitude = 1.0;
+};
+
+struct BumpField {
+  std::vector<Bump> bumps;
+  double cost(const P2& p) const {
+    double sum = 0.0;
+    for (const Bump& b : bumps) {
+      const P2 d = p - b.centre;
+      const double along = d.x() * std::cos(b.facing) + d.y() * std::sin(b.facing);  // d cos(θ − θ_i)
+      const double side = -d.x() * std::sin(b.facing) + d.y() * std::cos(b.facing);  // d sin(θ − θ_i)
+      const double sf = along > 0.0 ? b.sigma_front : b.sigma_back;
+      sum += b.amplitude * std::exp(-(along * along / (2.0 * sf * sf) +
+                                      side * side / (2.0 * b.sigma_side * b.sigma_side)));
+    }
+    return sum;
+  }
+};
+
+// A query over the box [0, upper]: the field, start and goal.
+struct Scene {
+  Scene(std::string scene_name, const P2& box_upper, const P2& from, const P2& to)
+      : name(std::move(scene_name)), lower(P2::Zero()), upper(box_upper), start(from), goal(to) {}
+  std::string name;
+  BumpField field;
+  P2 lower, upper, start, goal;
+};
+
+// SPEC §8: 7.5 m room, robot at (3.75, 0.5), n people on a ring of radius 1.6 m around
+// (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. σ_f0 = 0.5 m, A = 1. The lateral
+// spreads are fixed stand-ins in the fuzzy model's output range (0.28–0.45 m), one per cast
+// member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5). The goal is across the room, behind the group.
+Scene room(int n) {
+  const double offsets[] = {0.0, 0.0, 0.0, 0.0, 45.0, 36.0};
+  const double sigma_si[] = {0.30, 0.42, 0.33, 0.28, 0.40};
+  Scene s("room, " + std::to_string(n) + " people", P2(7.5, 7.5), P2(3.75, 0.5), P2(3.75, 7.0));
+  for (int k = 0; k < n; ++k) {
+    const double angle = (-90.0 + offsets[n] + 360.0 * k / n) * pi / 180.0;
+    Bump b;
+    b.centre = P2(3.75, 3.9) + 1.6 * P2(std::cos(angle), std::sin(angle));
+    b.facing = angle;
+    b.sigma_side = sigma_si[k];
+    s.field.bumps.push_back(b);
+  }
+  return s;
+}
+
+// A 12 m × 4 m corridor crossed at x = 6 by a wall of people 0.5 m apart, facing the robot, with
+// one gap (1.5 m wide, centred at y = 3.0, off the straight line y = 2).
+Scene corridor() {
+  Scene s("corridor, wall with a gap", P2(12, 4), P2(0.5, 2.0), P2(11.5, 2.0));
+  for (const double y : {0.25, 0.75, 1.25, 1.75, 2.25, 3.75}) {
+    Bump b;
+    b.centre = P2(6.0, y);
+    b.facing = pi;
+    s.field.bumps.push_back(b);
+  }
+  return s;
+}
+
+// 30 isotropic bumps (amplitude U[0.5, 1.5], σ U[0.3, 0.8] m, centres U[1, 9]²) in a 10 m box,
+// from start (0.5, 0.5) to goal (9.5, 9.5); a new field for every seed.
+Scene random_bumps(std::uint64_t seed) {
+  std::mt19937_64 rng(1000003u * (seed + 1));
+  std::uniform_real_distribution<double> amplitude(0.5, 1.5), sigma(0.3, 0.8), centre(1.0, 9.0);
+  Scene s("random bumps (30)", P2(10, 10), P2(0.5, 0.5), P2(9.5, 9.5));
+  for (int k = 0; k < 30; ++k) {
+    Bump b;
+    b.amplitude = amplitude(rng);
+    b.sigma_front = b.sigma_back = b.sigma_side = sigma(rng);
+    b.centre = P2(centre(rng), centre(rng));
+    s.field.bumps.push_back(b);
+  }
+  return s;
+}
+
+// ---- The common settings ------------------------------------------------------------------------
+
+struct Common {
+  double step = 0.25;            // δ = OMPL range [m]
+  double goal_tolerance = 0.25;  // [m]
+  double goal_bias = 0.05;       // OMPL TRRT's default
+  double time_budget = 5.0;      // [s]
+  double path_length_weight = 1e-5;
+};
+
+struct Run {
+  bool solved = false;
+  double time_s = 0.0;
+  std::vector<P2> path;
+};
+
+using Planner = std::function<Run(const Scene&, const Common&, std::uint32_t seed)>;
+
+proxemics::planning::TrrtSettings our_settings(const Common& c, std::uint32_t seed) {
+  proxemics::planning::TrrtSettings s;
+  s.step = c.step;
+  s.goal_tolerance = c.goal_tolerance;
+  s.goal_bias = c.goal_bias;
+  s.max_time = c.time_budget;
+  s.max_iterations = std::size_t(1) << 40;  // the time budget decides
+  s.seed = seed;
+  s.path_length_weight = c.path_length_weight;
+  s.collision_resolution = c.step / 10.0;
+  s.append_goal = false;  // end at the node within the tolerance, as OMPL does
+  return s;
+}
+
+Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
+             proxemics::planning::TransitionTest test) {
+  auto settings = our_settings(c, seed);
+  settings.transition = test;
+  const proxemics::planning::Trrt planner(scene.field,
+                                          proxemics::planning::Box<2>{scene.lower, scene.upper},
+                                          settings);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto result = planner.solve(scene.start, scene.goal);
+  Run run;
+  run.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.solved = result.solved();
+  run.path = std::move(result.path);
+  return run;
+}
+
+#ifdef PROXEMICS_HAVE_OMPL
+proxemics::ompl::BoxProblem<2> ompl_problem(const Scene& scene, const Common& c) {
+  proxemics::ompl::BoxProblem<2> q;
+  q.lower = scene.lower;
+  q.upper = scene.upper;
+  q.start = scene.start;
+  q.goal = scene.goal;
+  q.goal_tolerance = c.goal_tolerance;
+  q.motion_check_step = c.step / 10.0;
+  q.path_length_weight = c.path_length_weight;
+  return q;
+}
+
+::ompl::base::PlannerPtr make_ompl(proxemics::ompl::PlannerKind kind,
+                                   const ::ompl::base::SpaceInformationPtr& si, const Common& c) {
+  auto planner = proxemics::ompl::make_planner(kind, si, c.step);
+  planner->params().setParam("goal_bias", std::to_string(c.goal_bias));
+  return planner;
+}
+
+// OMPL's RNG seeds every generator from one global seed generator. OMPL 1.5 logs an error when
+// the seed changes after the first generator was made but reseeds anyway; every OMPL object here
+// is built after setSeed, so runs repeat (checked by `ompl_reproducible`).
+Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed,
+             proxemics::ompl::PlannerKind kind) {
+  ::ompl::RNG::setSeed(seed + 1);  // OMPL treats 0 as "no seed"
+  auto setup = proxemics::ompl::make_simple_setup(ompl_problem(scene, c), scene.field);
+  setup->setPlanner(make_ompl(kind, setup->getSpaceInformation(), c));
+  setup->setup();  // untimed, like constructing our planner
+  auto solution = proxemics::ompl::solve_points(
+      *setup, ::ompl::base::timedPlannerTerminationCondition(c.time_budget));
+  Run run;
+  run.solved = solution.exact;
+  run.time_s = solution.time_s;
+  if (run.solved) run.path = std::move(solution.path);
+  return run;
+}
+#endif
+
+// ---- Statistics and the table ------------------------------------------------------------------
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Summary {
+  std::string planner;
+  double success = 0.0;
+  double time_ms = 0.0;
+  double mechanical_work = 0.0;
+  double integral_cost = 0.0;
+  double length = 0.0;
+};
+
+Summary summarize(const std::string& name, const std::vector<Scene>& scenes,
+                  const std::vector<Run>& runs, const Common& c) {
+  std::vector<double> times, work, integral, length;
+  std::size_t solved = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    times.push_back(r.solved ? r.time_s : c.time_budget);
+    if (!r.solved) continue;
+    ++solved;
+    const auto costs = proxemics::planning::evaluate_path(scenes[i].field, r.path);
+    work.push_back(costs.mechanical_work);
+    integral.push_back(costs.integral_cost);
+    length.push_back(costs.length);
+  }
+  Summary s;
+  s.planner = name;
+  s.success = runs.empty() ? 0.0 : static_cast<double>(solved) / static_cast<double>(runs.size());
+  s.time_ms = 1e3 * median(times);
+  s.mechanical_work = median(work);
+  s.integral_cost = median(integral);
+  s.length = median(length);
+  return s;
+}
+
+void print_table(const std::string& field, const std::vector<Summary>& rows, std::size_t ref) {
+  std::printf("\n### %s\n\n", field.c_str());
+  std::printf("| planner | success | median time [ms] | median mech. work | median integral cost "
+              "| median length [m] | time / OMPL TRRT | work / OMPL TRRT | integral / OMPL TRRT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (const Summary& s : rows) {
+    const Summary& r = rows[std::min(ref, rows.size() - 1)];
+    std::printf("| %s | %.0f%% | %.3g | %.4g | %.4g | %.3g | %.3f | %.3f | %.3f |\n",
+                s.planner.c_str(), 100.0 * s.success, s.time_ms, s.mechanical_work,
+                s.integral_cost, s.length, s.time_ms / r.time_ms,
+                s.mechanical_work / r.mechanical_work, s.integral_cost / r.integral_cost);
+  }
+  std::fflush(stdout);
+}
+
+struct Options {
+  int seeds = 50;
+  double time_budget = 5.0;
+  std::size_t growth = 100000;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--seeds") {
+      o.seeds = std::stoi(value());
+      if (o.seeds < 1) throw std::invalid_argument("--seeds must be >= 1");
+    } else if (arg == "--time-budget") {
+      o.time_budget = std::stod(value());
+      if (!(o.time_budget > 0.0)) throw std::invalid_argument("--time-budget must be > 0");
+    } else if (arg == "--growth") {
+      o.growth = static_cast<std::size_t>(std::stoull(value()));
+    } else {
+      throw std::invalid_argument("unknown option " + arg +
+                                  " (use --seeds N --time-budget S --growth MAX_ITERATIONS)");
+    }
+  }
+  return o;
+}
+
+// How time and tree size grow with the iteration budget: the goal cannot be reached (tolerance
+// 1e-9, no goal bias), so every planner spends exactly its budget.
+void growth_table(std::size_t max_iterations, const Common& c) {
+  if (max_iterations < 1000) return;
+  const Scene scene = room(5);
+  std::printf("\n### Growth: room with 5 people, unreachable goal, iteration budget\n\n");
+  std::printf("| iterations | ours T-RRT nodes | ours T-RRT time [ms] | ours RRT nodes | ours RRT time [ms]"
+#ifdef PROXEMICS_HAVE_OMPL
+              " | OMPL TRRT nodes | OMPL TRRT time [ms]"
+#endif
+              " |\n|---|---|---|---|---"
+#ifdef PROXEMICS_HAVE_OMPL
+              "|---|---"
+#endif
+              "|\n");
+  for (std::size_t n = 1000; n <= max_iterations; n *= 10) {
+    std::printf("| %zu", n);
+    for (const auto test :
+         {proxemics::planning::TransitionTest::jaillet, proxemics::planning::TransitionTest::none}) {
+      auto s = our_settings(c, 1);
+      s.transition = test;
+      s.goal_tolerance = 1e-9;
+      s.goal_bias = 0.0;
+      s.max_iterations = n;
+      s.max_time = std::numeric_limits<double>::infinity();
+      const proxemics::planning::Trrt planner(scene.field,
+                                              proxemics::planning::Box<2>{scene.lower, scene.upper}, s);
+      const auto result = planner.solve(scene.start, scene.goal);
+      std::printf(" | %zu | %.3g", result.stats.nodes, 1e3 * result.stats.time_seconds);
+    }
+#ifdef PROXEMICS_HAVE_OMPL
+    ::ompl::RNG::setSeed(2);
+    auto q = ompl_problem(scene, c);
+    q.goal_tolerance = 1e-9;
+    auto setup = proxemics::ompl::make_simple_setup(q, scene.field);
+    auto planner = proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt,
+                                                 setup->getSpaceInformation(), c.step);
+    planner->params().setParam("goal_bias", "0");
+    setup->setPlanner(planner);
+    std::size_t checks = 0;  // TRRT checks the condition once per iteration
+    const auto solution = proxemics::ompl::solve_points(
+        *setup, ::ompl::base::PlannerTerminationCondition([&checks, n] { return ++checks > n; }));
+    ::ompl::base::PlannerData data(setup->getSpaceInformation());
+    setup->getPlannerData(data);
+    std::printf(" | %u | %.3g", data.numVertices(), 1e3 * solution.time_s);
+#endif
+    std::printf(" |\n");
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const Options options = parse(argc, argv);
+  Common c;
+  c.time_budget = options.time_budget;
+#ifdef PROXEMICS_HAVE_OMPL
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);  // silences the reseeding message (see run_ompl)
+#endif
+
+  std::vector<std::pair<std::string, Planner>> planners = {
+      {"ours T-RRT",
+       [](const Scene& s, const Common& k, std::uint32_t seed) {
+         return run_ours(s, k, seed, proxemics::planning::TransitionTest::jaillet);
+       }},
+      {"ours T-RRT (Devaurs test)",
+       [](const Scene& s, const Common& k, std::uint32_t seed) {
+         return run_ours(s, k, seed, proxemics::planning::TransitionTest::devaurs);
+       }},
+  };
+  std::size_t reference = 0;
+#ifdef PROXEMICS_HAVE_OMPL
+  reference = planners.size();
+  planners.push_back({"OMPL TRRT", [](const Scene& s, const Common& k, std::uint32_t seed) {
+                        return run_ompl(s, k, seed, proxemics::ompl::PlannerKind::trrt);
+                      }});
+  planners.push_back({"OMPL BiTRRT", [](const Scene& s, const Common& k, std::uint32_t seed) {
+                        return run_ompl(s, k, seed, proxemics::ompl::PlannerKind::bitrrt);
+                      }});
+#endif
+
+  std::printf("trrt_vs_ompl: %d seeds per field, time budget %g s, step (range) %g m, goal "
+              "tolerance %g m, goal bias %g, motion checks every %g m, length weight %g\n",
+              options.seeds, c.time_budget, c.step, c.goal_tolerance, c.goal_bias, c.step / 10.0,
+              c.path_length_weight);
+  std::printf("time: median wall-clock time to the first solution, failures counted at the budget;"
+              " costs: medians over the solved runs, by planning/path_cost.hpp\n");
+
+  std::vector<std::function<Scene(std::uint64_t)>> fields = {
+      [](std::uint64_t) { return room(3); }, [](std::uint64_t) { return room(4); },
+      [](std::uint64_t) { return room(5); }, [](std::uint64_t) { return corridor(); },
+      [](std::uint64_t seed) { return random_bumps(seed); }};
+  for (const auto& make_scene : fields) {
+    std::vector<Scene> scenes;
+    for (int seed = 0; seed < options.seeds; ++seed) {
+      scenes.push_back(make_scene(static_cast<std::uint64_t>(seed)));
+    }
+    std::vector<Summary> rows;
+    for (const auto& [name, plan] : planners) {
+      std::vector<Run> runs;
+      for (int seed = 0; seed < options.seeds; ++seed) {
+        runs.push_back(plan(scenes[static_cast<std::size_t>(seed)], c, static_cast<std::uint32_t>(seed)));
+      }
+      rows.push_back(summarize(name, scenes, runs, c));
+    }
+    print_table(scenes.front().name, rows, reference);
+  }
+
+#ifdef PROXEMICS_HAVE_OMPL
+  // Reseeding check: the same seed twice gives the same OMPL path.
+  const Scene scene = room(4);
+  const Run a = run_ompl(scene, c, 3, proxemics::ompl::PlannerKind::trrt);
+  const Run b = run_ompl(scene, c, 3, proxemics::ompl::PlannerKind::trrt);
+  std::printf("\nOMPL reseeding reproducible in one process: %s\n",
+              a.solved && b.solved && a.path == b.path ? "yes" : "no");
+#endif
+  growth_table(options.growth, c);
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "trrt_vs_ompl: %s\n", e.what());
+  return 1;
+}

@@ -1,0 +1,104 @@
+// ompl_social_planning: plan with OMPL's TRRT over a proxemics cost field through the adapter.
+//
+// A 6 m × 5 m room with three people (cost bumps) and a table (an obstacle). The field and the
+// obstacle test are plain proxemics types; proxemics::ompl::make_simple_setup turns them into an
+// OMPL SimpleSetup, OMPL's TRRT plans, and the path is scored with the planning area's evaluator.
+//
+//   ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]
+//
+// Prints the path as lines `x y`, then
+// `summary solved=0|1 planner=… time_ms=… length=… mechanical_work=… integral_cost=… max_cost=…`.
+
+#include <proxemics/ompl.hpp>
+#include <proxemics/planning/path_cost.hpp>
+
+#include <Eigen/Core>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using P2 = Eigen::Vector2d;
+
+// People as round Gaussian bumps of height 1 and spread 0.5 m [cost is dimensionless].
+struct PeopleField {
+  std::vector<P2> people;
+  double cost(const P2& p) const {
+    double sum = 0.0;
+    for (const P2& q : people) sum += std::exp(-(p - q).squaredNorm() / (2.0 * 0.5 * 0.5));
+    return sum;
+  }
+};
+
+// A 1.2 m × 0.8 m table centred at (4.5, 1.5).
+struct Table {
+  bool is_valid(const P2& p) const {
+    return std::abs(p.x() - 4.5) > 0.6 || std::abs(p.y() - 1.5) > 0.4;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string planner_name = "trrt";
+  unsigned seed = 1;
+  double time_s = 2.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+    const std::string value = argv[++i];
+    if (arg == "--planner") {
+      planner_name = value;
+    } else if (arg == "--seed") {
+      seed = static_cast<unsigned>(std::stoul(value));
+    } else if (arg == "--time") {
+      time_s = std::stod(value);
+    } else {
+      throw std::invalid_argument("unknown option " + arg);
+    }
+  }
+  proxemics::ompl::PlannerKind kind;
+  if (planner_name == "trrt") {
+    kind = proxemics::ompl::PlannerKind::trrt;
+  } else if (planner_name == "bitrrt") {
+    kind = proxemics::ompl::PlannerKind::bitrrt;
+  } else if (planner_name == "rrtstar") {
+    kind = proxemics::ompl::PlannerKind::rrt_star;
+  } else {
+    throw std::invalid_argument("--planner must be trrt, bitrrt or rrtstar, got " + planner_name);
+  }
+
+  const PeopleField field{{P2(2.0, 2.5), P2(3.0, 3.2), P2(3.5, 1.0)}};
+  proxemics::ompl::BoxProblem<2> problem;
+  problem.lower = P2(0.0, 0.0);
+  problem.upper = P2(6.0, 5.0);
+  problem.start = P2(0.5, 0.5);
+  problem.goal = P2(5.5, 4.5);
+  problem.goal_tolerance = 0.2;
+  problem.motion_check_step = 0.02;
+
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
+  if (seed > 0) ::ompl::RNG::setSeed(seed);  // before any OMPL object is made
+  auto setup = proxemics::ompl::make_simple_setup(problem, field, Table{});
+  setup->setPlanner(proxemics::ompl::make_planner(kind, setup->getSpaceInformation(), 0.25));
+  const auto solution = proxemics::ompl::solve_points(
+      *setup, ::ompl::base::timedPlannerTerminationCondition(time_s));
+
+  for (const P2& p : solution.path) std::printf("%.4f %.4f\n", p.x(), p.y());
+  const auto costs = proxemics::planning::evaluate_path(field, solution.path);
+  std::printf(
+      "summary solved=%d planner=%s time_ms=%.3f length=%.4f mechanical_work=%.6f "
+      "integral_cost=%.6f max_cost=%.6f\n",
+      solution.exact ? 1 : 0, planner_name.c_str(), 1e3 * solution.time_s, costs.length,
+      costs.mechanical_work, costs.integral_cost, costs.max_cost);
+  return solution.exact ? 0 : 2;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "ompl_social_planning: %s\n", e.what());
+  return 1;
+}
