@@ -1,0 +1,59 @@
+#include <proxemics/planning/grid_cost_field.hpp>
+#include <proxemics/planning/trrt.hpp>
+
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+using namespace proxemics::planning;
+using Catch::Matchers::WithinAbs;
+using Point = Eigen::Vector2d;
+
+TEST_CASE("the grid field interpolates between cell centres and clamps at the border") {
+  Eigen::MatrixXd v(2, 3);
+  v << 0, 1, 2,   // row 0: y = Y0 + 0.5 R
+      10, 11, 12;  // row 1: y = Y0 + 1.5 R
+  const GridCostField f(v, 2.0, Point(-1, -1));
+  CHECK_THAT(f.cost(Point(0, 0)), WithinAbs(0.0, 1e-12));   // centre of (0, 0)
+  CHECK_THAT(f.cost(Point(2, 0)), WithinAbs(1.0, 1e-12));   // centre of (0, 1)
+  CHECK_THAT(f.cost(Point(1, 1)), WithinAbs(5.5, 1e-12));   // midway between four centres
+  CHECK_THAT(f.cost(Point(4, 2)), WithinAbs(12.0, 1e-12));  // centre of (1, 2)
+  CHECK_THAT(f.cost(Point(-1, -1)), WithinAbs(0.0, 1e-12)); // clamped
+  CHECK_THAT(f.cost(Point(5, 0.5)), WithinAbs(2.0 + 10.0 * 0.25, 1e-12));
+  const Box<2> b = f.bounds();
+  CHECK(b.lower == Point(-1, -1));
+  CHECK(b.upper == Point(5, 3));
+  CHECK(std::isnan(f.cost(Point(std::nan(""), 0))));
+  STATIC_REQUIRE(is_cost_field_v<GridCostField, Point>);
+}
+
+TEST_CASE("CSV grids: reading, errors, and NaN cells as obstacles") {
+  std::istringstream ok("# comment\n0,1,2\n3, 4 ,5\n\n");
+  const Eigen::MatrixXd m = read_csv_grid(ok);
+  REQUIRE(m.rows() == 2);
+  REQUIRE(m.cols() == 3);
+  CHECK(m(1, 2) == 5.0);
+  std::istringstream ragged("0,1\n2\n");
+  CHECK_THROWS_WITH(read_csv_grid(ragged), Catch::Matchers::Contains("line 2"));
+  std::istringstream bad("0,x\n");
+  CHECK_THROWS_WITH(read_csv_grid(bad), Catch::Matchers::Contains("'x' is not a number"));
+  CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd(0, 0), 1.0), std::invalid_argument);
+  CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd::Zero(2, 2), 0.0), std::invalid_argument);
+
+  // A wall of NaN cells with a gap: the planner goes through the gap.
+  Eigen::MatrixXd grid = Eigen::MatrixXd::Ones(20, 20);
+  for (int k = 0; k < 20; ++k)
+    if (k < 14 || k > 17) grid(k, 10) = std::nan("");
+  const GridCostField f(grid, 0.5);
+  TrrtSettings s;
+  s.step = 0.25;
+  s.goal_tolerance = 0.25;
+  const auto r = Trrt(f, f.bounds(), s).solve(Point(1, 1), Point(9, 1));
+  REQUIRE(r.solved());
+  for (const Point& p : r.path) CHECK(std::isfinite(f.cost(p)));
+  bool through_gap = false;
+  for (const Point& p : r.path) through_gap = through_gap || (p.y() > 6.5 && p.y() < 9.5);
+  CHECK(through_gap);
+}
