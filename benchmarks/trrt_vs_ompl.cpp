@@ -50,7 +50,7 @@ constexpr double pi = 3.14159265358979323846;
 // sigma_back behind, β_si = (d sin(θ − θ_i))² / (2 sigma_side²).
 struct Bump {
   P2 centre;
-  double facing = 0.0;  // θ_i [rad]
+  P2 facing = P2(1, 0);  // unit vector of θ_i
   double sigma_front = 0.5;
   double sigma_back = 0.5;
   double sigma_side = 0.3;
@@ -63,8 +63,8 @@ struct BumpField {
     double sum = 0.0;
     for (const Bump& b : bumps) {
       const P2 d = p - b.centre;
-      const double along = d.x() * std::cos(b.facing) + d.y() * std::sin(b.facing);  // d cos(θ − θ_i)
-      const double side = -d.x() * std::sin(b.facing) + d.y() * std::cos(b.facing);  // d sin(θ − θ_i)
+      const double along = d.dot(b.facing);                              // d cos(θ − θ_i)
+      const double side = b.facing.x() * d.y() - b.facing.y() * d.x();  // d sin(θ − θ_i)
       const double sf = along > 0.0 ? b.sigma_front : b.sigma_back;
       sum += b.amplitude * std::exp(-(along * along / (2.0 * sf * sf) +
                                       side * side / (2.0 * b.sigma_side * b.sigma_side)));
@@ -94,7 +94,7 @@ Scene room(int n) {
     const double angle = (-90.0 + offsets[n] + 360.0 * k / n) * pi / 180.0;
     Bump b;
     b.centre = P2(3.75, 3.9) + 1.6 * P2(std::cos(angle), std::sin(angle));
-    b.facing = angle;
+    b.facing = P2(std::cos(angle), std::sin(angle));
     b.sigma_side = sigma_si[k];
     s.field.bumps.push_back(b);
   }
@@ -108,7 +108,7 @@ Scene corridor() {
   for (const double y : {0.25, 0.75, 1.25, 1.75, 2.25, 3.75}) {
     Bump b;
     b.centre = P2(6.0, y);
-    b.facing = pi;
+    b.facing = P2(-1, 0);
     s.field.bumps.push_back(b);
   }
   return s;
