@@ -164,3 +164,37 @@ TEST_CASE("the field is a copyable value and reports its people", "[social][fiel
   CHECK(b.cost(V(0.3, 0.1)) == a.cost(V(0.3, 0.1)));
   CHECK_THROWS_AS(a.person_cost(1, V(0, 0)), std::out_of_range);
 }
+
+TEST_CASE("by default σ_si is the paper's fuzzy model at the robot distance, in cm",
+          "[social][field]") {
+  using V = Eigen::Vector2d;
+  using proxemics::social::Gender;
+  using proxemics::social::PaperLateralSpread;
+  using proxemics::social::RelationshipModel;
+  std::vector<Person<double>> people(2);
+  people[0].position = {3, 4};  // 5 m = 500 cm from the robot at the origin
+  people[0].gender = Gender::male;
+  people[0].relationship = 0.8;
+  people[1].position = {1, 0};  // 100 cm
+  people[1].gender = Gender::female;
+  people[1].relationship = 0.4;
+  const RelationshipModel<double> model;
+  const SocialField<double> field(people, FieldParameters<double>{}, V(0, 0));
+  CHECK_THAT(field.terms(0).sigma_si,
+             WithinRel(10 * model.output(Gender::male, 500.0, 0.8), 1e-15));
+  CHECK_THAT(field.terms(1).sigma_si,
+             WithinRel(10 * model.output(Gender::female, 100.0, 0.4), 1e-15));
+  // The spreads are the paper's 0.28–0.45 m range (SPEC §8).
+  CHECK(field.terms(0).sigma_si > 0.25);
+  CHECK(field.terms(0).sigma_si < 0.5);
+  // A learned model changes σ_si; the robot position matters through the distance.
+  const RelationshipModel<double> learned =
+      model.with_means(proxemics::social::paper_ground_truth_means<double>());
+  const SocialField<double> moved(people, FieldParameters<double>{}, V(0, 0),
+                                  PaperLateralSpread<double>(learned));
+  CHECK_THAT(moved.terms(0).sigma_si,
+             WithinRel(learned.sigma_si(Gender::male, 500.0, 0.8), 1e-15));
+  const SocialField<double> far_robot(people, FieldParameters<double>{}, V(-10, 0));
+  CHECK_THAT(far_robot.terms(1).sigma_si,
+             WithinRel(model.sigma_si(Gender::female, 1100.0, 0.4), 1e-15));
+}

@@ -66,8 +66,11 @@ TEMPLATE_TEST_CASE("every cell equals the field at the cell centre", "[social][g
   const T tol = std::is_same<T, float>::value ? T(2e-6) : T(2e-15);
   for (const auto combination : {Combination::sum, Combination::max}) {
     const SocialField<T> field = random_field<T>(3, 6, combination);
-    const Grid<T> grid = test_grid<T>();
+    // 123 columns: rows in a scratch buffer; 128: rows of whole packets, accumulated in place.
+    for (const Eigen::Index cols : {Eigen::Index(123), Eigen::Index(128)})
     for (const unsigned threads : {1u, 3u}) {
+      Grid<T> grid = test_grid<T>();
+      grid.cols = cols;
       RasterOptions<T> options;
       options.threads = threads;
       const GridArray<T> map = rasterize(field, grid, options);

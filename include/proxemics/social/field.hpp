@@ -132,14 +132,16 @@ class SocialField {
   /// @param people the people, in order (their index names them in errors and in person_cost).
   /// @param parameters A, σ_f0, γ_f and the combination.
   /// @param robot_position the robot position (metres) the lateral spread is measured from.
-  /// @param lateral_spread the source of σ_si.
+  /// @param lateral_spread the source of σ_si (default: the paper's fuzzy relationship model,
+  ///   PaperLateralSpread, with the relative distance ‖p_i − robot‖ in cm).
   /// @param frontal_law the frontal-spread law (default: the paper's σ_f0 / (1 + γ_f v)).
   /// @throws std::invalid_argument naming the person and the parameter, for a non-finite
   ///   position, velocity or facing, a relationship outside [0, 1], a spread that is not
   ///   positive and finite (e.g. 1 + γ_f v ≤ 0), bad field parameters or a non-finite robot.
-  template <class LateralSpreadFn, class FrontalLaw = PaperFrontalLaw>
-  SocialField(std::vector<Person<T>> people, const FieldParameters<T>& parameters,
-              const Vector2& robot_position, const LateralSpreadFn& lateral_spread,
+  template <class LateralSpreadFn = PaperLateralSpread<T>, class FrontalLaw = PaperFrontalLaw>
+  explicit SocialField(std::vector<Person<T>> people, const FieldParameters<T>& parameters = {},
+              const Vector2& robot_position = Vector2::Zero(),
+              const LateralSpreadFn& lateral_spread = LateralSpreadFn{},
               const FrontalLaw& frontal_law = FrontalLaw{})
       : people_(std::move(people)), parameters_(parameters), robot_position_(robot_position) {
     static_assert(is_lateral_spread_v<LateralSpreadFn, T>,

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -212,9 +213,13 @@ void rasterize_rows(const std::vector<PersonTerms<T>>& terms, T amplitude, const
   const T level = options.cutoff ? log(amplitude / options.cutoff_epsilon) : T(0);
   const T log_amplitude = log(amplitude);
   const T exp_floor = exponent_floor<T>();
-  Eigen::Array<T, Eigen::Dynamic, 1> acc(padded);  // aligned scratch row
+  // Rows of whole aligned blocks are accumulated in place; others in an aligned scratch row.
+  const bool in_place =
+      padded == cols && reinterpret_cast<std::uintptr_t>(out.data()) % EIGEN_MAX_ALIGN_BYTES == 0;
+  Eigen::Array<T, Eigen::Dynamic, 1> scratch(in_place ? Eigen::Index(0) : padded);
   for (Eigen::Index r = row_begin; r < row_end; ++r) {
-    acc.setZero();
+    T* const acc = in_place ? out.data() + r * cols : scratch.data();
+    std::fill(acc, acc + padded, T(0));
     const T y = grid.y(r);
     for (const auto& t : terms) {
       const T c = t.cos_facing;
@@ -260,7 +265,7 @@ void rasterize_rows(const std::vector<PersonTerms<T>>& terms, T amplitude, const
       // The block holding the split mixes both spreads: evaluate it cell by cell.
       const Eigen::Index split_lo = split / block * block;
       const Eigen::Index split_hi = split == split_lo ? split : split_lo + block;
-      accumulate_spread<T, IsMax>(acc.data(), jv.data(), lo, split_lo, j_ref, u_ref, du, w_ref,
+      accumulate_spread<T, IsMax>(acc, jv.data(), lo, split_lo, j_ref, u_ref, du, w_ref,
                                   dw, k1, t.k_lateral, log_amplitude, exp_floor);
       if (split_hi > split_lo) {
         Eigen::Array<T, block, 1> exponent;
@@ -271,12 +276,12 @@ void rasterize_rows(const std::vector<PersonTerms<T>>& terms, T amplitude, const
           exponent[q] = log_amplitude - ((front(j) ? t.k_front : t.k_behind) * u * u +
                                          t.k_lateral * w * w);
         }
-        combine<T, IsMax>(acc.data() + split_lo, block, exponent.max(exp_floor).exp());
+        combine<T, IsMax>(acc + split_lo, block, exponent.max(exp_floor).exp());
       }
-      accumulate_spread<T, IsMax>(acc.data(), jv.data(), split_hi, hi, j_ref, u_ref, du, w_ref,
+      accumulate_spread<T, IsMax>(acc, jv.data(), split_hi, hi, j_ref, u_ref, du, w_ref,
                                   dw, k2, t.k_lateral, log_amplitude, exp_floor);
     }
-    std::copy(acc.data(), acc.data() + cols, out.data() + r * cols);
+    if (!in_place) std::copy(acc, acc + cols, out.data() + r * cols);
   }
 }
 

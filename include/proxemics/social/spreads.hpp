@@ -7,6 +7,7 @@
 /// Concepts: FrontalSpreadLaw and LateralSpread, see docs/concepts.md.
 
 #include <proxemics/social/person.hpp>
+#include <proxemics/social/relationship_model.hpp>
 
 #include <Eigen/Core>
 
@@ -45,6 +46,33 @@ struct FixedLateralSpread {
   T operator()(const Person<T>& /*person*/, const Eigen::Matrix<T, 2, 1>& /*robot*/) const {
     return sigma;
   }
+};
+
+/// @brief The paper's lateral spread: the fuzzy social-relationship model (Sec. 3.2.1, Eq. 5–8)
+/// of the person's gender, relative distance to the robot and relationship degree.
+///
+/// σ_si [m] = model.sigma_si(gender, 100 · ‖position − robot‖ [cm], relationship), i.e. 10 × the
+/// fuzzy output over [0, 0.06] with the default model parameters (SPEC §8).
+/// @tparam T the scalar type.
+template <class T = double>
+class PaperLateralSpread {
+ public:
+  /// @brief The paper's model with its initial means (0, 0.5, 1).
+  PaperLateralSpread() = default;
+  /// @brief A given model, e.g. `RelationshipModel<T>().with_means(learned)`.
+  explicit PaperLateralSpread(RelationshipModel<T> model) : model_(std::move(model)) {}
+
+  /// @return σ_si in metres.
+  T operator()(const Person<T>& person, const Eigen::Matrix<T, 2, 1>& robot_position) const {
+    const T distance_cm = T(100) * (person.position - robot_position).norm();
+    return model_.sigma_si(person.gender, distance_cm, person.relationship);
+  }
+
+  /// @brief The relationship model.
+  const RelationshipModel<T>& model() const { return model_; }
+
+ private:
+  RelationshipModel<T> model_;
 };
 
 namespace detail {
