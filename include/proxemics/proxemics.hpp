@@ -3,3 +3,4 @@
 /// @brief Umbrella header: every core area of proxemics (not the optional OMPL adapter).
 
 #include <proxemics/version.hpp>
+#include <proxemics/learning.hpp>

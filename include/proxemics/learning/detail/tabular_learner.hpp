@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// @brief What the tabular learners share: the Q table, the validated parameters, the step check.
+
+#include <proxemics/learning/detail/validate.hpp>
+#include <proxemics/learning/q_table.hpp>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace proxemics::learning::detail {
+
+/// Throws unless (s, a) and s′ are in the table and r is finite.
+template <class Scalar>
+void check_step(const QTable<Scalar>& q, std::size_t s, std::size_t a, Scalar r,
+                std::size_t s_next, const char* who) {
+  q.check(s, a);
+  if (s_next >= q.num_states()) {
+    throw std::out_of_range(std::string(who) + ": next state " + std::to_string(s_next) +
+                            " is not below " + std::to_string(q.num_states()));
+  }
+  require_finite(r, who, "reward");
+}
+
+/// @brief The Q table and the parameters of a tabular learner (`Parameters` has `initial_q` and
+/// `validate()`), with the three constructors the learners offer.
+template <class Scalar, class Parameters>
+class TabularLearner {
+ public:
+  const QTable<Scalar>& q() const noexcept { return q_; }
+  QTable<Scalar>& q() noexcept { return q_; }
+  const Parameters& parameters() const noexcept { return params_; }
+
+ protected:
+  TabularLearner(std::size_t states, std::size_t actions, const Parameters& params)
+      : TabularLearner(QTable<Scalar>(states, actions, checked(params).initial_q), params) {}
+  TabularLearner(std::vector<std::size_t> actions_per_state, const Parameters& params)
+      : TabularLearner(QTable<Scalar>(std::move(actions_per_state), checked(params).initial_q),
+                       params) {}
+  TabularLearner(QTable<Scalar> initial, const Parameters& params)
+      : q_(std::move(initial)), params_(checked(params)) {}
+
+  static const Parameters& checked(const Parameters& p) {
+    p.validate();
+    return p;
+  }
+
+  QTable<Scalar> q_;
+  Parameters params_;
+};
+
+}  // namespace proxemics::learning::detail
