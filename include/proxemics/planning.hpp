@@ -1,0 +1,5 @@
+#pragma once
+/// @file
+/// @brief The planning area.
+
+#include <proxemics/planning/visit_order.hpp>

@@ -1,0 +1,48 @@
+# visit_order: the output format, a hand-checked instance, GA = exact on a small room, and errors.
+# In script mode (cmake -P) this file is the checker.
+if(CMAKE_SCRIPT_MODE_FILE)
+  execute_process(COMMAND "${PROGRAM}" ${ARGS} INPUT_FILE "${INPUT}" RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "visit_order failed (${rc}): ${err}")
+  endif()
+  set(num "[0-9]+\\.[0-9]+")
+  if(NOT out MATCHES "^ga order=([0-9 ]+) cost=(${num})\nexact order=([0-9 ]+) cost=(${num})\n$")
+    message(FATAL_ERROR "unexpected output:\n${out}")
+  endif()
+  set(ga_cost "${CMAKE_MATCH_2}")
+  set(exact_order "${CMAKE_MATCH_3}")
+  set(exact_cost "${CMAKE_MATCH_4}")
+  if(DEFINED EXPECT_ORDER AND NOT exact_order STREQUAL "${EXPECT_ORDER}")
+    message(FATAL_ERROR "exact order ${exact_order}, expected ${EXPECT_ORDER}")
+  endif()
+  if(DEFINED EXPECT_COST AND NOT exact_cost STREQUAL "${EXPECT_COST}")
+    message(FATAL_ERROR "exact cost ${exact_cost}, expected ${EXPECT_COST}")
+  endif()
+  if(NOT ga_cost STREQUAL exact_cost)
+    message(FATAL_ERROR "ga cost ${ga_cost} differs from the exact ${exact_cost}")
+  endif()
+  return()
+endif()
+
+set(_vo_data "${PROJECT_SOURCE_DIR}/tests/data")
+add_test(NAME "cli: visit_order on a line"
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:visit_order> -DINPUT=${_vo_data}/visit_order_line.txt
+          "-DEXPECT_ORDER=2 3 1" -DEXPECT_COST=3.000000 -P "${CMAKE_CURRENT_LIST_FILE}")
+add_test(NAME "cli: visit_order closed on a line"
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:visit_order> -DINPUT=${_vo_data}/visit_order_line.txt
+          -DARGS=--closed -DEXPECT_COST=6.000000 -P "${CMAKE_CURRENT_LIST_FILE}")
+add_test(NAME "cli: visit_order GA equals the exact order in a room of eight"
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:visit_order> -DINPUT=${_vo_data}/visit_order_ring.txt
+          -P "${CMAKE_CURRENT_LIST_FILE}")
+add_test(NAME "cli: visit_order rejects a malformed line"
+  COMMAND "${CMAKE_COMMAND}" -E env sh -c "printf '0 0\\n1 x\\n' | \"$<TARGET_FILE:visit_order>\"")
+set_tests_properties("cli: visit_order rejects a malformed line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "line 2: expected")
+add_test(NAME "cli: visit_order rejects empty input"
+  COMMAND "${CMAKE_COMMAND}" -E env sh -c "\"$<TARGET_FILE:visit_order>\" < /dev/null")
+set_tests_properties("cli: visit_order rejects empty input" PROPERTIES
+  PASS_REGULAR_EXPRESSION "no input")
+add_test(NAME "cli: visit_order rejects a bad option" COMMAND visit_order --population 1)
+set_tests_properties("cli: visit_order rejects a bad option" PROPERTIES
+  PASS_REGULAR_EXPRESSION "population")
