@@ -3,7 +3,7 @@
 /// @brief Person: the state (x_i, y_i, ẋ_i, ẏ_i, θ_i) and social factors (gender, r_i) of one
 /// person of the social field (paper Sec. 3.1, Eq. 3).
 
-#include <proxemics/social/gender.hpp>
+#include <proxemics/social/relationship_model.hpp>
 
 #include <Eigen/Core>
 
