@@ -50,6 +50,11 @@ bool is_permutation_of_people(const Permutation& p, std::size_t n) {
 
 static_assert(pp::is_visit_cost_v<double (*)(std::size_t, std::size_t)>);
 static_assert(!pp::is_visit_cost_v<int>);
+static_assert(pp::is_visit_cost_v<Eigen::MatrixXd>);
+#if defined(__cpp_concepts) && __cpp_concepts >= 201907L
+static_assert(pp::VisitCost<double (*)(std::size_t, std::size_t)>);
+static_assert(!pp::VisitCost<int>);
+#endif
 
 TEST_CASE("visit order: every GA operator returns a valid permutation") {
   std::mt19937_64 rng(17);
@@ -206,4 +211,8 @@ TEST_CASE("visit order: bad parameters and inputs are rejected, naming them") {
   CHECK_NOTHROW(pp::visit_order_held_karp(unit, 13));
   CHECK_THROWS_WITH(pp::visit_order_brute_force(unit, 12), Contains("at most 10"));
   CHECK_THROWS_AS(pp::visit_order_genetic(unit, 0), std::invalid_argument);
+  CHECK_THROWS_AS(pp::visit_order_cost(m, {1, 4}), std::out_of_range);
+  CHECK(pp::visit_order_cost(m, {1, 3}) == 2.0);
+  CHECK(pp::visit_order_cost(m, {1, 3}, true) == 3.0);
+  CHECK(pp::visit_order_cost(m, {}, true) == 0.0);
 }

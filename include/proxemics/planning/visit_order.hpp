@@ -147,7 +147,7 @@ inline double tour_cost(const Eigen::MatrixXd& m, const Permutation& order, bool
     c += at(m, here, next);
     here = next;
   }
-  if (closed) {
+  if (closed && !order.empty()) {
     c += at(m, here, 0);
   }
   return c;
@@ -290,6 +290,20 @@ double visit_order_cost(const Cost& cost, const std::vector<std::size_t>& order,
     here = next;
   }
   return closed && !order.empty() ? c + static_cast<double>(cost(here, 0)) : c;
+}
+
+/// The cost of visiting `order` on a square cost matrix; throws std::out_of_range for a node
+/// outside the matrix.
+inline double visit_order_cost(const Eigen::MatrixXd& cost, const std::vector<std::size_t>& order,
+                               bool closed = false) {
+  detail::check_square(cost);
+  for (std::size_t node : order) {
+    if (node >= static_cast<std::size_t>(cost.rows())) {
+      throw std::out_of_range("visit_order_cost: node " + std::to_string(node) +
+                              " is not in the cost matrix");
+    }
+  }
+  return detail::tour_cost(cost, order, closed);
 }
 
 /// @brief The genetic algorithm over `nodes` nodes (node 0 the start, nodes − 1 people) with
