@@ -76,18 +76,37 @@ struct IntegralDefuzzifierBase : IntegralTag {
 }  // namespace detail
 
 /// @brief Centroid Σ x_i μ_i / Σ μ_i over the sampling midpoints (NaN when every μ_i is 0).
+///
+/// The sums run in 8 interleaved partial sums (the compiler turns them into vector adds; one serial
+/// chain of 2 × resolution dependent additions would dominate an engine evaluation). The result
+/// differs from fuzzylite's left-to-right sums by rounding only (~1e-16 relative).
 struct Centroid : detail::IntegralDefuzzifierBase<Centroid> {
   static constexpr const char* fll_name = "Centroid";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
+    constexpr std::size_t lanes = 8;
     const T dx = (maximum - minimum) / static_cast<T>(n);
-    T area = T(0), moment = T(0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const T y = mu(i);
-      area += y;
-      moment += y * (minimum + (static_cast<T>(i) + T(0.5)) * dx);
+    T area[lanes] = {}, moment[lanes] = {};
+    std::size_t i = 0;
+    for (; i + lanes <= n; i += lanes) {
+      for (std::size_t j = 0; j < lanes; ++j) {
+        const T y = mu(i + j);
+        area[j] += y;
+        moment[j] += y * (minimum + (static_cast<T>(i + j) + T(0.5)) * dx);
+      }
     }
-    return moment / area;
+    for (std::size_t j = 0; i < n; ++i, ++j) {
+      const T y = mu(i);
+      area[j] += y;
+      moment[j] += y * (minimum + (static_cast<T>(i) + T(0.5)) * dx);
+    }
+    for (std::size_t w = lanes / 2; w > 0; w /= 2) {
+      for (std::size_t j = 0; j < w; ++j) {
+        area[j] += area[j + w];
+        moment[j] += moment[j + w];
+      }
+    }
+    return moment[0] / area[0];
   }
 };
 

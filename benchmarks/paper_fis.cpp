@@ -1,0 +1,119 @@
+// The paper's fuzzy social-relationship model (SPEC §3, resolution 100): one evaluation per
+// iteration, cycling through 1024 fixed random rows, with the compile-time preset engine and (when
+// libfuzzylite-dev is present) fuzzylite 6 on examples/data/paper_social_relationship.fll. At
+// startup every row is checked to agree to 1e-9 × the output range.
+#include <proxemics/social/relationship_model.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#ifdef PROXEMICS_HAVE_FUZZYLITE
+#include <fl/Headers.h>
+#endif
+
+namespace {
+
+using proxemics::social::Gender;
+
+struct Row {
+  Gender gender;
+  double distance_cm;
+  double relationship;
+};
+
+const std::vector<Row>& rows() {
+  static const std::vector<Row> r = [] {
+    std::mt19937 rng(20190101);
+    std::uniform_int_distribution<int> gender(0, 1);
+    std::uniform_real_distribution<double> distance(0.0, 700.0), relationship(0.0, 1.0);
+    std::vector<Row> v(1024);
+    for (Row& x : v) {
+      x.gender = gender(rng) == 0 ? Gender::male : Gender::female;
+      x.distance_cm = distance(rng);
+      x.relationship = relationship(rng);
+    }
+    return v;
+  }();
+  return r;
+}
+
+const std::string fll_path = std::string(PROXEMICS_SOURCE_DIR) + "/examples/data/paper_social_relationship.fll";
+
+void BM_PaperFis_Proxemics(benchmark::State& state) {
+  const proxemics::social::RelationshipModeld model;
+  const auto& r = rows();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Row& x = r[i++ & 1023];
+    benchmark::DoNotOptimize(model.output(x.gender, x.distance_cm, x.relationship));
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_PaperFis_Proxemics);
+
+#ifdef PROXEMICS_HAVE_FUZZYLITE
+std::unique_ptr<fl::Engine> load_fuzzylite() {
+  fl::FllImporter importer;
+  return std::unique_ptr<fl::Engine>(importer.fromFile(fll_path));
+}
+
+double fuzzylite_output(fl::Engine& e, const Row& x) {
+  e.getInputVariable(0)->setValue(x.gender == Gender::male ? 0.0 : 1.0);
+  e.getInputVariable(1)->setValue(x.distance_cm);
+  e.getInputVariable(2)->setValue(x.relationship);
+  e.process();
+  return e.getOutputVariable(0)->getValue();
+}
+
+void BM_PaperFis_Fuzzylite(benchmark::State& state) {
+  const auto engine = load_fuzzylite();
+  const auto& r = rows();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Row& x = r[i++ & 1023];
+    benchmark::DoNotOptimize(fuzzylite_output(*engine, x));
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_PaperFis_Fuzzylite);
+
+/// Every row: the preset and fuzzylite agree to 1e-9 × the output range.
+bool outputs_agree() {
+  const proxemics::social::RelationshipModeld model;
+  const auto engine = load_fuzzylite();
+  const double tol = 1e-9 * (model.parameters().output_maximum - model.parameters().output_minimum);
+  double worst = 0;
+  for (const Row& x : rows()) {
+    const double a = model.output(x.gender, x.distance_cm, x.relationship), b = fuzzylite_output(*engine, x);
+    const double err = std::fabs(a - b);
+    if (!(err <= tol)) {
+      std::fprintf(stderr, "paper_fis: outputs differ at (%d, %.17g, %.17g): proxemics %.17g, fuzzylite %.17g\n",
+                   x.gender == Gender::male ? 0 : 1, x.distance_cm, x.relationship, a, b);
+      return false;
+    }
+    worst = err > worst ? err : worst;
+  }
+  std::printf("paper_fis: 1024 rows agree with fuzzylite (largest difference %.3g, tolerance %.3g)\n", worst, tol);
+  return true;
+}
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifdef PROXEMICS_HAVE_FUZZYLITE
+  if (!outputs_agree()) return 1;
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
