@@ -25,12 +25,16 @@ namespace proxemics::fuzzy {
 namespace detail {
 
 template <class T>
-std::vector<typename RuntimeEngine<T>::NamedTerm> fll_terms(const FllVariableDescription& v, std::size_t input_count) {
+std::vector<typename RuntimeEngine<T>::NamedTerm> fll_terms(const FllVariableDescription& v, std::size_t input_count,
+                                                            bool input) {
   std::vector<typename RuntimeEngine<T>::NamedTerm> terms;
   for (const FllTermDescription& t : v.terms) {
     for (const auto& previous : terms)
       if (previous.name == t.name)
         throw FllError(t.line, "duplicate term name '" + t.name + "' in variable '" + v.name + "'");
+    if (input && t.type == Linear<T>::fll_name)
+      throw FllError(t.line, "input variable '" + v.name + "', term '" + t.name +
+                                 "': Linear terms are for Takagi-Sugeno outputs only");
     std::vector<T> p(t.parameters.begin(), t.parameters.end());
     try {
       terms.push_back({t.name, make_runtime_term<T>(t.type, p, t.name, input_count)});
@@ -41,6 +45,17 @@ std::vector<typename RuntimeEngine<T>::NamedTerm> fll_terms(const FllVariableDes
     }
   }
   return terms;
+}
+
+// The properties input and output variables share.
+template <class Variable>
+void fll_common(const FllVariableDescription& v, Variable& out) {
+  using T = decltype(out.minimum);
+  out.name = v.name;
+  out.minimum = static_cast<T>(v.minimum);
+  out.maximum = static_cast<T>(v.maximum);
+  out.enabled = v.enabled;
+  out.lock_range = v.lock_range;
 }
 
 inline RuntimeDefuzzifier fll_defuzzifier(const FllVariableDescription& v, std::size_t max_resolution) {
@@ -90,12 +105,8 @@ template <class T = double>
   for (const FllVariableDescription& v : fll.inputs) {
     check_unique(v);
     typename RuntimeEngine<T>::InputVariable in;
-    in.name = v.name;
-    in.minimum = static_cast<T>(v.minimum);
-    in.maximum = static_cast<T>(v.maximum);
-    in.enabled = v.enabled;
-    in.lock_range = v.lock_range;
-    in.terms = detail::fll_terms<T>(v, fll.inputs.size());
+    detail::fll_common(v, in);
+    in.terms = detail::fll_terms<T>(v, fll.inputs.size(), true);
     try {
       engine.add_input(std::move(in));
     } catch (const std::invalid_argument& e) {
@@ -105,11 +116,7 @@ template <class T = double>
   for (const FllVariableDescription& v : fll.outputs) {
     check_unique(v);
     typename RuntimeEngine<T>::OutputVariable out;
-    out.name = v.name;
-    out.minimum = static_cast<T>(v.minimum);
-    out.maximum = static_cast<T>(v.maximum);
-    out.enabled = v.enabled;
-    out.lock_range = v.lock_range;
+    detail::fll_common(v, out);
     out.default_value = static_cast<T>(v.default_value);
     out.lock_previous = v.lock_previous;
     if (!v.aggregation.empty()) {
@@ -119,7 +126,7 @@ template <class T = double>
                                                "' (expected an s-norm such as Maximum, or none)");
     }
     out.defuzzifier = detail::fll_defuzzifier(v, RuntimeEngine<T>::max_resolution);
-    out.terms = detail::fll_terms<T>(v, fll.inputs.size());
+    out.terms = detail::fll_terms<T>(v, fll.inputs.size(), false);
     try {
       engine.add_output(std::move(out));
     } catch (const std::invalid_argument& e) {

@@ -228,6 +228,9 @@ public:
                                     std::string(defuzzifier_name(variable.defuzzifier.kind)) +
                                     " needs an aggregation operator (not none)");
       const std::size_t n = variable.defuzzifier.resolution;
+      if (variable.terms.size() * n > max_samples - std::min(max_samples, samples_.size()))
+        throw std::invalid_argument(where + ": too many samples (terms x resolution over all outputs > " +
+                                    std::to_string(max_samples) + "); lower the resolution");
       c.sample_offset = samples_.size();
       c.aggregate_offset = aggregate_count_;
       aggregate_count_ += n;
@@ -428,7 +431,9 @@ public:
 
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   /// @brief Largest accepted resolution of an integral defuzzifier.
-  static constexpr std::size_t max_resolution = 1000000;
+  static constexpr std::size_t max_resolution = 100000;
+  /// @brief Largest accepted total of precomputed output samples (terms × resolution, all outputs).
+  static constexpr std::size_t max_samples = 10000000;
 
 private:
   enum class Op { Push, And, Or };
