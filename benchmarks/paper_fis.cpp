@@ -2,6 +2,7 @@
 // iteration, cycling through 1024 fixed random rows, with the compile-time preset engine and (when
 // libfuzzylite-dev is present) fuzzylite 6 on examples/data/paper_social_relationship.fll. At
 // startup every row is checked to agree to 1e-9 × the output range.
+#include <proxemics/fuzzy/fll.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
 #include <benchmark/benchmark.h>
@@ -58,6 +59,51 @@ void BM_PaperFis_Proxemics(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperFis_Proxemics);
 
+// The run-time engine read from the FLL file (rules parsed from text, norms and defuzzifier
+// chosen at run time, output terms sampled once at load).
+double parsed_output(const proxemics::fuzzy::RuntimeEngine<double>& e,
+                     proxemics::fuzzy::RuntimeEngine<double>::Workspace& ws, const Row& x) {
+  const double in[3] = {x.gender == Gender::male ? 0.0 : 1.0, x.distance_cm, x.relationship};
+  double out = 0.0;
+  e.evaluate(in, &out, ws);
+  return out;
+}
+
+void BM_PaperFis_ProxemicsParsed(benchmark::State& state) {
+  const auto engine = proxemics::fuzzy::read_fll_file<double>(fll_path);
+  auto ws = engine.make_workspace();
+  const auto& r = rows();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Row& x = r[i++ & 1023];
+    benchmark::DoNotOptimize(parsed_output(engine, ws, x));
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_PaperFis_ProxemicsParsed);
+
+/// Every row: the FLL-loaded run-time engine agrees with the compile-time preset to 1e-9 × the
+/// output range.
+bool parsed_agrees() {
+  const proxemics::social::RelationshipModeld model;
+  const auto engine = proxemics::fuzzy::read_fll_file<double>(fll_path);
+  auto ws = engine.make_workspace();
+  const double tol = 1e-9 * (model.parameters().output_maximum - model.parameters().output_minimum);
+  double worst = 0;
+  for (const Row& x : rows()) {
+    const double a = model.output(x.gender, x.distance_cm, x.relationship), b = parsed_output(engine, ws, x);
+    const double err = std::fabs(a - b);
+    if (!(err <= tol)) {
+      std::fprintf(stderr, "paper_fis: parsed engine differs at (%d, %.17g, %.17g): preset %.17g, parsed %.17g\n",
+                   x.gender == Gender::male ? 0 : 1, x.distance_cm, x.relationship, a, b);
+      return false;
+    }
+    worst = err > worst ? err : worst;
+  }
+  std::printf("paper_fis: 1024 rows, parsed engine = preset (largest difference %.3g, tolerance %.3g)\n", worst, tol);
+  return true;
+}
+
 #ifdef PROXEMICS_HAVE_FUZZYLITE
 std::unique_ptr<fl::Engine> load_fuzzylite() {
   fl::FllImporter importer;
@@ -108,6 +154,7 @@ bool outputs_agree() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (!parsed_agrees()) return 1;
 #ifdef PROXEMICS_HAVE_FUZZYLITE
   if (!outputs_agree()) return 1;
 #endif
