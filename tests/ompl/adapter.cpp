@@ -232,3 +232,22 @@ TEST_CASE("bad problems and settings are rejected with a message naming the para
                     std::invalid_argument);
   }
 }
+
+TEST_CASE("the objective and the checker work in three dimensions", "[ompl]") {
+  using P3 = proxemics::ompl::Point<3>;
+  auto space = std::make_shared<::ompl::base::RealVectorStateSpace>(3);
+  space->setBounds(-1.0, 1.0);
+  auto si = std::make_shared<::ompl::base::SpaceInformation>(space);
+  const auto field = [](const P3& p) { return p.x() + 2.0 * p.y() + 4.0 * p.z(); };
+  const auto below_plane = [](const P3& p) { return p.z() < 0.5; };
+  auto objective = proxemics::ompl::make_cost_field_objective<3>(si, field);
+  auto checker = proxemics::ompl::make_validity_checker<3>(si.get(), below_plane);
+  ::ompl::base::ScopedState<::ompl::base::RealVectorStateSpace> s(si);
+  s[0] = 0.25;
+  s[1] = -0.5;
+  s[2] = 0.125;
+  CHECK_THAT(objective->stateCost(s.get()).value(), WithinAbs(0.25 - 1.0 + 0.5, 1e-15));
+  CHECK(checker->isValid(s.get()));
+  s[2] = 0.75;
+  CHECK_FALSE(checker->isValid(s.get()));
+}
