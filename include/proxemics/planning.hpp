@@ -2,6 +2,7 @@
 /// @file
 /// @brief Umbrella header of the planning area: cost-field concepts, T-RRT, path costs, shortcuts.
 
+#include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/cost_field.hpp>
 #include <proxemics/planning/grid_cost_field.hpp>
 #include <proxemics/planning/path_cost.hpp>

@@ -91,6 +91,12 @@ class PlannerCore {
   Point sample(const Point& goal, Rng& rng) const {
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     if (settings_.goal_bias > 0.0 && uniform(rng) < settings_.goal_bias) return goal;
+    return sample_uniform(rng);
+  }
+
+  template <class Rng>
+  Point sample_uniform(Rng& rng) const {
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
     Point p;
     for (int i = 0; i < Dim; ++i) p[i] = bounds_.lower[i] + uniform(rng) * (bounds_.upper[i] - bounds_.lower[i]);
     return p;
@@ -100,9 +106,11 @@ class PlannerCore {
 
   /// @brief One T-RRT extension of `tree` towards `target` (Jaillet 2010, Alg. 1 lines 4–9).
   /// @param[out] added index of the new node when the result is Extension::added.
+  /// @param reversed true for a tree rooted at the goal, whose paths run from child to parent, so
+  /// that the transition test sees the cost change in the direction of travel.
   template <class Rng>
   Extension extend(SearchTree<Dim>& tree, const Point& target, Rng& rng, std::size_t& added,
-                   PlanStatistics& stats) const {
+                   PlanStatistics& stats, bool reversed = false) const {
     const std::size_t near = tree.nn.nearest(target);
     const Point& from = tree.point(near);
     const double distance = (target - from).norm();
@@ -116,7 +124,9 @@ class PlannerCore {
     tree.control.observe_cost(c);
     if (!edge_valid(from, to)) return reject(stats, Extension::invalid);
     if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
-    if (!tree.control.accept(tree.costs[near], c, length, rng)) return reject(stats, Extension::transition);
+    const double c_near = tree.costs[near];
+    if (!tree.control.accept(reversed ? c : c_near, reversed ? c_near : c, length, rng))
+      return reject(stats, Extension::transition);
     added = tree.add(to, c, near);
     tree.control.record_node(distance);
     return Extension::added;
@@ -155,6 +165,25 @@ class PlannerCore {
   }
 
   using Clock = std::chrono::steady_clock;
+
+  template <class Rng>
+  Rng seeded_rng() const {
+    static_assert(std::is_constructible_v<Rng, std::uint64_t>,
+                  "proxemics::planning: this Rng cannot be seeded from an integer; call solve(start, goal, rng)");
+    return Rng(static_cast<typename Rng::result_type>(settings_.seed));
+  }
+
+  /// @brief Fills in status, reason and the final statistics.
+  static PlanResult<Dim> finish(PlanResult<Dim>& result, PlanStatus status, std::string reason, std::size_t nodes,
+                                const TransitionControl& control, Clock::time_point t0) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.stats.nodes = nodes;
+    result.stats.final_temperature = control.temperature();
+    result.stats.cost_normalization = control.normalization();
+    result.stats.time_seconds = seconds_since(t0);
+    return std::move(result);
+  }
   static double seconds_since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
   }
@@ -204,10 +233,7 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
 
   /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
   Result solve(const Point& start, const Point& goal) const {
-    static_assert(std::is_constructible_v<Rng, std::uint64_t>,
-                  "proxemics::planning::Trrt: this Rng cannot be seeded from an integer; "
-                  "call solve(start, goal, rng)");
-    Rng rng(static_cast<typename Rng::result_type>(this->settings_.seed));
+    Rng rng = this->template seeded_rng<Rng>();
     return solve(start, goal, rng);
   }
 
@@ -219,13 +245,7 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
     Result result;
     detail::SearchTree<Dim> tree(s);
     auto finish = [&](PlanStatus status, std::string reason) {
-      result.status = status;
-      result.reason = std::move(reason);
-      result.stats.nodes = tree.size();
-      result.stats.final_temperature = tree.control.temperature();
-      result.stats.cost_normalization = tree.control.normalization();
-      result.stats.time_seconds = Core::seconds_since(t0);
-      return result;
+      return Core::finish(result, status, std::move(reason), tree.size(), tree.control, t0);
     };
     if (!this->check_query(start, goal, result)) return finish(result.status, result.reason);
 
