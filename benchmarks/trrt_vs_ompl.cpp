@@ -12,6 +12,7 @@
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
+#include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/cost_field.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/planning/trrt.hpp>
@@ -162,13 +163,13 @@ proxemics::planning::TrrtSettings our_settings(const Common& c, std::uint32_t se
   return s;
 }
 
+template <template <class, int, class, class> class Algorithm>
 Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
              proxemics::planning::TransitionTest test) {
   auto settings = our_settings(c, seed);
   settings.transition = test;
-  const proxemics::planning::Trrt planner(scene.field,
-                                          proxemics::planning::Box<2>{scene.lower, scene.upper},
-                                          settings);
+  const Algorithm<BumpField, 2, proxemics::planning::AlwaysValid, std::mt19937_64> planner(
+      scene.field, proxemics::planning::Box<2>{scene.lower, scene.upper}, settings);
   const auto t0 = std::chrono::steady_clock::now();
   auto result = planner.solve(scene.start, scene.goal);
   Run run;
@@ -368,11 +369,18 @@ int main(int argc, char** argv) try {
   std::vector<std::pair<std::string, Planner>> planners = {
       {"ours T-RRT",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
-         return run_ours(s, k, seed, proxemics::planning::TransitionTest::jaillet);
+         return run_ours<proxemics::planning::Trrt>(s, k, seed,
+                                                    proxemics::planning::TransitionTest::jaillet);
        }},
       {"ours T-RRT (Devaurs test)",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
-         return run_ours(s, k, seed, proxemics::planning::TransitionTest::devaurs);
+         return run_ours<proxemics::planning::Trrt>(s, k, seed,
+                                                    proxemics::planning::TransitionTest::devaurs);
+       }},
+      {"ours BiT-RRT",
+       [](const Scene& s, const Common& k, std::uint32_t seed) {
+         return run_ours<proxemics::planning::BiTrrt>(s, k, seed,
+                                                      proxemics::planning::TransitionTest::jaillet);
        }},
   };
   std::size_t reference = 0;
@@ -402,13 +410,17 @@ int main(int argc, char** argv) try {
     for (int seed = 0; seed < options.seeds; ++seed) {
       scenes.push_back(make_scene(static_cast<std::uint64_t>(seed)));
     }
-    std::vector<Summary> rows;
-    for (const auto& [name, plan] : planners) {
-      std::vector<Run> runs;
-      for (int seed = 0; seed < options.seeds; ++seed) {
-        runs.push_back(plan(scenes[static_cast<std::size_t>(seed)], c, static_cast<std::uint32_t>(seed)));
+    // Seeds outermost, so that a change in the machine's load hits every planner alike.
+    std::vector<std::vector<Run>> runs(planners.size());
+    for (int seed = 0; seed < options.seeds; ++seed) {
+      for (std::size_t k = 0; k < planners.size(); ++k) {
+        runs[k].push_back(planners[k].second(scenes[static_cast<std::size_t>(seed)], c,
+                                             static_cast<std::uint32_t>(seed)));
       }
-      rows.push_back(summarize(name, scenes, runs, c));
+    }
+    std::vector<Summary> rows;
+    for (std::size_t k = 0; k < planners.size(); ++k) {
+      rows.push_back(summarize(planners[k].first, scenes, runs[k], c));
     }
     print_table(scenes.front().name, rows, reference);
   }
