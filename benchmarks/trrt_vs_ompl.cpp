@@ -16,6 +16,8 @@
 #include <proxemics/planning/cost_field.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/planning/trrt.hpp>
+#include <proxemics/social/field.hpp>
+#include <proxemics/social/spreads.hpp>
 
 #ifdef PROXEMICS_HAVE_OMPL
 #include <ompl/base/PlannerData.h>
@@ -33,6 +35,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -46,29 +49,23 @@ constexpr double pi = 3.14159265358979323846;
 
 // ---- Fields ---------------------------------------------------------------------------------
 
-// An asymmetric Gaussian with the social field's shape (SPEC §2, Eq. 2, 4, 9, v = 0):
-// A·exp(−(β_fr + β_si)), β_fr = (d cos(θ − θ_i))² / (2σ²) with σ = sigma_front ahead and
-// sigma_back behind, β_si = (d sin(θ − θ_i))² / (2 sigma_side²).
+// Isotropic Gaussian bumps: F = Σ A_k exp(−‖p − c_k‖² / (2 σ_k²)).
 struct Bump {
   P2 centre;
-  P2 facing = P2(1, 0);  // unit vector of θ_i
-  double sigma_front = 0.5;
-  double sigma_back = 0.5;
-  double sigma_side = 0.3;
+  double sigma = 0.5;
   double amplitude = 1.0;
 };
 
-struct BumpField {
+// The field of a scene: the social field of its people, or bumps when it has none. One branch per
+// evaluation, paid alike by every planner.
+struct SceneField {
   std::vector<Bump> bumps;
+  std::optional<proxemics::social::SocialField<double>> social;
   double cost(const P2& p) const {
+    if (social) return social->cost(p);
     double sum = 0.0;
     for (const Bump& b : bumps) {
-      const P2 d = p - b.centre;
-      const double along = d.dot(b.facing);                              // d cos(θ − θ_i)
-      const double side = b.facing.x() * d.y() - b.facing.y() * d.x();  // d sin(θ − θ_i)
-      const double sf = along > 0.0 ? b.sigma_front : b.sigma_back;
-      sum += b.amplitude * std::exp(-(along * along / (2.0 * sf * sf) +
-                                      side * side / (2.0 * b.sigma_side * b.sigma_side)));
+      sum += b.amplitude * std::exp(-(p - b.centre).squaredNorm() / (2.0 * b.sigma * b.sigma));
     }
     return sum;
   }
@@ -79,39 +76,48 @@ struct Scene {
   Scene(std::string scene_name, const P2& box_upper, const P2& from, const P2& to)
       : name(std::move(scene_name)), lower(P2::Zero()), upper(box_upper), start(from), goal(to) {}
   std::string name;
-  BumpField field;
+  SceneField field;
   P2 lower, upper, start, goal;
 };
 
 // SPEC §8: 7.5 m room, robot at (3.75, 0.5), n people on a ring of radius 1.6 m around
-// (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. σ_f0 = 0.5 m, A = 1. The lateral
-// spreads are fixed stand-ins in the fuzzy model's output range (0.28–0.45 m), one per cast
-// member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5). The goal is across the room, behind the group.
+// (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. The social field with A = 1,
+// σ_f0 = 0.5 m, v = 0; the lateral spreads are fixed stand-ins in the fuzzy model's output range
+// (0.28–0.45 m), one per cast member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5). The goal is across
+// the room, behind the group.
 Scene room(int n) {
   const double offsets[] = {0.0, 0.0, 0.0, 0.0, 45.0, 36.0};
   const double sigma_si[] = {0.30, 0.42, 0.33, 0.28, 0.40};
   Scene s("room, " + std::to_string(n) + " people", P2(7.5, 7.5), P2(3.75, 0.5), P2(3.75, 7.0));
+  std::vector<proxemics::social::Persond> people;
   for (int k = 0; k < n; ++k) {
     const double angle = (-90.0 + offsets[n] + 360.0 * k / n) * pi / 180.0;
-    Bump b;
-    b.centre = P2(3.75, 3.9) + 1.6 * P2(std::cos(angle), std::sin(angle));
-    b.facing = P2(std::cos(angle), std::sin(angle));
-    b.sigma_side = sigma_si[k];
-    s.field.bumps.push_back(b);
+    proxemics::social::Persond person;
+    person.position = P2(3.75, 3.9) + 1.6 * P2(std::cos(angle), std::sin(angle));
+    person.facing = angle;
+    person.sigma_si = sigma_si[k];
+    people.push_back(person);
   }
+  s.field.social.emplace(std::move(people), proxemics::social::FieldParameters<double>{}, s.start,
+                         proxemics::social::FixedLateralSpread<double>{});
   return s;
 }
 
 // A 12 m × 4 m corridor crossed at x = 6 by a wall of people 0.5 m apart, facing the robot, with
-// one gap (1.5 m wide, centred at y = 3.0, off the straight line y = 2).
+// one gap (1.5 m wide, centred at y = 3.0, off the straight line y = 2). Social field as in the
+// room, with σ_si fixed at 0.3 m so that the gap is as described.
 Scene corridor() {
   Scene s("corridor, wall with a gap", P2(12, 4), P2(0.5, 2.0), P2(11.5, 2.0));
+  std::vector<proxemics::social::Persond> people;
   for (const double y : {0.25, 0.75, 1.25, 1.75, 2.25, 3.75}) {
-    Bump b;
-    b.centre = P2(6.0, y);
-    b.facing = P2(-1, 0);
-    s.field.bumps.push_back(b);
+    proxemics::social::Persond person;
+    person.position = P2(6.0, y);
+    person.facing = pi;
+    person.sigma_si = 0.3;
+    people.push_back(person);
   }
+  s.field.social.emplace(std::move(people), proxemics::social::FieldParameters<double>{}, s.start,
+                         proxemics::social::FixedLateralSpread<double>{0.3});
   return s;
 }
 
@@ -124,7 +130,7 @@ Scene random_bumps(std::uint64_t seed) {
   for (int k = 0; k < 30; ++k) {
     Bump b;
     b.amplitude = amplitude(rng);
-    b.sigma_front = b.sigma_back = b.sigma_side = sigma(rng);
+    b.sigma = sigma(rng);
     b.centre = P2(centre(rng), centre(rng));
     s.field.bumps.push_back(b);
   }
@@ -168,7 +174,7 @@ Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
              proxemics::planning::TransitionTest test) {
   auto settings = our_settings(c, seed);
   settings.transition = test;
-  const Algorithm<BumpField, 2, proxemics::planning::AlwaysValid, std::mt19937_64> planner(
+  const Algorithm<SceneField, 2, proxemics::planning::AlwaysValid, std::mt19937_64> planner(
       scene.field, proxemics::planning::Box<2>{scene.lower, scene.upper}, settings);
   const auto t0 = std::chrono::steady_clock::now();
   auto result = planner.solve(scene.start, scene.goal);
