@@ -63,7 +63,7 @@ file(GLOB_RECURSE _headers CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/inc
      "${PROJECT_SOURCE_DIR}/include/proxemics/*.hpp")
 set(_header_sources "")
 foreach(_h IN LISTS _headers)
-  if(_h MATCHES "^proxemics/ompl/" AND NOT PROXEMICS_HAVE_OMPL)
+  if(_h MATCHES "^proxemics/ompl(/|\\.hpp$)" AND NOT PROXEMICS_HAVE_OMPL)
     continue()
   endif()
   string(MAKE_C_IDENTIFIER "${_h}" _id)
