@@ -1,7 +1,7 @@
 // ompl_social_planning: plan with OMPL's TRRT over a proxemics cost field through the adapter.
 //
-// A 6 m × 5 m room with three people (cost bumps) and a table (an obstacle). The field and the
-// obstacle test are plain proxemics types; proxemics::ompl::make_simple_setup turns them into an
+// A 6 m × 5 m room with three people (the social field, Eq. 1–4, 9) and a table (an obstacle). The
+// field and the obstacle test are plain proxemics types; proxemics::ompl::make_simple_setup turns them into an
 // OMPL SimpleSetup, OMPL's TRRT plans, and the path is scored with the planning area's evaluator.
 //
 //   ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]
@@ -11,6 +11,9 @@
 
 #include <proxemics/ompl.hpp>
 #include <proxemics/planning/path_cost.hpp>
+#include <proxemics/social/field.hpp>
+#include <proxemics/social/person.hpp>
+#include <proxemics/social/spreads.hpp>
 
 #include <Eigen/Core>
 #include <ompl/util/Console.h>
@@ -20,21 +23,28 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
 using P2 = Eigen::Vector2d;
 
-// People as round Gaussian bumps of height 1 and spread 0.5 m [cost is dimensionless].
-struct PeopleField {
-  std::vector<P2> people;
-  double cost(const P2& p) const {
-    double sum = 0.0;
-    for (const P2& q : people) sum += std::exp(-(p - q).squaredNorm() / (2.0 * 0.5 * 0.5));
-    return sum;
-  }
-};
+constexpr double pi = 3.14159265358979323846;
+
+// Three people [m, rad]: two facing each other in conversation, one facing the far wall.
+// A = 1, σ_f0 = 0.5 m, standing still; lateral spread σ_si = 0.35 m for everyone.
+proxemics::social::SocialField<double> room_field(const P2& robot) {
+  std::vector<proxemics::social::Persond> people(3);
+  people[0].position = P2(2.0, 2.5);
+  people[0].facing = 0.0;
+  people[1].position = P2(3.0, 2.5);
+  people[1].facing = pi;
+  people[2].position = P2(3.5, 1.0);
+  people[2].facing = pi / 2.0;
+  return proxemics::social::SocialField<double>(std::move(people), {}, robot,
+                                                proxemics::social::FixedLateralSpread<double>{0.35});
+}
 
 // A 1.2 m × 0.8 m table centred at (4.5, 1.5).
 struct Table {
@@ -74,7 +84,6 @@ int main(int argc, char** argv) try {
     throw std::invalid_argument("--planner must be trrt, bitrrt or rrtstar, got " + planner_name);
   }
 
-  const PeopleField field{{P2(2.0, 2.5), P2(3.0, 3.2), P2(3.5, 1.0)}};
   proxemics::ompl::BoxProblem<2> problem;
   problem.lower = P2(0.0, 0.0);
   problem.upper = P2(6.0, 5.0);
@@ -82,6 +91,7 @@ int main(int argc, char** argv) try {
   problem.goal = P2(5.5, 4.5);
   problem.goal_tolerance = 0.2;
   problem.motion_check_step = 0.02;
+  const auto field = room_field(problem.start);
 
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
   if (seed > 0) ::ompl::RNG::setSeed(seed);  // before any OMPL object is made
