@@ -146,3 +146,23 @@ TEST_CASE("configuration errors name the variable and the parameter", "[fuzzy][s
                                  outputs(out), rules(rule(is<0, 0>(), then<0, 0>()))),
                     "StaticEngine: duplicate variable name 'o'");
 }
+
+TEST_CASE("'is any' holds for every input value; hedges and not apply to propositions", "[fuzzy][static_engine]") {
+  using namespace fz;
+  const auto engine = StaticEngine(
+      inputs(InputVariable(std::string("a"), 0.0, 1.0, term("Hi", Ramp<>(0, 1)))),
+      outputs(OutputVariable(std::string("z"), 0.0, 1.0, Centroid{}, term("L", Triangle<>(0, 0.25, 0.5)),
+                             term("H", Triangle<>(0.5, 0.75, 1)))),
+      rules(rule(is_any<0>(), then<0, 0>()), rule(very(is<0, 0>()), then<0, 1>()),
+            rule(!is<0, 0>() || seldom(is<0, 0>()), then<0, 1>()), rule(somewhat(is<0, 0>()) && extremely(is<0, 0>()), then<0, 1>())));
+  std::array<double, 4> s{};
+  (void)engine.evaluate({0.3}, s);
+  CHECK(s[0] == 1.0);
+  CHECK_THAT(s[1], WithinAbs(0.09, 1e-15));
+  CHECK_THAT(s[2], WithinAbs(std::max(0.7, std::sqrt(0.15)), 1e-15));
+  CHECK_THAT(s[3], WithinAbs(std::min(std::sqrt(0.3), 2 * 0.09), 1e-15));
+  (void)engine.evaluate({-5.0}, s);  // Hi = 0: only 'any' and 'not' hold
+  CHECK(s[0] == 1.0);
+  CHECK(s[1] == 0.0);
+  CHECK(s[2] == 1.0);
+}

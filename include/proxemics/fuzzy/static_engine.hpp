@@ -226,7 +226,7 @@ struct Is : detail::ExpressionTag {
 template <std::size_t Input>
 struct IsAny : detail::ExpressionTag {
   template <class Ctx>
-  static auto eval(const Ctx& c) {
+  static auto eval(const Ctx& /*context*/) {
     using T = typename Ctx::scalar_type;
     return T(1);
   }
