@@ -1,0 +1,220 @@
+#pragma once
+/// @file
+/// @brief The experiment's protocol parameters (SPEC §8 defaults), with validation.
+///
+/// Every number the paper leaves open is a named member here, with the default we use and a
+/// check that names the parameter when it is out of range. Lengths are in metres.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace proxemics::experiment {
+
+namespace detail {
+inline void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("proxemics::experiment: " + what);
+}
+inline bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+}  // namespace detail
+
+/// @brief Which reading of Eq. 11–13 (and which learner) a run uses.
+enum class Reading {
+  band,    ///< SPEC §8: band/private feedback on the straight approaches, factored learners.
+  literal  ///< The paper read literally: every path point within a distance limit, joint learner.
+};
+
+/// @brief The map the social map error is measured on (paper Fig. 5: the room).
+struct Room {
+  double width = 7.5;   ///< metres, > 0
+  double height = 7.5;  ///< metres, > 0
+  double cell = 0.05;   ///< map cell edge, metres, > 0 and ≤ min(width, height)
+
+  void validate() const {
+    detail::require(detail::finite_positive(width), "room.width must be finite and > 0");
+    detail::require(detail::finite_positive(height), "room.height must be finite and > 0");
+    detail::require(detail::finite_positive(cell) && cell <= width && cell <= height,
+                    "room.cell must be > 0 and no larger than the room");
+  }
+};
+
+/// @brief Where and how each person is visited (SPEC §8).
+struct VisitParameters {
+  /// The goal lies on the ray θ_i ± side_angle_deg from the person (degrees, in (0, 180)).
+  double side_angle_deg = 45.0;
+  /// The planner's legs end at this distance from the person on that ray (metres, > 0); the final
+  /// approach from there to the goal is straight.
+  double pre_approach_distance = 1.45;
+
+  void validate() const {
+    detail::require(std::isfinite(side_angle_deg) && side_angle_deg > 0.0 && side_angle_deg < 180.0,
+                    "visit.side_angle_deg must be in (0, 180)");
+    detail::require(detail::finite_positive(pre_approach_distance),
+                    "visit.pre_approach_distance must be finite and > 0");
+  }
+};
+
+/// @brief The simulated human feedback (Eq. 11–13) in both readings.
+struct FeedbackParameters {
+  /// Private-area boundary B_p: the level set f_i = exp(−private_exponent) (default e⁻²).
+  double private_exponent = 2.0;
+  /// Quality-interaction boundary B_i: f_i = exp(−interaction_exponent) (default e⁻³); > private_exponent.
+  double interaction_exponent = 3.0;
+  /// Spacing of the points the straight approaches are resampled at (band reading), metres.
+  double spacing = 0.005;
+  double k1 = 1.0;  ///< Eq. 11 weight of ID, > 0
+  double k2 = 1.0;  ///< Eq. 11 weight of UD, ≥ 0
+  /// Eq. 11's constant c, per person: c = c_per_person · n (> 0).
+  double c_per_person = 3.0;
+  /// A point with f_i ≤ exp(−private_exponent)·(1 + tolerance) counts as outside the private area,
+  /// so a goal exactly on the boundary is not an intrusion.
+  double boundary_tolerance = 1e-9;
+  /// Literal reading: the "distance limit" of Eq. 12/13 around each person, metres.
+  double literal_distance_limit = 1.5;
+  /// Literal reading: spacing of the path points p (one map cell), metres.
+  double literal_spacing = 0.05;
+
+  double private_level() const { return std::exp(-private_exponent); }
+  double interaction_level() const { return std::exp(-interaction_exponent); }
+
+  void validate() const {
+    detail::require(detail::finite_positive(private_exponent), "feedback.private_exponent must be > 0");
+    detail::require(std::isfinite(interaction_exponent) && interaction_exponent > private_exponent,
+                    "feedback.interaction_exponent must be > feedback.private_exponent");
+    detail::require(detail::finite_positive(spacing), "feedback.spacing must be > 0");
+    detail::require(detail::finite_positive(k1), "feedback.k1 must be > 0");
+    detail::require(std::isfinite(k2) && k2 >= 0.0, "feedback.k2 must be >= 0");
+    detail::require(detail::finite_positive(c_per_person), "feedback.c_per_person must be > 0");
+    detail::require(std::isfinite(boundary_tolerance) && boundary_tolerance >= 0.0 && boundary_tolerance < 1e-3,
+                    "feedback.boundary_tolerance must be in [0, 1e-3)");
+    detail::require(detail::finite_positive(literal_distance_limit),
+                    "feedback.literal_distance_limit must be > 0");
+    detail::require(detail::finite_positive(literal_spacing), "feedback.literal_spacing must be > 0");
+  }
+};
+
+/// @brief The learner of the default protocol (SPEC §8): one R-learner per membership mean.
+struct LearningParameters {
+  std::size_t iterations = 20000;  ///< learning iterations (one tour each), ≥ 1
+  double alpha = 0.5;              ///< Q step size, (0, 1]
+  double beta = 0.01;              ///< average-reward step size, (0, 1]
+  double epsilon_start = 0.1;      ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t)
+  double epsilon_decay = 0.99985;  ///< (0, 1]
+  double epsilon_min = 0.005;      ///< [0, epsilon_start]
+  /// Moves that break μ_Fam ≤ μ_Acq ≤ μ_Str are no-ops.
+  bool order_constraint = true;
+  /// ρ0 = the reward of the initial means (true) or rho0_value (false).
+  bool rho0_from_initial_reward = true;
+  double rho0_value = 0.0;
+
+  double epsilon(std::size_t t) const {
+    return std::max(epsilon_min, epsilon_start * std::pow(epsilon_decay, static_cast<double>(t)));
+  }
+
+  void validate() const {
+    detail::require(iterations >= 1, "learning.iterations must be >= 1");
+    detail::require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "learning.alpha must be in (0, 1]");
+    detail::require(std::isfinite(beta) && beta > 0.0 && beta <= 1.0, "learning.beta must be in (0, 1]");
+    detail::require(std::isfinite(epsilon_start) && epsilon_start >= 0.0 && epsilon_start <= 1.0,
+                    "learning.epsilon_start must be in [0, 1]");
+    detail::require(std::isfinite(epsilon_decay) && epsilon_decay > 0.0 && epsilon_decay <= 1.0,
+                    "learning.epsilon_decay must be in (0, 1]");
+    detail::require(std::isfinite(epsilon_min) && epsilon_min >= 0.0 && epsilon_min <= epsilon_start,
+                    "learning.epsilon_min must be in [0, learning.epsilon_start]");
+    detail::require(std::isfinite(rho0_value), "learning.rho0 must be finite");
+  }
+};
+
+/// @brief The learner of the paper-literal protocol (SPEC §4): 27 joint actions, constant ε.
+struct LiteralLearningParameters {
+  double alpha = 0.1;    ///< (0, 1]
+  double beta = 0.01;    ///< (0, 1]
+  double epsilon = 0.1;  ///< [0, 1]
+
+  void validate() const {
+    detail::require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0,
+                    "literal_learning.alpha must be in (0, 1]");
+    detail::require(std::isfinite(beta) && beta > 0.0 && beta <= 1.0, "literal_learning.beta must be in (0, 1]");
+    detail::require(std::isfinite(epsilon) && epsilon >= 0.0 && epsilon <= 1.0,
+                    "literal_learning.epsilon must be in [0, 1]");
+  }
+};
+
+/// @brief The robot's side of the membership means: the initial estimate, the Gaussians' common
+/// spread and the learner's grid. (The ground truth is not here: see GroundTruth.)
+struct MeansGrid {
+  std::array<double, 3> initial{{0.0, 0.5, 1.0}};  ///< μ_Fam, μ_Acq, μ_Str to start from (on the grid)
+  double spread = 0.15;                             ///< s of every relationship Gaussian (Eq. 7), > 0
+  double grid_step = 0.1;                           ///< learner grid step on [0, 1]; 1/grid_step integral
+
+  /// Number of grid values per mean (11 for a step of 0.1).
+  int grid_size() const { return static_cast<int>(std::lround(1.0 / grid_step)) + 1; }
+  /// Nearest grid index of a value.
+  int index_of(double v) const { return static_cast<int>(std::lround(v / grid_step)); }
+  double value_of(int index) const { return grid_step * index; }
+  bool on_grid(double v) const { return std::abs(v - value_of(index_of(v))) < 1e-9; }
+
+  void validate() const {
+    detail::require(detail::finite_positive(spread), "means.spread must be > 0");
+    detail::require(detail::finite_positive(grid_step) && grid_step <= 0.5 &&
+                        std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9,
+                    "means.grid_step must divide 1 (e.g. 0.1)");
+    for (double v : initial) {
+      detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0, "means.initial values must be in [0, 1]");
+      detail::require(on_grid(v), "means.initial values must lie on the learner's grid (means.grid_step)");
+    }
+  }
+};
+
+/// @brief The simulated people's true membership means: known to the simulated people (and the
+/// referee that reports the map error) only. May lie off the learner's grid.
+struct GroundTruth {
+  std::array<double, 3> means{{0.2, 0.5, 0.8}};  ///< μ_Fam, μ_Acq, μ_Str
+
+  void validate() const {
+    for (double v : means)
+      detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0, "means.ground_truth values must be in [0, 1]");
+  }
+};
+
+/// @brief The T-RRT legs between pre-approach points (over the estimated map).
+struct PlannerParameters {
+  std::size_t max_iterations = 4000;  ///< T-RRT iterations per leg, ≥ 1
+  double step = 0.15;                 ///< extension step, metres, > 0
+  double goal_bias = 0.05;            ///< [0, 1]
+  double goal_tolerance = 0.1;        ///< metres, > 0
+
+  void validate() const {
+    detail::require(max_iterations >= 1, "planner.max_iterations must be >= 1");
+    detail::require(detail::finite_positive(step), "planner.step must be > 0");
+    detail::require(std::isfinite(goal_bias) && goal_bias >= 0.0 && goal_bias <= 1.0,
+                    "planner.goal_bias must be in [0, 1]");
+    detail::require(detail::finite_positive(goal_tolerance), "planner.goal_tolerance must be > 0");
+  }
+};
+
+/// @brief All protocol parameters of one experiment: what the robot side knows (no ground truth).
+struct Protocol {
+  Room room;
+  MeansGrid means;
+  VisitParameters visit;
+  FeedbackParameters feedback;
+  LearningParameters learning;
+  LiteralLearningParameters literal_learning;
+  PlannerParameters planner;
+
+  void validate() const {
+    room.validate();
+    means.validate();
+    visit.validate();
+    feedback.validate();
+    learning.validate();
+    literal_learning.validate();
+    planner.validate();
+  }
+};
+
+}  // namespace proxemics::experiment

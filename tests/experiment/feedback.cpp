@@ -1,0 +1,147 @@
+// The simulated feedback (Eq. 11-13) on hand-built paths, in both readings.
+#include <proxemics/experiment/approach.hpp>
+#include <proxemics/experiment/feedback.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace proxemics::experiment;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+// f(p) = exp(-x): a field that falls by e per metre along x, easy to count by hand.
+const auto exp_x = [](const Point& p) { return std::exp(-p.x()); };
+}  // namespace
+
+TEST_CASE("band reading: one point adds to ID in the band, to UD inside the private area", "[experiment][feedback]") {
+  const FeedbackParameters p;
+  const double e2 = std::exp(-2.0), e3 = std::exp(-3.0);
+  SECTION("inside the private area: UD += f") {
+    const Degrees d = band_point(0.2, p);
+    CHECK(d.unacceptable_degree == 0.2);
+    CHECK(d.interaction_degree == 0.0);
+  }
+  SECTION("in the band: ID += 1 - f") {
+    const Degrees d = band_point(0.06, p);
+    CHECK_THAT(d.interaction_degree, WithinAbs(0.94, 1e-15));
+    CHECK(d.unacceptable_degree == 0.0);
+  }
+  SECTION("exactly on B_p, and within the 1e-9 relative tolerance above it, counts as outside") {
+    CHECK_THAT(band_point(e2, p).interaction_degree, WithinAbs(1.0 - e2, 1e-15));
+    CHECK(band_point(e2 * (1.0 + 1e-10), p).unacceptable_degree == 0.0);
+    CHECK(band_point(e2 * (1.0 + 1e-8), p).unacceptable_degree > 0.0);
+  }
+  SECTION("on B_i and beyond: nothing") {
+    CHECK(band_point(e3, p).interaction_degree == 0.0);
+    CHECK(band_point(0.01, p).interaction_degree == 0.0);
+    CHECK(band_point(0.01, p).unacceptable_degree == 0.0);
+  }
+}
+
+TEST_CASE("band reading on a straight approach, resampled at the spacing", "[experiment][feedback]") {
+  FeedbackParameters p;
+  p.spacing = 0.5;
+  // Points x = 3.5, 3, 2.5, 2, 1.5: f = e^-3.5 (out), e^-3 (out, on B_i), e^-2.5 (band),
+  // e^-2 (band: on B_p counts outside), e^-1.5 (private).
+  const Degrees d = band_degrees(exp_x, Point(3.5, 0.0), Point(1.5, 0.0), p);
+  CHECK_THAT(d.interaction_degree, WithinRel((1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0)), 1e-12));
+  CHECK_THAT(d.unacceptable_degree, WithinRel(std::exp(-1.5), 1e-12));
+  SECTION("a goal exactly on the boundary adds no UD") {
+    const Degrees on = band_degrees(exp_x, Point(3.5, 0.0), Point(2.0, 0.0), p);
+    CHECK(on.unacceptable_degree == 0.0);
+    CHECK_THAT(on.interaction_degree, WithinRel((1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0)), 1e-12));
+  }
+  SECTION("a zero-length approach is one point") {
+    const Degrees one = band_degrees(exp_x, Point(1.0, 0.0), Point(1.0, 0.0), p);
+    CHECK_THAT(one.unacceptable_degree, WithinRel(std::exp(-1.0), 1e-12));
+  }
+}
+
+TEST_CASE("Eq. 11: R = k1 ID / (k2 UD + c)", "[experiment][feedback]") {
+  Degrees d;
+  d.interaction_degree = 6.0;
+  d.unacceptable_degree = 1.0;
+  CHECK(reward(d, 1.0, 1.0, 3.0) == 1.5);
+  CHECK(reward(d, 2.0, 3.0, 3.0) == 2.0);
+}
+
+TEST_CASE("literal reading: every path point within the distance limit, Eq. 12/13", "[experiment][feedback]") {
+  FeedbackParameters p;
+  p.literal_distance_limit = 1.0;
+  const Polyline pts{Point(0.5, 0.0), Point(1.0, 0.0), Point(1.5, 0.0), Point(0.0, 0.25)};
+  const Degrees d = literal_degrees(exp_x, Point(0.0, 0.0), pts, p);
+  const double f = std::exp(-0.5) + std::exp(-1.0) + 1.0;  // x = 0.5, 1.0 (on the limit), 0.0
+  CHECK_THAT(d.unacceptable_degree, WithinRel(f, 1e-12));
+  CHECK_THAT(d.interaction_degree, WithinRel(3.0 - f, 1e-12));
+}
+
+TEST_CASE("resampling a polyline keeps arc-length spacing across corners", "[experiment][feedback]") {
+  const Polyline line{Point(0, 0), Point(1, 0), Point(1, 1)};
+  const Polyline r = resample(line, 0.3);
+  REQUIRE(r.size() == 8);
+  CHECK_THAT(r[3].x(), WithinAbs(0.9, 1e-12));
+  CHECK_THAT(r[4].x(), WithinAbs(1.0, 1e-12));
+  CHECK_THAT(r[4].y(), WithinAbs(0.2, 1e-12));
+  CHECK_THAT(r[6].y(), WithinAbs(0.8, 1e-12));
+  CHECK(r.back() == Point(1, 1));
+  CHECK(resample(Polyline{}, 0.1).empty());
+}
+
+TEST_CASE("the simulated people judge a tour: their own approach (band) and all nearby points (literal)",
+          "[experiment][feedback]") {
+  FeedbackParameters p;
+  p.spacing = 0.5;
+  p.literal_spacing = 0.5;
+  p.literal_distance_limit = 0.75;
+  using Field = std::function<double(const Point&)>;
+  // Person 0 at the origin has f = exp(-|x|); person 1 far away contributes nothing here.
+  std::vector<Field> fields{[](const Point& q) { return std::exp(-std::abs(q.x())); },
+                            [](const Point& q) { return std::exp(-(q - Point(10, 0)).norm()); }};
+  const SimulatedHuman<Field> human(fields, {Point(0, 0), Point(10, 0)}, p);
+  Tour tour;
+  Approach a;
+  a.person = 0;
+  a.pre_approach = Point(3.5, 0.0);
+  a.goal = Point(1.5, 0.0);
+  tour.approaches.push_back(a);
+  tour.path = {Point(3.5, 0.0), Point(0.5, 0.0)};
+  const Feedback fb = human.feedback(tour);
+  const double id = (1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0));
+  CHECK_THAT(fb.band.interaction_degree, WithinRel(id, 1e-12));
+  CHECK_THAT(fb.band_reward, WithinRel(id / (std::exp(-1.5) + 3.0 * 2), 1e-12));
+  // Literal: path points 3.5, 3, ..., 0.5; within 0.75 of person 0 only x = 0.5.
+  CHECK_THAT(fb.literal.unacceptable_degree, WithinRel(std::exp(-0.5), 1e-12));
+  CHECK_THAT(fb.literal_reward, WithinRel((1.0 - std::exp(-0.5)) / (std::exp(-0.5) + 6.0), 1e-12));
+
+  SECTION("an approach to a person who is not there is an error") {
+    tour.approaches[0].person = 2;
+    CHECK_THROWS_AS(human.feedback(tour), std::invalid_argument);
+  }
+  SECTION("mismatched or empty inputs are errors") {
+    CHECK_THROWS_AS(SimulatedHuman<Field>(fields, {Point(0, 0)}, p), std::invalid_argument);
+    CHECK_THROWS_AS(SimulatedHuman<Field>({}, {}, p), std::invalid_argument);
+    FeedbackParameters bad = p;
+    bad.c_per_person = 0.0;
+    CHECK_THROWS_WITH(SimulatedHuman<Field>(fields, {Point(0, 0), Point(10, 0)}, bad),
+                      Catch::Contains("c_per_person"));
+  }
+}
+
+TEST_CASE("the goal lies where the estimated field falls to the private level", "[experiment][approach]") {
+  // An isotropic Gaussian of spread 0.5 m: f = e^-2 at d = 2 sigma = 1 m.
+  const auto f = [](const Point& q) { return std::exp(-q.squaredNorm() / (2 * 0.25)); };
+  const Point u(std::sqrt(0.5), std::sqrt(0.5));
+  CHECK_THAT(level_distance(f, Point(0, 0), u, std::exp(-2.0), 1.45), WithinAbs(1.0, 1e-9));
+  CHECK(level_distance(f, Point(0, 0), u, std::exp(-2.0), 0.5) == 0.5);  // still inside: stop at the cap
+  VisitParameters v;
+  const auto g = [&](const Point& q) { return f(q - Point(1, 2)); };  // the same person at (1, 2)
+  const Approach a = make_approach(g, 3, Point(1, 2), 0.0, -1, v, std::exp(-2.0));
+  CHECK(a.person == 3);
+  CHECK_THAT(a.pre_approach.x(), WithinAbs(1 + 1.45 * std::sqrt(0.5), 1e-12));
+  CHECK_THAT(a.pre_approach.y(), WithinAbs(2 - 1.45 * std::sqrt(0.5), 1e-12));
+  CHECK_THAT((a.goal - Point(1, 2)).norm(), WithinAbs(1.0, 1e-9));
+  CHECK(g(a.goal) <= std::exp(-2.0));  // never inside the estimated private area
+}
