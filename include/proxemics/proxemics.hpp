@@ -4,4 +4,6 @@
 
 #include <proxemics/version.hpp>
 #include <proxemics/fuzzy.hpp>
+#include <proxemics/learning.hpp>
 #include <proxemics/planning.hpp>
+#include <proxemics/social.hpp>
