@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main job: builds the examples in Release and runs the paper's model.
-# Installs missing Debian packages first.
+# The main job: builds the examples in Release, then reproduces the paper's experiments:
+# Table 2 (3, 4, 5 people), Table 3 (4 people facing in / out), the robot study in simulation,
+# and Figs. 5-10 and 13-17 (docs/figures/*.png). Installs missing Debian packages first.
+# Data files go to build/reproduction/ (tables as JSON, curves as CSV, maps as JSON).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -9,9 +11,25 @@ proxemics_install_deps "${PROXEMICS_BUILD_DEPS[@]}" "${PROXEMICS_PLOT_DEPS[@]}"
 
 jobs="${PROXEMICS_JOBS:-$(nproc)}"
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
-cmake --build build/release -j "$jobs"
+cmake --build build/release -j "$jobs" --target fis_eval table2 table3 robot_study
 bin=build/release/examples
+data=build/reproduction
+mkdir -p "$data" docs/figures
 
+seconds() { date +%s.%N; }
+t0=$(seconds)
 echo "== the paper's fuzzy social-relationship model (SPEC §3, Table 1) on a few inputs"
 echo "# gender(0=M,1=Fe) distance_cm relationship -> sigma_si (fuzzy output)"
-printf '0 150 0.2\n0 450 0.8\n1 150 0.5\n1 450 0.4\n0 300 0.7\n' | tee /dev/stderr | "$bin/fis_eval" examples/data/paper_social_relationship.fll
+printf '0 150 0.2\n1 450 0.4\n0 300 0.7\n' | tee /dev/stderr | "$bin/fis_eval" examples/data/paper_social_relationship.fll
+t1=$(seconds)
+"$bin/table2" --seeds "${PROXEMICS_SEEDS:-20}" --json "$data/table2.json" --data "$data"
+t2=$(seconds)
+"$bin/table3" --seeds "${PROXEMICS_SEEDS:-20}" --json "$data/table3.json" --data "$data"
+t3=$(seconds)
+"$bin/robot_study" --data "$data/robot_study.csv"
+t4=$(seconds)
+/usr/bin/python3 scripts/plot_figures.py "$data" docs/figures
+t5=$(seconds)
+awk -v a="$t0" -v b="$t1" -v c="$t2" -v d="$t3" -v e="$t4" -v f="$t5" 'BEGIN {
+  printf "\n== time (wall): fis_eval %.1f s, table2 %.1f s, table3 %.1f s, robot_study %.1f s, figures %.1f s, total %.1f s\n",
+         b - a, c - b, d - c, e - d, f - e, f - a }'

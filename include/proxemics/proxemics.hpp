@@ -7,3 +7,4 @@
 #include <proxemics/learning.hpp>
 #include <proxemics/planning.hpp>
 #include <proxemics/social.hpp>
+#include <proxemics/experiment.hpp>

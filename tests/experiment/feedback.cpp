@@ -78,18 +78,6 @@ TEST_CASE("literal reading: every path point within the distance limit, Eq. 12/1
   CHECK_THAT(d.interaction_degree, WithinRel(3.0 - f, 1e-12));
 }
 
-TEST_CASE("resampling a polyline keeps arc-length spacing across corners", "[experiment][feedback]") {
-  const Polyline line{Point(0, 0), Point(1, 0), Point(1, 1)};
-  const Polyline r = resample(line, 0.3);
-  REQUIRE(r.size() == 8);
-  CHECK_THAT(r[3].x(), WithinAbs(0.9, 1e-12));
-  CHECK_THAT(r[4].x(), WithinAbs(1.0, 1e-12));
-  CHECK_THAT(r[4].y(), WithinAbs(0.2, 1e-12));
-  CHECK_THAT(r[6].y(), WithinAbs(0.8, 1e-12));
-  CHECK(r.back() == Point(1, 1));
-  CHECK(resample(Polyline{}, 0.1).empty());
-}
-
 TEST_CASE("the simulated people judge a tour: their own approach (band) and all nearby points (literal)",
           "[experiment][feedback]") {
   FeedbackParameters p;

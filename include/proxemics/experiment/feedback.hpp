@@ -9,6 +9,7 @@
 
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/tour.hpp>
+#include <proxemics/planning/path_cost.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -122,7 +123,8 @@ class SimulatedHuman {
                                     std::to_string(a.person) + " out of range");
       out.band += band_degrees(fields_[a.person], a.pre_approach, a.goal, parameters_);
     }
-    const Polyline points = resample(tour.path, parameters_.literal_spacing);
+    // Every segment cut into equal pieces of at most literal_spacing, vertices kept.
+    const Polyline points = planning::resample_path(tour.path, parameters_.literal_spacing);
     for (std::size_t i = 0; i < fields_.size(); ++i)
       out.literal += literal_degrees(fields_[i], positions_[i], points, parameters_);
     const double c = parameters_.c_per_person * static_cast<double>(fields_.size());

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -186,6 +187,12 @@ struct PlannerParameters {
   double step = 0.15;                 ///< extension step, metres, > 0
   double goal_bias = 0.05;            ///< [0, 1]
   double goal_tolerance = 0.1;        ///< metres, > 0
+  /// The transition test: Devaurs/OMPL's (default) or Jaillet's (see planning/trrt_settings.hpp).
+  enum class Transition { devaurs, jaillet } transition = Transition::devaurs;
+  std::size_t shortcut_attempts = 20;  ///< random shortcuts per leg (mechanical work never increases)
+  /// The legs of the tour with means s are planned with seeds derived from (seed, s): a state's
+  /// outcome is a pure function of the state, shared by every learning run of the scenario.
+  std::uint64_t seed = 1;
 
   void validate() const {
     detail::require(max_iterations >= 1, "planner.max_iterations must be >= 1");

@@ -27,22 +27,4 @@ struct Tour {
   bool legs_reached = true;          ///< false if a planned leg ended short of its pre-approach point
 };
 
-/// @brief Points of a polyline resampled every `spacing` metres of arc length (both ends included).
-/// @pre spacing > 0.
-inline Polyline resample(const Polyline& line, double spacing) {
-  Polyline out;
-  if (line.empty()) return out;
-  out.push_back(line.front());
-  double next = spacing;  // arc length from the current segment's start to the next sample
-  for (std::size_t k = 1; k < line.size(); ++k) {
-    const Point a = line[k - 1];
-    const Point d = line[k] - a;
-    const double len = d.norm();
-    for (; next <= len; next += spacing) out.push_back(a + d * (next / len));
-    next -= len;
-  }
-  if ((out.back() - line.back()).norm() > 1e-12) out.push_back(line.back());
-  return out;
-}
-
 }  // namespace proxemics::experiment

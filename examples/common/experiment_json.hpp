@@ -1,0 +1,282 @@
+#pragma once
+// The experiment's scenario files: field_eval's scenario format (field, robot, people; parsed by
+// scenario_json.hpp) plus one key "experiment" holding the protocol, the means and the ground
+// truth. Every key of "experiment" is optional (SPEC §8 defaults); an unknown key, a wrong type or
+// an out-of-range value is a std::invalid_argument naming the key. See docs/reproduction.md.
+
+#include <proxemics/experiment/protocol.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstddef>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace proxemics_examples {
+
+namespace experiment_json_detail {
+
+using nlohmann::json;
+
+inline std::invalid_argument error(const std::string& key, const std::string& what) {
+  return std::invalid_argument("scenario: key '" + key + "' " + what);
+}
+
+// An object whose keys must all be among `allowed`.
+inline const json& object(const json& j, const std::string& key, std::initializer_list<const char*> allowed) {
+  if (!j.is_object()) throw error(key, "must be an object");
+  std::set<std::string> ok(allowed.begin(), allowed.end());
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!ok.count(it.key())) throw error(key + "." + it.key(), "is not a known key");
+  return j;
+}
+
+inline void number(const json& j, const std::string& parent, const char* key, double& out) {
+  if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (!v.is_number()) throw error(parent + "." + key, "must be a number");
+  out = v.get<double>();
+}
+
+inline void count(const json& j, const std::string& parent, const char* key, std::size_t& out) {
+  if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (!v.is_number_integer() || v.get<long long>() < 1)
+    throw error(parent + "." + key, "must be an integer >= 1");
+  out = static_cast<std::size_t>(v.get<long long>());
+}
+
+inline void boolean(const json& j, const std::string& parent, const char* key, bool& out) {
+  if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (!v.is_boolean()) throw error(parent + "." + key, "must be true or false");
+  out = v.get<bool>();
+}
+
+inline void triple(const json& j, const std::string& parent, const char* key, std::array<double, 3>& out) {
+  if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (!v.is_array() || v.size() != 3)
+    throw error(parent + "." + key, "must be an array of three numbers [mu_Fam, mu_Acq, mu_Str]");
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!v[k].is_number()) throw error(parent + "." + key, "must be an array of three numbers");
+    out[k] = v[k].get<double>();
+  }
+}
+
+// Re-throws a protocol validation message ("proxemics::experiment: room.cell must be ...")
+// with the key path of the scenario file ("scenario: key 'experiment.room.cell' must be ...").
+template <class F>
+void validated(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    std::string m = e.what();
+    const std::string prefix = "proxemics::experiment: ";
+    if (m.compare(0, prefix.size(), prefix) == 0) m = m.substr(prefix.size());
+    const auto space = m.find(' ');
+    if (space == std::string::npos) throw std::invalid_argument("scenario: " + m);
+    throw error("experiment." + m.substr(0, space), m.substr(space + 1));
+  }
+}
+
+}  // namespace experiment_json_detail
+
+/// The experiment section of a scenario file.
+struct ExperimentSection {
+  std::string name;
+  proxemics::experiment::Protocol protocol;
+  proxemics::experiment::GroundTruth truth;
+};
+
+/// Parses the value of the "experiment" key (all members optional, defaults of SPEC §8).
+inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
+  namespace d = experiment_json_detail;
+  ExperimentSection out;
+  auto& p = out.protocol;
+  d::object(j, "experiment",
+            {"name", "room", "means", "visit", "feedback", "learning", "literal_learning", "planner"});
+  if (j.contains("name")) {
+    if (!j.at("name").is_string()) throw d::error("experiment.name", "must be a string");
+    out.name = j.at("name").get<std::string>();
+  }
+  if (j.contains("room")) {
+    const auto& r = d::object(j.at("room"), "experiment.room", {"width", "height", "cell"});
+    d::number(r, "experiment.room", "width", p.room.width);
+    d::number(r, "experiment.room", "height", p.room.height);
+    d::number(r, "experiment.room", "cell", p.room.cell);
+  }
+  if (j.contains("means")) {
+    const auto& m =
+        d::object(j.at("means"), "experiment.means", {"ground_truth", "initial", "spread", "grid_step"});
+    d::triple(m, "experiment.means", "ground_truth", out.truth.means);
+    d::triple(m, "experiment.means", "initial", p.means.initial);
+    d::number(m, "experiment.means", "spread", p.means.spread);
+    d::number(m, "experiment.means", "grid_step", p.means.grid_step);
+  }
+  if (j.contains("visit")) {
+    const auto& v = d::object(j.at("visit"), "experiment.visit", {"side_angle_deg", "pre_approach_distance"});
+    d::number(v, "experiment.visit", "side_angle_deg", p.visit.side_angle_deg);
+    d::number(v, "experiment.visit", "pre_approach_distance", p.visit.pre_approach_distance);
+  }
+  if (j.contains("feedback")) {
+    const auto& f = d::object(j.at("feedback"), "experiment.feedback",
+                              {"private_exponent", "interaction_exponent", "spacing", "k1", "k2", "c_per_person",
+                               "boundary_tolerance", "literal_distance_limit", "literal_spacing"});
+    const std::string k = "experiment.feedback";
+    d::number(f, k, "private_exponent", p.feedback.private_exponent);
+    d::number(f, k, "interaction_exponent", p.feedback.interaction_exponent);
+    d::number(f, k, "spacing", p.feedback.spacing);
+    d::number(f, k, "k1", p.feedback.k1);
+    d::number(f, k, "k2", p.feedback.k2);
+    d::number(f, k, "c_per_person", p.feedback.c_per_person);
+    d::number(f, k, "boundary_tolerance", p.feedback.boundary_tolerance);
+    d::number(f, k, "literal_distance_limit", p.feedback.literal_distance_limit);
+    d::number(f, k, "literal_spacing", p.feedback.literal_spacing);
+  }
+  if (j.contains("learning")) {
+    const auto& l = d::object(j.at("learning"), "experiment.learning",
+                              {"iterations", "alpha", "beta", "epsilon_start", "epsilon_decay", "epsilon_min",
+                               "order_constraint", "rho0"});
+    const std::string k = "experiment.learning";
+    d::count(l, k, "iterations", p.learning.iterations);
+    d::number(l, k, "alpha", p.learning.alpha);
+    d::number(l, k, "beta", p.learning.beta);
+    d::number(l, k, "epsilon_start", p.learning.epsilon_start);
+    d::number(l, k, "epsilon_decay", p.learning.epsilon_decay);
+    d::number(l, k, "epsilon_min", p.learning.epsilon_min);
+    d::boolean(l, k, "order_constraint", p.learning.order_constraint);
+    if (l.contains("rho0")) {
+      const auto& r = l.at("rho0");
+      if (r.is_string() && r.get<std::string>() == "initial_reward") {
+        p.learning.rho0_from_initial_reward = true;
+      } else if (r.is_number()) {
+        p.learning.rho0_from_initial_reward = false;
+        p.learning.rho0_value = r.get<double>();
+      } else {
+        throw d::error(k + ".rho0", "must be a number or \"initial_reward\"");
+      }
+    }
+  }
+  if (j.contains("literal_learning")) {
+    const auto& l = d::object(j.at("literal_learning"), "experiment.literal_learning", {"alpha", "beta", "epsilon"});
+    const std::string k = "experiment.literal_learning";
+    d::number(l, k, "alpha", p.literal_learning.alpha);
+    d::number(l, k, "beta", p.literal_learning.beta);
+    d::number(l, k, "epsilon", p.literal_learning.epsilon);
+  }
+  if (j.contains("planner")) {
+    const auto& l = d::object(j.at("planner"), "experiment.planner",
+                              {"max_iterations", "step", "goal_bias", "goal_tolerance", "transition",
+                               "shortcut_attempts", "seed"});
+    const std::string k = "experiment.planner";
+    d::count(l, k, "max_iterations", p.planner.max_iterations);
+    d::number(l, k, "step", p.planner.step);
+    d::number(l, k, "goal_bias", p.planner.goal_bias);
+    d::number(l, k, "goal_tolerance", p.planner.goal_tolerance);
+    if (l.contains("transition")) {
+      const auto& t = l.at("transition");
+      using T = proxemics::experiment::PlannerParameters::Transition;
+      if (t == "devaurs") p.planner.transition = T::devaurs;
+      else if (t == "jaillet") p.planner.transition = T::jaillet;
+      else throw d::error(k + ".transition", "must be \"devaurs\" or \"jaillet\"");
+    }
+    if (l.contains("shortcut_attempts")) {
+      const auto& v = l.at("shortcut_attempts");
+      if (!v.is_number_integer() || v.get<long long>() < 0) throw d::error(k + ".shortcut_attempts", "must be an integer >= 0");
+      p.planner.shortcut_attempts = static_cast<std::size_t>(v.get<long long>());
+    }
+    if (l.contains("seed")) {
+      const auto& v = l.at("seed");
+      if (!v.is_number_unsigned()) throw d::error(k + ".seed", "must be an integer >= 0");
+      p.planner.seed = v.get<std::uint64_t>();
+    }
+  }
+  d::validated([&] {
+    p.validate();
+    out.truth.validate();
+  });
+  return out;
+}
+
+/// Reads a JSON file; a missing file or a syntax error is a std::invalid_argument naming the file.
+inline nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("scenario: cannot open '" + path + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument("scenario: '" + path + "' is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace proxemics_examples
+
+// ---- The field_eval part of the file (field, robot, people), read as strictly as the experiment part.
+#include <proxemics/experiment/scenario.hpp>
+
+namespace proxemics_examples {
+
+inline proxemics::experiment::Scenario load_experiment_scenario(const std::string& path) {
+  namespace d = experiment_json_detail;
+  using proxemics::experiment::Point;
+  const nlohmann::json j = read_json_file(path);
+  d::object(j, "(top level)", {"field", "robot", "people", "experiment"});
+  proxemics::experiment::Scenario s;
+  for (const char* k : {"field", "robot", "people"})
+    if (!j.contains(k)) throw d::error(k, "is missing");
+  const auto& f = d::object(j.at("field"), "field", {"amplitude", "sigma_f0", "gamma_f", "frontal_law"});
+  d::number(f, "field", "amplitude", s.field.amplitude);
+  d::number(f, "field", "sigma_f0", s.field.sigma_f0);
+  d::number(f, "field", "gamma_f", s.field.gamma_f);
+  if (f.contains("frontal_law")) {
+    const auto& l = f.at("frontal_law");
+    if (l == "paper") s.frontal_law = proxemics::experiment::FrontalLaw::paper;
+    else if (l == "growing") s.frontal_law = proxemics::experiment::FrontalLaw::growing;
+    else throw d::error("field.frontal_law", "must be \"paper\" or \"growing\"");
+  }
+  const auto point = [&](const nlohmann::json& v, const std::string& key) {
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      throw d::error(key, "must be an array of two numbers [x, y]");
+    return Point(v[0].get<double>(), v[1].get<double>());
+  };
+  const auto& r = d::object(j.at("robot"), "robot", {"position"});
+  if (!r.contains("position")) throw d::error("robot.position", "is missing");
+  s.robot_start = point(r.at("position"), "robot.position");
+  if (!j.at("people").is_array()) throw d::error("people", "must be an array");
+  for (std::size_t i = 0; i < j.at("people").size(); ++i) {
+    const std::string k = "people[" + std::to_string(i) + "]";
+    const auto& p = d::object(j.at("people")[i], k, {"position", "velocity", "facing", "gender", "relationship", "sigma_si", "id"});
+    proxemics::social::Person<double> q;
+    for (const char* m : {"position", "facing", "gender", "relationship"})
+      if (!p.contains(m)) throw d::error(k + "." + m, "is missing");
+    q.position = point(p.at("position"), k + ".position");
+    if (p.contains("velocity")) q.velocity = point(p.at("velocity"), k + ".velocity");
+    d::number(p, k, "facing", q.facing);
+    d::number(p, k, "relationship", q.relationship);
+    const auto& g = p.at("gender");
+    if (g == "M") q.gender = proxemics::social::Gender::male;
+    else if (g == "Fe") q.gender = proxemics::social::Gender::female;
+    else throw d::error(k + ".gender", "must be \"M\" or \"Fe\"");
+    if (p.contains("sigma_si")) {
+      double v = 0;
+      d::number(p, k, "sigma_si", v);
+      q.sigma_si = v;
+    }
+    s.people.push_back(q);
+  }
+  if (j.contains("experiment")) {
+    ExperimentSection e = parse_experiment_section(j.at("experiment"));
+    s.name = e.name;
+    s.protocol = e.protocol;
+    s.truth = e.truth;
+  }
+  d::validated([&] { s.validate(); });
+  return s;
+}
+
+}  // namespace proxemics_examples

@@ -1,0 +1,354 @@
+#pragma once
+// What table2 and table3 share: run scenarios over seeds (threads across seeds), print the
+// paper's numbers beside ours, write the --json summary and the data files the figures are drawn
+// from (--data DIR).
+
+#include "experiment_json.hpp"
+
+#include <proxemics/experiment/experiment.hpp>
+#include <proxemics/experiment/summary.hpp>
+#include <proxemics/experiment/trrt_legs.hpp>
+#include <proxemics/social/relationship_model.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace proxemics_examples {
+
+namespace ex = proxemics::experiment;
+using Model = proxemics::social::RelationshipModel<double>;
+using LegPlanner = ex::TrrtLegs;
+using PaperExperiment = ex::Experiment<Model, LegPlanner>;
+
+/// The paper's printed numbers (Tables 2, 3; the paper's own units).
+struct PaperRow {
+  double id_initial, id_after, ud_initial, ud_after, map_error_initial, map_error_after;
+};
+
+inline std::optional<PaperRow> paper_row(const std::string& name) {
+  static const std::map<std::string, PaperRow> rows{
+      {"3 people", {5.6804, 5.7923, 0.9742, 0.2528, 0.0243, 0}},
+      {"4 people", {5.5695, 7.6095, 1.8829, 0.2321, 0.0587, 0}},
+      {"5 people", {5.2651, 6.6644, 3.4072, 0.9995, 0.0560, 0}},
+      {"4 people, facing into the centre", {5.5787, 7.1985, 1.74589, 0.2129, 0.0501, 0}},
+      {"4 people, facing out of the centre", {5.5695, 7.6095, 1.8829, 0.2321, 0.0587, 0}}};
+  const auto it = rows.find(name);
+  if (it == rows.end()) return std::nullopt;
+  return it->second;
+}
+
+struct Options {
+  std::size_t seeds = 20;
+  std::optional<std::size_t> iterations;
+  std::vector<std::string> scenarios;
+  std::string json_path;
+  std::string data_dir;
+  unsigned threads = 0;  // 0: hardware threads
+};
+
+[[noreturn]] inline void usage(const char* prog, const std::string& why) {
+  std::cerr << prog << ": " << why << "\n"
+            << "usage: " << prog
+            << " [--seeds N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR] [--threads N]\n";
+  std::exit(2);
+}
+
+inline std::size_t positive(const char* prog, const std::string& flag, const char* v) {
+  char* end = nullptr;
+  const long long n = std::strtoll(v, &end, 10);
+  if (!end || *end != '\0' || n < 1) usage(prog, flag + " needs an integer >= 1, got '" + v + "'");
+  return static_cast<std::size_t>(n);
+}
+
+inline Options parse_options(int argc, char** argv, std::vector<std::string> default_scenarios) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage(argv[0], a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--seeds") o.seeds = positive(argv[0], a, value());
+    else if (a == "--iterations") o.iterations = positive(argv[0], a, value());
+    else if (a == "--scenario") o.scenarios.push_back(value());
+    else if (a == "--json") o.json_path = value();
+    else if (a == "--data") o.data_dir = value();
+    else if (a == "--threads") o.threads = static_cast<unsigned>(positive(argv[0], a, value()));
+    else if (a == "--help" || a == "-h") usage(argv[0], "help");
+    else usage(argv[0], "unknown argument '" + a + "'");
+  }
+  if (o.scenarios.empty())
+    for (auto& s : default_scenarios) o.scenarios.push_back(std::string(PROXEMICS_SOURCE_DIR) + "/" + s);
+  return o;
+}
+
+/// All runs of one scenario.
+struct ScenarioResult {
+  std::string name;
+  std::string stem;
+  std::size_t people = 0;
+  std::vector<ex::RunRecord> learned, fixed, literal;
+  std::optional<ex::MeansIndex> target;
+  double seconds = 0.0;
+  double visit_cost_ga = 0.0, visit_cost_exact = 0.0;  // open tour through the pre-approach points, m
+};
+
+inline std::string stem_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string f = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = f.find_last_of('.');
+  return dot == std::string::npos ? f : f.substr(0, dot);
+}
+
+/// Runs learned (default protocol), fixed and literal over the seeds, `threads` seeds at once.
+inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& name, std::size_t people,
+                                   const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ScenarioResult r;
+  r.name = name;
+  r.people = people;
+  r.target = e.target();
+  r.learned.resize(o.seeds);
+  r.fixed.resize(o.seeds);
+  r.literal.resize(o.seeds);
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::string error;
+  const auto worker = [&] {
+    for (std::size_t k; (k = next++) < o.seeds;) {
+      try {
+        r.learned[k] = e.run(ex::Reading::band, true, k, o.iterations);
+        r.fixed[k] = e.run(ex::Reading::band, false, k, o.iterations);
+        r.literal[k] = e.run(ex::Reading::literal, true, k, o.iterations);
+      } catch (const std::exception& ex_) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        error = ex_.what();
+      }
+    }
+  };
+  unsigned n = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  n = static_cast<unsigned>(std::min<std::size_t>(n, o.seeds));
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < n; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (!error.empty()) throw std::runtime_error(error);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+inline nlohmann::json model_json(const ex::ModelSummary& m) {
+  return {{"id_initial", m.id_initial.mean},         {"id_after", m.id_after.mean},
+          {"ud_initial", m.ud_initial.mean},         {"ud_after", m.ud_after.mean},
+          {"map_error_initial", m.map_error_initial.mean}, {"map_error_after", m.map_error_after.mean}};
+}
+
+inline std::string pm(const ex::MeanSd& v, int precision = 4) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(precision);
+  s << v.mean << " ± " << v.sd;
+  return s.str();
+}
+
+inline std::string num(double v, int precision = 4) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+/// Prints one scenario's table and returns its JSON entry.
+inline nlohmann::json report(const ScenarioResult& r) {
+  const auto learned = ex::summarize(r.learned, ex::Reading::band, r.people);
+  const auto learned_lit = ex::summarize(r.learned, ex::Reading::literal, r.people);
+  const auto fixed = ex::summarize(r.fixed, ex::Reading::band, r.people);
+  const auto literal = ex::summarize(r.literal, ex::Reading::literal, r.people);
+  const double conv = ex::converged_fraction(r.learned, r.target);
+  const double conv_lit = ex::converged_fraction(r.literal, r.target);
+  const auto hit = ex::first_hit_median(r.learned);
+  const auto paper = paper_row(r.name);
+
+  std::cout << "\n== " << r.name << " (" << r.people << " people, " << r.learned.size() << " seeds, "
+            << (r.learned.empty() ? 0 : r.learned.front().iterations.size()) << " iterations, " << num(r.seconds, 1)
+            << " s)\n";
+  std::cout << "   visit order: GA tour " << num(r.visit_cost_ga, 3) << " m, exact " << num(r.visit_cost_exact, 3)
+            << " m (through the pre-approach points)\n";
+  std::cout << "   per person; ours: mean ± sd over seeds; 'after' = at the final greedy means\n";
+  std::cout << "   model                     | ID initial       | ID after         | UD initial       | UD after         "
+               "| map error initial  | map error after\n";
+  const auto row = [](const std::string& label, const ex::ModelSummary& m) {
+    std::cout << "   " << label << std::string(label.size() < 26 ? 26 - label.size() : 0, ' ') << "| "
+              << pm(m.id_initial) << " | " << pm(m.id_after) << " | " << pm(m.ud_initial) << " | " << pm(m.ud_after)
+              << " | " << pm(m.map_error_initial, 5) << " | " << pm(m.map_error_after, 5) << "\n";
+  };
+  if (paper)
+    std::cout << "   paper (its own units)     | " << num(paper->id_initial) << "           | " << num(paper->id_after)
+              << "           | " << num(paper->ud_initial) << "           | " << num(paper->ud_after)
+              << "           | " << num(paper->map_error_initial) << "             | " << num(paper->map_error_after)
+              << "\n";
+  row("learned (band reading)", learned);
+  row("  same runs, literal ID/UD", learned_lit);
+  row("fixed parameters", fixed);
+  row("literal protocol", literal);
+  std::cout << "   converged (final greedy means = ground truth): learned " << num(conv, 2) << ", literal "
+            << num(conv_lit, 2) << "; median first hit (learned): "
+            << (hit ? num(*hit, 0) : std::string("never")) << "\n";
+
+  // The trends the paper reports, checked plainly.
+  const auto says = [](bool ok, const std::string& what) {
+    std::cout << "   " << (ok ? "holds:        " : "DOES NOT HOLD:") << " " << what << "\n";
+  };
+  says(learned.id_after.mean > learned.id_initial.mean, "learned: ID after > ID initial");
+  says(learned.ud_after.mean < learned.ud_initial.mean || (learned.ud_initial.mean == 0 && learned.ud_after.mean == 0),
+       "learned: UD after < UD initial");
+  says(learned.map_error_after.mean <= 0.1 * learned.map_error_initial.mean, "learned: map error after <= 10% of initial");
+  says(fixed.id_after.mean == fixed.id_initial.mean && fixed.map_error_after.mean == fixed.map_error_initial.mean,
+       "fixed: flat (after = initial)");
+  says(conv >= 0.9, "learned: converged fraction >= 0.9");
+  says(literal.id_after.mean > literal.id_initial.mean, "literal protocol: ID after > ID initial");
+  says(literal.ud_after.mean < literal.ud_initial.mean, "literal protocol: UD after < UD initial");
+  says(literal.map_error_after.mean <= 0.1 * literal.map_error_initial.mean,
+       "literal protocol: map error after <= 10% of initial");
+
+  nlohmann::json j{{"name", r.name},
+                   {"people", r.people},
+                   {"seeds", r.learned.size()},
+                   {"converged_fraction", conv},
+                   {"first_hit_median", hit ? nlohmann::json(*hit) : nlohmann::json(nullptr)},
+                   {"learned", model_json(learned)},
+                   {"fixed", model_json(fixed)},
+                   {"literal", model_json(literal)}};
+  return j;
+}
+
+/// The most frequent final greedy means of the learned runs (the "learned" map of Figs. 5–7).
+inline ex::MeansIndex modal_final(const std::vector<ex::RunRecord>& runs) {
+  std::map<ex::MeansIndex, int> count;
+  for (const auto& r : runs) ++count[r.final_greedy];
+  return std::max_element(count.begin(), count.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+}
+
+inline void write_curves(const std::string& path, const ScenarioResult& r) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  const std::size_t stride = 20;
+  const auto l = ex::mean_curves(r.learned, ex::Reading::band, r.people, stride);
+  const auto f = ex::mean_curves(r.fixed, ex::Reading::band, r.people, stride);
+  const auto q = ex::mean_curves(r.literal, ex::Reading::literal, r.people, stride);
+  out << "iteration,learned_map_error,learned_id,learned_ud,learned_reward,fixed_map_error,fixed_id,fixed_ud,"
+         "literal_map_error,literal_id,literal_ud\n";
+  out.precision(9);
+  for (std::size_t k = 0; k < l.iteration.size(); ++k)
+    out << l.iteration[k] << ',' << l.map_error[k] << ',' << l.id[k] << ',' << l.ud[k] << ',' << l.reward[k] << ','
+        << f.map_error[k] << ',' << f.id[k] << ',' << f.ud[k] << ',' << q.map_error[k] << ',' << q.id[k] << ','
+        << q.ud[k] << '\n';
+}
+
+/// Maps (ground truth, initial, learned), the max-combined per-person maps for the boundaries,
+/// the people, the tours with the initial and the learned means, the membership means.
+inline void write_maps(const std::string& path, const PaperExperiment& e, const ex::Scenario& s,
+                       const ScenarioResult& r) {
+  const ex::MeansIndex learned = modal_final(r.learned);
+  const auto& g = e.grid();
+  const auto grid_json = [](const proxemics::social::GridArray<double>& a) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (Eigen::Index k = 0; k < a.cols(); ++k) row.push_back(std::round(a(i, k) * 1e6) / 1e6);
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  const auto max_map = [&](const proxemics::social::SocialField<double>& f) {
+    proxemics::social::GridArray<double> m = proxemics::social::rasterize_person(f, 0, g);
+    for (std::size_t i = 1; i < f.size(); ++i) m = m.max(proxemics::social::rasterize_person(f, i, g));
+    return m;
+  };
+  const auto tour_json = [](const ex::Tour& t) {
+    nlohmann::json p = nlohmann::json::array();
+    for (const auto& q : t.path) p.push_back({q.x(), q.y()});
+    nlohmann::json goals = nlohmann::json::array();
+    for (const auto& a : t.approaches) goals.push_back({a.goal.x(), a.goal.y()});
+    return nlohmann::json{{"path", p}, {"goals", goals}};
+  };
+  const auto means = [&](const ex::MeansIndex& m) {
+    return nlohmann::json{s.protocol.means.value_of(static_cast<int>(m[0])), s.protocol.means.value_of(static_cast<int>(m[1])),
+                          s.protocol.means.value_of(static_cast<int>(m[2]))};
+  };
+  const auto est0 = e.robot().estimate(e.initial_state());
+  const auto est1 = e.robot().estimate(learned);
+  nlohmann::json people = nlohmann::json::array();
+  for (const auto& p : s.people)
+    people.push_back({{"position", {p.position.x(), p.position.y()}},
+                      {"facing", p.facing},
+                      {"gender", p.gender == proxemics::social::Gender::male ? "M" : "Fe"},
+                      {"relationship", p.relationship}});
+  nlohmann::json j{{"name", s.name},
+                   {"origin", {g.origin.x(), g.origin.y()}},
+                   {"resolution", g.resolution},
+                   {"private_level", s.protocol.feedback.private_level()},
+                   {"interaction_level", s.protocol.feedback.interaction_level()},
+                   {"spread", s.protocol.means.spread},
+                   {"means", {{"ground_truth", s.truth.means}, {"initial", means(e.initial_state())}, {"learned", means(learned)}}},
+                   {"people", people},
+                   {"robot_start", {s.robot_start.x(), s.robot_start.y()}},
+                   {"map", {{"ground_truth", grid_json(e.ground_truth_map())},
+                            {"initial", grid_json(proxemics::social::rasterize(est0, g))},
+                            {"learned", grid_json(proxemics::social::rasterize(est1, g))}}},
+                   {"max_map", {{"ground_truth", grid_json(max_map(e.ground_truth_field()))},
+                                {"initial", grid_json(max_map(est0))},
+                                {"learned", grid_json(max_map(est1))}}},
+                   {"tour", {{"initial", tour_json(e.tour(e.initial_state()))}, {"learned", tour_json(e.tour(learned))}}}};
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << j.dump() << "\n";
+}
+
+/// The whole program: table2 and table3 differ only in their default scenarios.
+inline int main_for(int argc, char** argv, const std::vector<std::string>& default_scenarios, const char* title) {
+  try {
+    const Options o = parse_options(argc, argv, default_scenarios);
+    std::cout << title << "\n";
+    nlohmann::json all{{"scenarios", nlohmann::json::array()}};
+    for (const auto& file : o.scenarios) {
+      const ex::Scenario s = load_experiment_scenario(file);
+      const ex::VisitPlan ga = ex::ga_visit_plan_for(s), exact = ex::exact_visit_plan_for(s);
+      const PaperExperiment e(s, Model{}, LegPlanner(s.protocol.room, s.protocol.planner), ga);
+      ScenarioResult r = run_scenario(e, s.name.empty() ? stem_of(file) : s.name, s.people.size(), o);
+      r.stem = stem_of(file);
+      r.visit_cost_ga = ga.cost;
+      r.visit_cost_exact = exact.cost;
+      all["scenarios"].push_back(report(r));
+      if (!o.data_dir.empty()) {
+        write_curves(o.data_dir + "/curves_" + r.stem + ".csv", r);
+        write_maps(o.data_dir + "/maps_" + r.stem + ".json", e, s, r);
+      }
+    }
+    if (!o.json_path.empty()) {
+      std::ofstream out(o.json_path);
+      if (!out) throw std::runtime_error("cannot write " + o.json_path);
+      out << all.dump(2) << "\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace proxemics_examples

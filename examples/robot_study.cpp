@@ -1,0 +1,127 @@
+// The humanoid-robot study of Sec. 4.2 (Figs. 13-17) in simulation. Five subjects, each with
+// hidden boundaries B_p < B_i (metres from the subject along the approach ray), answer each
+// approach with +1 inside [B_p, B_i] and -1 inside B_p or beyond B_i. As in the paper, the
+// robot's first estimate leaves it beyond B_i for four subjects and inside B_p for one. The robot starts from the paper's initial
+// means and learns from the answers alone. Prints, per subject, the interaction distance per trial
+// and the trial from which it stays inside the band; --data FILE writes a CSV for the plot.
+#include <proxemics/experiment/robot_study.hpp>
+#include <proxemics/social/relationship_model.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace ex = proxemics::experiment;
+using Model = proxemics::social::RelationshipModel<double>;
+using proxemics::social::Gender;
+
+namespace {
+struct SubjectSpec {
+  const char* name;
+  Gender gender;
+  double relationship;
+  double distance_m;  // where the robot starts, metres in front of the subject (sets r_r)
+  double b_p, b_i;    // the hidden boundaries, metres
+};
+
+[[noreturn]] void usage(const char* prog, const std::string& why) {
+  std::cerr << prog << ": " << why << "\nusage: " << prog << " [--trials N] [--seed S] [--alpha A] [--epsilon-decay D] [--epsilon-min E] [--data FILE]\n";
+  std::exit(2);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  ex::StudyParameters params;
+  params.trials = 150;
+  params.learning.epsilon_start = 0.3;  // a short study: explore early, then settle
+  params.learning.epsilon_decay = 0.97;
+  params.learning.epsilon_min = 0.0;
+  std::uint64_t seed = 1;
+  std::string data;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) usage(argv[0], a == "--help" ? "help" : a + " needs a value");
+    const std::string v = argv[++i];
+    char* end = nullptr;
+    if (a == "--trials") {
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (*end != '\0' || n < 1) usage(argv[0], "--trials needs an integer >= 1");
+      params.trials = static_cast<std::size_t>(n);
+    } else if (a == "--seed") {
+      const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
+      if (*end != '\0') usage(argv[0], "--seed needs an integer >= 0");
+      seed = n;
+    } else if (a == "--epsilon-min" || a == "--epsilon-decay" || a == "--alpha") {
+      const double x = std::strtod(v.c_str(), &end);
+      if (*end != '\0') usage(argv[0], a + " needs a number");
+      (a == "--alpha" ? params.learning.alpha : a == "--epsilon-min" ? params.learning.epsilon_min : params.learning.epsilon_decay) = x;
+    } else if (a == "--data") {
+      data = v;
+    } else {
+      usage(argv[0], "unknown argument '" + a + "'");
+    }
+  }
+
+  // Five subjects (Figs. 13-17). Their bands lie inside the distances the robot's model can
+  // produce on the 45° ray (about 0.69-0.95 m with sigma_f0 = 0.5 m).
+  const std::vector<SubjectSpec> subjects{{"Person 1", Gender::female, 0.6, 2.0, 0.74, 0.82},
+                                          {"Person 2", Gender::female, 0.4, 2.0, 0.76, 0.84},
+                                          {"Person 3", Gender::male, 0.8, 2.0, 0.86, 0.93},
+                                          {"Person 4", Gender::female, 0.8, 4.0, 0.70, 0.76},
+                                          {"Person 5", Gender::female, 0.6, 4.0, 0.72, 0.78}};
+
+  const ex::MeansGrid grid;  // the robot starts from the paper's initial means (0, 0.5, 1)
+  const proxemics::social::FieldParameters<double> field;
+  std::ofstream csv;
+  if (!data.empty()) {
+    csv.open(data);
+    if (!csv) {
+      std::cerr << argv[0] << ": cannot write " << data << "\n";
+      return 1;
+    }
+    csv << "subject,trial,distance,answer,b_p,b_i\n";
+  }
+  std::printf("Robot study in simulation (Sec. 4.2): %zu trials per subject, seed %llu\n", params.trials,
+              static_cast<unsigned long long>(seed));
+  int inside_all = 0;
+  for (std::size_t k = 0; k < subjects.size(); ++k) {
+    const SubjectSpec& sub = subjects[k];
+    proxemics::social::Person<double> person;
+    person.position = ex::Point(0.0, 0.0);
+    person.facing = 0.0;
+    person.gender = sub.gender;
+    person.relationship = sub.relationship;
+    const ex::Point robot(sub.distance_m, 0.0);
+    ex::HiddenBoundaries b;
+    b.private_distance = sub.b_p;
+    b.interaction_distance = sub.b_i;
+    const ex::StudySubject subject(b);
+    const ex::StudyRecord rec =
+        ex::run_study(Model{}, person, robot, field, grid, subject, params, ex::detail::mix(seed + k));
+    std::printf("\n%s (%s, relationship %.1f, robot from %.1f m): B_p = %.3f m, B_i = %.3f m\n", sub.name,
+                sub.gender == Gender::male ? "M" : "Fe", sub.relationship, sub.distance_m, b.private_distance,
+                b.interaction_distance);
+    std::printf("  interaction distance per trial (m):");
+    for (std::size_t t = 0; t < rec.distance.size(); ++t) {
+      if (t % 15 == 0) std::printf("\n   %4zu:", t + 1);
+      std::printf(" %.3f%s", rec.distance[t], rec.answer[t] > 0 ? "+" : "-");
+      if (csv) csv << k + 1 << ',' << t + 1 << ',' << rec.distance[t] << ',' << rec.answer[t] << ','
+                   << b.private_distance << ',' << b.interaction_distance << '\n';
+    }
+    std::printf("\n  initially %s; ", rec.answer.front() > 0 ? "inside the band"
+                                     : rec.distance.front() < b.private_distance ? "inside the private area"
+                                                                                   : "beyond the interaction boundary");
+    if (rec.stays_from) {
+      ++inside_all;
+      std::printf("stays inside [B_p, B_i] from trial %zu on\n", *rec.stays_from);
+    } else {
+      std::printf("does NOT end inside [B_p, B_i]\n");
+    }
+  }
+  std::printf("\n%d of %zu subjects: the interaction distance converges into [B_p, B_i]\n", inside_all,
+              subjects.size());
+  return 0;
+}

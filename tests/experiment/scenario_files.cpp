@@ -1,0 +1,98 @@
+// The experiment's scenario files: the five shipped scenarios load, and every malformed file is a
+// clear error naming the key.
+#include "../../examples/common/experiment_json.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+using proxemics_examples::load_experiment_scenario;
+using Catch::Matchers::Contains;
+
+namespace {
+const std::string kScenarios = std::string(PROXEMICS_SOURCE_DIR) + "/examples/scenarios/";
+
+// Writes `text` to a temporary file and loads it.
+proxemics::experiment::Scenario load_text(const std::string& text) {
+  const std::string path = std::string(PROXEMICS_BINARY_DIR) + "/scenario_under_test.json";
+  std::ofstream(path) << text;
+  return load_experiment_scenario(path);
+}
+
+// people4.json with one substitution applied (the file must contain `from`).
+std::string people4_with(const std::string& from, const std::string& to) {
+  std::ifstream in(kScenarios + "people4.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+}  // namespace
+
+TEST_CASE("the five paper scenarios load with the SPEC §8 geometry", "[experiment][scenario]") {
+  const auto s3 = load_experiment_scenario(kScenarios + "people3.json");
+  CHECK(s3.people.size() == 3);
+  CHECK(s3.name == "3 people");
+  CHECK_THAT(s3.people[0].position.y(), Catch::Matchers::WithinAbs(3.9 - 1.6, 1e-6));  // at -90°
+  CHECK(s3.truth.means[0] == 0.2);
+  CHECK(s3.protocol.means.initial[2] == 1.0);
+  CHECK(s3.protocol.learning.iterations == 20000);
+  CHECK(load_experiment_scenario(kScenarios + "people5.json").people.size() == 5);
+  const auto in = load_experiment_scenario(kScenarios + "people4_facing_in.json");
+  const auto out = load_experiment_scenario(kScenarios + "people4_facing_out.json");
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double d = std::remainder(in.people[i].facing - out.people[i].facing, 2 * 3.14159265358979323846);
+    CHECK_THAT(std::abs(d), Catch::Matchers::WithinAbs(3.14159265358979323846, 1e-6));
+  }
+}
+
+TEST_CASE("malformed scenario files are errors naming the key", "[experiment][scenario]") {
+  SECTION("a missing file, invalid JSON") {
+    CHECK_THROWS_WITH(load_experiment_scenario(kScenarios + "no_such_file.json"), Contains("cannot open"));
+    CHECK_THROWS_WITH(load_text("{\"people\": ["), Contains("not valid JSON"));
+  }
+  SECTION("a missing key") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"robot\"", "\"robut\"")), Contains("robut"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relation\": 0.8")), Contains("relation"));
+  }
+  SECTION("unknown keys, at every level") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"experiment\": {", "\"experiment\": {\"colour\": 1, ")),
+                      Contains("experiment.colour") && Contains("not a known key"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": 0.5, \"gamma\": 1")),
+                      Contains("experiment.learning.gamma"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"cell\": 0.05", "\"cell\": 0.05, \"depth\": 3")),
+                      Contains("experiment.room.depth"));
+  }
+  SECTION("wrong types") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": \"half\"")),
+                      Contains("experiment.learning.alpha") && Contains("number"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"ground_truth\": [", "\"ground_truth\": [0.1, ")),
+                      Contains("experiment.means.ground_truth"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"gender\": \"M\"", "\"gender\": \"X\"")), Contains("gender"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"iterations\": 20000", "\"iterations\": 0")),
+                      Contains("experiment.learning.iterations"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"transition\": \"devaurs\"", "\"transition\": \"fast\"")),
+                      Contains("experiment.planner.transition"));
+  }
+  SECTION("out-of-range values") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"cell\": 0.05", "\"cell\": -0.05")), Contains("experiment.room.cell"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": 1.5")), Contains("experiment.learning.alpha"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"initial\": [\n        0.0", "\"initial\": [\n        0.05")),
+                      Contains("experiment.means.initial"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"ground_truth\": [\n        0.2", "\"ground_truth\": [\n        1.2")),
+                      Contains("experiment.means.ground_truth"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"interaction_exponent\": 3.0", "\"interaction_exponent\": 1.0")),
+                      Contains("experiment.feedback.interaction_exponent"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"c_per_person\": 3.0", "\"c_per_person\": 0")),
+                      Contains("experiment.feedback.c_per_person"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"side_angle_deg\": 45.0", "\"side_angle_deg\": 200")),
+                      Contains("experiment.visit.side_angle_deg"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relationship\": 1.5")),
+                      Contains("people[0].relationship"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"width\": 7.5", "\"width\": 2.0")), Contains("inside the room"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relationship\": 0.8, \"sigma_si\": 0.3")),
+                      Contains("sigma_si"));
+  }
+}
