@@ -4,5 +4,7 @@
 
 #include <proxemics/version.hpp>
 #include <proxemics/fuzzy.hpp>
+#include <proxemics/learning.hpp>
 #include <proxemics/planning.hpp>
 #include <proxemics/social.hpp>
+#include <proxemics/experiment.hpp>
