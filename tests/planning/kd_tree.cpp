@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 using proxemics::planning::detail::KdTree;
@@ -42,4 +43,43 @@ TEST_CASE("ties go to the smallest index, as in the linear scan") {
   for (double x = -0.5; x < 5.0; x += 0.5)
     for (double y = -0.5; y < 4.0; y += 0.5)
       CHECK(tree.nearest(Eigen::Vector2d(x, y)) == scan.nearest(Eigen::Vector2d(x, y)));
+}
+
+TEST_CASE("the k-d tree stays shallow and exact when points arrive in sorted order") {
+  // A frontier that keeps growing in one direction (a corridor) and a spiral: without the
+  // partial rebuilds the leaves on the growing side would chain.
+  KdTree<2> line, spiral;
+  LinearNearest<2> line_scan, spiral_scan;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-50.0, 150.0);
+  for (int n = 0; n < 20000; ++n) {
+    const Eigen::Vector2d a(0.01 * n, 0.001 * (n % 7));
+    const double t = 0.01 * n;
+    const Eigen::Vector2d b(t * std::cos(t), t * std::sin(t));
+    line.insert(a);
+    line_scan.insert(a);
+    spiral.insert(b);
+    spiral_scan.insert(b);
+    if (n % 97 == 0) {
+      const Eigen::Vector2d q(u(rng), 0.1 * u(rng));
+      REQUIRE(line.nearest(q) == line_scan.nearest(q));
+      REQUIRE(spiral.nearest(q) == spiral_scan.nearest(q));
+    }
+  }
+  // Balanced depth: log2(20000 / 8) ≈ 11.3; the rebuild rule keeps it within 2·log2(n/16) + 5.
+  const double bound = 2.0 * std::log2(20000.0 / 16.0 + 1.0) + 5.0;
+  CHECK(static_cast<double>(line.height()) <= bound);
+  CHECK(static_cast<double>(spiral.height()) <= bound);
+  CHECK(line.height() >= 9);  // at least the balanced depth: the tree really splits
+}
+
+TEST_CASE("an empty k-d tree has height 0, one point height 1") {
+  KdTree<3> tree;
+  CHECK(tree.height() == 0);
+  tree.insert(Eigen::Vector3d(1, 2, 3));
+  CHECK(tree.height() == 1);
+  CHECK(tree.nearest(Eigen::Vector3d(0, 0, 0)) == 0);
+  tree.clear();
+  CHECK(tree.size() == 0);
+  CHECK(tree.height() == 0);
 }

@@ -49,8 +49,8 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
     const auto t0 = Core::Clock::now();
     const TrrtSettings& s = this->settings_;
     Result result;
-    Tree from_start(s);
-    Tree from_goal(s);
+    Tree from_start(s, this->bounds_.extent());
+    Tree from_goal(s, this->bounds_.extent());
     auto finish = [&](PlanStatus status, std::string reason) {
       return Core::finish(result, status, std::move(reason), from_start.size() + from_goal.size(),
                           from_start.control, t0);
@@ -74,7 +74,7 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
     Tree* a = &from_start;
     Tree* b = &from_goal;
     while (result.stats.iterations < s.max_iterations) {
-      if (this->out_of_time(t0)) break;
+      if (this->out_of_time(t0, result.stats.iterations)) break;
       ++result.stats.iterations;
       const Point target = this->sample_uniform(rng);
       std::size_t added = 0;

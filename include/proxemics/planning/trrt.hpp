@@ -117,18 +117,18 @@ class PlannerCore {
     if (!(distance > 0.0)) return Extension::degenerate;
     const double length = std::min(distance, settings_.step);
     const Point to = distance > settings_.step ? Point(from + (target - from) * (settings_.step / distance)) : target;
-    if (!check_validity(validity_, to)) return reject(stats, Extension::invalid);
+    if (!check_validity(validity_, to) || !edge_valid(from, to)) return reject(stats, Extension::invalid);
+    // Minimum-expansion control needs only the distance: it runs before the field is evaluated,
+    // as in OMPL's TRRT, so that refused refinement samples cost no evaluation.
+    if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
     const double c = cost(to);
     // A NaN or infinite cost makes the state invalid; c_max bounds the cost (Jaillet 2010).
     if (!std::isfinite(c) || c > settings_.cost_max) return reject(stats, Extension::invalid);
     tree.control.observe_cost(c);
-    if (!edge_valid(from, to)) return reject(stats, Extension::invalid);
-    if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
     const double c_near = tree.costs[near];
     if (!tree.control.accept(reversed ? c : c_near, reversed ? c_near : c, length, rng))
       return reject(stats, Extension::transition);
-    added = tree.add(to, c, near);
-    tree.control.record_node(distance);
+    added = tree.add(to, c, near, distance);
     return Extension::added;
   }
 
@@ -190,6 +190,12 @@ class PlannerCore {
   bool out_of_time(Clock::time_point t0) const {
     return std::isfinite(settings_.max_time) && seconds_since(t0) > settings_.max_time;
   }
+  /// @brief The time budget is checked every clock_interval iterations: an iteration takes well
+  /// under a microsecond, a clock read a sizeable fraction of that.
+  static constexpr std::size_t clock_interval = 64;
+  bool out_of_time(Clock::time_point t0, std::size_t iteration) const {
+    return iteration % clock_interval == 0 && out_of_time(t0);
+  }
   std::string budget_reason(Clock::time_point t0, std::size_t iterations) const {
     if (out_of_time(t0)) return "time budget of " + std::to_string(settings_.max_time) + " s exhausted";
     return "iteration budget of " + std::to_string(iterations) + " iterations exhausted";
@@ -207,8 +213,10 @@ class PlannerCore {
 /// tree follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO 2010).
 ///
 /// Each iteration samples the box (the goal with probability goal_bias), steers the nearest node
-/// by at most δ, rejects states in obstacles, with a non-finite cost or above c_max, checks the edge
-/// by sub-steps, applies minimum-expansion control and the transition test, and adds the node.
+/// by at most δ, rejects states in obstacles and checks the edge by sub-steps, applies
+/// minimum-expansion control (before evaluating the field, which it does not need), rejects states
+/// with a non-finite cost or above c_max, applies the transition test, and adds the node. The time
+/// budget is checked every 64 iterations.
 /// Deterministic for a given seed under the iteration budget. The planner is a copyable value;
 /// solve() is const and may run concurrently if the field and the checker allow concurrent calls.
 /// @tparam Field a CostField over `Eigen::Matrix<double, Dim, 1>` (see docs/concepts.md).
@@ -243,7 +251,7 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
     const auto t0 = Core::Clock::now();
     const TrrtSettings& s = this->settings_;
     Result result;
-    detail::SearchTree<Dim> tree(s);
+    detail::SearchTree<Dim> tree(s, this->bounds_.extent());
     auto finish = [&](PlanStatus status, std::string reason) {
       return Core::finish(result, status, std::move(reason), tree.size(), tree.control, t0);
     };
@@ -260,7 +268,7 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
     }
 
     while (result.stats.iterations < s.max_iterations) {
-      if (this->out_of_time(t0)) break;
+      if (this->out_of_time(t0, result.stats.iterations)) break;
       ++result.stats.iterations;
       const Point target = this->sample(goal, rng);
       std::size_t added = 0;

@@ -91,7 +91,8 @@ struct TrrtSettings {
   /// c_max: states with a higher cost are rejected (infinite: no limit). Any value, NaN excluded.
   double cost_max = std::numeric_limits<double>::infinity();
   /// Minimum-expansion control: a sample closer to its nearest node than this makes a refinement
-  /// node. 0 means "the step δ" (Jaillet's choice). ≥ 0.
+  /// node. 0 means the variant's own default: δ for the jaillet test (Jaillet's choice), 1% of the
+  /// box diagonal for the devaurs test (OMPL's TRRT default). ≥ 0.
   double frontier_threshold = 0.0;
   /// ρ: refinement nodes may make up at most this fraction of the tree (jaillet: refinement /
   /// nodes ≤ ρ; devaurs: refinement / frontier ≤ ρ, counts starting at 1 as in OMPL). In [0, 1];
@@ -130,7 +131,7 @@ struct TrrtSettings {
       fail("path_length_weight", "finite and >= 0");
     if (std::isnan(cost_max)) fail("cost_max", "a number (infinity: no limit)");
     if (!(frontier_threshold >= 0.0) || !finite(frontier_threshold))
-      fail("frontier_threshold", "finite and >= 0 (0: the step)");
+      fail("frontier_threshold", "finite and >= 0 (0: the variant's default)");
     if (!(refinement_ratio >= 0.0 && refinement_ratio <= 1.0)) fail("refinement_ratio", "in [0, 1]");
     if (!(collision_resolution >= 0.0) || !finite(collision_resolution))
       fail("collision_resolution", "finite and >= 0 (0: step / 10)");

@@ -6,7 +6,10 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -43,14 +46,18 @@ class LinearNearest {
   std::vector<Point> points_;
 };
 
-/// @brief Incremental exact nearest-neighbour search: the logarithmic method (Bentley & Saxe)
-/// over static, balanced k-d trees.
+/// @brief Incremental exact nearest-neighbour search: a bucketed k-d tree kept balanced by
+/// partial rebuilds (the scapegoat rule of Galperin & Rivest applied to k-d trees).
 ///
-/// Points go to a small buffer; when it is full, it is merged with the trees of sizes
-/// B, 2B, 4B, … that are occupied into one new balanced tree. An RRT adds points in a spatially
-/// coherent order, which degrades a naive incremental k-d tree; rebuilding balanced trees keeps
-/// every query O(log² n) and insertion O(log² n) amortized. Results equal the linear scan
-/// exactly (ties go to the smallest index). Const queries are safe for concurrent readers.
+/// A point goes down to its leaf bucket; a full bucket splits at its median along its widest
+/// dimension. An RRT adds points in a spatially coherent order (the frontier keeps growing in
+/// the same cells), which would make such a tree deep; so when an insertion lands deeper than
+/// 2·log₂(n / leaf_capacity) + 4, the highest subtree on its path whose larger child holds more
+/// than 3/4 of its points is rebuilt balanced. Queries are one descent with backtracking,
+/// pruned by each node's exact bounding box, so a sample far from a small tree costs a few box
+/// tests; they allocate nothing. The boxes alone decide pruning, so results equal the linear
+/// scan exactly whatever the shape (ties go to the smallest index). Const queries are safe for
+/// concurrent readers.
 /// @tparam Dim the dimension of the points.
 template <int Dim>
 class KdTree {
@@ -59,114 +66,218 @@ class KdTree {
 
   /// @brief Adds a point; its index is the number of points before it.
   void insert(const Point& p) {
+    const std::size_t id = points_.size();
     points_.push_back(p);
-    buffer_.push_back(points_.size() - 1);
-    if (buffer_.size() < bucket_size) return;
-    // Merge the buffer and the occupied levels below the first empty one.
-    std::vector<std::size_t> merged = std::move(buffer_);
-    buffer_.clear();
-    std::size_t level = 0;
-    while (level < levels_.size() && !levels_[level].index.empty()) {
-      merged.insert(merged.end(), levels_[level].index.begin(), levels_[level].index.end());
-      levels_[level].index.clear();
-      levels_[level].split.clear();
-      ++level;
+    if (root_ == none) {
+      scratch_.assign(1, Entry{p, id});
+      root_ = build(0, 1, none);
+      return;
     }
-    if (level == levels_.size()) levels_.emplace_back();
-    build(levels_[level], std::move(merged));
+    path_.clear();
+    std::uint32_t n = root_;
+    for (;;) {
+      path_.push_back(n);
+      Node& node = nodes_[n];
+      node.lower = node.lower.cwiseMin(p);
+      node.upper = node.upper.cwiseMax(p);
+      ++node.count;
+      if (node.leaf != none) break;
+      n = p[node.dim] < node.split ? node.left : node.right;
+    }
+    Leaf& leaf = leaves_[nodes_[n].leaf];
+    leaf.points[leaf.size] = p;
+    leaf.ids[leaf.size] = id;
+    if (++leaf.size == leaf_capacity) rebuild(n);  // splits the full bucket in two
+    if (static_cast<double>(path_.size()) > max_depth()) rebalance();
   }
 
   /// @brief Index of the point nearest to `q` (Euclidean). @pre size() > 0.
   std::size_t nearest(const Point& q) const {
-    Best best;
-    for (std::size_t i : buffer_) consider(best, i, q);
-    for (const Level& level : levels_) {
-      if (!level.index.empty()) search(level, 0, level.index.size(), q, best);
+    std::size_t best_index = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    // Subtrees left for later, with the squared distance to their box. The depth stays below
+    // max_depth() or below log_{4/3} n where every node is balanced: under 256 for any n < 2^48.
+    struct Pending {
+      std::uint32_t node;
+      double bound;
+    };
+    Pending stack[256];
+    std::size_t top = 0;
+    std::uint32_t n = root_;
+    double bound = n == none ? best_d2 : box_distance(nodes_[n], q);
+    for (;;) {
+      if (n != none && bound <= best_d2) {  // ties included: a smaller index may lie that far
+        const Node& node = nodes_[n];
+        if (node.leaf != none) {
+          const Leaf& leaf = leaves_[node.leaf];
+          for (std::size_t k = 0; k < leaf.size; ++k) {
+            const double d2 = (leaf.points[k] - q).squaredNorm();
+            if (d2 < best_d2 || (d2 == best_d2 && leaf.ids[k] < best_index)) {
+              best_d2 = d2;
+              best_index = leaf.ids[k];
+            }
+          }
+        } else {
+          // Nearer box first; the other waits.
+          const double left = box_distance(nodes_[node.left], q);
+          const double right = box_distance(nodes_[node.right], q);
+          const bool left_first = left <= right;
+          stack[top++] = Pending{left_first ? node.right : node.left, left_first ? right : left};
+          n = left_first ? node.left : node.right;
+          bound = left_first ? left : right;
+          continue;
+        }
+      }
+      if (top == 0) return best_index;
+      --top;
+      n = stack[top].node;
+      bound = stack[top].bound;
     }
-    return best.index;
   }
 
   std::size_t size() const noexcept { return points_.size(); }
   const Point& point(std::size_t i) const { return points_[i]; }
+  /// @brief Nodes on the longest root-to-leaf path (0 when empty, 1 for a single leaf).
+  std::size_t height() const { return root_ == none ? 0 : height(root_); }
   void clear() noexcept {
     points_.clear();
-    buffer_.clear();
-    levels_.clear();
+    nodes_.clear();
+    leaves_.clear();
+    free_nodes_.clear();
+    free_leaves_.clear();
+    root_ = none;
   }
   void reserve(std::size_t n) { points_.reserve(n); }
 
-  /// Points kept in the unsorted buffer before a rebuild; ranges this small are scanned.
-  static constexpr std::size_t bucket_size = 16;
+  /// Points a leaf bucket holds; a full bucket splits. Rebuilt subtrees fill leaves to half.
+  static constexpr std::size_t leaf_capacity = 16;
 
  private:
-  struct Level {
-    std::vector<std::size_t> index;  // implicit tree: node of [lo, hi) at (lo + hi) / 2
-    std::vector<int> split;          // split dimension of the node at that position
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+  struct Node {
+    Point lower, upper;                  // exact bounding box of the points below
+    std::uint32_t count = 0;             // points below
+    std::uint32_t left = none, right = none;
+    std::uint32_t leaf = none;           // bucket of a leaf node; none for an inner node
+    int dim = 0;                         // inner node: p[dim] < split goes left
+    double split = 0.0;
   };
-  struct Best {
-    std::size_t index = 0;
-    double d2 = std::numeric_limits<double>::infinity();
+  struct Leaf {
+    std::array<Point, leaf_capacity> points;
+    std::array<std::size_t, leaf_capacity> ids;
+    std::size_t size = 0;
+  };
+  struct Entry {
+    Point point;
+    std::size_t id;
   };
 
-  void consider(Best& best, std::size_t i, const Point& q) const {
-    const double d2 = (points_[i] - q).squaredNorm();
-    if (d2 < best.d2 || (d2 == best.d2 && i < best.index)) {
-      best.d2 = d2;
-      best.index = i;
+  std::size_t height(std::uint32_t n) const {
+    const Node& node = nodes_[n];
+    return node.leaf != none ? 1 : 1 + std::max(height(node.left), height(node.right));
+  }
+
+  static double box_distance(const Node& node, const Point& q) {
+    return (node.lower - q).cwiseMax(q - node.upper).cwiseMax(0.0).squaredNorm();
+  }
+
+  double max_depth() const {
+    return 2.0 * std::log2(static_cast<double>(points_.size()) / static_cast<double>(leaf_capacity) + 1.0) + 4.0;
+  }
+
+  // The insertion went too deep: rebuild the highest unbalanced subtree on its path.
+  void rebalance() {
+    for (const std::uint32_t n : path_) {
+      const Node& node = nodes_[n];
+      if (node.leaf != none) return;
+      const std::uint32_t larger = std::max(nodes_[node.left].count, nodes_[node.right].count);
+      if (4 * static_cast<std::uint64_t>(larger) > 3 * static_cast<std::uint64_t>(node.count)) {
+        rebuild(n);
+        return;
+      }
     }
   }
 
-  void build(Level& level, std::vector<std::size_t> index) {
-    level.index = std::move(index);
-    level.split.assign(level.index.size(), 0);
-    build_range(level, 0, level.index.size());
+  // Rebuilds the subtree at `n` balanced, in place (the node keeps its index).
+  void rebuild(std::uint32_t n) {
+    scratch_.clear();
+    collect(n, false);
+    build(0, scratch_.size(), n);
   }
 
-  void build_range(Level& level, std::size_t lo, std::size_t hi) {
-    if (hi - lo <= bucket_size) return;
-    // Split on the dimension of largest spread, at the median.
-    Point lower = points_[level.index[lo]];
+  // Moves the subtree's points to scratch_ and frees its nodes (the root of it stays allocated).
+  void collect(std::uint32_t n, bool free_node) {
+    Node& node = nodes_[n];
+    if (node.leaf != none) {
+      const Leaf& leaf = leaves_[node.leaf];
+      for (std::size_t k = 0; k < leaf.size; ++k) scratch_.push_back(Entry{leaf.points[k], leaf.ids[k]});
+      free_leaves_.push_back(node.leaf);
+    } else {
+      const std::uint32_t left = node.left, right = node.right;
+      collect(left, true);
+      collect(right, true);
+    }
+    if (free_node) free_nodes_.push_back(n);
+  }
+
+  // A free slot of `pool` (recycled from `free` first).
+  template <class T>
+  static std::uint32_t allocate(std::vector<T>& pool, std::vector<std::uint32_t>& free) {
+    if (free.empty()) {
+      pool.emplace_back();
+      return static_cast<std::uint32_t>(pool.size() - 1);
+    }
+    const std::uint32_t slot = free.back();
+    free.pop_back();
+    return slot;
+  }
+
+  // A balanced subtree over scratch_[lo, hi), at node `slot` (none: a new node). Returns it.
+  std::uint32_t build(std::size_t lo, std::size_t hi, std::uint32_t slot) {
+    const std::uint32_t n = slot == none ? allocate(nodes_, free_nodes_) : slot;
+    Point lower = scratch_[lo].point;
     Point upper = lower;
     for (std::size_t k = lo + 1; k < hi; ++k) {
-      lower = lower.cwiseMin(points_[level.index[k]]);
-      upper = upper.cwiseMax(points_[level.index[k]]);
+      lower = lower.cwiseMin(scratch_[k].point);
+      upper = upper.cwiseMax(scratch_[k].point);
     }
-    int dim = 0;
-    (upper - lower).maxCoeff(&dim);
-    const std::size_t mid = lo + (hi - lo) / 2;
-    const auto first = level.index.begin();
-    std::nth_element(first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(mid),
-                     first + static_cast<std::ptrdiff_t>(hi), [&](std::size_t a, std::size_t b) {
-                       return points_[a][dim] < points_[b][dim];
-                     });
-    level.split[mid] = dim;
-    build_range(level, lo, mid);
-    build_range(level, mid + 1, hi);
-  }
-
-  void search(const Level& level, std::size_t lo, std::size_t hi, const Point& q, Best& best) const {
-    if (hi - lo <= bucket_size) {
-      for (std::size_t k = lo; k < hi; ++k) consider(best, level.index[k], q);
-      return;
-    }
-    const std::size_t mid = lo + (hi - lo) / 2;
-    const std::size_t node = level.index[mid];
-    const int dim = level.split[mid];
-    consider(best, node, q);
-    const double delta = q[dim] - points_[node][dim];
-    // Left holds coordinates <= the split value, right >= it.
-    if (delta < 0.0) {
-      search(level, lo, mid, q, best);
-      if (delta * delta <= best.d2) search(level, mid + 1, hi, q, best);
+    Node node;
+    node.lower = lower;
+    node.upper = upper;
+    node.count = static_cast<std::uint32_t>(hi - lo);
+    if (hi - lo <= leaf_capacity / 2) {
+      node.leaf = allocate(leaves_, free_leaves_);
+      Leaf& leaf = leaves_[node.leaf];
+      leaf.size = hi - lo;
+      for (std::size_t k = lo; k < hi; ++k) {
+        leaf.points[k - lo] = scratch_[k].point;
+        leaf.ids[k - lo] = scratch_[k].id;
+      }
     } else {
-      search(level, mid + 1, hi, q, best);
-      if (delta * delta <= best.d2) search(level, lo, mid, q, best);
+      // Split on the dimension of largest spread, at the median.
+      (upper - lower).maxCoeff(&node.dim);
+      const int dim = node.dim;
+      const std::size_t mid = lo + (hi - lo) / 2;
+      const auto first = scratch_.begin();
+      std::nth_element(first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(mid),
+                       first + static_cast<std::ptrdiff_t>(hi),
+                       [dim](const Entry& a, const Entry& b) { return a.point[dim] < b.point[dim]; });
+      node.split = scratch_[mid].point[dim];
+      node.left = build(lo, mid, none);
+      node.right = build(mid, hi, none);
     }
+    nodes_[n] = node;  // by index: building the children may have moved nodes_
+    return n;
   }
 
-  std::vector<Point> points_;
-  std::vector<std::size_t> buffer_;
-  std::vector<Level> levels_;
+  std::vector<Point> points_;  // by insertion index
+  std::vector<Node> nodes_;
+  std::vector<Leaf> leaves_;
+  std::vector<std::uint32_t> free_nodes_, free_leaves_;
+  std::uint32_t root_ = none;
+  std::vector<std::uint32_t> path_;  // reused by insert()
+  std::vector<Entry> scratch_;       // reused by rebuild()
 };
 
 }  // namespace proxemics::planning::detail

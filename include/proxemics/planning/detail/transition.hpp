@@ -18,19 +18,39 @@ namespace proxemics::planning::detail {
 /// @brief The state of the transition test of one tree (SPEC §5).
 class TransitionControl {
  public:
-  explicit TransitionControl(const TrrtSettings& s)
+  /// @param s the settings.
+  /// @param box_extent the diagonal of the sampling box (for the default frontier threshold).
+  TransitionControl(const TrrtSettings& s, double box_extent)
       : settings_(s),
         temperature_(s.transition == TransitionTest::devaurs ? s.initial_temperature_devaurs
                                                              : s.initial_temperature),
-        frontier_threshold_(s.frontier_threshold > 0.0 ? s.frontier_threshold : s.step) {}
+        frontier_threshold_(default_frontier_threshold(s, box_extent)),
+        temp_change_multiplier_(std::exp(s.temp_change_factor)) {}
 
-  /// @brief Records the cost of a sampled (evaluated) state: updates K and the cost range.
+  /// @brief The frontier threshold in force: the setting, or when it is 0 the variant's own
+  /// default — δ for the jaillet test (Jaillet et al. 2010), 1% of the box diagonal for the
+  /// devaurs test (OMPL's TRRT::setup()).
+  static double default_frontier_threshold(const TrrtSettings& s, double box_extent) noexcept {
+    if (s.frontier_threshold > 0.0) return s.frontier_threshold;
+    return s.transition == TransitionTest::devaurs ? 0.01 * box_extent : s.step;
+  }
+  double frontier_threshold() const noexcept { return frontier_threshold_; }
+
+  /// @brief Records the cost of an evaluated state (query states included): updates K.
   void observe_cost(double c) {
     ++cost_count_;
     cost_sum_ += std::abs(c);
-    best_cost_ = std::min(best_cost_, c);
+  }
+
+  /// @brief Records the cost of a node added to the tree (the root first): updates the cost
+  /// range of the devaurs test, which OMPL's TRRT takes over the tree's nodes only — from the
+  /// root's cost to the costliest node — not over every evaluated state.
+  void record_node_cost(double c) noexcept {
+    if (std::isnan(root_cost_)) root_cost_ = c;  // the first node is the root
     worst_cost_ = std::max(worst_cost_, c);
   }
+  /// @brief The devaurs test's cost range: costliest node minus the root (0 before any node).
+  double cost_range() const noexcept { return std::isnan(root_cost_) ? 0.0 : worst_cost_ - root_cost_; }
 
   /// @brief K: the mean absolute sampled cost; 1 if that is 0 (a flat zero field), so that the
   /// test never divides by zero.
@@ -40,21 +60,38 @@ class TransitionControl {
   }
   double temperature() const noexcept { return temperature_; }
 
-  /// @brief Minimum-expansion control: may a node whose sample lay `sample_distance` from the
-  /// tree be added to a tree of `nodes` nodes?
-  bool expansion_allowed(double sample_distance, std::size_t nodes) const noexcept {
-    if (settings_.transition == TransitionTest::none || sample_distance > frontier_threshold_)
+  /// @brief Minimum-expansion control: may an extension whose sample lay `sample_distance` from
+  /// the tree go on, in a tree of `nodes` nodes? Needs no cost, so it runs before the field is
+  /// evaluated.
+  ///
+  /// jaillet (Jaillet et al. 2010): a refinement node is allowed while refinement nodes make up
+  /// at most ρ of the tree; nodes are counted when added (record_node). devaurs (OMPL's
+  /// TRRT::minExpansionControl): the attempts are counted here, whatever the transition test says
+  /// next — frontier attempts always pass, a refinement attempt passes while refinement /
+  /// frontier ≤ ρ, both counts starting at 1.
+  bool expansion_allowed(double sample_distance, std::size_t nodes) noexcept {
+    if (settings_.transition == TransitionTest::none) return true;
+    const bool frontier = sample_distance > frontier_threshold_;
+    if (settings_.transition == TransitionTest::devaurs) {
+      if (frontier) {
+        ++frontier_count_;
+        return true;
+      }
+      if (static_cast<double>(refinement_count_ + 1) / static_cast<double>(frontier_count_ + 1) >
+          settings_.refinement_ratio)
+        return false;
+      ++refinement_count_;
       return true;
-    if (settings_.transition == TransitionTest::devaurs)
-      return static_cast<double>(refinement_count_ + 1) / static_cast<double>(frontier_count_ + 1) <=
-             settings_.refinement_ratio;
-    // Jaillet et al. 2010: refinement nodes at most a fraction rho of the tree.
-    return static_cast<double>(refinement_count_ + 1) / static_cast<double>(nodes + 1) <=
-           settings_.refinement_ratio;
+    }
+    return frontier || static_cast<double>(refinement_count_ + 1) / static_cast<double>(nodes + 1) <=
+                           settings_.refinement_ratio;
   }
 
-  /// @brief Counts an added node as frontier or refinement.
-  void record_node(double sample_distance) noexcept {
+  /// @brief Counts an added node: its cost for the devaurs range, and for the jaillet control
+  /// whether it is a frontier or a refinement node.
+  void record_node(double sample_distance, double cost) noexcept {
+    record_node_cost(cost);
+    if (settings_.transition != TransitionTest::jaillet) return;
     if (sample_distance > frontier_threshold_)
       ++frontier_count_;
     else
@@ -93,27 +130,30 @@ class TransitionControl {
   bool accept_devaurs(double ci, double cj, double d) {
     const double work = std::max(0.0, cj - ci) + settings_.path_length_weight * d;
     if (work < 1e-4) return true;
-    if (std::exp(-work / temperature_) > 0.5) {
-      const double range = worst_cost_ - best_cost_;
+    // exp(−w/T) > 0.5 ⇔ w < T·ln 2: no exponential for the test itself.
+    if (work < temperature_ * ln2) {
+      const double range = cost_range();
       if (std::abs(range) > 1e-4)
         temperature_ = std::max(temperature_ / std::exp(work / (0.1 * range)), min_temperature);
       return true;
     }
-    temperature_ = std::min(temperature_ * std::exp(settings_.temp_change_factor), max_temperature);
+    temperature_ = std::min(temperature_ * temp_change_multiplier_, max_temperature);
     return false;
   }
 
   // T stays in a range where K·T and Δc/(K·T) remain finite numbers.
   static constexpr double min_temperature = 1e-300;
   static constexpr double max_temperature = 1e300;
+  static constexpr double ln2 = 0.69314718055994530942;
 
   TrrtSettings settings_;
   double temperature_;
   double frontier_threshold_;
+  double temp_change_multiplier_;  // exp(temp_change_factor), as OMPL stores it
   std::size_t failures_ = 0;
   std::size_t cost_count_ = 0;
   double cost_sum_ = 0.0;
-  double best_cost_ = std::numeric_limits<double>::infinity();
+  double root_cost_ = std::numeric_limits<double>::quiet_NaN();  // NaN until the root is recorded
   double worst_cost_ = -std::numeric_limits<double>::infinity();
   std::size_t frontier_count_ = 0;
   std::size_t refinement_count_ = 0;
@@ -126,9 +166,14 @@ struct SearchTree {
   using Point = Eigen::Matrix<double, Dim, 1>;
   static constexpr std::size_t no_parent = static_cast<std::size_t>(-1);
 
-  explicit SearchTree(const TrrtSettings& s) : control(s) {}
+  SearchTree(const TrrtSettings& s, double box_extent) : control(s, box_extent) {}
 
-  std::size_t add(const Point& p, double cost, std::size_t parent) {
+  /// @brief Adds a node (the root with parent no_parent) and records its cost in the control.
+  std::size_t add(const Point& p, double cost, std::size_t parent, double sample_distance = 0.0) {
+    if (parent == no_parent)
+      control.record_node_cost(cost);
+    else
+      control.record_node(sample_distance, cost);
     nn.insert(p);
     parents.push_back(parent);
     costs.push_back(cost);
