@@ -85,8 +85,7 @@ class KdTree {
       n = p[node.dim] < node.split ? node.left : node.right;
     }
     Leaf& leaf = leaves_[nodes_[n].leaf];
-    leaf.points[leaf.size] = p;
-    leaf.ids[leaf.size] = id;
+    leaf.set(leaf.size, p, id);
     if (++leaf.size == leaf_capacity) rebuild(n);  // splits the full bucket in two
     if (static_cast<double>(path_.size()) > max_depth()) rebalance();
   }
@@ -109,13 +108,20 @@ class KdTree {
       if (n != none && bound <= best_d2) {  // ties included: a smaller index may lie that far
         const Node& node = nodes_[n];
         if (node.leaf != none) {
+          // Every slot (empty ones sit at infinity) in a branch-free pass, then the ties.
           const Leaf& leaf = leaves_[node.leaf];
-          for (std::size_t k = 0; k < leaf.size; ++k) {
-            const double d2 = (leaf.points[k] - q).squaredNorm();
-            if (d2 < best_d2 || (d2 == best_d2 && leaf.ids[k] < best_index)) {
-              best_d2 = d2;
-              best_index = leaf.ids[k];
+          std::array<double, leaf_capacity> d2{};
+          for (int i = 0; i < Dim; ++i)
+            for (std::size_t k = 0; k < leaf_capacity; ++k) {
+              const double delta = leaf.coords[static_cast<std::size_t>(i)][k] - q[i];
+              d2[k] += delta * delta;
             }
+          const double nearest_d2 = smallest(d2);
+          if (nearest_d2 <= best_d2) {
+            if (nearest_d2 < best_d2) best_index = std::numeric_limits<std::size_t>::max();
+            best_d2 = nearest_d2;
+            for (std::size_t k = 0; k < leaf.size; ++k)
+              if (d2[k] == nearest_d2) best_index = std::min(best_index, leaf.ids[k]);
           }
         } else {
           // Nearer box first; the other waits.
@@ -163,15 +169,40 @@ class KdTree {
     int dim = 0;                         // inner node: p[dim] < split goes left
     double split = 0.0;
   };
+  // A bucket, coordinates by dimension so that the distance pass vectorizes; the slots past
+  // `size` hold +infinity.
   struct Leaf {
-    std::array<Point, leaf_capacity> points;
+    std::array<std::array<double, leaf_capacity>, static_cast<std::size_t>(Dim)> coords;
     std::array<std::size_t, leaf_capacity> ids;
     std::size_t size = 0;
+    Leaf() {
+      for (auto& c : coords) c.fill(std::numeric_limits<double>::infinity());
+    }
+    Point point(std::size_t k) const {
+      Point p;
+      for (int i = 0; i < Dim; ++i) p[i] = coords[static_cast<std::size_t>(i)][k];
+      return p;
+    }
+    void set(std::size_t k, const Point& p, std::size_t id) {
+      for (int i = 0; i < Dim; ++i) coords[static_cast<std::size_t>(i)][k] = p[i];
+      ids[k] = id;
+    }
+    void reset() {
+      for (auto& c : coords) c.fill(std::numeric_limits<double>::infinity());
+      size = 0;
+    }
   };
   struct Entry {
     Point point;
     std::size_t id;
   };
+
+  // The smallest entry by halving (elementwise minima vectorize; a running minimum does not).
+  static double smallest(std::array<double, leaf_capacity> v) {
+    for (std::size_t half = leaf_capacity / 2; half > 0; half /= 2)
+      for (std::size_t k = 0; k < half; ++k) v[k] = std::min(v[k], v[k + half]);
+    return v[0];
+  }
 
   std::size_t height(std::uint32_t n) const {
     const Node& node = nodes_[n];
@@ -211,7 +242,7 @@ class KdTree {
     Node& node = nodes_[n];
     if (node.leaf != none) {
       const Leaf& leaf = leaves_[node.leaf];
-      for (std::size_t k = 0; k < leaf.size; ++k) scratch_.push_back(Entry{leaf.points[k], leaf.ids[k]});
+      for (std::size_t k = 0; k < leaf.size; ++k) scratch_.push_back(Entry{leaf.point(k), leaf.ids[k]});
       free_leaves_.push_back(node.leaf);
     } else {
       const std::uint32_t left = node.left, right = node.right;
@@ -249,11 +280,9 @@ class KdTree {
     if (hi - lo <= leaf_capacity / 2) {
       node.leaf = allocate(leaves_, free_leaves_);
       Leaf& leaf = leaves_[node.leaf];
+      leaf.reset();  // a recycled bucket
       leaf.size = hi - lo;
-      for (std::size_t k = lo; k < hi; ++k) {
-        leaf.points[k - lo] = scratch_[k].point;
-        leaf.ids[k - lo] = scratch_[k].id;
-      }
+      for (std::size_t k = lo; k < hi; ++k) leaf.set(k - lo, scratch_[k].point, scratch_[k].id);
     } else {
       // Split on the dimension of largest spread, at the median.
       (upper - lower).maxCoeff(&node.dim);
