@@ -317,19 +317,20 @@ void growth_table(std::size_t max_iterations, const Common& c) {
   if (max_iterations < 1000) return;
   const Scene scene = room(5);
   std::printf("\n### Growth: room with 5 people, unreachable goal, iteration budget\n\n");
-  std::printf("| iterations | ours T-RRT nodes | ours T-RRT time [ms] | ours RRT nodes | ours RRT time [ms]"
+  std::printf("| iterations | ours T-RRT (Devaurs) nodes | time [ms] | ours T-RRT (Jaillet) nodes | time [ms]"
+              " | ours RRT nodes | time [ms]"
 #ifdef PROXEMICS_HAVE_OMPL
-              " | OMPL TRRT nodes | OMPL TRRT time [ms]"
+              " | OMPL TRRT nodes | time [ms]"
 #endif
-              " |\n|---|---|---|---|---"
+              " |\n|---|---|---|---|---|---|---"
 #ifdef PROXEMICS_HAVE_OMPL
               "|---|---"
 #endif
               "|\n");
   for (std::size_t n = 1000; n <= max_iterations; n *= 10) {
     std::printf("| %zu", n);
-    for (const auto test :
-         {proxemics::planning::TransitionTest::jaillet, proxemics::planning::TransitionTest::none}) {
+    for (const auto test : {proxemics::planning::TransitionTest::devaurs, proxemics::planning::TransitionTest::jaillet,
+                            proxemics::planning::TransitionTest::none}) {
       auto s = our_settings(c, 1);
       s.transition = test;
       s.goal_tolerance = 1e-9;
@@ -372,21 +373,23 @@ int main(int argc, char** argv) try {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);  // silences the reseeding message (see run_ompl)
 #endif
 
+  using proxemics::planning::TransitionTest;
   std::vector<std::pair<std::string, Planner>> planners = {
-      {"ours T-RRT",
+      {"ours T-RRT (default: Devaurs test)",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
-         return run_ours<proxemics::planning::Trrt>(s, k, seed,
-                                                    proxemics::planning::TransitionTest::jaillet);
+         return run_ours<proxemics::planning::Trrt>(s, k, seed, TransitionTest::devaurs);
        }},
-      {"ours T-RRT (Devaurs test)",
+      {"ours T-RRT (Jaillet test)",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
-         return run_ours<proxemics::planning::Trrt>(s, k, seed,
-                                                    proxemics::planning::TransitionTest::devaurs);
+         return run_ours<proxemics::planning::Trrt>(s, k, seed, TransitionTest::jaillet);
        }},
-      {"ours BiT-RRT",
+      {"ours BiT-RRT (Devaurs test)",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
-         return run_ours<proxemics::planning::BiTrrt>(s, k, seed,
-                                                      proxemics::planning::TransitionTest::jaillet);
+         return run_ours<proxemics::planning::BiTrrt>(s, k, seed, TransitionTest::devaurs);
+       }},
+      {"ours BiT-RRT (Jaillet test)",
+       [](const Scene& s, const Common& k, std::uint32_t seed) {
+         return run_ours<proxemics::planning::BiTrrt>(s, k, seed, TransitionTest::jaillet);
        }},
   };
   std::size_t reference = 0;

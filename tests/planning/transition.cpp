@@ -76,6 +76,7 @@ TEST_CASE("minimum-expansion control: OMPL's attempt counts (devaurs), node coun
   }
   SECTION("jaillet: refinement nodes at most rho of the tree, counted when added") {
     TrrtSettings s;
+    s.transition = TransitionTest::jaillet;
     s.step = 0.5;  // the threshold
     s.refinement_ratio = 0.5;
     TransitionControl control(s, 10.0);

@@ -275,9 +275,51 @@ TEST_CASE("T-RRT works in three dimensions") {
   const Box<3> box{P3(-5, -5, -5), P3(5, 5, 5)};
   TrrtSettings s;
   s.seed = 3;
+  // Across the bowl: down to 0 and back up 48 cost units. The jaillet test's temperature adapts
+  // to that climb; the devaurs test cools after every accepted climb and, like OMPL's TRRT, can
+  // need 1e5–1e6 iterations here, so it goes only down into the bowl.
+  s.transition = TransitionTest::jaillet;
   const auto r = Trrt(bowl, box, s).solve(P3(-4, -4, -4), P3(4, 4, 4));
   REQUIRE(r.solved());
   CHECK(r.path.front() == P3(-4, -4, -4));
   CHECK(r.path.back() == P3(4, 4, 4));
   CHECK(r.stats.nodes > 10);
+  s.transition = TransitionTest::devaurs;
+  const auto d = Trrt(bowl, box, s).solve(P3(-4, -4, -4), P3(0.5, 0.5, 0.5));
+  REQUIRE(d.solved());
+  CHECK(d.path.back() == P3(0.5, 0.5, 0.5));
+}
+
+TEST_CASE("the default (devaurs) test solves on a nearly flat field, where jaillet's refuses most climbs") {
+  // Four bumps of height 1e-8 in a 7.5 m room: numerically flat. The jaillet test divides each
+  // climb by the mean cost K, so these climbs look as steep as real ones; the devaurs test lets
+  // motion costs below 1e-4 through.
+  struct NearlyFlat {
+    std::vector<Point> centres;
+    double cost(const Point& p) const {
+      double c = 0.0;
+      for (const Point& q : centres) c += 1e-8 * std::exp(-(p - q).squaredNorm() / 0.5);
+      return c;
+    }
+  };
+  const Box<2> room{Point(0, 0), Point(7.5, 7.5)};
+  CHECK(TrrtSettings{}.transition == TransitionTest::devaurs);
+  int solved_default = 0, solved_jaillet = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.5, 7.0);
+    NearlyFlat field;
+    for (int k = 0; k < 4; ++k) field.centres.emplace_back(u(rng), u(rng));
+    const Point start(u(rng), u(rng)), goal(u(rng), u(rng));
+    TrrtSettings s;  // the experiment's leg settings
+    s.step = 0.15;
+    s.goal_tolerance = 0.1;
+    s.max_iterations = 4000;
+    s.seed = seed;
+    solved_default += Trrt(field, room, s).solve(start, goal).solved() ? 1 : 0;
+    s.transition = TransitionTest::jaillet;
+    solved_jaillet += Trrt(field, room, s).solve(start, goal).solved() ? 1 : 0;
+  }
+  CHECK(solved_default == 20);
+  CHECK(solved_jaillet < solved_default);
 }

@@ -19,9 +19,11 @@ enum class TransitionTest {
   /// Jaillet et al. 2008/2010: accept c_j > c_i with probability exp(−(c_j − c_i)/(K·T));
   /// T /= α after an accepted uphill move, T *= α after nFail_max consecutive rejections.
   jaillet,
-  /// Devaurs et al. 2013 as in OMPL 1.5's TRRT: deterministic test on the mechanical-work motion
-  /// cost w = max(0, c_j − c_i) + ε·d: accept if w < 1e-4 or exp(−w/T) > 0.5 (then
-  /// T /= exp(w / (0.1·(c_worst − c_best)))), otherwise T *= exp(temp_change_factor).
+  /// (The default.) Devaurs et al. 2013 as in OMPL 1.5's TRRT: deterministic test on the
+  /// mechanical-work motion cost w = max(0, c_j − c_i) + ε·d: accept if w < 1e-4 or
+  /// exp(−w/T) > 0.5 (then
+  /// T /= exp(w / (0.1·(c_worst − c_root))), the range over the tree's nodes), otherwise
+  /// T *= exp(temp_change_factor).
   devaurs,
   /// No transition test and no minimum-expansion control: plain RRT (the baseline).
   none,
@@ -64,8 +66,13 @@ struct TrrtSettings {
   double max_time = std::numeric_limits<double>::infinity();
   /// Seed of the random number generator used by solve(start, goal).
   std::uint64_t seed = 0;
-  /// The transition test (see TransitionTest).
-  TransitionTest transition = TransitionTest::jaillet;
+  /// The transition test (see TransitionTest). Default devaurs: its absolute threshold (motion
+  /// cost < 1e-4 passes) lets negligible climbs through on nearly flat fields, where the jaillet
+  /// test — which divides climbs by the mean cost K — cannot tell noise from a real climb and
+  /// refuses most of them; it also refuses fewer moves, so it needs fewer iterations, and it is
+  /// OMPL's TRRT, so results compare directly. The jaillet test finds cheaper paths where the
+  /// field has a zero-cost way round (docs/benchmarks.md), at several times the iterations.
+  TransitionTest transition = TransitionTest::devaurs;
 
   // ---- Jaillet et al. (TransitionTest::jaillet)
   /// Initial temperature T₀ (dimensionless: cost differences are divided by K). > 0.
