@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -50,13 +49,13 @@ class LinearNearest {
 /// partial rebuilds (the scapegoat rule of Galperin & Rivest applied to k-d trees).
 ///
 /// A point goes down to its leaf bucket; a full bucket splits at its median along its widest
-/// dimension. An RRT adds points in a spatially coherent order (the frontier keeps growing in
-/// the same cells), which would make such a tree deep; so when an insertion lands deeper than
-/// 2·log₂(n / leaf_capacity) + 4, the highest subtree on its path whose larger child holds more
-/// than 3/4 of its points is rebuilt balanced. Queries are one descent with backtracking,
+/// dimension. An RRT adds points in a spatially coherent order (the frontier keeps growing in the
+/// same cells), which would make such a tree deep; so when an insertion lands deeper than
+/// 2·⌈log₂(n / leaf_capacity + 1)⌉ + 4, the highest subtree on its path whose larger child holds
+/// more than 3/4 of its points is rebuilt balanced. Queries are one descent with backtracking,
 /// pruned by each node's exact bounding box, so a sample far from a small tree costs a few box
-/// tests; they allocate nothing. The boxes alone decide pruning, so results equal the linear
-/// scan exactly whatever the shape (ties go to the smallest index). Const queries are safe for
+/// tests; they allocate nothing. The boxes alone decide pruning, so results equal the linear scan
+/// exactly whatever the shape (ties go to the smallest index). Const queries are safe for
 /// concurrent readers.
 /// @tparam Dim the dimension of the points.
 template <int Dim>
@@ -87,7 +86,7 @@ class KdTree {
     Leaf& leaf = leaves_[nodes_[n].leaf];
     leaf.set(leaf.size, p, id);
     if (++leaf.size == leaf_capacity) rebuild(n);  // splits the full bucket in two
-    if (static_cast<double>(path_.size()) > max_depth()) rebalance();
+    if (path_.size() > max_depth()) rebalance();
   }
 
   /// @brief Index of the point nearest to `q` (Euclidean). @pre size() > 0.
@@ -153,10 +152,17 @@ class KdTree {
     free_leaves_.clear();
     root_ = none;
   }
-  void reserve(std::size_t n) { points_.reserve(n); }
+  /// @brief Reserves room for `n` points (and their nodes), so that growing to that size
+  /// allocates nothing.
+  void reserve(std::size_t n) {
+    points_.reserve(n);
+    nodes_.reserve(2 * (n / (leaf_capacity / 2)) + 1);
+    leaves_.reserve(n / (leaf_capacity / 2) + 1);
+  }
 
   /// Points a leaf bucket holds; a full bucket splits. Rebuilt subtrees fill leaves to half.
-  static constexpr std::size_t leaf_capacity = 16;
+  /// Leaves are scanned in one vectorized pass, so fairly large ones pay off.
+  static constexpr std::size_t leaf_capacity = 32;
 
  private:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -213,8 +219,11 @@ class KdTree {
     return (node.lower - q).cwiseMax(q - node.upper).cwiseMax(0.0).squaredNorm();
   }
 
-  double max_depth() const {
-    return 2.0 * std::log2(static_cast<double>(points_.size()) / static_cast<double>(leaf_capacity) + 1.0) + 4.0;
+  // 2·⌈log₂(n / leaf_capacity + 1)⌉ + 4, in integers (every insertion asks).
+  std::size_t max_depth() const {
+    std::size_t bits = 0;
+    for (std::size_t m = points_.size() / leaf_capacity; m > 0; m >>= 1) ++bits;
+    return 2 * bits + 4;
   }
 
   // The insertion went too deep: rebuild the highest unbalanced subtree on its path.

@@ -166,7 +166,13 @@ struct SearchTree {
   using Point = Eigen::Matrix<double, Dim, 1>;
   static constexpr std::size_t no_parent = static_cast<std::size_t>(-1);
 
-  SearchTree(const TrrtSettings& s, double box_extent) : control(s, box_extent) {}
+  SearchTree(const TrrtSettings& s, double box_extent) : control(s, box_extent) {
+    // Room for the trees most queries build, so that they grow without reallocating.
+    const std::size_t n = std::min<std::size_t>(s.max_iterations + 1, 1024);
+    nn.reserve(n);
+    parents.reserve(n);
+    costs.reserve(n);
+  }
 
   /// @brief Adds a node (the root with parent no_parent) and records its cost in the control.
   std::size_t add(const Point& p, double cost, std::size_t parent, double sample_distance = 0.0) {
