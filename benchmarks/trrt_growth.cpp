@@ -40,7 +40,10 @@ void BM_TrrtGrowth(benchmark::State& state) {
   s.goal_tolerance = 0.0;  // never reached: the tree grows for the whole budget
   s.goal_bias = 0.0;
   s.max_iterations = static_cast<std::size_t>(state.range(0));
-  s.transition = state.range(1) == 0 ? TransitionTest::jaillet : TransitionTest::none;
+  const TransitionTest tests[] = {TransitionTest::devaurs, TransitionTest::jaillet, TransitionTest::none};
+  const char* labels[] = {"T-RRT (Devaurs, default)", "T-RRT (Jaillet)", "RRT"};
+  const auto variant = static_cast<std::size_t>(state.range(1));
+  s.transition = tests[variant];
   const Trrt planner(Bumps{}, Box<2>{Point(0, 0), Point(100, 100)}, s);
   std::size_t nodes = 0;
   for (auto _ : state) {
@@ -49,10 +52,10 @@ void BM_TrrtGrowth(benchmark::State& state) {
     benchmark::DoNotOptimize(nodes);
   }
   state.counters["nodes"] = static_cast<double>(nodes);
-  state.SetLabel(state.range(1) == 0 ? "T-RRT" : "RRT");
+  state.SetLabel(labels[variant]);
 }
 BENCHMARK(BM_TrrtGrowth)
-    ->ArgsProduct({{1000, 10000, 100000}, {0, 1}})
+    ->ArgsProduct({{1000, 10000, 100000}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond);
 
 // RRT-like points: each new point one step from a random earlier one.
