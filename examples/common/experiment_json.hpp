@@ -126,7 +126,7 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
   if (j.contains("feedback")) {
     const auto& f = d::object(j.at("feedback"), "experiment.feedback",
                               {"private_exponent", "interaction_exponent", "spacing", "k1", "k2", "c_per_person",
-                               "boundary_tolerance", "literal_distance_limit", "literal_spacing"});
+                               "boundary_tolerance", "literal_distance_limit", "literal_spacing", "band_quadrature"});
     const std::string k = "experiment.feedback";
     d::number(f, k, "private_exponent", p.feedback.private_exponent);
     d::number(f, k, "interaction_exponent", p.feedback.interaction_exponent);
@@ -137,11 +137,18 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(f, k, "boundary_tolerance", p.feedback.boundary_tolerance);
     d::number(f, k, "literal_distance_limit", p.feedback.literal_distance_limit);
     d::number(f, k, "literal_spacing", p.feedback.literal_spacing);
+    if (f.contains("band_quadrature")) {
+      const auto& q = f.at("band_quadrature");
+      using Q = proxemics::experiment::BandQuadrature;
+      if (q == "integral") p.feedback.band_quadrature = Q::integral;
+      else if (q == "points") p.feedback.band_quadrature = Q::points;
+      else throw d::error(k + ".band_quadrature", "must be \"integral\" or \"points\"");
+    }
   }
   if (j.contains("learning")) {
     const auto& l = d::object(j.at("learning"), "experiment.learning",
                               {"iterations", "alpha", "beta", "epsilon_start", "epsilon_decay", "epsilon_min",
-                               "order_constraint", "rho0"});
+                               "order_constraint", "strict_order", "ties", "rho0"});
     const std::string k = "experiment.learning";
     d::count(l, k, "iterations", p.learning.iterations);
     d::number(l, k, "alpha", p.learning.alpha);
@@ -150,6 +157,13 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(l, k, "epsilon_decay", p.learning.epsilon_decay);
     d::number(l, k, "epsilon_min", p.learning.epsilon_min);
     d::boolean(l, k, "order_constraint", p.learning.order_constraint);
+    d::boolean(l, k, "strict_order", p.learning.strict_order);
+    if (l.contains("ties")) {
+      const auto& t = l.at("ties");
+      if (t == "stay") p.learning.ties_stay = true;
+      else if (t == "random") p.learning.ties_stay = false;
+      else throw d::error(k + ".ties", "must be \"stay\" or \"random\"");
+    }
     if (l.contains("rho0")) {
       const auto& r = l.at("rho0");
       if (r.is_string() && r.get<std::string>() == "initial_reward") {
@@ -216,59 +230,31 @@ inline nlohmann::json read_json_file(const std::string& path) {
 
 }  // namespace proxemics_examples
 
-// ---- The field_eval part of the file (field, robot, people), read as strictly as the experiment part.
+// ---- The field_eval part of the file (field, robot, people): scenario_json.hpp's reader, with
+// "experiment" allowed and "map" not (the experiment measures its own room; an ignored key would
+// be a silent wrong answer).
+#include "scenario_json.hpp"
+
 #include <proxemics/experiment/scenario.hpp>
 
 namespace proxemics_examples {
 
+/// Reads a scenario file of the experiment. @throws std::invalid_argument (experiment keys, a
+/// missing file, bad JSON) or proxemics::examples::ScenarioError (field, robot, people), each
+/// naming the key.
 inline proxemics::experiment::Scenario load_experiment_scenario(const std::string& path) {
   namespace d = experiment_json_detail;
-  using proxemics::experiment::Point;
   const nlohmann::json j = read_json_file(path);
-  d::object(j, "(top level)", {"field", "robot", "people", "experiment"});
+  proxemics::examples::ScenarioSchema schema;
+  schema.top_level.insert("experiment");
+  schema.top_level.erase("map");
+  const proxemics::examples::Scenario base = proxemics::examples::parse_scenario(j, "scenario '" + path + "'", schema);
   proxemics::experiment::Scenario s;
-  for (const char* k : {"field", "robot", "people"})
-    if (!j.contains(k)) throw d::error(k, "is missing");
-  const auto& f = d::object(j.at("field"), "field", {"amplitude", "sigma_f0", "gamma_f", "frontal_law"});
-  d::number(f, "field", "amplitude", s.field.amplitude);
-  d::number(f, "field", "sigma_f0", s.field.sigma_f0);
-  d::number(f, "field", "gamma_f", s.field.gamma_f);
-  if (f.contains("frontal_law")) {
-    const auto& l = f.at("frontal_law");
-    if (l == "paper") s.frontal_law = proxemics::experiment::FrontalLaw::paper;
-    else if (l == "growing") s.frontal_law = proxemics::experiment::FrontalLaw::growing;
-    else throw d::error("field.frontal_law", "must be \"paper\" or \"growing\"");
-  }
-  const auto point = [&](const nlohmann::json& v, const std::string& key) {
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      throw d::error(key, "must be an array of two numbers [x, y]");
-    return Point(v[0].get<double>(), v[1].get<double>());
-  };
-  const auto& r = d::object(j.at("robot"), "robot", {"position"});
-  if (!r.contains("position")) throw d::error("robot.position", "is missing");
-  s.robot_start = point(r.at("position"), "robot.position");
-  if (!j.at("people").is_array()) throw d::error("people", "must be an array");
-  for (std::size_t i = 0; i < j.at("people").size(); ++i) {
-    const std::string k = "people[" + std::to_string(i) + "]";
-    const auto& p = d::object(j.at("people")[i], k, {"position", "velocity", "facing", "gender", "relationship", "sigma_si", "id"});
-    proxemics::social::Person<double> q;
-    for (const char* m : {"position", "facing", "gender", "relationship"})
-      if (!p.contains(m)) throw d::error(k + "." + m, "is missing");
-    q.position = point(p.at("position"), k + ".position");
-    if (p.contains("velocity")) q.velocity = point(p.at("velocity"), k + ".velocity");
-    d::number(p, k, "facing", q.facing);
-    d::number(p, k, "relationship", q.relationship);
-    const auto& g = p.at("gender");
-    if (g == "M") q.gender = proxemics::social::Gender::male;
-    else if (g == "Fe") q.gender = proxemics::social::Gender::female;
-    else throw d::error(k + ".gender", "must be \"M\" or \"Fe\"");
-    if (p.contains("sigma_si")) {
-      double v = 0;
-      d::number(p, k, "sigma_si", v);
-      q.sigma_si = v;
-    }
-    s.people.push_back(q);
-  }
+  s.field = base.field;
+  s.frontal_law = base.frontal_law == "growing" ? proxemics::experiment::FrontalLaw::growing
+                                                : proxemics::experiment::FrontalLaw::paper;
+  s.robot_start = base.robot;
+  s.people = base.people;
   if (j.contains("experiment")) {
     ExperimentSection e = parse_experiment_section(j.at("experiment"));
     s.name = e.name;

@@ -5,7 +5,7 @@
 //   {"field":  {"amplitude": 1, "sigma_f0": 0.5, "gamma_f": 1, "frontal_law": "paper"|"growing",
 //               "combination": "sum"|"max" (optional, default "sum")},
 //    "robot":  {"position": [x, y]},
-//    "people": [{"id": "name" (optional), "position": [x, y], "velocity": [vx, vy],
+//    "people": [{"id": "name" (optional), "position": [x, y], "velocity": [vx, vy] (optional, 0),
 //                "facing": radians, "gender": "M"|"Fe", "relationship": r in [0, 1],
 //                "sigma_si": metres (optional; overrides the fuzzy model)}],
 //    "map":    {"origin": [x, y], "size": [width, height]} (optional, metres)}
@@ -166,7 +166,8 @@ inline Scenario parse_scenario(const nlohmann::json& doc, const std::string& sou
     social::Person<double> person;
     if (p.contains("id")) person.id = string(source, p, path, "id");
     person.position = vector2(source, p, path, "position");
-    person.velocity = vector2(source, p, path, "velocity");
+    // A person standing still needs no velocity (Eq. 3 then gives sigma_front = sigma_f0).
+    person.velocity = p.contains("velocity") ? vector2(source, p, path, "velocity") : Eigen::Vector2d::Zero();
     person.facing = number(source, p, path, "facing");
     const std::string gender = string(source, p, path, "gender");
     if (gender == "M")

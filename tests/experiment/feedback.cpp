@@ -44,6 +44,7 @@ TEST_CASE("band reading: one point adds to ID in the band, to UD inside the priv
 TEST_CASE("band reading on a straight approach, resampled at the spacing", "[experiment][feedback]") {
   FeedbackParameters p;
   p.spacing = 0.5;
+  p.band_quadrature = BandQuadrature::points;
   // Points x = 3.5, 3, 2.5, 2, 1.5: f = e^-3.5 (out), e^-3 (out, on B_i), e^-2.5 (band),
   // e^-2 (band: on B_p counts outside), e^-1.5 (private).
   const Degrees d = band_degrees(exp_x, Point(3.5, 0.0), Point(1.5, 0.0), p);
@@ -57,6 +58,55 @@ TEST_CASE("band reading on a straight approach, resampled at the spacing", "[exp
   SECTION("a zero-length approach is one point") {
     const Degrees one = band_degrees(exp_x, Point(1.0, 0.0), Point(1.0, 0.0), p);
     CHECK_THAT(one.unacceptable_degree, WithinRel(std::exp(-1.0), 1e-12));
+  }
+}
+
+TEST_CASE("band reading as an integral: (1/spacing) times the integral of Eq. 12/13 over the approach",
+          "[experiment][feedback]") {
+  FeedbackParameters p;
+  p.spacing = 0.5;
+  // f = exp(-x) from x = 3.5 to 1.5: band for x in (2, 3), private area for x < 2.
+  const Degrees d = band_degrees(exp_x, Point(3.5, 0.0), Point(1.5, 0.0), p);
+  const double id = (1.0 - (std::exp(-2.0) - std::exp(-3.0))) / 0.5;  // ∫_2^3 (1 - e^-x) dx / h
+  const double ud = (std::exp(-1.5) - std::exp(-2.0)) / 0.5;           // ∫_1.5^2 e^-x dx / h
+  CHECK_THAT(d.interaction_degree, WithinRel(id, 1e-8));
+  CHECK_THAT(d.unacceptable_degree, WithinRel(ud, 1e-8));
+  SECTION("the direction of travel does not matter") {
+    const Degrees r = band_degrees(exp_x, Point(1.5, 0.0), Point(3.5, 0.0), p);
+    CHECK_THAT(r.interaction_degree, WithinRel(id, 1e-8));
+    CHECK_THAT(r.unacceptable_degree, WithinRel(ud, 1e-8));
+  }
+  SECTION("a goal exactly on B_p adds no UD; a zero-length approach adds nothing") {
+    const Degrees on = band_degrees(exp_x, Point(3.5, 0.0), Point(2.0, 0.0), p);
+    CHECK(on.unacceptable_degree == 0.0);
+    CHECK_THAT(on.interaction_degree, WithinRel(id, 1e-8));
+    const Degrees none = band_degrees(exp_x, Point(1.0, 0.0), Point(1.0, 0.0), p);
+    CHECK(none.interaction_degree == 0.0);
+    CHECK(none.unacceptable_degree == 0.0);
+  }
+  SECTION("fine point sampling tends to the integral") {
+    FeedbackParameters fine = p;
+    fine.band_quadrature = BandQuadrature::points;
+    fine.spacing = 1e-4;
+    const Degrees pts = band_degrees(exp_x, Point(3.5, 0.0), Point(1.5, 0.0), fine);
+    // points count one unit per 1e-4 m, the integral one per 0.5 m
+    CHECK_THAT(pts.interaction_degree * 1e-4 / 0.5, WithinRel(id, 1e-3));
+    CHECK_THAT(pts.unacceptable_degree * 1e-4 / 0.5, WithinRel(ud, 1e-3));
+  }
+  SECTION("along the approach, ID only grows until the goal reaches B_p, then UD only grows") {
+    p.spacing = 0.005;
+    Degrees last = band_degrees(exp_x, Point(3.5, 0.0), Point(3.5, 0.0), p);
+    for (double goal = 3.5 - 0.0013; goal > 1.0; goal -= 0.0013) {
+      const Degrees now = band_degrees(exp_x, Point(3.5, 0.0), Point(goal, 0.0), p);
+      if (goal >= 2.0) {
+        CHECK(now.interaction_degree >= last.interaction_degree - 1e-9);
+        CHECK(now.unacceptable_degree == 0.0);
+      } else {
+        CHECK_THAT(now.interaction_degree, WithinRel((1.0 - (std::exp(-2.0) - std::exp(-3.0))) / 0.005, 1e-9));
+        CHECK(now.unacceptable_degree > last.unacceptable_degree);
+      }
+      last = now;
+    }
   }
 }
 
@@ -82,6 +132,7 @@ TEST_CASE("the simulated people judge a tour: their own approach (band) and all 
           "[experiment][feedback]") {
   FeedbackParameters p;
   p.spacing = 0.5;
+  p.band_quadrature = BandQuadrature::points;
   p.literal_spacing = 0.5;
   p.literal_distance_limit = 0.75;
   using Field = std::function<double(const Point&)>;

@@ -2,6 +2,7 @@
 // structural guarantee that a learner is told nothing but rewards.
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/learners.hpp>
+#include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/run.hpp>
 
 #include <catch2/catch.hpp>
@@ -71,8 +72,48 @@ TEST_CASE("the factored learner finds the peak of a reward from rewards alone", 
   double late = 0.0;
   for (std::size_t t = 3000; t < 4000; ++t) late += rec.iterations[t].reward / 1000.0;
   CHECK(late > rec.initial.feedback.band_reward + 3.0);
-  CHECK(rec.distinct_states <= 286);  // only ordered states are ever visited
-  for (const auto& it : rec.iterations) CHECK((it.state[0] <= it.state[1] && it.state[1] <= it.state[2]));
+  CHECK(rec.distinct_states <= 165);  // only strictly ordered states (C(11, 3)) are ever visited
+  for (const auto& it : rec.iterations) CHECK((it.state[0] < it.state[1] && it.state[1] < it.state[2]));
+  SECTION("with strict_order off, equal means are allowed but the order still holds") {
+    p.strict_order = false;
+    FactoredMeansLearner loose(grid, p, 0.0);
+    std::mt19937_64 rng2(7);
+    const RunRecord r2 = run(loose, peaked, opts, 11, rng2);
+    CHECK(r2.distinct_states <= 286);
+    bool equal_seen = false;
+    for (const auto& it : r2.iterations) {
+      CHECK((it.state[0] <= it.state[1] && it.state[1] <= it.state[2]));
+      equal_seen = equal_seen || it.state[0] == it.state[1] || it.state[1] == it.state[2];
+    }
+    CHECK(equal_seen);
+  }
+}
+
+TEST_CASE("greedy ties: stay, or a random action", "[experiment][learning]") {
+  MeansGrid grid;
+  LearningParameters p;
+  p.epsilon_start = 0.0;  // greedy only, on an untrained table: every action ties
+  p.epsilon_min = 0.0;
+  const auto flat = [](const MeansIndex&) {
+    Outcome o;
+    o.feedback.band_reward = 1.0;
+    return o;
+  };
+  RunOptions opts;
+  opts.iterations = 200;
+  SECTION("ties stay: the learner does not move without evidence") {
+    std::mt19937_64 rng(5);
+    FactoredMeansLearner learner(grid, p, 0.0);
+    const RunRecord rec = run(learner, flat, opts, 11, rng);
+    CHECK(rec.distinct_states == 1);
+  }
+  SECTION("ties random: the untrained learner walks") {
+    p.ties_stay = false;
+    std::mt19937_64 rng(5);
+    FactoredMeansLearner learner(grid, p, 0.0);
+    const RunRecord rec = run(learner, flat, opts, 11, rng);
+    CHECK(rec.distinct_states > 5);
+  }
 }
 
 TEST_CASE("the fixed-parameter model is the same loop with learning off", "[experiment][learning]") {
@@ -118,4 +159,16 @@ TEST_CASE("bad learner parameters are rejected by name", "[experiment][learning]
   LiteralLearningParameters lp;
   lp.epsilon = 1.5;
   CHECK_THROWS_WITH(JointMeansLearner(grid, lp), Catch::Contains("epsilon"));
+}
+
+TEST_CASE("the initial means must respect the order constraint", "[experiment][learning]") {
+  Protocol proto;
+  proto.means.initial = {0.5, 0.5, 1.0};
+  CHECK_THROWS_WITH(proto.validate(), Catch::Contains("means.initial must be strictly increasing"));
+  proto.learning.strict_order = false;
+  CHECK_NOTHROW(proto.validate());
+  proto.means.initial = {0.6, 0.5, 1.0};
+  CHECK_THROWS_WITH(proto.validate(), Catch::Contains("means.initial must be non-decreasing"));
+  proto.learning.order_constraint = false;
+  CHECK_NOTHROW(proto.validate());
 }

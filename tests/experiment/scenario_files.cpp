@@ -48,6 +48,25 @@ TEST_CASE("the five paper scenarios load with the SPEC §8 geometry", "[experime
   }
 }
 
+TEST_CASE("the field, robot and people are read by field_eval's reader", "[experiment][scenario]") {
+  SECTION("a standing person needs no velocity") {
+    const auto s = load_text(people4_with("\"velocity\": [\n        0.0,\n        0.0\n      ],", ""));
+    CHECK(s.people[0].velocity.norm() == 0.0);
+  }
+  SECTION("a walking person's velocity is read") {
+    const auto s = load_text(people4_with("\"velocity\": [\n        0.0,", "\"velocity\": [\n        0.3,"));
+    CHECK(s.people[0].velocity.x() == 0.3);
+  }
+  SECTION("field_eval's optional map extent is not an experiment key (the experiment has its room)") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"experiment\": {", "\"map\": {\"origin\": [0, 0], \"size\": [1, 1]}, \"experiment\": {")),
+                      Contains("unknown key 'map'"));
+  }
+  SECTION("the field's combination is read") {
+    const auto s = load_text(people4_with("\"frontal_law\": \"paper\"", "\"frontal_law\": \"paper\", \"combination\": \"max\""));
+    CHECK(s.field.combination == proxemics::social::Combination::max);
+  }
+}
+
 TEST_CASE("malformed scenario files are errors naming the key", "[experiment][scenario]") {
   SECTION("a missing file, invalid JSON") {
     CHECK_THROWS_WITH(load_experiment_scenario(kScenarios + "no_such_file.json"), Contains("cannot open"));
@@ -75,8 +94,16 @@ TEST_CASE("malformed scenario files are errors naming the key", "[experiment][sc
                       Contains("experiment.learning.iterations"));
     CHECK_THROWS_WITH(load_text(people4_with("\"transition\": \"devaurs\"", "\"transition\": \"fast\"")),
                       Contains("experiment.planner.transition"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"ties\": \"stay\"", "\"ties\": \"first\"")),
+                      Contains("experiment.learning.ties"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"strict_order\": true", "\"strict_order\": 1")),
+                      Contains("experiment.learning.strict_order"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"band_quadrature\": \"integral\"", "\"band_quadrature\": \"simpson\"")),
+                      Contains("experiment.feedback.band_quadrature"));
   }
   SECTION("out-of-range values") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"initial\": [\n        0.0,\n        0.5", "\"initial\": [\n        0.5,\n        0.5")),
+                      Contains("must be strictly increasing (learning.strict_order)"));
     CHECK_THROWS_WITH(load_text(people4_with("\"cell\": 0.05", "\"cell\": -0.05")), Contains("experiment.room.cell"));
     CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": 1.5")), Contains("experiment.learning.alpha"));
     CHECK_THROWS_WITH(load_text(people4_with("\"initial\": [\n        0.0", "\"initial\": [\n        0.05")),

@@ -11,6 +11,7 @@ using proxemics::learning::GridPoint;
 using proxemics::learning::GridSpace;
 using proxemics::learning::JointMoves;
 using proxemics::learning::Move;
+using proxemics::learning::increasing;
 using proxemics::learning::non_decreasing;
 using proxemics::learning::SingleParameterMoves;
 
@@ -90,6 +91,16 @@ TEST_CASE("joint moves: a component that would leave the grid stays, the others 
       }
     }
   }
+}
+
+TEST_CASE("order predicates: non-decreasing and strictly increasing") {
+  CHECK(non_decreasing(GridPoint{2, 5, 5}));
+  CHECK_FALSE(increasing(GridPoint{2, 5, 5}));
+  CHECK(increasing(GridPoint{2, 5, 8}));
+  CHECK_FALSE(non_decreasing(GridPoint{3, 2, 8}));
+  CHECK_FALSE(increasing(GridPoint{3, 2, 8}));
+  CHECK(increasing(GridPoint{4}));
+  CHECK(increasing(GridPoint{}));
 }
 
 TEST_CASE("joint moves under a constraint: violating moves are no-ops") {

@@ -38,24 +38,34 @@ inline double reward(const Degrees& d, double k1, double k2, double c) {
   return k1 * d.interaction_degree / (k2 * d.unacceptable_degree + c);
 }
 
+/// Where a point lies for the band reading: outside B_i, in the quality band, inside B_p.
+enum class BandRegion { outside, band, inside };
+
+/// @brief The band region of a point whose ground-truth field value is `f`: inside the private
+/// area when f > e⁻²·(1 + tol) (a goal exactly on B_p is outside it), in the band when e⁻³ < f.
+inline BandRegion band_region(double f, const FeedbackParameters& p) {
+  if (f > p.private_level() * (1.0 + p.boundary_tolerance)) return BandRegion::inside;
+  if (f > p.interaction_level()) return BandRegion::band;
+  return BandRegion::outside;
+}
+
 /// @brief Band reading of Eq. 12/13 at one point of one person's ground-truth field value `f`:
-/// inside the private area (f > e⁻²·(1 + tol)) the point adds f to UD; in the quality band
-/// (e⁻³ < f, not inside) it adds 1 − f to ID; farther out it adds nothing.
+/// inside the private area the point adds f to UD; in the quality band it adds 1 − f to ID;
+/// farther out it adds nothing.
 inline Degrees band_point(double f, const FeedbackParameters& p) {
   Degrees d;
-  if (f > p.private_level() * (1.0 + p.boundary_tolerance)) {
-    d.unacceptable_degree = f;
-  } else if (f > p.interaction_level()) {
-    d.interaction_degree = 1.0 - f;
+  switch (band_region(f, p)) {
+    case BandRegion::inside: d.unacceptable_degree = f; break;
+    case BandRegion::band: d.interaction_degree = 1.0 - f; break;
+    case BandRegion::outside: break;
   }
   return d;
 }
 
-/// @brief Band reading (SPEC §8) on one straight approach from `from` to `to`, resampled every
-/// `p.spacing` metres (both ends included), against one person's ground-truth field.
-/// @tparam PersonField callable `double(const Point&)`: f_i^gt.
+namespace detail {
+/// Σ band_point over `from` → `to` cut into equal pieces of at most p.spacing, both ends included.
 template <class PersonField>
-Degrees band_degrees(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+Degrees band_points(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
   const double len = (to - from).norm();
   const auto steps = static_cast<std::size_t>(std::ceil(len / p.spacing));
   Degrees total;
@@ -64,6 +74,81 @@ Degrees band_degrees(const PersonField& f_gt, const Point& from, const Point& to
     total += band_point(static_cast<double>(f_gt(Point(from + (to - from) * t))), p);
   }
   return total;
+}
+
+/// ∫ band_point ds over [a, b] (arclength along from + u·s), one region throughout: 4-point
+/// Gauss–Legendre (a Gaussian field over at most one spacing is a low-degree polynomial to 1e-12).
+template <class PersonField>
+Degrees band_gauss(const PersonField& f_gt, const Point& from, const Point& u, double a, double b,
+                   const FeedbackParameters& p) {
+  static constexpr double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  static constexpr double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+  Degrees d;
+  for (int k = 0; k < 4; ++k) {
+    const Degrees q = band_point(static_cast<double>(f_gt(Point(from + u * (mid + half * x[k])))), p);
+    d.interaction_degree += w[k] * half * q.interaction_degree;
+    d.unacceptable_degree += w[k] * half * q.unacceptable_degree;
+  }
+  return d;
+}
+
+/// ∫ band_point ds over one cell [a, b]: split where the region changes (bisection to 1e-13 m,
+/// at most 4 changes per cell — a cell is one spacing, far below the width of the band), then
+/// Gauss–Legendre on each piece.
+template <class PersonField>
+Degrees band_cell(const PersonField& f_gt, const Point& from, const Point& u, double a, double b,
+                  const FeedbackParameters& p) {
+  const auto region = [&](double s) { return band_region(static_cast<double>(f_gt(Point(from + u * s))), p); };
+  Degrees d;
+  BandRegion ra = region(a);
+  const BandRegion rb = region(b);
+  for (int change = 0; change < 4 && ra != rb; ++change) {
+    double lo = a, hi = b;  // region(lo) = ra ≠ region(hi)
+    for (int it = 0; it < 64 && hi - lo > 1e-13; ++it) {
+      const double m = 0.5 * (lo + hi);
+      if (region(m) == ra) lo = m; else hi = m;
+    }
+    d += band_gauss(f_gt, from, u, a, lo, p);
+    a = hi;
+    ra = region(a);
+  }
+  d += band_gauss(f_gt, from, u, a, b, p);
+  return d;
+}
+
+/// (1 / p.spacing) ∫ band_point ds from `from` to `to`, over cells of at most p.spacing.
+template <class PersonField>
+Degrees band_integral(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+  const double len = (to - from).norm();
+  Degrees total;
+  if (len == 0.0) return total;
+  const Point u = (to - from) / len;
+  const auto cells = static_cast<std::size_t>(std::ceil(len / p.spacing));
+  for (std::size_t k = 0; k < cells; ++k) {
+    const double a = len * static_cast<double>(k) / static_cast<double>(cells);
+    const double b = len * static_cast<double>(k + 1) / static_cast<double>(cells);
+    total += band_cell(f_gt, from, u, a, b, p);
+  }
+  total.interaction_degree /= p.spacing;
+  total.unacceptable_degree /= p.spacing;
+  return total;
+}
+}  // namespace detail
+
+/// @brief Band reading (SPEC §8) on one straight approach from `from` to `to` against one
+/// person's ground-truth field, by `p.band_quadrature`:
+/// - `integral` (default): ID = (1/spacing) ∫ (1 − f) ds over the band, UD = (1/spacing) ∫ f ds
+///   inside the private area — what a sample every `spacing` metres tends to as the samples get
+///   finer. Continuous and monotone in the goal's position along the approach, so the reward does
+///   not jump between means states whose goals lie within one spacing of each other.
+/// - `points`: the sum over the approach resampled every `spacing` (both ends included). The
+///   samples move with the goal, so the reward jitters by about one sample.
+/// @tparam PersonField callable `double(const Point&)`: f_i^gt.
+template <class PersonField>
+Degrees band_degrees(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+  if (p.band_quadrature == BandQuadrature::points) return detail::band_points(f_gt, from, to, p);
+  return detail::band_integral(f_gt, from, to, p);
 }
 
 /// @brief Paper-literal Eq. 12/13 for one person: ID = Σ (1 − f_i(p)), UD = Σ f_i(p) over the

@@ -29,8 +29,9 @@ namespace detail {
 inline learning::GridSpace means_space(const MeansGrid& m) {
   return learning::GridSpace::uniform(3, learning::GridAxis{0.0, m.grid_step, static_cast<std::size_t>(m.grid_size())});
 }
-inline learning::GridConstraint means_constraint(bool order) {
+inline learning::GridConstraint means_constraint(bool order, bool strict) {
   if (!order) return {};
+  if (strict) return [](const learning::GridPoint& p) { return learning::increasing(p); };
   return [](const learning::GridPoint& p) { return learning::non_decreasing(p); };
 }
 inline MeansIndex initial_index(const MeansGrid& m) {
@@ -40,17 +41,19 @@ inline MeansIndex initial_index(const MeansGrid& m) {
 
 /// @brief The default learner (SPEC §8): one R-learner per membership mean (each over that mean's
 /// grid values × {stay, +step, −step}), all three learning from the same reward; ε_t decays;
-/// moves breaking μ_Fam ≤ μ_Acq ≤ μ_Str are no-ops (parameter by parameter).
+/// moves breaking μ_Fam < μ_Acq < μ_Str (or ≤, see LearningParameters) are no-ops (parameter by
+/// parameter); greedy ties stay (or are broken at random).
 class FactoredMeansLearner {
  public:
   /// @param means the grid and the initial means
   /// @param p learning parameters (validated)
   /// @param rho0 the initial average-reward estimate (SPEC §8: the reward of the initial means)
   FactoredMeansLearner(const MeansGrid& means, const LearningParameters& p, double rho0)
-      : moves_(detail::means_space(means), detail::means_constraint(p.order_constraint),
+      : moves_(detail::means_space(means), detail::means_constraint(p.order_constraint, p.strict_order),
                learning::ConstraintMode::per_parameter),
         state_(detail::initial_index(means)),
-        schedule_(learning::EpsilonSchedule::exponential(p.epsilon_start, p.epsilon_decay, p.epsilon_min)) {
+        schedule_(learning::EpsilonSchedule::exponential(p.epsilon_start, p.epsilon_decay, p.epsilon_min)),
+        ties_stay_(p.ties_stay) {
     p.validate();
     learning::RLearningParameters<double> rp;
     rp.alpha = p.alpha;
@@ -74,6 +77,8 @@ class FactoredMeansLearner {
       std::size_t a;
       if (eps > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < eps)
         a = std::uniform_int_distribution<std::size_t>(0, 2)(rng);
+      else if (ties_stay_)
+        a = greedy_or_stay(q, state_[k]);
       else
         a = greedy_.select(q, state_[k], rng);
       actions_[k] = a;
@@ -125,6 +130,7 @@ class FactoredMeansLearner {
   MeansIndex next_;
   std::array<std::size_t, 3> actions_{{0, 0, 0}};
   learning::EpsilonSchedule schedule_;
+  bool ties_stay_ = true;
   std::uint64_t t_ = 0;
   learning::GreedyPolicy greedy_;
 };

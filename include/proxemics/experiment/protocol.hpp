@@ -58,14 +58,26 @@ struct VisitParameters {
   }
 };
 
+/// @brief How the band reading turns a straight approach into ID and UD.
+enum class BandQuadrature {
+  /// ∫ over the approach, divided by `spacing` (the limit of ever finer sampling, in units of one
+  /// sample every `spacing` metres): ID and UD are continuous, monotone functions of the goal.
+  integral,
+  /// Σ over the approach resampled into equal pieces of at most `spacing` (both ends): the sample
+  /// lattice moves with the goal, so the reward jitters by about one sample between states.
+  points
+};
+
 /// @brief The simulated human feedback (Eq. 11–13) in both readings.
 struct FeedbackParameters {
   /// Private-area boundary B_p: the level set f_i = exp(−private_exponent) (default e⁻²).
   double private_exponent = 2.0;
   /// Quality-interaction boundary B_i: f_i = exp(−interaction_exponent) (default e⁻³); > private_exponent.
   double interaction_exponent = 3.0;
-  /// Spacing of the points the straight approaches are resampled at (band reading), metres.
+  /// Band reading: the length of one sample, metres (ID and UD count one unit per `spacing` metres).
   double spacing = 0.005;
+  /// Band reading: exact integral (default) or the resampled points.
+  BandQuadrature band_quadrature = BandQuadrature::integral;
   double k1 = 1.0;  ///< Eq. 11 weight of ID, > 0
   double k2 = 1.0;  ///< Eq. 11 weight of UD, ≥ 0
   /// Eq. 11's constant c, per person: c = c_per_person · n (> 0).
@@ -101,12 +113,22 @@ struct FeedbackParameters {
 struct LearningParameters {
   std::size_t iterations = 20000;  ///< learning iterations (one tour each), ≥ 1
   double alpha = 0.5;              ///< Q step size, (0, 1]
-  double beta = 0.01;              ///< average-reward step size, (0, 1]
+  /// Average-reward step size, (0, 1]. 0.001 (SPEC §8 has 0.01): ρ on a slower time scale than Q
+  /// (β/α = 0.002), so ρ averages over the other learners' exploration instead of chasing it; at
+  /// 0.01 the learners locked into a neighbour of the optimum (docs/reproduction.md).
+  double beta = 0.001;
   double epsilon_start = 0.1;      ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t)
   double epsilon_decay = 0.99985;  ///< (0, 1]
   double epsilon_min = 0.005;      ///< [0, epsilon_start]
-  /// Moves that break μ_Fam ≤ μ_Acq ≤ μ_Str are no-ops.
+  /// Moves that break the order of the means (μ_Fam ≤ μ_Acq ≤ μ_Str) are no-ops.
   bool order_constraint = true;
+  /// With the order constraint: strictly increasing means (μ_Fam < μ_Acq < μ_Str). Two equal means
+  /// make two linguistic terms the same function, so the rule base can no longer tell them apart.
+  bool strict_order = true;
+  /// A greedy choice between equal Q values: stay (true) or a uniformly random action (false).
+  /// Staying means a learner moves only when it explores or has seen a move pay off; random
+  /// tie-breaking on the untrained table is a random walk of all three means at once.
+  bool ties_stay = true;
   /// ρ0 = the reward of the initial means (true) or rho0_value (false).
   bool rho0_from_initial_reward = true;
   double rho0_value = 0.0;
@@ -221,6 +243,13 @@ struct Protocol {
     learning.validate();
     literal_learning.validate();
     planner.validate();
+    if (learning.order_constraint) {
+      const auto& m = means.initial;
+      const bool ok = learning.strict_order ? (m[0] < m[1] && m[1] < m[2]) : (m[0] <= m[1] && m[1] <= m[2]);
+      detail::require(ok, learning.strict_order
+                              ? "means.initial must be strictly increasing (learning.strict_order)"
+                              : "means.initial must be non-decreasing (learning.order_constraint)");
+    }
   }
 };
 

@@ -332,4 +332,14 @@ inline bool non_decreasing(const GridPoint& p) noexcept {
   return true;
 }
 
+/// True if p[0] < p[1] < … (strictly increasing indices).
+inline bool increasing(const GridPoint& p) noexcept {
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (p[i] <= p[i - 1]) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace proxemics::learning
