@@ -2,6 +2,8 @@
 # The main job: builds the examples in Release, then reproduces the paper's experiments:
 # Table 2 (3, 4, 5 people), Table 3 (4 people facing in / out), the robot study in simulation,
 # and Figs. 5-10 and 13-17 (docs/figures/*.png). Installs missing Debian packages first.
+# 100 learning seeds per scenario (PROXEMICS_SEEDS=N to change; the programs default to 20): the
+# converged fraction over 20 seeds has a standard error of 0.05-0.07, too coarse for its 0.9 target.
 # Data files go to build/reproduction/ (tables as JSON, curves as CSV, maps as JSON).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,9 +24,9 @@ echo "== the paper's fuzzy social-relationship model (SPEC §3, Table 1) on a fe
 echo "# gender(0=M,1=Fe) distance_cm relationship -> sigma_si (fuzzy output)"
 printf '0 150 0.2\n1 450 0.4\n0 300 0.7\n' | tee /dev/stderr | "$bin/fis_eval" examples/data/paper_social_relationship.fll
 t1=$(seconds)
-"$bin/table2" --seeds "${PROXEMICS_SEEDS:-20}" --json "$data/table2.json" --data "$data"
+"$bin/table2" --seeds "${PROXEMICS_SEEDS:-100}" --json "$data/table2.json" --data "$data"
 t2=$(seconds)
-"$bin/table3" --seeds "${PROXEMICS_SEEDS:-20}" --json "$data/table3.json" --data "$data"
+"$bin/table3" --seeds "${PROXEMICS_SEEDS:-100}" --json "$data/table3.json" --data "$data"
 t3=$(seconds)
 "$bin/robot_study" --data "$data/robot_study.csv"
 t4=$(seconds)

@@ -229,6 +229,7 @@ inline nlohmann::json report(const ScenarioResult& r) {
                    {"people", r.people},
                    {"seeds", r.learned.size()},
                    {"converged_fraction", conv},
+                   {"literal_converged_fraction", conv_lit},
                    {"first_hit_median", hit ? nlohmann::json(*hit) : nlohmann::json(nullptr)},
                    {"learned", model_json(learned)},
                    {"fixed", model_json(fixed)},
