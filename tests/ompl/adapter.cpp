@@ -1,13 +1,17 @@
 // The OMPL adapter: proxemics fields and checkers plugged into OMPL planners.
 #include <proxemics/ompl.hpp>
+#include <proxemics/planning/trrt.hpp>
 
 #include <catch2/catch.hpp>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -250,4 +254,40 @@ TEST_CASE("the objective and the checker work in three dimensions", "[ompl]") {
   CHECK(checker->isValid(s.get()));
   s[2] = 0.75;
   CHECK_FALSE(checker->isValid(s.get()));
+}
+
+TEST_CASE("our devaurs T-RRT grows trees of OMPL TRRT's size on the same field and budget", "[ompl]") {
+  // The devaurs test is written after OMPL's TRRT (transition test, cost range over the tree's
+  // nodes, expansion control and its default threshold): on an unreachable goal and equal
+  // iteration budgets the two trees should hold about as many nodes. Medians over 9 seeds.
+  constexpr std::size_t budget = 3000;
+  auto q = room();
+  q.goal_tolerance = 1e-9;  // never reached: both spend the whole budget
+  std::vector<double> ours, theirs;
+  for (unsigned seed = 1; seed <= 9; ++seed) {
+    proxemics::planning::TrrtSettings s;
+    s.step = 0.5;
+    s.goal_tolerance = q.goal_tolerance;
+    s.max_iterations = budget;
+    s.seed = seed;
+    s.collision_resolution = q.motion_check_step;
+    const proxemics::planning::Trrt planner(Bump{}, proxemics::planning::Box<2>{q.lower, q.upper}, s);
+    ours.push_back(static_cast<double>(planner.solve(q.start, q.goal).stats.nodes));
+
+    ::ompl::RNG::setSeed(seed);
+    auto setup = proxemics::ompl::make_simple_setup(q, Bump{});
+    auto trrt = proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt, setup->getSpaceInformation(), 0.5);
+    trrt->params().setParam("goal_bias", "0.05");
+    setup->setPlanner(trrt);
+    std::size_t checks = 0;  // TRRT checks the condition once per iteration
+    proxemics::ompl::solve_points(
+        *setup, ::ompl::base::PlannerTerminationCondition([&checks] { return ++checks > budget; }));
+    ::ompl::base::PlannerData data(setup->getSpaceInformation());
+    setup->getPlannerData(data);
+    theirs.push_back(static_cast<double>(data.numVertices()));
+  }
+  std::sort(ours.begin(), ours.end());
+  std::sort(theirs.begin(), theirs.end());
+  INFO("median nodes: ours " << ours[4] << ", OMPL TRRT " << theirs[4]);
+  CHECK_THAT(ours[4], Catch::Matchers::WithinRel(theirs[4], 0.2));
 }
