@@ -5,10 +5,11 @@
 // (proxemics/planning/path_cost.hpp). Other settings are each planner's defaults. Prints one
 // table per field: success rate, median time to the first solution (failures counted at the
 // budget), median mechanical work and integral cost of the solved paths, and ratios to OMPL's
-// TRRT; then how time and tree size grow with the iteration budget. Timed: our solve() and OMPL's
+// TRRT; then how time and tree size grow with the iteration budget, and how many queries on nearly
+// flat fields each of our transition tests solves. Timed: our solve() and OMPL's
 // SimpleSetup::solve() after setup() (building either planner is not timed).
 //
-//   trrt_vs_ompl [--seeds N] [--time-budget S] [--growth MAX_ITERATIONS]
+//   trrt_vs_ompl [--seeds N] [--time-budget S] [--growth MAX_ITERATIONS] [--flat QUERIES]
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
@@ -285,6 +286,7 @@ struct Options {
   int seeds = 50;
   double time_budget = 5.0;
   std::size_t growth = 100000;
+  int flat_queries = 100;
 };
 
 Options parse(int argc, char** argv) {
@@ -301,11 +303,14 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--time-budget") {
       o.time_budget = std::stod(value());
       if (!(o.time_budget > 0.0)) throw std::invalid_argument("--time-budget must be > 0");
+    } else if (arg == "--flat") {
+      o.flat_queries = std::stoi(value());
+      if (o.flat_queries < 0) throw std::invalid_argument("--flat must be >= 0");
     } else if (arg == "--growth") {
       o.growth = static_cast<std::size_t>(std::stoull(value()));
     } else {
       throw std::invalid_argument("unknown option " + arg +
-                                  " (use --seeds N --time-budget S --growth MAX_ITERATIONS)");
+                                  " (use --seeds N --time-budget S --growth MAX_ITERATIONS --flat QUERIES)");
     }
   }
   return o;
@@ -361,6 +366,46 @@ void growth_table(std::size_t max_iterations, const Common& c) {
     std::printf(" |\n");
     std::fflush(stdout);
   }
+}
+
+// Nearly flat fields: how many random queries each transition test solves within the
+// experiment's leg budget (4,000 iterations, step 0.15 m, tolerance 0.1 m) when four bumps in a
+// 7.5 m room have height 1, 1e-2, 1e-4 or 1e-8 — ours only (the point is our default).
+void flat_table(int queries) {
+  if (queries < 1) return;
+  std::printf("\n### Nearly flat fields: queries solved of %d (4 bumps of height h in a 7.5 m room, "
+              "4000 iterations, step 0.15 m, tolerance 0.1 m)\n\n",
+              queries);
+  std::printf("| bump height h | ours T-RRT (Devaurs, default) | ours T-RRT (Jaillet) |\n|---|---|---|\n");
+  for (const double height : {1.0, 1e-2, 1e-4, 1e-8}) {
+    int solved[2] = {0, 0};
+    for (int q = 0; q < queries; ++q) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(q));
+      std::uniform_real_distribution<double> u(0.5, 7.0);
+      const auto point = [&] {  // x before y: the order of two calls in one expression is unspecified
+        const double x = u(rng);
+        return P2(x, u(rng));
+      };
+      SceneField field;
+      for (int k = 0; k < 4; ++k) field.bumps.push_back(Bump{point(), 0.5, height});
+      const P2 start = point();
+      const P2 goal = point();
+      int k = 0;
+      for (const auto test :
+           {proxemics::planning::TransitionTest::devaurs, proxemics::planning::TransitionTest::jaillet}) {
+        proxemics::planning::TrrtSettings s;
+        s.step = 0.15;
+        s.goal_tolerance = 0.1;
+        s.max_iterations = 4000;
+        s.seed = static_cast<std::uint64_t>(q);
+        s.transition = test;
+        const proxemics::planning::Trrt planner(field, proxemics::planning::Box<2>{P2(0, 0), P2(7.5, 7.5)}, s);
+        solved[k++] += planner.solve(start, goal).solved() ? 1 : 0;
+      }
+    }
+    std::printf("| %g | %d | %d |\n", height, solved[0], solved[1]);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -443,6 +488,7 @@ int main(int argc, char** argv) try {
               a.solved && b.solved && a.path == b.path ? "yes" : "no");
 #endif
   growth_table(options.growth, c);
+  flat_table(options.flat_queries);
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "trrt_vs_ompl: %s\n", e.what());
