@@ -208,6 +208,17 @@ inline nlohmann::json report(const ScenarioResult& r) {
   std::cout << "   converged (final greedy means = ground truth): learned " << num(conv, 2) << ", literal "
             << num(conv_lit, 2) << "; median first hit (learned): "
             << (hit ? num(*hit, 0) : std::string("never")) << "\n";
+  // Where the learned runs end, most frequent first (grid indices: mean = index × grid step).
+  std::map<std::string, std::size_t> finals;
+  for (const auto& run : r.learned) {
+    const auto& g = run.final_greedy;
+    ++finals[std::to_string(g.at(0)) + "," + std::to_string(g.at(1)) + "," + std::to_string(g.at(2))];
+  }
+  std::vector<std::pair<std::string, std::size_t>> by_count(finals.begin(), finals.end());
+  std::stable_sort(by_count.begin(), by_count.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::cout << "   final greedy means of the learned runs (grid indices, runs):";
+  for (const auto& [state, count] : by_count) std::cout << " (" << state << ") " << count;
+  std::cout << "\n";
 
   // The trends the paper reports, checked plainly.
   const auto says = [](bool ok, const std::string& what) {
@@ -230,6 +241,7 @@ inline nlohmann::json report(const ScenarioResult& r) {
                    {"seeds", r.learned.size()},
                    {"converged_fraction", conv},
                    {"literal_converged_fraction", conv_lit},
+                   {"learned_final_states", finals},
                    {"first_hit_median", hit ? nlohmann::json(*hit) : nlohmann::json(nullptr)},
                    {"learned", model_json(learned)},
                    {"fixed", model_json(fixed)},
