@@ -50,8 +50,10 @@ int main(int argc, char** argv) {
     const ex::Scenario s = load_experiment_scenario(file);
     const PaperExperiment e(s, Model{}, LegPlanner(s.protocol.room, s.protocol.planner), ex::ga_visit_plan_for(s));
     const auto n = static_cast<std::size_t>(s.protocol.means.grid_size());
+    // The learner's own order predicates (proxemics/learning/grid_space.hpp).
     const auto ordered = [&](std::size_t a, std::size_t b, std::size_t c) {
-      return strict ? (a < b && b < c) : (a <= b && b <= c);
+      const proxemics::learning::GridPoint g{a, b, c};
+      return strict ? proxemics::learning::increasing(g) : proxemics::learning::non_decreasing(g);
     };
     std::vector<double> table(n * n * n, 0.0);
     std::vector<StateReward> all;

@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace proxemics_examples {
 
@@ -55,6 +56,18 @@ inline void boolean(const json& j, const std::string& parent, const char* key, b
   const json& v = j.at(key);
   if (!v.is_boolean()) throw error(parent + "." + key, "must be true or false");
   out = v.get<bool>();
+}
+
+// One of two named values: `out` = first.second if j[key] is first.first, second.second if
+// second.first; anything else is an error listing both names.
+template <class T>
+void choice(const json& j, const std::string& parent, const char* key, const std::pair<const char*, T>& first,
+            const std::pair<const char*, T>& second, T& out) {
+  if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (v == first.first) out = first.second;
+  else if (v == second.first) out = second.second;
+  else throw error(parent + "." + key, std::string("must be \"") + first.first + "\" or \"" + second.first + "\"");
 }
 
 inline void triple(const json& j, const std::string& parent, const char* key, std::array<double, 3>& out) {
@@ -137,13 +150,8 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(f, k, "boundary_tolerance", p.feedback.boundary_tolerance);
     d::number(f, k, "literal_distance_limit", p.feedback.literal_distance_limit);
     d::number(f, k, "literal_spacing", p.feedback.literal_spacing);
-    if (f.contains("band_quadrature")) {
-      const auto& q = f.at("band_quadrature");
-      using Q = proxemics::experiment::BandQuadrature;
-      if (q == "integral") p.feedback.band_quadrature = Q::integral;
-      else if (q == "points") p.feedback.band_quadrature = Q::points;
-      else throw d::error(k + ".band_quadrature", "must be \"integral\" or \"points\"");
-    }
+    using Q = proxemics::experiment::BandQuadrature;
+    d::choice(f, k, "band_quadrature", {"integral", Q::integral}, {"points", Q::points}, p.feedback.band_quadrature);
   }
   if (j.contains("learning")) {
     const auto& l = d::object(j.at("learning"), "experiment.learning",
@@ -158,12 +166,7 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(l, k, "epsilon_min", p.learning.epsilon_min);
     d::boolean(l, k, "order_constraint", p.learning.order_constraint);
     d::boolean(l, k, "strict_order", p.learning.strict_order);
-    if (l.contains("ties")) {
-      const auto& t = l.at("ties");
-      if (t == "stay") p.learning.ties_stay = true;
-      else if (t == "random") p.learning.ties_stay = false;
-      else throw d::error(k + ".ties", "must be \"stay\" or \"random\"");
-    }
+    d::choice(l, k, "ties", {"stay", true}, {"random", false}, p.learning.ties_stay);
     if (l.contains("rho0")) {
       const auto& r = l.at("rho0");
       if (r.is_string() && r.get<std::string>() == "initial_reward") {
@@ -192,13 +195,8 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(l, k, "step", p.planner.step);
     d::number(l, k, "goal_bias", p.planner.goal_bias);
     d::number(l, k, "goal_tolerance", p.planner.goal_tolerance);
-    if (l.contains("transition")) {
-      const auto& t = l.at("transition");
-      using T = proxemics::experiment::PlannerParameters::Transition;
-      if (t == "devaurs") p.planner.transition = T::devaurs;
-      else if (t == "jaillet") p.planner.transition = T::jaillet;
-      else throw d::error(k + ".transition", "must be \"devaurs\" or \"jaillet\"");
-    }
+    using T = proxemics::experiment::PlannerParameters::Transition;
+    d::choice(l, k, "transition", {"devaurs", T::devaurs}, {"jaillet", T::jaillet}, p.planner.transition);
     if (l.contains("shortcut_attempts")) {
       const auto& v = l.at("shortcut_attempts");
       if (!v.is_number_integer() || v.get<long long>() < 0) throw d::error(k + ".shortcut_attempts", "must be an integer >= 0");

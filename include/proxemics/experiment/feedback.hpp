@@ -93,25 +93,28 @@ Degrees band_gauss(const PersonField& f_gt, const Point& from, const Point& u, d
   return d;
 }
 
-/// ∫ band_point ds over one cell [a, b]: split where the region changes (bisection to 1e-13 m,
-/// at most 4 changes per cell — a cell is one spacing, far below the width of the band), then
-/// Gauss–Legendre on each piece.
+/// The band region at arclength s along from + u·s.
 template <class PersonField>
-Degrees band_cell(const PersonField& f_gt, const Point& from, const Point& u, double a, double b,
-                  const FeedbackParameters& p) {
-  const auto region = [&](double s) { return band_region(static_cast<double>(f_gt(Point(from + u * s))), p); };
+BandRegion region_at(const PersonField& f_gt, const Point& from, const Point& u, double s, const FeedbackParameters& p) {
+  return band_region(static_cast<double>(f_gt(Point(from + u * s))), p);
+}
+
+/// ∫ band_point ds over one cell [a, b] whose ends lie in regions `ra` and `rb`: split where the
+/// region changes (bisection to 1e-13 m, at most 4 changes per cell — a cell is one spacing, far
+/// below the width of the band), then Gauss–Legendre on each piece.
+template <class PersonField>
+Degrees band_cell(const PersonField& f_gt, const Point& from, const Point& u, double a, double b, BandRegion ra,
+                  BandRegion rb, const FeedbackParameters& p) {
   Degrees d;
-  BandRegion ra = region(a);
-  const BandRegion rb = region(b);
   for (int change = 0; change < 4 && ra != rb; ++change) {
     double lo = a, hi = b;  // region(lo) = ra ≠ region(hi)
     for (int it = 0; it < 64 && hi - lo > 1e-13; ++it) {
       const double m = 0.5 * (lo + hi);
-      if (region(m) == ra) lo = m; else hi = m;
+      if (region_at(f_gt, from, u, m, p) == ra) lo = m; else hi = m;
     }
     d += band_gauss(f_gt, from, u, a, lo, p);
     a = hi;
-    ra = region(a);
+    ra = region_at(f_gt, from, u, a, p);
   }
   d += band_gauss(f_gt, from, u, a, b, p);
   return d;
@@ -125,10 +128,13 @@ Degrees band_integral(const PersonField& f_gt, const Point& from, const Point& t
   if (len == 0.0) return total;
   const Point u = (to - from) / len;
   const auto cells = static_cast<std::size_t>(std::ceil(len / p.spacing));
+  BandRegion ra = region_at(f_gt, from, u, 0.0, p);  // each cell's far end is the next cell's near end: evaluated once
   for (std::size_t k = 0; k < cells; ++k) {
     const double a = len * static_cast<double>(k) / static_cast<double>(cells);
     const double b = len * static_cast<double>(k + 1) / static_cast<double>(cells);
-    total += band_cell(f_gt, from, u, a, b, p);
+    const BandRegion rb = region_at(f_gt, from, u, b, p);
+    total += band_cell(f_gt, from, u, a, b, ra, rb, p);
+    ra = rb;
   }
   total.interaction_degree /= p.spacing;
   total.unacceptable_degree /= p.spacing;

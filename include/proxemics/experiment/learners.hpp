@@ -78,7 +78,7 @@ class FactoredMeansLearner {
       if (eps > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) < eps)
         a = std::uniform_int_distribution<std::size_t>(0, 2)(rng);
       else if (ties_stay_)
-        a = greedy_or_stay(q, state_[k]);
+        a = q.first_greedy_action(state_[k]);  // the lowest action is stay: ties stay
       else
         a = greedy_.select(q, state_[k], rng);
       actions_[k] = a;
@@ -103,7 +103,7 @@ class FactoredMeansLearner {
     MeansIndex s = state_;
     for (std::size_t t = 0; t < max_steps; ++t) {
       std::vector<learning::Move> m(3);
-      for (std::size_t k = 0; k < 3; ++k) m[k] = static_cast<learning::Move>(greedy_or_stay(learners_[k].q(), s[k]));
+      for (std::size_t k = 0; k < 3; ++k) m[k] = static_cast<learning::Move>(learners_[k].q().first_greedy_action(s[k]));
       const MeansIndex n = moves_.apply(s, m);
       if (n == s) break;
       s = n;
@@ -118,11 +118,6 @@ class FactoredMeansLearner {
   }
 
  private:
-  template <class Q>
-  static std::size_t greedy_or_stay(const Q& q, std::size_t s) {
-    return q(s, 0) == q.max_value(s) ? 0 : q.first_greedy_action(s);
-  }
-
   learning::JointMoves moves_;
   std::array<learning::RLearner<double>, 3> learners_{
       {learning::RLearner<double>(1, 1), learning::RLearner<double>(1, 1), learning::RLearner<double>(1, 1)}};
@@ -168,7 +163,7 @@ class JointMeansLearner {
     std::size_t s = state_;
     for (std::size_t t = 0; t < max_steps; ++t) {
       const auto& q = learner_.q();
-      const std::size_t a = q(s, 0) == q.max_value(s) ? 0 : q.first_greedy_action(s);
+      const std::size_t a = q.first_greedy_action(s);  // action 0 is "all stay": ties stay
       const std::size_t n = moves_.apply(s, a);
       if (n == s) break;
       s = n;
