@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -14,10 +15,18 @@ using Catch::Matchers::Contains;
 namespace {
 const std::string kScenarios = std::string(PROXEMICS_SOURCE_DIR) + "/examples/scenarios/";
 
-// Writes `text` to a temporary file and loads it.
+// Writes `text` to a temporary file of its own and loads it. CTest runs the test cases of this
+// file as separate processes at once, so the name is unique per process and call.
 proxemics::experiment::Scenario load_text(const std::string& text) {
-  const std::string path = std::string(PROXEMICS_BINARY_DIR) + "/scenario_under_test.json";
+  static int calls = 0;
+  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+  const std::string path = std::string(PROXEMICS_BINARY_DIR) + "/scenario_under_test_" + std::to_string(stamp) +
+                           "_" + std::to_string(++calls) + ".json";
   std::ofstream(path) << text;
+  struct Remove {
+    std::string path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove_after{path};
   return load_experiment_scenario(path);
 }
 
