@@ -45,6 +45,23 @@ TEST_CASE("ties go to the smallest index, as in the linear scan") {
       CHECK(tree.nearest(Eigen::Vector2d(x, y)) == scan.nearest(Eigen::Vector2d(x, y)));
 }
 
+TEST_CASE("many copies of a point: full leaves whose median has no point below it stay exact") {
+  // A leaf is split at the median of its widest dimension; when more than half of its points
+  // share the smallest coordinate there, nothing lies below the median and the general rebuild
+  // takes over.
+  KdTree<2> tree;
+  LinearNearest<2> scan;
+  for (int n = 0; n < 600; ++n) {
+    const Eigen::Vector2d p = n % 10 == 9 ? Eigen::Vector2d(0.001 * n, 1.0) : Eigen::Vector2d(0.0, 1.0);
+    tree.insert(p);
+    scan.insert(p);
+    if (n % 25 == 0)
+      for (const double x : {-1.0, 0.0, 0.0005 * n, 0.3, 1.0})
+        REQUIRE(tree.nearest(Eigen::Vector2d(x, 1.0)) == scan.nearest(Eigen::Vector2d(x, 1.0)));
+  }
+  CHECK(tree.nearest(Eigen::Vector2d(-5.0, 1.0)) == 0);
+}
+
 TEST_CASE("the k-d tree stays shallow and exact when points arrive in sorted order") {
   // A frontier that keeps growing in one direction (a corridor) and a spiral: without the
   // partial rebuilds the leaves on the growing side would chain.

@@ -85,7 +85,7 @@ class KdTree {
     }
     Leaf& leaf = leaves_[nodes_[n].leaf];
     leaf.set(leaf.size, p, id);
-    if (++leaf.size == leaf_capacity) rebuild(n);  // splits the full bucket in two
+    if (++leaf.size == leaf_capacity) split_leaf(n);
     if (path_.size() > max_depth()) rebalance();
   }
 
@@ -264,6 +264,55 @@ class KdTree {
         return;
       }
     }
+  }
+
+  // Splits the full leaf `n` in two at the median of its widest dimension, each half keeping
+  // the slots' id order (so no sort, unlike rebuild(), which a split would otherwise be). Many
+  // points on the median (left half empty) take the general rebuild.
+  void split_leaf(std::uint32_t n) {
+    const std::uint32_t old_leaf = nodes_[n].leaf;
+    int dim = 0;
+    (nodes_[n].upper - nodes_[n].lower).maxCoeff(&dim);
+    const auto& axis = leaves_[old_leaf].coords[static_cast<std::size_t>(dim)];
+    std::array<double, leaf_capacity> sorted = axis;
+    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(leaf_capacity / 2);
+    std::nth_element(sorted.begin(), middle, sorted.end());
+    const double split = *middle;
+    std::size_t left_count = 0;
+    for (std::size_t k = 0; k < leaf_capacity; ++k) left_count += axis[k] < split ? 1 : 0;
+    if (left_count == 0) {
+      rebuild(n);
+      return;
+    }
+    const Leaf full = leaves_[old_leaf];
+    free_leaves_.push_back(old_leaf);
+    std::uint32_t children[2];
+    for (std::size_t side = 0; side < 2; ++side) {
+      const std::uint32_t c = allocate(nodes_, free_nodes_);
+      const std::uint32_t l = allocate(leaves_, free_leaves_);
+      Leaf& leaf = leaves_[l];
+      leaf.reset();
+      Node child;
+      child.lower = Point::Constant(std::numeric_limits<double>::infinity());
+      child.upper = Point::Constant(-std::numeric_limits<double>::infinity());
+      for (std::size_t k = 0; k < leaf_capacity; ++k) {
+        if ((full.coords[static_cast<std::size_t>(dim)][k] < split) != (side == 0)) continue;
+        const Point q = full.point(k);
+        child.lower = child.lower.cwiseMin(q);
+        child.upper = child.upper.cwiseMax(q);
+        leaf.set(leaf.size++, q, full.ids[k]);
+      }
+      child.count = static_cast<std::uint32_t>(leaf.size);
+      child.leaf = l;
+      nodes_[c] = child;
+      children[side] = c;
+    }
+    Node& node = nodes_[n];  // after the allocations, which may move nodes_
+    node.leaf = none;
+    node.dim = dim;
+    node.split = split;
+    node.left = children[0];
+    node.right = children[1];
   }
 
   // Rebuilds the subtree at `n` balanced, in place (the node keeps its index).
