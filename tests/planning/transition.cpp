@@ -21,7 +21,7 @@ TrrtSettings devaurs_settings() {
 }
 }  // namespace
 
-TEST_CASE("devaurs test: cost range over the tree's nodes only, from the root's cost") {
+TEST_CASE("devaurs test: cost range over the tree's nodes only, cheapest to costliest") {
   TransitionControl control(devaurs_settings(), 10.0);
   std::mt19937_64 rng(1);
   CHECK(control.cost_range() == 0.0);
@@ -31,14 +31,15 @@ TEST_CASE("devaurs test: cost range over the tree's nodes only, from the root's 
   CHECK(control.accept(1.0, 1.0, 0.5, rng));  // work 0 < 1e-4: accepted, T unchanged
   CHECK(control.temperature() == 100.0);
   control.record_node_cost(3.0);
-  control.record_node_cost(0.5);  // cheaper than the root: the range still starts at the root
   CHECK(control.cost_range() == 2.0);
-  // w = 0.1 < T·ln 2: accepted, T /= exp(w / (0.1 · range)) = exp(0.5).
+  control.record_node_cost(0.5);  // cheaper than the root: the range widens down to it
+  CHECK(control.cost_range() == 2.5);
+  // w = 0.1 < T·ln 2: accepted, T /= exp(w / (0.1 · range)) = exp(0.4).
   CHECK(control.accept(0.0, 0.1, 0.5, rng));
-  CHECK_THAT(control.temperature(), WithinRel(100.0 / std::exp(0.5), 1e-12));
-  // w = 80 > 60.65·ln 2 = 42.04: refused, T *= exp(0.1).
+  CHECK_THAT(control.temperature(), WithinRel(100.0 / std::exp(0.4), 1e-12));
+  // w = 80 > 67.03·ln 2 = 46.46: refused, T *= exp(0.1).
   CHECK_FALSE(control.accept(0.0, 80.0, 0.5, rng));
-  CHECK_THAT(control.temperature(), WithinRel(100.0 / std::exp(0.5) * std::exp(0.1), 1e-12));
+  CHECK_THAT(control.temperature(), WithinRel(100.0 / std::exp(0.4) * std::exp(0.1), 1e-12));
   // Downhill moves cost only their length: with ε = 0 they always pass.
   CHECK(control.accept(5.0, 1.0, 0.5, rng));
 }

@@ -22,7 +22,7 @@ enum class TransitionTest {
   /// (The default.) Devaurs et al. 2013 as in OMPL 1.5's TRRT: deterministic test on the
   /// mechanical-work motion cost w = max(0, c_j − c_i) + ε·d: accept if w < 1e-4 or
   /// exp(−w/T) > 0.5 (then
-  /// T /= exp(w / (0.1·(c_worst − c_root))), the range over the tree's nodes), otherwise
+  /// T /= exp(w / (0.1·(c_worst − c_best))), the range over the tree's nodes), otherwise
   /// T *= exp(temp_change_factor).
   devaurs,
   /// No transition test and no minimum-expansion control: plain RRT (the baseline).

@@ -44,13 +44,14 @@ class TransitionControl {
 
   /// @brief Records the cost of a node added to the tree (the root first): updates the cost
   /// range of the devaurs test, which OMPL's TRRT takes over the tree's nodes only — from the
-  /// root's cost to the costliest node — not over every evaluated state.
+  /// cheapest to the costliest node (its bestCost_ and worstCost_) — not over every evaluated
+  /// state.
   void record_node_cost(double c) noexcept {
-    if (std::isnan(root_cost_)) root_cost_ = c;  // the first node is the root
+    best_cost_ = std::min(best_cost_, c);
     worst_cost_ = std::max(worst_cost_, c);
   }
-  /// @brief The devaurs test's cost range: costliest node minus the root (0 before any node).
-  double cost_range() const noexcept { return std::isnan(root_cost_) ? 0.0 : worst_cost_ - root_cost_; }
+  /// @brief The devaurs test's cost range: costliest minus cheapest node (0 before any node).
+  double cost_range() const noexcept { return worst_cost_ >= best_cost_ ? worst_cost_ - best_cost_ : 0.0; }
 
   /// @brief K: the mean absolute sampled cost; 1 if that is 0 (a flat zero field), so that the
   /// test never divides by zero.
@@ -153,7 +154,7 @@ class TransitionControl {
   std::size_t failures_ = 0;
   std::size_t cost_count_ = 0;
   double cost_sum_ = 0.0;
-  double root_cost_ = std::numeric_limits<double>::quiet_NaN();  // NaN until the root is recorded
+  double best_cost_ = std::numeric_limits<double>::infinity();  // no node yet: best > worst
   double worst_cost_ = -std::numeric_limits<double>::infinity();
   std::size_t frontier_count_ = 0;
   std::size_t refinement_count_ = 0;
