@@ -45,10 +45,9 @@ TEST_CASE("ties go to the smallest index, as in the linear scan") {
       CHECK(tree.nearest(Eigen::Vector2d(x, y)) == scan.nearest(Eigen::Vector2d(x, y)));
 }
 
-TEST_CASE("many copies of a point: full leaves whose median has no point below it stay exact") {
-  // A leaf is split at the median of its widest dimension; when more than half of its points
-  // share the smallest coordinate there, nothing lies below the median and the general rebuild
-  // takes over.
+TEST_CASE("many copies of a point: full buckets of identical points stay exact") {
+  // A full bucket is split at the middle of its widest dimension; when all its points are the
+  // same, nothing lies below the middle and the general rebuild takes over.
   KdTree<2> tree;
   LinearNearest<2> scan;
   for (int n = 0; n < 600; ++n) {

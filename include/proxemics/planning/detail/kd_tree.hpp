@@ -266,18 +266,17 @@ class KdTree {
     }
   }
 
-  // Splits the full leaf `n` in two at the median of its widest dimension, each half keeping
-  // the slots' id order (so no sort, unlike rebuild(), which a split would otherwise be). Many
-  // points on the median (left half empty) take the general rebuild.
+  // Splits the full leaf `n` in two at the middle of its widest dimension, each half keeping
+  // the slots' id order (so no sort, unlike rebuild(), which a split would otherwise be). A
+  // bucket of identical points (left half empty) takes the general rebuild.
   void split_leaf(std::uint32_t n) {
     const std::uint32_t old_leaf = nodes_[n].leaf;
     int dim = 0;
     (nodes_[n].upper - nodes_[n].lower).maxCoeff(&dim);
     const auto& axis = leaves_[old_leaf].coords[static_cast<std::size_t>(dim)];
-    std::array<double, leaf_capacity> sorted = axis;
-    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(leaf_capacity / 2);
-    std::nth_element(sorted.begin(), middle, sorted.end());
-    const double split = *middle;
+    // The middle of the box, not the median: no selection, and both halves are non-empty
+    // unless every point has the same coordinate; the scapegoat rebuilds bound the depth.
+    const double split = 0.5 * nodes_[n].lower[dim] + 0.5 * nodes_[n].upper[dim];  // no overflow
     std::size_t left_count = 0;
     for (std::size_t k = 0; k < leaf_capacity; ++k) left_count += axis[k] < split ? 1 : 0;
     if (left_count == 0) {
@@ -286,26 +285,39 @@ class KdTree {
     }
     const Leaf full = leaves_[old_leaf];
     free_leaves_.push_back(old_leaf);
-    std::uint32_t children[2];
+    std::uint32_t children[2], buckets[2];
     for (std::size_t side = 0; side < 2; ++side) {
-      const std::uint32_t c = allocate(nodes_, free_nodes_);
-      const std::uint32_t l = allocate(leaves_, free_leaves_);
-      Leaf& leaf = leaves_[l];
-      leaf.reset();
+      children[side] = allocate(nodes_, free_nodes_);
+      buckets[side] = allocate(leaves_, free_leaves_);
+    }
+    Leaf& left = leaves_[buckets[0]];  // after the allocations, which may move leaves_
+    Leaf& right = leaves_[buckets[1]];
+    // Branch-free partition (the side of each point is a coin toss to the branch predictor):
+    // every point is written to both buckets, and only its own bucket's count advances.
+    std::size_t counts[2] = {0, 0};
+    for (std::size_t k = 0; k < leaf_capacity; ++k) {
+      const Point q = full.point(k);
+      left.set(counts[0], q, full.ids[k]);
+      right.set(counts[1], q, full.ids[k]);
+      const std::size_t to_left = full.coords[static_cast<std::size_t>(dim)][k] < split ? 1 : 0;
+      counts[0] += to_left;
+      counts[1] += 1 - to_left;
+    }
+    for (std::size_t side = 0; side < 2; ++side) {
+      Leaf& leaf = side == 0 ? left : right;
+      leaf.size = counts[side];
       Node child;
-      child.lower = Point::Constant(std::numeric_limits<double>::infinity());
-      child.upper = Point::Constant(-std::numeric_limits<double>::infinity());
-      for (std::size_t k = 0; k < leaf_capacity; ++k) {
-        if ((full.coords[static_cast<std::size_t>(dim)][k] < split) != (side == 0)) continue;
-        const Point q = full.point(k);
-        child.lower = child.lower.cwiseMin(q);
-        child.upper = child.upper.cwiseMax(q);
-        leaf.set(leaf.size++, q, full.ids[k]);
+      child.lower = leaf.point(0);
+      child.upper = child.lower;
+      for (std::size_t k = 1; k < leaf.size; ++k) {
+        child.lower = child.lower.cwiseMin(leaf.point(k));
+        child.upper = child.upper.cwiseMax(leaf.point(k));
       }
+      for (std::size_t k = leaf.size; k < leaf_capacity; ++k)  // empty slots sit at infinity
+        for (auto& c : leaf.coords) c[k] = std::numeric_limits<double>::infinity();
       child.count = static_cast<std::uint32_t>(leaf.size);
-      child.leaf = l;
-      nodes_[c] = child;
-      children[side] = c;
+      child.leaf = buckets[side];
+      nodes_[children[side]] = child;
     }
     Node& node = nodes_[n];  // after the allocations, which may move nodes_
     node.leaf = none;
