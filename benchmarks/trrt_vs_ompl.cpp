@@ -4,9 +4,10 @@
 // "range"), goal bias and time budget; every path is scored by the same evaluator
 // (proxemics/planning/path_cost.hpp). Other settings are each planner's defaults. Prints one
 // table per field: success rate, median time to the first solution (failures counted at the
-// budget), median mechanical work and integral cost of the solved paths, and ratios to OMPL's
-// TRRT; then how time and tree size grow with the iteration budget, and how many queries on nearly
-// flat fields each of our transition tests solves. Timed: our solve() and OMPL's
+// budget), median mechanical work and integral cost of the solved paths, ratios to OMPL's TRRT,
+// and a bootstrap interval of the work ratio; then how time and tree size grow with the
+// iteration budget, and how many queries on nearly flat fields each of our transition tests
+// solves. Timed: our solve() and OMPL's
 // SimpleSetup::solve() after setup() (building either planner is not timed).
 //
 //   trrt_vs_ompl [--seeds N] [--time-budget S] [--growth MAX_ITERATIONS] [--flat QUERIES]
@@ -241,19 +242,47 @@ struct Summary {
   double mechanical_work = 0.0;
   double integral_cost = 0.0;
   double length = 0.0;
+  std::vector<double> work_by_seed;  // NaN where the run failed
 };
+
+// 95 % percentile-bootstrap interval of median(a) / median(b) over the seeds solved by both,
+// resampling seeds jointly (a field per seed for the bumps): is a work ratio distinguishable
+// from 1 with this many seeds? 2,000 resamples, a fixed generator: the interval repeats.
+std::pair<double, double> ratio_interval(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<std::size_t> both;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    if (!std::isnan(a[i]) && !std::isnan(b[i])) both.push_back(i);
+  if (both.empty()) return {std::nan(""), std::nan("")};
+  std::mt19937_64 rng(12345);
+  std::uniform_int_distribution<std::size_t> pick(0, both.size() - 1);
+  std::vector<double> ratios, sa(both.size()), sb(both.size());
+  for (int r = 0; r < 2000; ++r) {
+    for (std::size_t k = 0; k < both.size(); ++k) {
+      const std::size_t i = both[pick(rng)];
+      sa[k] = a[i];
+      sb[k] = b[i];
+    }
+    ratios.push_back(median(sa) / median(sb));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  return {ratios[50], ratios[1949]};  // the 2.5th and 97.5th percentiles
+}
 
 Summary summarize(const std::string& name, const std::vector<Scene>& scenes,
                   const std::vector<Run>& runs, const Common& c) {
-  std::vector<double> times, work, integral, length;
+  std::vector<double> times, work, integral, length, by_seed;
   std::size_t solved = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Run& r = runs[i];
     times.push_back(r.solved ? r.time_s : c.time_budget);
-    if (!r.solved) continue;
+    if (!r.solved) {
+      by_seed.push_back(std::nan(""));
+      continue;
+    }
     ++solved;
     const auto costs = proxemics::planning::evaluate_path(scenes[i].field, r.path);
     work.push_back(costs.mechanical_work);
+    by_seed.push_back(costs.mechanical_work);
     integral.push_back(costs.integral_cost);
     length.push_back(costs.length);
   }
@@ -264,20 +293,24 @@ Summary summarize(const std::string& name, const std::vector<Scene>& scenes,
   s.mechanical_work = median(work);
   s.integral_cost = median(integral);
   s.length = median(length);
+  s.work_by_seed = std::move(by_seed);
   return s;
 }
 
 void print_table(const std::string& field, const std::vector<Summary>& rows, std::size_t ref) {
   std::printf("\n### %s\n\n", field.c_str());
   std::printf("| planner | success | median time [ms] | median mech. work | median integral cost "
-              "| median length [m] | time / OMPL TRRT | work / OMPL TRRT | integral / OMPL TRRT |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+              "| median length [m] | time / OMPL TRRT | work / OMPL TRRT | work ratio 95%% CI "
+              "| integral / OMPL TRRT |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Summary& s : rows) {
     const Summary& r = rows[std::min(ref, rows.size() - 1)];
-    std::printf("| %s | %.0f%% | %.3g | %.4g | %.4g | %.3g | %.3f | %.3f | %.3f |\n",
+    const auto ci = ratio_interval(s.work_by_seed, r.work_by_seed);
+    std::printf("| %s | %.0f%% | %.3g | %.4g | %.4g | %.3g | %.3f | %.3f | %.2f–%.2f | %.3f |\n",
                 s.planner.c_str(), 100.0 * s.success, s.time_ms, s.mechanical_work,
                 s.integral_cost, s.length, s.time_ms / r.time_ms,
-                s.mechanical_work / r.mechanical_work, s.integral_cost / r.integral_cost);
+                s.mechanical_work / r.mechanical_work, ci.first, ci.second,
+                s.integral_cost / r.integral_cost);
   }
   std::fflush(stdout);
 }

@@ -83,9 +83,9 @@ TEST_CASE("the k-d tree stays shallow and exact when points arrive in sorted ord
     }
   }
   // Balanced (half-full leaves): log2(20000 / 16) ≈ 10.3 levels; the rebuild rule keeps the
-  // height within one level of 2·⌈log2(n / leaf_capacity + 1)⌉ + 4.
+  // height within one level of 2·⌈log2(n / bucket_size + 1)⌉ + 4.
   const double bound =
-      2.0 * std::ceil(std::log2(20000.0 / static_cast<double>(KdTree<2>::leaf_capacity) + 1.0)) + 5.0;
+      2.0 * std::ceil(std::log2(20000.0 / static_cast<double>(KdTree<2>::bucket_size) + 1.0)) + 5.0;
   CHECK(static_cast<double>(line.height()) <= bound);
   CHECK(static_cast<double>(spiral.height()) <= bound);
   CHECK(line.height() >= 9);  // at least the balanced depth: the tree really splits

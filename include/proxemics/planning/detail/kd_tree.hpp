@@ -12,6 +12,15 @@
 #include <limits>
 #include <vector>
 
+// Wide vectors (AVX2): bucket scans build 64-bit comparison masks and buckets split at 64.
+#ifndef PROXEMICS_KD_WIDE_VECTORS
+#if defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__))
+#define PROXEMICS_KD_WIDE_VECTORS 1
+#else
+#define PROXEMICS_KD_WIDE_VECTORS 0
+#endif
+#endif
+
 namespace proxemics::planning::detail {
 
 /// @brief Exact nearest neighbour by scanning every point. Ties go to the smallest index.
@@ -51,7 +60,7 @@ class LinearNearest {
 /// A point goes down to its leaf bucket; a full bucket splits at its median along its widest
 /// dimension. An RRT adds points in a spatially coherent order (the frontier keeps growing in the
 /// same cells), which would make such a tree deep; so when an insertion lands deeper than
-/// 2·⌈log₂(n / leaf_capacity + 1)⌉ + 4, the highest subtree on its path whose larger child holds
+/// 2·⌈log₂(n / bucket_size + 1)⌉ + 4, the highest subtree on its path whose larger child holds
 /// more than 3/4 of its points is rebuilt balanced. Queries are one descent with backtracking,
 /// pruned by each node's exact bounding box, so a sample far from a small tree costs a few box
 /// tests; they allocate nothing. The boxes alone decide pruning, so results equal the linear scan
@@ -85,7 +94,8 @@ class KdTree {
     }
     Leaf& leaf = leaves_[nodes_[n].leaf];
     leaf.set(leaf.size, p, id);
-    if (++leaf.size == leaf_capacity) split_leaf(n);
+    // ≥, not ==: a tree built by code compiled for another instruction set may hold more.
+    if (++leaf.size >= bucket_size) split_leaf(n);
     if (path_.size() > max_depth()) rebalance();
   }
 
@@ -107,23 +117,15 @@ class KdTree {
       if (n != none && bound <= best_d2) {  // ties included: a smaller index may lie that far
         const Node& node = nodes_[n];
         if (node.leaf != none) {
-          // Every slot (empty ones sit at infinity) in a branch-free pass, then the first slot
-          // at the minimum: slots are in id order, so it holds the smallest index among ties.
           const Leaf& leaf = leaves_[node.leaf];
-          std::array<double, leaf_capacity> d2{};
-          for (int i = 0; i < Dim; ++i)
-            for (std::size_t k = 0; k < leaf_capacity; ++k) {
-              const double delta = leaf.coords[static_cast<std::size_t>(i)][k] - q[i];
-              d2[k] += delta * delta;
-            }
-          const double nearest_d2 = smallest(d2);
-          if (nearest_d2 <= best_d2) {  // false for NaN
-            const std::size_t k = first_equal(d2, nearest_d2);
-            if (k < leaf_capacity && (nearest_d2 < best_d2 || leaf.ids[k] < best_index)) {
-              best_index = leaf.ids[k];
-              best_d2 = nearest_d2;
-            }
-          }
+#if PROXEMICS_KD_WIDE_VECTORS
+          scan_leaf<leaf_capacity>(leaf, q, best_index, best_d2);
+#else
+          if (leaf.size <= leaf_capacity / 2)
+            scan_leaf<leaf_capacity / 2>(leaf, q, best_index, best_d2);
+          else
+            scan_leaf<leaf_capacity>(leaf, q, best_index, best_d2);
+#endif
         } else {
           // Nearer box first; the other waits.
           const double left = box_distance(nodes_[node.left], q);
@@ -158,13 +160,18 @@ class KdTree {
   /// allocates nothing.
   void reserve(std::size_t n) {
     points_.reserve(n);
-    nodes_.reserve(2 * (n / (leaf_capacity / 2)) + 1);
-    leaves_.reserve(n / (leaf_capacity / 2) + 1);
+    nodes_.reserve(2 * (n / (bucket_size / 2)) + 1);
+    leaves_.reserve(n / (bucket_size / 2) + 1);
   }
 
-  /// Points a leaf bucket holds; a full bucket splits. Rebuilt subtrees fill leaves to half.
-  /// Leaves are scanned in one vectorized pass, so fairly large ones pay off.
-  static constexpr std::size_t leaf_capacity = 32;
+  /// Slots of a leaf bucket. The same in every build, so that code compiled for different
+  /// instruction sets agrees on the layout and can use each other's trees.
+  static constexpr std::size_t leaf_capacity = 64;
+  /// A bucket splits when it holds this many points; rebuilt subtrees fill buckets to half.
+  /// Buckets are scanned in one vectorized pass: with AVX2's wide vectors (and masks) a 64-point
+  /// scan costs little and saves tree levels, with SSE2 32 points do better (an RRT query
+  /// workload: 64 is 20 % faster than 32 with AVX2, 30 % slower without).
+  static constexpr std::size_t bucket_size = PROXEMICS_KD_WIDE_VECTORS ? 64 : 32;
 
  private:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -212,27 +219,48 @@ class KdTree {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12's AVX-512 intrinsics (_mm512_undefined_pd)
 #endif
-  static double smallest(const std::array<double, leaf_capacity>& d2) {
-    static_assert((leaf_capacity & (leaf_capacity - 1)) == 0, "leaf_capacity must be a power of two");
-    return Eigen::Map<const Eigen::Array<double, leaf_capacity, 1>>(d2.data()).minCoeff();
+  template <std::size_t N>
+  static double smallest(const std::array<double, N>& v) {
+    return Eigen::Map<const Eigen::Array<double, static_cast<int>(N), 1>>(v.data()).minCoeff();
   }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
 
-  // The first slot holding `value` (leaf_capacity if none). With AVX2 the comparisons vectorize
+  // Slots [0, N) of a bucket (empty ones sit at infinity) in a branch-free pass, then the first
+  // slot at the minimum: slots are in id order, so it holds the smallest index among the
+  // bucket's ties; across buckets the smaller index wins a tie.
+  template <std::size_t N>
+  static void scan_leaf(const Leaf& leaf, const Point& q, std::size_t& best_index, double& best_d2) {
+    std::array<double, N> d2{};
+    for (int i = 0; i < Dim; ++i)
+      for (std::size_t k = 0; k < N; ++k) {
+        const double delta = leaf.coords[static_cast<std::size_t>(i)][k] - q[i];
+        d2[k] += delta * delta;
+      }
+    const double nearest_d2 = smallest(d2);
+    if (!(nearest_d2 <= best_d2)) return;  // also for NaN
+    const std::size_t k = first_equal(d2, nearest_d2);
+    if (k < N && (nearest_d2 < best_d2 || leaf.ids[k] < best_index)) {
+      best_index = leaf.ids[k];
+      best_d2 = nearest_d2;
+    }
+  }
+
+  // The first slot holding `value` (N if none). With AVX2 the comparisons vectorize
   // into a bit mask; without it the mask is scalar code, slower than an early exit. (An early
   // exit after the vectorized pass stalls on reading back the just-stored distances: on an RRT
   // query workload, the mask made a query 35 % faster with AVX2.)
-  static std::size_t first_equal(const std::array<double, leaf_capacity>& v, double value) {
-#if defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__))
-    static_assert(leaf_capacity <= 32, "the mask is 32 bits");
-    std::uint32_t mask = 0;
-    for (std::size_t k = 0; k < leaf_capacity; ++k) mask |= static_cast<std::uint32_t>(v[k] == value) << k;
-    return mask == 0 ? leaf_capacity : static_cast<std::size_t>(__builtin_ctz(mask));
+  template <std::size_t N>
+  static std::size_t first_equal(const std::array<double, N>& v, double value) {
+#if PROXEMICS_KD_WIDE_VECTORS
+    static_assert(N <= 64, "the mask is 64 bits");
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < N; ++k) mask |= static_cast<std::uint64_t>(v[k] == value) << k;
+    return mask == 0 ? N : static_cast<std::size_t>(__builtin_ctzll(mask));
 #else
     std::size_t k = 0;
-    while (k < leaf_capacity && v[k] != value) ++k;
+    while (k < N && v[k] != value) ++k;
     return k;
 #endif
   }
@@ -246,10 +274,10 @@ class KdTree {
     return (node.lower - q).cwiseMax(q - node.upper).cwiseMax(0.0).squaredNorm();
   }
 
-  // 2·⌈log₂(n / leaf_capacity + 1)⌉ + 4, in integers (every insertion asks).
+  // 2·⌈log₂(n / bucket_size + 1)⌉ + 4, in integers (every insertion asks).
   std::size_t max_depth() const {
     std::size_t bits = 0;
-    for (std::size_t m = points_.size() / leaf_capacity; m > 0; m >>= 1) ++bits;
+    for (std::size_t m = points_.size() / bucket_size; m > 0; m >>= 1) ++bits;
     return 2 * bits + 4;
   }
 
@@ -278,7 +306,8 @@ class KdTree {
     // unless every point has the same coordinate; the scapegoat rebuilds bound the depth.
     const double split = 0.5 * nodes_[n].lower[dim] + 0.5 * nodes_[n].upper[dim];  // no overflow
     std::size_t left_count = 0;
-    for (std::size_t k = 0; k < leaf_capacity; ++k) left_count += axis[k] < split ? 1 : 0;
+    const std::size_t full_size = leaves_[old_leaf].size;
+    for (std::size_t k = 0; k < full_size; ++k) left_count += axis[k] < split ? 1 : 0;
     if (left_count == 0) {
       rebuild(n);
       return;
@@ -295,7 +324,7 @@ class KdTree {
     // Branch-free partition (the side of each point is a coin toss to the branch predictor):
     // every point is written to both buckets, and only its own bucket's count advances.
     std::size_t counts[2] = {0, 0};
-    for (std::size_t k = 0; k < leaf_capacity; ++k) {
+    for (std::size_t k = 0; k < full.size; ++k) {
       const Point q = full.point(k);
       left.set(counts[0], q, full.ids[k]);
       right.set(counts[1], q, full.ids[k]);
@@ -374,7 +403,7 @@ class KdTree {
     node.lower = lower;
     node.upper = upper;
     node.count = static_cast<std::uint32_t>(hi - lo);
-    if (hi - lo <= leaf_capacity / 2) {
+    if (hi - lo <= bucket_size / 2) {
       node.leaf = allocate(leaves_, free_leaves_);
       Leaf& leaf = leaves_[node.leaf];
       leaf.reset();  // a recycled bucket
