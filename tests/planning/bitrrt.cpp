@@ -31,7 +31,7 @@ TEST_CASE("BiT-RRT joins the trees into a path from start to goal and avoids the
     REQUIRE(r.solved());
     CHECK(r.path.front() == Point(1, 5));
     CHECK(r.path.back() == Point(9, 5));
-    for (std::size_t i = 1; i < r.path.size(); ++i) CHECK((r.path[i] - r.path[i - 1]).norm() <= s.step + 1e-12);
+    for (std::size_t i = 1; i < r.path.size(); ++i) CHECK((r.path[i] - r.path[i - 1]).norm() <= s.ancestor_reach * s.step + 1e-12);
     bi.push_back(evaluate_path(Hill{}, r.path).integral_cost);
     s.transition = TransitionTest::none;
     rrt.push_back(evaluate_path(Hill{}, BiTrrt(Hill{}, box, s).solve(Point(1, 5), Point(9, 5)).path).integral_cost);

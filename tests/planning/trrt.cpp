@@ -1,3 +1,4 @@
+#include <proxemics/planning/path_cost.hpp>
 #include <proxemics/planning/trrt.hpp>
 
 #include <Eigen/Core>
@@ -67,7 +68,10 @@ TEST_CASE("on a flat field T-RRT accepts every extension and builds the RRT tree
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     s.seed = seed;
     s.transition = TransitionTest::jaillet;
+    s.ancestor_parents = 0;  // classic T-RRT: every node under its nearest node, as in RRT
     const auto trrt = Trrt(Flat{}, unit_box, s).solve(Point(1, 1), Point(9, 9));
+    s.ancestor_parents = TrrtSettings{}.ancestor_parents;
+    const auto choosing = Trrt(Flat{}, unit_box, s).solve(Point(1, 1), Point(9, 9));
     s.transition = TransitionTest::none;
     const auto rrt = Trrt(Flat{}, unit_box, s).solve(Point(1, 1), Point(9, 9));
     REQUIRE(trrt.solved());
@@ -77,7 +81,52 @@ TEST_CASE("on a flat field T-RRT accepts every extension and builds the RRT tree
     CHECK(trrt.stats.nodes == rrt.stats.nodes);
     REQUIRE(trrt.path.size() == rrt.path.size());
     for (std::size_t i = 0; i < trrt.path.size(); ++i) CHECK(trrt.path[i] == rrt.path[i]);
+    // With the parent choice the nodes are still RRT's; on a flat field the work is ε·length,
+    // so the branch to the same last node is no longer than RRT's, and here shorter.
+    REQUIRE(choosing.solved());
+    CHECK(choosing.stats.iterations == rrt.stats.iterations);
+    CHECK(choosing.stats.nodes == rrt.stats.nodes);
+    CHECK(choosing.path.back() == rrt.path.back());
+    CHECK(evaluate_path(Flat{}, choosing.path).length < evaluate_path(Flat{}, rrt.path).length);
   }
+}
+
+TEST_CASE("the parent choice keeps classic T-RRT's nodes and never makes the branch costlier") {
+  // By induction on the tree: each node's work from the root on node costs is at most what it
+  // would be under its nearest node, so the first solution's branch is never costlier (on node
+  // costs) than classic T-RRT's, which reaches the goal at the same node and iteration.
+  const auto node_work = [](const std::vector<Point>& path, double eps) {
+    double w = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i)
+      w += std::max(0.0, Hill{}.cost(path[i]) - Hill{}.cost(path[i - 1])) + eps * (path[i] - path[i - 1]).norm();
+    return w;
+  };
+  int cheaper = 0;
+  for (const auto test : {TransitionTest::devaurs, TransitionTest::jaillet}) {
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      TrrtSettings s;
+      s.transition = test;
+      s.seed = seed;
+      s.append_goal = false;  // end at the tree node: the goal segment is not part of the tree
+      s.ancestor_parents = 0;
+      const auto classic = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+      s.ancestor_parents = 2;
+      const auto choosing = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+      REQUIRE(classic.solved());
+      REQUIRE(choosing.solved());
+      CHECK(choosing.stats.iterations == classic.stats.iterations);
+      CHECK(choosing.stats.nodes == classic.stats.nodes);
+      CHECK(choosing.stats.final_temperature == classic.stats.final_temperature);
+      CHECK(choosing.path.back() == classic.path.back());
+      const double a = node_work(choosing.path, s.path_length_weight);
+      const double b = node_work(classic.path, s.path_length_weight);
+      CHECK(a <= b * (1.0 + 1e-12));
+      cheaper += a < b ? 1 : 0;
+      for (std::size_t i = 1; i < choosing.path.size(); ++i)
+        CHECK((choosing.path[i] - choosing.path[i - 1]).norm() <= s.ancestor_reach * s.step + 1e-12);
+    }
+  }
+  CHECK(cheaper >= 10);  // and it does choose: most branches get cheaper
 }
 
 TEST_CASE("T-RRT goes around a cost hill that RRT crosses") {
@@ -237,6 +286,11 @@ TEST_CASE("invalid settings are rejected with the setting's name") {
   s = {};
   s.temp_change_factor = 0.0;
   expect(s, "temp_change_factor");
+  s = {};
+  s.ancestor_reach = 0.5;
+  expect(s, "ancestor_reach");
+  s.ancestor_reach = std::numeric_limits<double>::infinity();
+  expect(s, "ancestor_reach");
   CHECK_THROWS_WITH(Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}), Catch::Matchers::Contains("Box"));
 }
 
@@ -250,7 +304,7 @@ TEST_CASE("paths never enter obstacles, edges included") {
     REQUIRE(r.solved());
     CHECK((r.path.back() - Point(9, 5)).norm() <= s.goal_tolerance);
     for (std::size_t i = 1; i < r.path.size(); ++i) {
-      CHECK((r.path[i] - r.path[i - 1]).norm() <= s.step + 1e-12);
+      CHECK((r.path[i] - r.path[i - 1]).norm() <= s.ancestor_reach * s.step + 1e-12);
       for (int k = 0; k <= 100; ++k) {
         const Point p = r.path[i - 1] + (k / 100.0) * (r.path[i] - r.path[i - 1]);
         CHECK(disc.is_valid(p));

@@ -128,8 +128,41 @@ class PlannerCore {
     const double c_near = tree.costs[near];
     if (!tree.control.accept(reversed ? c : c_near, reversed ? c_near : c, length, rng))
       return reject(stats, Extension::transition);
-    added = tree.add(to, c, near, distance);
+    const ParentChoice parent = choose_parent(tree, near, to, c, length, reversed);
+    added = tree.add(to, c, parent.node, distance, parent.work);
     return Extension::added;
+  }
+
+  struct ParentChoice {
+    std::size_t node;
+    double work;  // from the root to the new node, on node costs
+  };
+
+  /// @brief The new node's parent: the nearest node, or one of its first ancestor_parents
+  /// ancestors within ancestor_reach·δ of the new node (with a valid edge), whichever gives the
+  /// least mechanical work from the root, counted on node costs — T-RRT's own motion cost, so no
+  /// field evaluation (the ancestor candidates are those of Quick-RRT*). The transition test has
+  /// already passed on the nearest node, so the tree's nodes, and the search, are classic
+  /// T-RRT's; only its edges change, and no branch costs more by this count. Off for plain RRT.
+  ParentChoice choose_parent(const SearchTree<Dim>& tree, std::size_t near, const Point& to, double c,
+                             double length, bool reversed) const {
+    auto work_via = [&](std::size_t from, double edge_length) {
+      const double climb = reversed ? tree.costs[from] - c : c - tree.costs[from];
+      return tree.work[from] + std::max(0.0, climb) + settings_.path_length_weight * edge_length;
+    };
+    ParentChoice best{near, work_via(near, length)};
+    if (settings_.transition == TransitionTest::none) return best;
+    const double reach = settings_.ancestor_reach * settings_.step;
+    std::size_t k = near;
+    for (std::size_t depth = 0; depth < settings_.ancestor_parents; ++depth) {
+      k = tree.parents[k];
+      if (k == SearchTree<Dim>::no_parent) break;
+      const double edge_length = (to - tree.point(k)).norm();
+      if (edge_length > reach) continue;
+      const double w = work_via(k, edge_length);
+      if (w < best.work && edge_valid(tree.point(k), to)) best = ParentChoice{k, w};
+    }
+    return best;
   }
 
   static Extension reject(PlanStatistics& stats, Extension why) {
@@ -215,8 +248,10 @@ class PlannerCore {
 /// Each iteration samples the box (the goal with probability goal_bias), steers the nearest node
 /// by at most δ, rejects states in obstacles and checks the edge by sub-steps, applies
 /// minimum-expansion control (before evaluating the field, which it does not need), rejects states
-/// with a non-finite cost or above c_max, applies the transition test, and adds the node. The time
-/// budget is checked every 64 iterations.
+/// with a non-finite cost or above c_max, applies the transition test, and adds the node — under
+/// the nearest node or, if that makes its branch's mechanical work smaller, under one of that
+/// node's nearest ancestors (TrrtSettings::ancestor_parents; 0: classic T-RRT). The time budget is
+/// checked every 64 iterations.
 /// Deterministic for a given seed under the iteration budget. The planner is a copyable value;
 /// solve() is const and may run concurrently if the field and the checker allow concurrent calls.
 /// @tparam Field a CostField over `Eigen::Matrix<double, Dim, 1>` (see docs/concepts.md).

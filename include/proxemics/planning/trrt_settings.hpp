@@ -51,7 +51,8 @@ struct Box {
 /// "goal_bias", `cost_max` ≈ "cost_threshold" (here on the state cost), `frontier_threshold` and
 /// `refinement_ratio` = "frontier_threshold" and "frontier_node_ratio", `initial_temperature_devaurs`
 /// = "init_temperature", `temp_change_factor` = "temp_change_factor",
-/// `path_length_weight` = MechanicalWorkOptimizationObjective's pathLengthWeight.
+/// `path_length_weight` = MechanicalWorkOptimizationObjective's pathLengthWeight;
+/// `ancestor_parents` = 0 gives OMPL's TRRT, which always connects to the nearest node.
 struct TrrtSettings {
   /// Steering step δ (distance units): a new node is at most δ from its parent. > 0.
   double step = 0.5;
@@ -106,6 +107,19 @@ struct TrrtSettings {
   /// 1 disables the control in the jaillet test.
   double refinement_ratio = 0.1;
 
+  // ---- Parent choice (both transition tests; not with TransitionTest::none)
+  /// How many ancestors of the nearest node may become the new node's parent instead of it:
+  /// the candidate giving the least mechanical work from the root, counted on node costs
+  /// (max(0, Δc) + ε·d per edge, the transition test's motion cost), wins. No field evaluation:
+  /// the nodes, iterations and statistics are classic T-RRT's, only the edges differ, and no
+  /// branch costs more by that count. 0: classic T-RRT (and OMPL's TRRT). Default 2 with reach 2:
+  /// on the benchmark fields the first solution's mechanical work falls by 2–34 %; more and
+  /// longer edges (4 within 2.5δ, 6 within 3δ) save little more work and raise the integral cost
+  /// on some fields, because the field is seen only at the nodes (docs/benchmarks.md). ≥ 0.
+  std::size_t ancestor_parents = 2;
+  /// Reach of the parent choice in steps δ: no edge is longer than ancestor_reach·δ. ≥ 1.
+  double ancestor_reach = 2.0;
+
   // ---- Collision checking and the path
   /// Spacing of the validity checks along an edge; 0 means δ/10. ≥ 0. Obstacles thinner than
   /// this can be crossed.
@@ -140,6 +154,7 @@ struct TrrtSettings {
     if (!(frontier_threshold >= 0.0) || !finite(frontier_threshold))
       fail("frontier_threshold", "finite and >= 0 (0: the variant's default)");
     if (!(refinement_ratio >= 0.0 && refinement_ratio <= 1.0)) fail("refinement_ratio", "in [0, 1]");
+    if (!(ancestor_reach >= 1.0) || !finite(ancestor_reach)) fail("ancestor_reach", "finite and >= 1");
     if (!(collision_resolution >= 0.0) || !finite(collision_resolution))
       fail("collision_resolution", "finite and >= 0 (0: step / 10)");
   }

@@ -173,10 +173,13 @@ struct SearchTree {
     nn.reserve(n);
     parents.reserve(n);
     costs.reserve(n);
+    work.reserve(n);
   }
 
   /// @brief Adds a node (the root with parent no_parent) and records its cost in the control.
-  std::size_t add(const Point& p, double cost, std::size_t parent, double sample_distance = 0.0) {
+  /// @param work_from_root the branch's mechanical work on node costs (0 for the root).
+  std::size_t add(const Point& p, double cost, std::size_t parent, double sample_distance = 0.0,
+                  double work_from_root = 0.0) {
     if (parent == no_parent)
       control.record_node_cost(cost);
     else
@@ -184,6 +187,7 @@ struct SearchTree {
     nn.insert(p);
     parents.push_back(parent);
     costs.push_back(cost);
+    work.push_back(work_from_root);
     return parents.size() - 1;
   }
   std::size_t size() const noexcept { return parents.size(); }
@@ -199,6 +203,9 @@ struct SearchTree {
   KdTree<Dim> nn;
   std::vector<std::size_t> parents;
   std::vector<double> costs;
+  /// Mechanical work from the root to each node along its branch, counted on node costs
+  /// (Σ max(0, Δc) + ε·d per edge, in the direction of travel): what the parent choice minimizes.
+  std::vector<double> work;
   TransitionControl control;
 };
 
