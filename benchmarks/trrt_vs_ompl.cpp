@@ -10,7 +10,13 @@
 // solves. Timed: our solve() and OMPL's
 // SimpleSetup::solve() after setup() (building either planner is not timed).
 //
-//   trrt_vs_ompl [--seeds N] [--time-budget S] [--growth MAX_ITERATIONS] [--flat QUERIES]
+//   trrt_vs_ompl [--seeds N] [--first-seed N] [--time-budget S] [--growth MAX_ITERATIONS]
+//                [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up]
+//
+// --first-seed: seeds N0…N0+N−1 (held-out runs); --ancestors / --reach: our planners' parent
+// choice (TrrtSettings::ancestor_parents / ancestor_reach; the row "classic" always has none);
+// --warm-up: every planner first makes the same run untimed (fresh objects, same seed), so that
+// each timed run follows its own code, not the other library's (see docs/benchmarks.md).
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
@@ -147,6 +153,9 @@ struct Common {
   double goal_bias = 0.05;       // OMPL TRRT's default
   double time_budget = 5.0;      // [s]
   double path_length_weight = 1e-5;
+  // Our planners' parent choice (TrrtSettings defaults unless --ancestors / --reach).
+  std::size_t ancestor_parents = proxemics::planning::TrrtSettings{}.ancestor_parents;
+  double ancestor_reach = proxemics::planning::TrrtSettings{}.ancestor_reach;
 };
 
 struct Run {
@@ -168,6 +177,8 @@ proxemics::planning::TrrtSettings our_settings(const Common& c, std::uint32_t se
   s.path_length_weight = c.path_length_weight;
   s.collision_resolution = c.step / 10.0;
   s.append_goal = false;  // end at the node within the tolerance, as OMPL does
+  s.ancestor_parents = c.ancestor_parents;
+  s.ancestor_reach = c.ancestor_reach;
   return s;
 }
 
@@ -317,6 +328,10 @@ void print_table(const std::string& field, const std::vector<Summary>& rows, std
 
 struct Options {
   int seeds = 50;
+  int first_seed = 0;
+  long ancestors = -1;  // -1: the default
+  bool warm_up = false;
+  double reach = 0.0;   // 0: the default
   double time_budget = 5.0;
   std::size_t growth = 100000;
   int flat_queries = 100;
@@ -341,9 +356,21 @@ Options parse(int argc, char** argv) {
       if (o.flat_queries < 0) throw std::invalid_argument("--flat must be >= 0");
     } else if (arg == "--growth") {
       o.growth = static_cast<std::size_t>(std::stoull(value()));
+    } else if (arg == "--warm-up") {
+      o.warm_up = true;
+    } else if (arg == "--first-seed") {
+      o.first_seed = std::stoi(value());
+      if (o.first_seed < 0) throw std::invalid_argument("--first-seed must be >= 0");
+    } else if (arg == "--ancestors") {
+      o.ancestors = std::stol(value());
+      if (o.ancestors < 0) throw std::invalid_argument("--ancestors must be >= 0");
+    } else if (arg == "--reach") {
+      o.reach = std::stod(value());
+      if (!(o.reach >= 1.0)) throw std::invalid_argument("--reach must be >= 1");
     } else {
       throw std::invalid_argument("unknown option " + arg +
-                                  " (use --seeds N --time-budget S --growth MAX_ITERATIONS --flat QUERIES)");
+                                  " (use --seeds N --first-seed N --time-budget S --growth MAX_ITERATIONS"
+                                  " --flat QUERIES --ancestors K --reach R --warm-up)");
     }
   }
   return o;
@@ -447,6 +474,8 @@ int main(int argc, char** argv) try {
   const Options options = parse(argc, argv);
   Common c;
   c.time_budget = options.time_budget;
+  if (options.ancestors >= 0) c.ancestor_parents = static_cast<std::size_t>(options.ancestors);
+  if (options.reach > 0.0) c.ancestor_reach = options.reach;
 #ifdef PROXEMICS_HAVE_OMPL
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);  // silences the reseeding message (see run_ompl)
 #endif
@@ -456,6 +485,12 @@ int main(int argc, char** argv) try {
       {"ours T-RRT (default: Devaurs test)",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
          return run_ours<proxemics::planning::Trrt>(s, k, seed, TransitionTest::devaurs);
+       }},
+      {"ours T-RRT (Devaurs, classic: no parent choice)",
+       [](const Scene& s, const Common& k, std::uint32_t seed) {
+         Common classic = k;
+         classic.ancestor_parents = 0;
+         return run_ours<proxemics::planning::Trrt>(s, classic, seed, TransitionTest::devaurs);
        }},
       {"ours T-RRT (Jaillet test)",
        [](const Scene& s, const Common& k, std::uint32_t seed) {
@@ -481,12 +516,15 @@ int main(int argc, char** argv) try {
                       }});
 #endif
 
-  std::printf("trrt_vs_ompl: %d seeds per field, time budget %g s, step (range) %g m, goal "
-              "tolerance %g m, goal bias %g, motion checks every %g m, length weight %g\n",
-              options.seeds, c.time_budget, c.step, c.goal_tolerance, c.goal_bias, c.step / 10.0,
-              c.path_length_weight);
-  std::printf("time: median wall-clock time to the first solution, failures counted at the budget;"
-              " costs: medians over the solved runs, by planning/path_cost.hpp\n");
+  std::printf("trrt_vs_ompl: seeds %d..%d per field, time budget %g s, step (range) %g m, goal "
+              "tolerance %g m, goal bias %g, motion checks every %g m, length weight %g; ours: parent "
+              "choice among %zu ancestors within %g steps\n",
+              options.first_seed, options.first_seed + options.seeds - 1, c.time_budget, c.step,
+              c.goal_tolerance, c.goal_bias, c.step / 10.0, c.path_length_weight, c.ancestor_parents,
+              c.ancestor_reach);
+  std::printf("time: median wall-clock time to the first solution, failures counted at the budget%s;"
+              " costs: medians over the solved runs, by planning/path_cost.hpp\n",
+              options.warm_up ? " (each timed run after the same run untimed)" : "");
 
   std::vector<std::function<Scene(std::uint64_t)>> fields = {
       [](std::uint64_t) { return room(3); }, [](std::uint64_t) { return room(4); },
@@ -494,15 +532,17 @@ int main(int argc, char** argv) try {
       [](std::uint64_t seed) { return random_bumps(seed); }};
   for (const auto& make_scene : fields) {
     std::vector<Scene> scenes;
-    for (int seed = 0; seed < options.seeds; ++seed) {
+    for (int seed = options.first_seed; seed < options.first_seed + options.seeds; ++seed) {
       scenes.push_back(make_scene(static_cast<std::uint64_t>(seed)));
     }
     // Seeds outermost, so that a change in the machine's load hits every planner alike.
     std::vector<std::vector<Run>> runs(planners.size());
-    for (int seed = 0; seed < options.seeds; ++seed) {
+    for (int i = 0; i < options.seeds; ++i) {
       for (std::size_t k = 0; k < planners.size(); ++k) {
-        runs[k].push_back(planners[k].second(scenes[static_cast<std::size_t>(seed)], c,
-                                             static_cast<std::uint32_t>(seed)));
+        const Scene& scene = scenes[static_cast<std::size_t>(i)];
+        const auto seed = static_cast<std::uint32_t>(options.first_seed + i);
+        if (options.warm_up) (void)planners[k].second(scene, c, seed);  // the same run, untimed
+        runs[k].push_back(planners[k].second(scene, c, seed));
       }
     }
     std::vector<Summary> rows;

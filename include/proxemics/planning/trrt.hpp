@@ -146,20 +146,24 @@ class PlannerCore {
   /// T-RRT's; only its edges change, and no branch costs more by this count. Off for plain RRT.
   ParentChoice choose_parent(const SearchTree<Dim>& tree, std::size_t near, const Point& to, double c,
                              double length, bool reversed) const {
-    auto work_via = [&](std::size_t from, double edge_length) {
+    // The work to `to` through `from`, without the length term (which needs a square root).
+    auto climb_via = [&](std::size_t from) {
       const double climb = reversed ? tree.costs[from] - c : c - tree.costs[from];
-      return tree.work[from] + std::max(0.0, climb) + settings_.path_length_weight * edge_length;
+      return tree.work[from] + std::max(0.0, climb);
     };
-    ParentChoice best{near, work_via(near, length)};
+    const double eps = settings_.path_length_weight;
+    ParentChoice best{near, climb_via(near) + eps * length};
     if (settings_.transition == TransitionTest::none) return best;
     const double reach = settings_.ancestor_reach * settings_.step;
     std::size_t k = near;
     for (std::size_t depth = 0; depth < settings_.ancestor_parents; ++depth) {
       k = tree.parents[k];
       if (k == SearchTree<Dim>::no_parent) break;
-      const double edge_length = (to - tree.point(k)).norm();
-      if (edge_length > reach) continue;
-      const double w = work_via(k, edge_length);
+      const double partial = climb_via(k);
+      if (!(partial < best.work)) continue;  // cannot win whatever its length
+      const double squared = (to - tree.point(k)).squaredNorm();
+      if (squared > reach * reach) continue;
+      const double w = partial + eps * std::sqrt(squared);
       if (w < best.work && edge_valid(tree.point(k), to)) best = ParentChoice{k, w};
     }
     return best;
