@@ -113,9 +113,10 @@ struct TrrtSettings {
   /// (max(0, Δc) + ε·d per edge, the transition test's motion cost), wins. No field evaluation:
   /// the nodes, iterations and statistics are classic T-RRT's, only the edges differ, and no
   /// branch costs more by that count. 0: classic T-RRT (and OMPL's TRRT). Default 2 with reach 2:
-  /// on the benchmark fields the first solution's mechanical work falls by 2–34 %; more and
-  /// longer edges (4 within 2.5δ, 6 within 3δ) save little more work and raise the integral cost
-  /// on some fields, because the field is seen only at the nodes (docs/benchmarks.md). ≥ 0.
+  /// on the benchmark fields' held-out seeds the first solution's median mechanical work falls
+  /// by 1.5–24 %; more and longer edges (4 within 2.5δ, 6 within 3δ) save more work but raise
+  /// the integral cost in two rooms, because the field is seen only at the nodes
+  /// (docs/model.md, "Parent choice"). ≥ 0.
   std::size_t ancestor_parents = 2;
   /// Reach of the parent choice in steps δ: no edge is longer than ancestor_reach·δ. ≥ 1.
   double ancestor_reach = 2.0;
