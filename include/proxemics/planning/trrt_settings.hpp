@@ -54,7 +54,8 @@ struct Box {
 /// `path_length_weight` = MechanicalWorkOptimizationObjective's pathLengthWeight;
 /// `ancestor_parents` = 0 gives OMPL's TRRT, which always connects to the nearest node.
 struct TrrtSettings {
-  /// Steering step δ (distance units): a new node is at most δ from its parent. > 0.
+  /// Steering step δ (distance units): a new node is at most δ from the nearest node (and at
+  /// most ancestor_reach·δ from its parent, see the parent choice). > 0.
   double step = 0.5;
   /// The query is solved when a node is within this distance of the goal. ≥ 0.
   double goal_tolerance = 0.5;
