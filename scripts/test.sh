@@ -18,8 +18,10 @@ cmake --build build/release -j "$jobs"
 ctest --test-dir build/release -j "$jobs" --output-on-failure --timeout 600
 
 echo "== [2/3] AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-# -O1 -g1: line numbers in reports, and about 40 % less compile time than -O2 -g.
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+# -Og -g1: line numbers in reports; with the sanitizers -Og compiles in half the time of -O1
+# (18 s against 36 s for tests/experiment/experiment_loop.cpp), and the tests run slower but
+# still in about a minute (-O0 compiles a little faster still, but its tests take 2.5 minutes).
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \
   -DPROXEMICS_SANITIZE=ON -DPROXEMICS_BUILD_BENCHMARKS=OFF
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -30,6 +30,12 @@ foreach(_area IN LISTS _areas)
   endif()
   set(_t test_${_area})
   add_executable(${_t} ${_sources} $<TARGET_OBJECTS:proxemics_catch_main>)
+  # Parsed once per executable instead of once per file: Catch2, Eigen and the library headers
+  # are most of each test file's compile time.
+  target_precompile_headers(${_t} PRIVATE <catch2/catch.hpp> <Eigen/Core> <proxemics/proxemics.hpp>)
+  if(_area STREQUAL "kd_wide")  # the k-d tree's AVX2 code path, forced on (tests/kd_wide/)
+    target_compile_definitions(${_t} PRIVATE PROXEMICS_KD_WIDE_VECTORS=1)
+  endif()
   target_link_libraries(${_t} PRIVATE proxemics::proxemics Catch2::Catch2)
   if(_area STREQUAL "ompl")
     target_link_libraries(${_t} PRIVATE proxemics::ompl)
@@ -78,8 +84,9 @@ if(PROXEMICS_HAVE_OMPL)
 endif()
 proxemics_strict(proxemics_header_standalone)
 set_target_properties(proxemics_header_standalone PROPERTIES EXCLUDE_FROM_ALL ON)
+# Two jobs: one source per header, so the target parallelizes (serially it was the longest test).
 add_test(NAME "build: every public header compiles on its own"
-  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target proxemics_header_standalone)
+  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target proxemics_header_standalone --parallel 2)
 set_tests_properties("build: every public header compiles on its own" PROPERTIES RESOURCE_LOCK proxemics_build_tree)
 
 add_subdirectory(fail)
