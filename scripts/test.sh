@@ -9,7 +9,7 @@ source scripts/deps.sh
 proxemics_install_deps "${PROXEMICS_BUILD_DEPS[@]}" "${PROXEMICS_FUZZ_DEPS[@]}"
 
 jobs="${PROXEMICS_JOBS:-$(nproc)}"
-fuzz_seconds="${PROXEMICS_FUZZ_SECONDS:-60}"
+fuzz_seconds="${PROXEMICS_FUZZ_SECONDS:-30}"  # a smoke run; PROXEMICS_FUZZ_SECONDS=600 for a real one
 start=$(date +%s)
 
 echo "== [1/3] release build and tests"

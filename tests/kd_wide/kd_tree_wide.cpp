@@ -2,7 +2,7 @@
 // masks) forced on, whatever the instruction set this is compiled for: the default test build
 // has no AVX2, so its test_planning covers only the narrow path. A separate executable, so that
 // the two variants of the tree's inline functions never meet in one program; tests/CMakeLists.txt
-// defines PROXEMICS_KD_WIDE_VECTORS=1 for it (before any header, the precompiled one included).
+// defines PROXEMICS_KD_WIDE_VECTORS=1 for it, before any header.
 #include <proxemics/planning/detail/kd_tree.hpp>
 #if !PROXEMICS_KD_WIDE_VECTORS
 #error "test_kd_wide must be built with PROXEMICS_KD_WIDE_VECTORS=1"
