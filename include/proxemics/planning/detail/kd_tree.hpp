@@ -169,8 +169,8 @@ class KdTree {
   static constexpr std::size_t leaf_capacity = 64;
   /// A bucket splits when it holds this many points; rebuilt subtrees fill buckets to half.
   /// Buckets are scanned in one vectorized pass: with AVX2's wide vectors (and masks) a 64-point
-  /// scan costs little and saves tree levels, with SSE2 32 points do better (an RRT query
-  /// workload: 64 is 20 % faster than 32 with AVX2, 30 % slower without).
+  /// scan costs little and saves tree levels, with SSE2 32 points do better (compare
+  /// trrt_growth's BM_NearestKdTree built with and without -march=native).
   static constexpr std::size_t bucket_size = PROXEMICS_KD_WIDE_VECTORS ? 64 : 32;
 
  private:
@@ -249,8 +249,7 @@ class KdTree {
 
   // The first slot holding `value` (N if none). With AVX2 the comparisons vectorize
   // into a bit mask; without it the mask is scalar code, slower than an early exit. (An early
-  // exit after the vectorized pass stalls on reading back the just-stored distances: on an RRT
-  // query workload, the mask made a query 35 % faster with AVX2.)
+  // exit after the vectorized pass stalls on reading back the just-stored distances.)
   template <std::size_t N>
   static std::size_t first_equal(const std::array<double, N>& v, double value) {
 #if PROXEMICS_KD_WIDE_VECTORS
