@@ -185,6 +185,46 @@ TEST_CASE("a run is determined by its seed") {
   CHECK_FALSE((c.path.size() == a.path.size() && c.stats.iterations == a.stats.iterations));
 }
 
+// Hill, counting its evaluations.
+struct CountingHill {
+  std::size_t* calls;
+  double cost(const Point& p) const {
+    ++*calls;
+    return Hill{}.cost(p);
+  }
+};
+
+TEST_CASE("goal samples extend the node nearest the goal, and a repeat from it costs no evaluation") {
+  // Only goal samples: every extension steers the node nearest the goal towards it, so the path
+  // is the straight line, one step per node, and uphill steps are refused until the temperature
+  // lets them pass. Each refused repeat reuses the state's cost.
+  for (const TransitionTest test : {TransitionTest::devaurs, TransitionTest::jaillet}) {
+    TrrtSettings s;
+    s.transition = test;
+    s.goal_bias = 1.0;
+    s.step = 0.5;
+    s.append_goal = false;
+    std::size_t calls = 0;
+    const auto r = Trrt(CountingHill{&calls}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+    REQUIRE(r.solved());
+    CHECK(r.stats.transition_rejections > 0);
+    CHECK(r.stats.iterations == r.stats.nodes - 1 + r.stats.transition_rejections);
+    // The nodes lie at x = 1, 1.5, 2, ...; the parent choice may skip one (an edge of up to 2δ).
+    CHECK(r.stats.nodes == 1 + static_cast<std::size_t>(std::ceil((8.0 - s.goal_tolerance) / 0.5)));
+    for (std::size_t i = 0; i < r.path.size(); ++i) {
+      CHECK(r.path[i].y() == Approx(5.0));
+      const double steps = (r.path[i].x() - 1.0) / 0.5;
+      CHECK(steps == Approx(std::round(steps)).margin(1e-9));
+      if (i > 0) {
+        CHECK(r.path[i].x() > r.path[i - 1].x());
+        CHECK(r.path[i].x() - r.path[i - 1].x() <= 1.0 + 1e-9);
+      }
+    }
+    // Start and goal are evaluated twice (checked, then recorded), each new state once.
+    CHECK(calls == 4 + (r.stats.nodes - 1));
+  }
+}
+
 TEST_CASE("any UniformRandomBitGenerator drives the planner") {
   TrrtSettings s;
   const Trrt<Hill, 2, AlwaysValid, std::minstd_rand> planner(Hill{}, unit_box, s);

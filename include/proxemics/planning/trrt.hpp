@@ -87,11 +87,11 @@ class PlannerCore {
     }
   }
 
+  /// @brief Whether this iteration samples the goal (probability goal_bias).
   template <class Rng>
-  Point sample(const Point& goal, Rng& rng) const {
+  bool sample_goal(Rng& rng) const {
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    if (settings_.goal_bias > 0.0 && uniform(rng) < settings_.goal_bias) return goal;
-    return sample_uniform(rng);
+    return settings_.goal_bias > 0.0 && uniform(rng) < settings_.goal_bias;
   }
 
   template <class Rng>
@@ -111,17 +111,46 @@ class PlannerCore {
   template <class Rng>
   Extension extend(SearchTree<Dim>& tree, const Point& target, Rng& rng, std::size_t& added,
                    PlanStatistics& stats, bool reversed = false) const {
-    const std::size_t near = tree.nn.nearest(target);
+    return extend_from(tree, tree.nn.nearest(target), target, rng, added, stats, reversed, nullptr);
+  }
+
+  /// @brief What the last extension towards a fixed target (the goal) met, so that a repeat from
+  /// the same nearest node, which steers to the same state, skips the validity checks and the
+  /// field. The search is unchanged: every step that draws a random number or updates the
+  /// control still runs.
+  struct TargetMemo {
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+    std::size_t from = none;  // the nearest node of the last extension towards the target
+    bool valid = false;       // its state and edge passed the validity checks
+    bool evaluated = false;   // `cost` holds the field at its state
+    double cost = 0.0;
+  };
+
+  /// @brief extend() from the known nearest node `near` of `target`.
+  template <class Rng>
+  Extension extend_from(SearchTree<Dim>& tree, std::size_t near, const Point& target, Rng& rng, std::size_t& added,
+                        PlanStatistics& stats, bool reversed, TargetMemo* memo) const {
     const Point& from = tree.point(near);
     const double distance = (target - from).norm();
     if (!(distance > 0.0)) return Extension::degenerate;
     const double length = std::min(distance, settings_.step);
     const Point to = distance > settings_.step ? Point(from + (target - from) * (settings_.step / distance)) : target;
-    if (!check_validity(validity_, to) || !edge_valid(from, to)) return reject(stats, Extension::invalid);
+    const bool repeat = memo != nullptr && memo->from == near;
+    if (!repeat) {
+      const bool valid = check_validity(validity_, to) && edge_valid(from, to);
+      if (memo != nullptr) *memo = TargetMemo{near, valid, false, 0.0};
+      if (!valid) return reject(stats, Extension::invalid);
+    } else if (!memo->valid) {
+      return reject(stats, Extension::invalid);
+    }
     // Minimum-expansion control needs only the distance: it runs before the field is evaluated,
     // as in OMPL's TRRT, so that refused refinement samples cost no evaluation.
     if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
-    const double c = cost(to);
+    if (memo != nullptr && !memo->evaluated) {
+      memo->cost = cost(to);
+      memo->evaluated = true;
+    }
+    const double c = memo != nullptr ? memo->cost : cost(to);
     // A NaN or infinite cost makes the state invalid; c_max bounds the cost (Jaillet 2010).
     if (!std::isfinite(c) || c > settings_.cost_max) return reject(stats, Extension::invalid);
     tree.control.observe_cost(c);
@@ -255,7 +284,8 @@ class PlannerCore {
 /// with a non-finite cost or above c_max, applies the transition test, and adds the node — under
 /// the nearest node or, if that makes its branch's mechanical work smaller, under one of that
 /// node's nearest ancestors (TrrtSettings::ancestor_parents; 0: classic T-RRT). The time budget is
-/// checked every 64 iterations.
+/// checked every 64 iterations. A goal sample that meets the same nearest node as the last one
+/// reuses that step's validity and cost (the search is unchanged; see docs/model.md).
 /// Deterministic for a given seed under the iteration budget. The planner is a copyable value;
 /// solve() is const and may run concurrently if the field and the checker allow concurrent calls.
 /// @tparam Field a CostField over `Eigen::Matrix<double, Dim, 1>` (see docs/concepts.md).
@@ -306,12 +336,26 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
       return finish(PlanStatus::solved, "the start is within the goal tolerance");
     }
 
+    // Goal samples repeat: their nearest node is kept up to date as nodes are added (the first
+    // of equally near nodes, as the k-d tree answers), and the memo spares a repeat from the
+    // same node the field evaluation.
+    std::size_t nearest_goal = 0;
+    double nearest_goal_d2 = (start - goal).squaredNorm();
+    typename Core::TargetMemo goal_memo;
     while (result.stats.iterations < s.max_iterations) {
       if (this->out_of_time(t0, result.stats.iterations)) break;
       ++result.stats.iterations;
-      const Point target = this->sample(goal, rng);
       std::size_t added = 0;
-      if (this->extend(tree, target, rng, added, result.stats) != Core::Extension::added) continue;
+      const bool to_goal = this->sample_goal(rng);
+      const auto extension =
+          to_goal ? this->extend_from(tree, nearest_goal, goal, rng, added, result.stats, false, &goal_memo)
+                  : this->extend(tree, this->sample_uniform(rng), rng, added, result.stats);
+      if (extension != Core::Extension::added) continue;
+      const double goal_d2 = (tree.point(added) - goal).squaredNorm();
+      if (goal_d2 < nearest_goal_d2) {
+        nearest_goal = added;
+        nearest_goal_d2 = goal_d2;
+      }
       if ((tree.point(added) - goal).norm() <= s.goal_tolerance) {
         result.path = tree.branch(added);
         this->finish_path(result.path, goal);
