@@ -222,6 +222,7 @@ TEST_CASE("goal samples extend the node nearest the goal, and a repeat from it c
     }
     // Start and goal are evaluated twice (checked, then recorded), each new state once.
     CHECK(calls == 4 + (r.stats.nodes - 1));
+    CHECK(r.stats.cost_evaluations == calls);
   }
 }
 

@@ -57,8 +57,8 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
     };
     if (!this->check_query(start, goal, result)) return finish(result.status, result.reason);
 
-    const double start_cost = this->cost(start);
-    const double goal_cost = this->cost(goal);
+    const double start_cost = this->cost(start, result.stats);
+    const double goal_cost = this->cost(goal, result.stats);
     for (Tree* t : {&from_start, &from_goal}) {
       t->control.observe_cost(start_cost);
       t->control.observe_cost(goal_cost);

@@ -54,15 +54,19 @@ class PlannerCore {
   }
 
  protected:
-  double cost(const Point& p) const { return static_cast<double>(evaluate_cost(field_, p)); }
+  /// @brief The field at `p`, counted in `stats`.
+  double cost(const Point& p, PlanStatistics& stats) const {
+    ++stats.cost_evaluations;
+    return static_cast<double>(evaluate_cost(field_, p));
+  }
 
   /// @brief Empty if `p` is a valid query state, else the reason it is not.
-  std::string query_problem(const Point& p, const char* which) const {
+  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats) const {
     const std::string w(which);
     if (!p.allFinite()) return w + " has a non-finite coordinate";
     if (!bounds_.contains(p)) return w + " lies outside the bounds";
     if (!check_validity(validity_, p)) return w + " is in an obstacle (the validity checker rejects it)";
-    const double c = cost(p);
+    const double c = cost(p, stats);
     if (!std::isfinite(c)) return w + " has a non-finite cost";
     if (c > settings_.cost_max) return w + " has a cost above cost_max";
     return {};
@@ -147,10 +151,10 @@ class PlannerCore {
     // as in OMPL's TRRT, so that refused refinement samples cost no evaluation.
     if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
     if (memo != nullptr && !memo->evaluated) {
-      memo->cost = cost(to);
+      memo->cost = cost(to, stats);
       memo->evaluated = true;
     }
-    const double c = memo != nullptr ? memo->cost : cost(to);
+    const double c = memo != nullptr ? memo->cost : cost(to, stats);
     // A NaN or infinite cost makes the state invalid; c_max bounds the cost (Jaillet 2010).
     if (!std::isfinite(c) || c > settings_.cost_max) return reject(stats, Extension::invalid);
     tree.control.observe_cost(c);
@@ -211,12 +215,12 @@ class PlannerCore {
   /// @brief Shared start of a query: checks start and goal; returns false (with the status set)
   /// if the query ends before any search.
   bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result) const {
-    if (auto why = query_problem(start, "start"); !why.empty()) {
+    if (auto why = query_problem(start, "start", result.stats); !why.empty()) {
       result.status = PlanStatus::start_invalid;
       result.reason = why;
       return false;
     }
-    if (auto why = query_problem(goal, "goal"); !why.empty()) {
+    if (auto why = query_problem(goal, "goal", result.stats); !why.empty()) {
       result.status = PlanStatus::goal_invalid;
       result.reason = why;
       return false;
@@ -326,9 +330,9 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
     };
     if (!this->check_query(start, goal, result)) return finish(result.status, result.reason);
 
-    const double start_cost = this->cost(start);
+    const double start_cost = this->cost(start, result.stats);
     tree.control.observe_cost(start_cost);
-    tree.control.observe_cost(this->cost(goal));
+    tree.control.observe_cost(this->cost(goal, result.stats));
     tree.add(start, start_cost, detail::SearchTree<Dim>::no_parent);
     if ((start - goal).norm() <= s.goal_tolerance) {
       result.path = {start};

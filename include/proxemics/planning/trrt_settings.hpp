@@ -191,6 +191,7 @@ struct PlanStatistics {
   std::size_t transition_rejections = 0;  ///< extensions refused by the transition test
   std::size_t expansion_rejections = 0;   ///< refinement nodes refused by minimum-expansion control
   std::size_t invalid_rejections = 0;     ///< extensions into obstacles, non-finite cost or > c_max
+  std::size_t cost_evaluations = 0;       ///< calls of the cost field (start and goal included)
 };
 
 /// @brief The result of solve(): status, reason, path and statistics.
