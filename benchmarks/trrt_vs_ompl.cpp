@@ -11,12 +11,13 @@
 // SimpleSetup::solve() after setup() (building either planner is not timed).
 //
 //   trrt_vs_ompl [--seeds N] [--first-seed N] [--time-budget S] [--growth MAX_ITERATIONS]
-//                [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up]
+//                [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up] [--no-settle]
 //
 // --first-seed: seeds N0…N0+N−1 (held-out runs); --ancestors / --reach: our planners' parent
 // choice (TrrtSettings::ancestor_parents / ancestor_reach; the row "classic" always has none);
 // --warm-up: every planner first makes the same run untimed (fresh objects, same seed), so that
-// each timed run follows its own code, not the other library's (see docs/benchmarks.md).
+// each timed run follows its own code, not the other library's (see docs/benchmarks.md);
+// --no-settle: skip the heap settling before each timed run (see settle_heap()).
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
@@ -162,6 +163,7 @@ struct Run {
   bool solved = false;
   double time_s = 0.0;
   std::vector<P2> path;
+  double evaluations_per_iteration = std::nan("");  // ours only
 };
 
 using Planner = std::function<Run(const Scene&, const Common&, std::uint32_t seed)>;
@@ -195,6 +197,8 @@ Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
   run.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.solved = result.solved();
   run.path = std::move(result.path);
+  run.evaluations_per_iteration =
+      static_cast<double>(result.stats.cost_evaluations) / static_cast<double>(std::max<std::size_t>(1, result.stats.iterations));
   return run;
 }
 
@@ -236,6 +240,18 @@ Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed,
   return run;
 }
 #endif
+
+// Untimed, before every timed run: one allocation of 64 KiB (above glibc's small-bin sizes,
+// below its mmap threshold) and its release. glibc defers merging the small blocks a run frees
+// (its fast bins) to the next large allocation, so without this the first large allocation of a
+// run pays for the previous run's frees: OMPL's planners free thousands of small motions and
+// states, and our trees allocate k-d buckets of 1.5 KB, so our first solve after OMPL's paid for
+// OMPL's frees (compare --no-settle; docs/benchmarks.md, "Order"). Every planner gets it,
+// whatever ran before.
+void settle_heap() {
+  void* volatile block = std::malloc(std::size_t(64) << 10);
+  std::free(block);
+}
 
 // ---- Statistics and the table ------------------------------------------------------------------
 
@@ -331,6 +347,7 @@ struct Options {
   int first_seed = 0;
   long ancestors = -1;  // -1: the default
   bool warm_up = false;
+  bool settle = true;
   double reach = 0.0;   // 0: the default
   double time_budget = 5.0;
   std::size_t growth = 100000;
@@ -358,6 +375,8 @@ Options parse(int argc, char** argv) {
       o.growth = static_cast<std::size_t>(std::stoull(value()));
     } else if (arg == "--warm-up") {
       o.warm_up = true;
+    } else if (arg == "--no-settle") {
+      o.settle = false;
     } else if (arg == "--first-seed") {
       o.first_seed = std::stoi(value());
       if (o.first_seed < 0) throw std::invalid_argument("--first-seed must be >= 0");
@@ -370,7 +389,7 @@ Options parse(int argc, char** argv) {
     } else {
       throw std::invalid_argument("unknown option " + arg +
                                   " (use --seeds N --first-seed N --time-budget S --growth MAX_ITERATIONS"
-                                  " --flat QUERIES --ancestors K --reach R --warm-up)");
+                                  " --flat QUERIES --ancestors K --reach R --warm-up --no-settle)");
     }
   }
   return o;
@@ -522,9 +541,10 @@ int main(int argc, char** argv) try {
               options.first_seed, options.first_seed + options.seeds - 1, c.time_budget, c.step,
               c.goal_tolerance, c.goal_bias, c.step / 10.0, c.path_length_weight, c.ancestor_parents,
               c.ancestor_reach);
-  std::printf("time: median wall-clock time to the first solution, failures counted at the budget%s;"
+  std::printf("time: median wall-clock time to the first solution, failures counted at the budget%s%s;"
               " costs: medians over the solved runs, by planning/path_cost.hpp\n",
-              options.warm_up ? " (each timed run after the same run untimed)" : "");
+              options.warm_up ? " (each timed run after the same run untimed)" : "",
+              options.settle ? "; the heap settled before each run" : "");
 
   std::vector<std::function<Scene(std::uint64_t)>> fields = {
       [](std::uint64_t) { return room(3); }, [](std::uint64_t) { return room(4); },
@@ -542,6 +562,7 @@ int main(int argc, char** argv) try {
         const Scene& scene = scenes[static_cast<std::size_t>(i)];
         const auto seed = static_cast<std::uint32_t>(options.first_seed + i);
         if (options.warm_up) (void)planners[k].second(scene, c, seed);  // the same run, untimed
+        if (options.settle) settle_heap();
         runs[k].push_back(planners[k].second(scene, c, seed));
       }
     }
@@ -550,6 +571,10 @@ int main(int argc, char** argv) try {
       rows.push_back(summarize(planners[k].first, scenes, runs[k], c));
     }
     print_table(scenes.front().name, rows, reference);
+    double evaluations = 0.0;
+    for (const Run& r : runs.front()) evaluations += r.evaluations_per_iteration;
+    std::printf("\n%s: %.3f field evaluations per iteration (mean over the seeds; OMPL's TRRT makes 3 per sample past its expansion control)\n",
+                planners.front().first.c_str(), evaluations / static_cast<double>(runs.front().size()));
   }
 
 #ifdef PROXEMICS_HAVE_OMPL
