@@ -397,7 +397,7 @@ Options parse(int argc, char** argv) {
 
 // How time and tree size grow with the iteration budget: the goal cannot be reached (tolerance
 // 1e-9, no goal bias), so every planner spends exactly its budget.
-void growth_table(std::size_t max_iterations, const Common& c) {
+void growth_table(std::size_t max_iterations, const Common& c, bool settle) {
   if (max_iterations < 1000) return;
   const Scene scene = room(5);
   std::printf("\n### Growth: room with 5 people, unreachable goal, iteration budget\n\n");
@@ -423,6 +423,7 @@ void growth_table(std::size_t max_iterations, const Common& c) {
       s.max_time = std::numeric_limits<double>::infinity();
       const proxemics::planning::Trrt planner(scene.field,
                                               proxemics::planning::Box<2>{scene.lower, scene.upper}, s);
+      if (settle) settle_heap();
       const auto result = planner.solve(scene.start, scene.goal);
       std::printf(" | %zu | %.3g", result.stats.nodes, 1e3 * result.stats.time_seconds);
     }
@@ -436,6 +437,7 @@ void growth_table(std::size_t max_iterations, const Common& c) {
     planner->params().setParam("goal_bias", "0");
     setup->setPlanner(planner);
     std::size_t checks = 0;  // TRRT checks the condition once per iteration
+    if (settle) settle_heap();
     const auto solution = proxemics::ompl::solve_points(
         *setup, ::ompl::base::PlannerTerminationCondition([&checks, n] { return ++checks > n; }));
     ::ompl::base::PlannerData data(setup->getSpaceInformation());
@@ -585,7 +587,7 @@ int main(int argc, char** argv) try {
   std::printf("\nOMPL reseeding reproducible in one process: %s\n",
               a.solved && b.solved && a.path == b.path ? "yes" : "no");
 #endif
-  growth_table(options.growth, c);
+  growth_table(options.growth, c, options.settle);
   flat_table(options.flat_queries);
   return 0;
 } catch (const std::exception& e) {
