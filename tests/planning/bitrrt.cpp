@@ -65,3 +65,26 @@ TEST_CASE("BiT-RRT: determinism, obstacles and statuses") {
   CHECK(r.status == PlanStatus::no_solution);
   CHECK(r.stats.iterations == 2000);
 }
+
+TEST_CASE("BiT-RRT counts its field evaluations") {
+  // A field that counts its calls: the statistic must agree, for a solved and an unsolved query.
+  struct Counting {
+    std::size_t* calls;
+    double cost(const Point& p) const {
+      ++*calls;
+      return Hill{}.cost(p);
+    }
+  };
+  TrrtSettings s;
+  std::size_t calls = 0;
+  const auto solved = BiTrrt(Counting{&calls}, box, s).solve(Point(1, 5), Point(9, 5));
+  REQUIRE(solved.solved());
+  CHECK(solved.stats.cost_evaluations == calls);
+  CHECK(calls > 4);
+  calls = 0;
+  s.max_iterations = 50;
+  const auto unsolved = BiTrrt(Counting{&calls}, box, s, Disc{}).solve(Point(1, 5), Point(5, 5));
+  CHECK(unsolved.status == PlanStatus::goal_invalid);
+  CHECK(unsolved.stats.cost_evaluations == calls);
+  CHECK(calls == 1);  // the start's check; the goal fails the validity checker before its cost
+}
