@@ -226,6 +226,33 @@ TEST_CASE("goal samples extend the node nearest the goal, and a repeat from it c
   }
 }
 
+TEST_CASE("a goal step into an obstacle is checked once, however often it repeats") {
+  // Only goal samples, a disc across the straight line: the tree grows to the disc, then every
+  // goal sample meets the same nearest node and the same invalid step, which the planner
+  // refuses from memory: more iterations make no more validity checks.
+  struct CountingDisc {
+    std::size_t* calls;
+    bool is_valid(const Point& p) const {
+      ++*calls;
+      return (p - Point(5.0, 5.0)).norm() > 1.0;
+    }
+  };
+  std::size_t checks[2] = {0, 0};
+  std::size_t k = 0;
+  for (const std::size_t budget : {200u, 400u}) {
+    TrrtSettings s;
+    s.goal_bias = 1.0;
+    s.max_iterations = budget;
+    const auto r = Trrt(Flat{}, unit_box, s, CountingDisc{&checks[k]}).solve(Point(1, 5), Point(9, 5));
+    CHECK(r.status == PlanStatus::no_solution);
+    CHECK(r.stats.iterations == budget);
+    CHECK(r.stats.invalid_rejections == budget - (r.stats.nodes - 1));
+    ++k;
+  }
+  CHECK(checks[0] > 0);
+  CHECK(checks[1] == checks[0]);
+}
+
 TEST_CASE("any UniformRandomBitGenerator drives the planner") {
   TrrtSettings s;
   const Trrt<Hill, 2, AlwaysValid, std::minstd_rand> planner(Hill{}, unit_box, s);

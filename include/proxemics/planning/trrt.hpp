@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -124,10 +125,9 @@ class PlannerCore {
   /// control still runs.
   struct TargetMemo {
     static constexpr std::size_t none = static_cast<std::size_t>(-1);
-    std::size_t from = none;  // the nearest node of the last extension towards the target
-    bool valid = false;       // its state and edge passed the validity checks
-    bool evaluated = false;   // `cost` holds the field at its state
-    double cost = 0.0;
+    std::size_t from = none;            // the nearest node of the last extension towards the target
+    bool valid = false;                 // its state and edge passed the validity checks
+    std::optional<double> cost;         // the field at its state, once evaluated
   };
 
   /// @brief extend() from the known nearest node `near` of `target`.
@@ -142,7 +142,7 @@ class PlannerCore {
     const bool repeat = memo != nullptr && memo->from == near;
     if (!repeat) {
       const bool valid = check_validity(validity_, to) && edge_valid(from, to);
-      if (memo != nullptr) *memo = TargetMemo{near, valid, false, 0.0};
+      if (memo != nullptr) *memo = TargetMemo{near, valid, std::nullopt};
       if (!valid) return reject(stats, Extension::invalid);
     } else if (!memo->valid) {
       return reject(stats, Extension::invalid);
@@ -150,11 +150,8 @@ class PlannerCore {
     // Minimum-expansion control needs only the distance: it runs before the field is evaluated,
     // as in OMPL's TRRT, so that refused refinement samples cost no evaluation.
     if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
-    if (memo != nullptr && !memo->evaluated) {
-      memo->cost = cost(to, stats);
-      memo->evaluated = true;
-    }
-    const double c = memo != nullptr ? memo->cost : cost(to, stats);
+    if (memo != nullptr && !memo->cost) memo->cost = cost(to, stats);
+    const double c = memo != nullptr ? *memo->cost : cost(to, stats);
     // A NaN or infinite cost makes the state invalid; c_max bounds the cost (Jaillet 2010).
     if (!std::isfinite(c) || c > settings_.cost_max) return reject(stats, Extension::invalid);
     tree.control.observe_cost(c);
@@ -179,10 +176,12 @@ class PlannerCore {
   /// T-RRT's; only its edges change, and no branch costs more by this count. Off for plain RRT.
   ParentChoice choose_parent(const SearchTree<Dim>& tree, std::size_t near, const Point& to, double c,
                              double length, bool reversed) const {
-    // The work to `to` through `from`, without the length term (which needs a square root).
-    auto climb_via = [&](std::size_t from) {
-      const double climb = reversed ? tree.costs[from] - c : c - tree.costs[from];
-      return tree.work[from] + std::max(0.0, climb);
+    // W(from) + climb, in the direction of travel: motion_work() without its length term, which
+    // needs a square root; it bounds a candidate's work from below before that root is taken.
+    // (Summed as (W + climb) + ε·d, not W + (climb + ε·d): the two round differently, and the
+    // documented paths were drawn with this order.)
+    const auto climb_via = [&](std::size_t from) {
+      return tree.work[from] + (reversed ? climb(c, tree.costs[from]) : climb(tree.costs[from], c));
     };
     const double eps = settings_.path_length_weight;
     ParentChoice best{near, climb_via(near) + eps * length};
@@ -360,7 +359,7 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
         nearest_goal = added;
         nearest_goal_d2 = goal_d2;
       }
-      if ((tree.point(added) - goal).norm() <= s.goal_tolerance) {
+      if (std::sqrt(goal_d2) <= s.goal_tolerance) {  // the norm, as Eigen computes it
         result.path = tree.branch(added);
         this->finish_path(result.path, goal);
         return finish(PlanStatus::solved, "reached the goal tolerance");

@@ -15,6 +15,16 @@
 
 namespace proxemics::planning::detail {
 
+/// @brief The positive part of a cost change from `ci` to `cj`: what a move climbs.
+inline double climb(double ci, double cj) noexcept { return std::max(0.0, cj - ci); }
+
+/// @brief The motion cost of mechanical work for a move from cost `ci` to `cj` over a distance
+/// `d`, climb + ε·d (Devaurs et al. 2013; OMPL's MechanicalWorkOptimizationObjective): what the
+/// devaurs test compares with the temperature and what the parent choice sums along a branch.
+inline double motion_work(double ci, double cj, double d, double length_weight) noexcept {
+  return climb(ci, cj) + length_weight * d;
+}
+
 /// @brief The state of the transition test of one tree (SPEC §5).
 class TransitionControl {
  public:
@@ -129,7 +139,7 @@ class TransitionControl {
  private:
   // Devaurs et al. 2013, as OMPL 1.5's TRRT::transitionTest behaves.
   bool accept_devaurs(double ci, double cj, double d) {
-    const double work = std::max(0.0, cj - ci) + settings_.path_length_weight * d;
+    const double work = motion_work(ci, cj, d, settings_.path_length_weight);
     if (work < 1e-4) return true;
     // exp(−w/T) > 0.5 ⇔ w < T·ln 2: no exponential for the test itself.
     if (work < temperature_ * ln2) {
