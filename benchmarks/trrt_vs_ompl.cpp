@@ -12,14 +12,18 @@
 //
 //   trrt_vs_ompl [--seeds N] [--first-seed N] [--time-budget S] [--growth MAX_ITERATIONS]
 //                [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up] [--no-settle]
+//                [--classic-first]
 //
 // --first-seed: seeds N0…N0+N−1 (held-out runs); --ancestors / --reach: our planners' parent
 // choice (TrrtSettings::ancestor_parents / ancestor_reach; the row "classic" always has none);
 // --warm-up: every planner first makes the same run untimed (fresh objects, same seed), so that
 // each timed run follows its own code, not the other library's (see docs/benchmarks.md);
-// --no-settle: skip the heap settling before each timed run (see settle_heap()).
+// --no-settle: skip the heap settling before each timed run (see settle_heap());
+// --classic-first: run the "classic" row before the default one (the run-order effect).
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
+
+#include "../examples/common/number.hpp"
 
 #include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/cost_field.hpp>
@@ -164,6 +168,7 @@ struct Run {
   double time_s = 0.0;
   std::vector<P2> path;
   double evaluations_per_iteration = std::nan("");  // ours only
+  double seconds_per_iteration = std::nan("");      // ours only
 };
 
 using Planner = std::function<Run(const Scene&, const Common&, std::uint32_t seed)>;
@@ -197,8 +202,9 @@ Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
   run.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.solved = result.solved();
   run.path = std::move(result.path);
-  run.evaluations_per_iteration =
-      static_cast<double>(result.stats.cost_evaluations) / static_cast<double>(std::max<std::size_t>(1, result.stats.iterations));
+  const auto iterations = static_cast<double>(std::max<std::size_t>(1, result.stats.iterations));
+  run.evaluations_per_iteration = static_cast<double>(result.stats.cost_evaluations) / iterations;
+  run.seconds_per_iteration = run.time_s / iterations;
   return run;
 }
 
@@ -246,11 +252,27 @@ Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed,
 // (its fast bins) to the next large allocation, so without this the first large allocation of a
 // run pays for the previous run's frees: OMPL's planners free thousands of small motions and
 // states, and our trees allocate k-d buckets of 1.5 KB, so our first solve after OMPL's paid for
-// OMPL's frees (compare --no-settle; docs/benchmarks.md, "Order"). Every planner gets it,
+// OMPL's frees (compare --no-settle; docs/benchmarks.md, "Heap"). Every planner gets it,
 // whatever ran before.
 void settle_heap() {
   void* volatile block = std::malloc(std::size_t(64) << 10);
   std::free(block);
+}
+
+// The mean time of one field evaluation, at 2,000 uniform points of each scene's box (in turn,
+// so that every seed's field counts).
+double seconds_per_evaluation(const std::vector<Scene>& scenes) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<P2> points;
+  for (const Scene& sc : scenes)
+    for (int k = 0; k < 2000; ++k) points.push_back(sc.lower + P2(u(rng), u(rng)).cwiseProduct(sc.upper - sc.lower));
+  double sink = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < points.size(); ++i) sink += scenes[i / 2000].field.cost(points[i]);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (sink == -1.0) std::printf(" ");  // keeps the loop
+  return seconds / static_cast<double>(points.size());
 }
 
 // ---- Statistics and the table ------------------------------------------------------------------
@@ -297,7 +319,7 @@ std::pair<double, double> ratio_interval(const std::vector<double>& a, const std
 
 Summary summarize(const std::string& name, const std::vector<Scene>& scenes,
                   const std::vector<Run>& runs, const Common& c) {
-  std::vector<double> times, work, integral, length, by_seed;
+  std::vector<double> times, work, integral, length, by_seed;  // by_seed: NaN where unsolved
   std::size_t solved = 0;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Run& r = runs[i];
@@ -348,11 +370,23 @@ struct Options {
   long ancestors = -1;  // -1: the default
   bool warm_up = false;
   bool settle = true;
+  bool classic_first = false;
   double reach = 0.0;   // 0: the default
   double time_budget = 5.0;
   std::size_t growth = 100000;
   int flat_queries = 100;
 };
+
+// The value of option `arg`: the whole text, a finite number (or an integer).
+double number(const std::string& arg, const std::string& text) {
+  if (const auto v = proxemics::examples::whole_number(text)) return *v;
+  throw std::invalid_argument(arg + " needs a number, got '" + text + "'");
+}
+long long integer(const std::string& arg, const std::string& text) {
+  const double v = number(arg, text);
+  if (v != std::floor(v) || std::abs(v) > 1e15) throw std::invalid_argument(arg + " needs an integer, got '" + text + "'");
+  return static_cast<long long>(v);
+}
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -363,33 +397,37 @@ Options parse(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--seeds") {
-      o.seeds = std::stoi(value());
+      o.seeds = static_cast<int>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
       if (o.seeds < 1) throw std::invalid_argument("--seeds must be >= 1");
     } else if (arg == "--time-budget") {
-      o.time_budget = std::stod(value());
+      o.time_budget = number(arg, value());
       if (!(o.time_budget > 0.0)) throw std::invalid_argument("--time-budget must be > 0");
     } else if (arg == "--flat") {
-      o.flat_queries = std::stoi(value());
+      o.flat_queries = static_cast<int>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
       if (o.flat_queries < 0) throw std::invalid_argument("--flat must be >= 0");
     } else if (arg == "--growth") {
-      o.growth = static_cast<std::size_t>(std::stoull(value()));
+      const long long growth = integer(arg, value());
+      if (growth < 0) throw std::invalid_argument("--growth must be >= 0");
+      o.growth = static_cast<std::size_t>(growth);
     } else if (arg == "--warm-up") {
       o.warm_up = true;
     } else if (arg == "--no-settle") {
       o.settle = false;
+    } else if (arg == "--classic-first") {
+      o.classic_first = true;
     } else if (arg == "--first-seed") {
-      o.first_seed = std::stoi(value());
+      o.first_seed = static_cast<int>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
       if (o.first_seed < 0) throw std::invalid_argument("--first-seed must be >= 0");
     } else if (arg == "--ancestors") {
-      o.ancestors = std::stol(value());
+      o.ancestors = static_cast<long>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
       if (o.ancestors < 0) throw std::invalid_argument("--ancestors must be >= 0");
     } else if (arg == "--reach") {
-      o.reach = std::stod(value());
+      o.reach = number(arg, value());
       if (!(o.reach >= 1.0)) throw std::invalid_argument("--reach must be >= 1");
     } else {
       throw std::invalid_argument("unknown option " + arg +
                                   " (use --seeds N --first-seed N --time-budget S --growth MAX_ITERATIONS"
-                                  " --flat QUERIES --ancestors K --reach R --warm-up --no-settle)");
+                                  " --flat QUERIES --ancestors K --reach R --warm-up --no-settle --classic-first)");
     }
   }
   return o;
@@ -526,6 +564,9 @@ int main(int argc, char** argv) try {
          return run_ours<proxemics::planning::BiTrrt>(s, k, seed, TransitionTest::jaillet);
        }},
   };
+  // The default row first, after the other library's planners (or, --classic-first, second).
+  if (options.classic_first) std::swap(planners[0], planners[1]);
+  const std::size_t ours_default = options.classic_first ? 1 : 0;
   std::size_t reference = 0;
 #ifdef PROXEMICS_HAVE_OMPL
   reference = planners.size();
@@ -573,10 +614,21 @@ int main(int argc, char** argv) try {
       rows.push_back(summarize(planners[k].first, scenes, runs[k], c));
     }
     print_table(scenes.front().name, rows, reference);
+    // Our default's iterations: field evaluations and time, and the field's share of that time
+    // with the field timed apart (its cost at uniform points of each seed's box).
     double evaluations = 0.0;
-    for (const Run& r : runs.front()) evaluations += r.evaluations_per_iteration;
-    std::printf("\n%s: %.3f field evaluations per iteration (mean over the seeds; OMPL's TRRT makes 3 per sample past its expansion control)\n",
-                planners.front().first.c_str(), evaluations / static_cast<double>(runs.front().size()));
+    double per_iteration = 0.0;
+    for (const Run& r : runs[ours_default]) {
+      evaluations += r.evaluations_per_iteration;
+      per_iteration += r.seconds_per_iteration;
+    }
+    const auto n = static_cast<double>(runs[ours_default].size());
+    const double field_s = seconds_per_evaluation(scenes);
+    std::printf("\n%s: %.3f field evaluations per iteration (OMPL's TRRT makes 3 per sample past its "
+                "expansion control), %.0f ns per iteration; the field alone, %.0f ns per evaluation, "
+                "is %.0f %% of that (means over the seeds)\n",
+                planners[ours_default].first.c_str(), evaluations / n, 1e9 * per_iteration / n, 1e9 * field_s,
+                100.0 * field_s * evaluations / per_iteration);
   }
 
 #ifdef PROXEMICS_HAVE_OMPL

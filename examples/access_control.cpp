@@ -8,6 +8,7 @@
 // ρ, the optimal average reward by relative value iteration, and the exact average reward of the
 // learned greedy policy (ties broken towards reject).
 #include "common/access_control_mdp.hpp"
+#include "common/number.hpp"
 
 #include <proxemics/learning.hpp>
 
@@ -40,12 +41,8 @@ struct Options {
 };
 
 double parse_double(const std::string& flag, const char* text) {
-  std::size_t used = 0;
-  const double v = std::stod(text, &used);
-  if (used != std::string(text).size()) {
-    throw std::invalid_argument(flag + ": not a number: " + text);
-  }
-  return v;
+  if (const auto v = proxemics::examples::whole_number(text)) return *v;
+  throw std::invalid_argument(flag + ": not a finite number: " + text);
 }
 
 unsigned long long parse_unsigned(const std::string& flag, const char* text) {

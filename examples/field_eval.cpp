@@ -7,6 +7,7 @@
 //       rasterizes F on a grid of RES-metre cells (the scenario's "map", or the people and the
 //       robot with a 2 m margin) and writes a PNG heat map with each person's boundaries B_p
 //       (white) and B_i (cyan), and/or the ROS map_server pair out.pgm + out.yaml.
+#include "common/number.hpp"
 #include "common/scenario_json.hpp"
 
 #include <proxemics/social.hpp>
@@ -49,16 +50,8 @@ const char* const kUsage =
     "       field_eval SCENARIO.json --grid RES [--png out.png] [--pgm out] [--cutoff EPS]\n";
 
 double parse_number(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value))
-    throw UsageError(flag + " expects a number (got '" + text + "')");
-  return value;
+  if (const auto value = proxemics::examples::whole_number(text)) return *value;
+  throw UsageError(flag + " expects a number (got '" + text + "')");
 }
 
 Options parse_args(int argc, char** argv) {

@@ -17,6 +17,8 @@
 
 #include <proxemics/planning.hpp>
 
+#include "common/number.hpp"
+
 #include <Eigen/Core>
 
 #include <cmath>
@@ -62,10 +64,8 @@ struct Options {
 }
 
 double number(const char* text, const std::string& option) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v)) usage(option + ": '" + text + "' is not a finite number");
-  return v;
+  if (const auto v = proxemics::examples::whole_number(text)) return *v;
+  usage(option + ": '" + text + "' is not a finite number");
 }
 
 Options parse(int argc, char** argv) {
