@@ -148,12 +148,22 @@ Eigen::MatrixXd read_pgm(const std::string& path, double& maxval) {
     }
     throw std::runtime_error(path + ": truncated PGM header");
   };
+  // A header or pixel value, or a clear error naming the file.
+  auto next_number = [&](const char* what) {
+    const std::string t = next_token();
+    if (const auto v = proxemics::examples::whole_number(t)) return *v;
+    throw std::runtime_error(path + ": the PGM " + what + " '" + t + "' is not a number");
+  };
   const std::string magic = next_token();
   if (magic != "P5" && magic != "P2") throw std::runtime_error(path + ": not a PGM image (P2/P5)");
-  const long width = std::stol(next_token());
-  const long height = std::stol(next_token());
-  maxval = std::stod(next_token());
-  if (width <= 0 || height <= 0 || maxval <= 0 || maxval > 65535) throw std::runtime_error(path + ": bad PGM size");
+  const double w = next_number("width");
+  const double h = next_number("height");
+  maxval = next_number("maximum value");
+  if (!(w >= 1 && w <= 1e5 && w == std::floor(w)) || !(h >= 1 && h <= 1e5 && h == std::floor(h)) || maxval <= 0 ||
+      maxval > 65535)
+    throw std::runtime_error(path + ": bad PGM size");
+  const auto width = static_cast<long>(w);
+  const auto height = static_cast<long>(h);
   Eigen::MatrixXd img(height, width);
   if (magic == "P5") {
     in.get();  // the single whitespace after maxval
@@ -167,7 +177,7 @@ Eigen::MatrixXd read_pgm(const std::string& path, double& maxval) {
       }
   } else {
     for (long r = 0; r < height; ++r)
-      for (long c = 0; c < width; ++c) img(r, c) = std::stod(next_token());
+      for (long c = 0; c < width; ++c) img(r, c) = next_number("pixel");
   }
   return img;
 }
@@ -180,12 +190,17 @@ GridCostField load_map(const std::string& yaml_path) {
     if (fallback.empty()) throw std::runtime_error(yaml_path + ": missing key '" + k + "'");
     return fallback;
   };
+  auto get_number = [&](const std::string& k, const std::string& fallback) {
+    const std::string text = get(k, fallback);
+    if (const auto v = proxemics::examples::whole_number(text)) return *v;
+    throw std::runtime_error(yaml_path + ": '" + k + "' is not a finite number: '" + text + "'");
+  };
   std::string image = get("image", "");
   if (image[0] != '/') {
     const auto slash = yaml_path.find_last_of('/');
     if (slash != std::string::npos) image = yaml_path.substr(0, slash + 1) + image;
   }
-  const double resolution = std::stod(get("resolution", ""));
+  const double resolution = get_number("resolution", "");
   std::string origin_text = get("origin", "");
   for (char& ch : origin_text)
     if (ch == '[' || ch == ']' || ch == ',') ch = ' ';
@@ -194,8 +209,8 @@ GridCostField load_map(const std::string& yaml_path) {
   if (!(origin_in >> ox >> oy)) throw std::runtime_error(yaml_path + ": origin must be [x, y, yaw]");
   origin_in >> yaw;
   if (yaw != 0.0) std::cerr << "plan_grid: warning: origin yaw " << yaw << " is ignored\n";
-  const bool negate = std::stoi(get("negate", "0")) != 0;
-  const double occupied = std::stod(get("occupied_thresh", "0.65"));
+  const bool negate = get_number("negate", "0") != 0.0;
+  const double occupied = get_number("occupied_thresh", "0.65");
   double maxval = 255.0;
   const Eigen::MatrixXd img = read_pgm(image, maxval);
   Eigen::MatrixXd cost(img.rows(), img.cols());

@@ -24,3 +24,8 @@ add_test(NAME "cli: plan_grid exits 1 when unsolved"
   COMMAND $<TARGET_FILE:plan_grid> --map examples/data/planning_map.yaml --start 2 2 --goal 8 2 --max-iterations 1
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("cli: plan_grid exits 1 when unsolved" PROPERTIES WILL_FAIL ON)
+add_test(NAME "cli: plan_grid names a malformed map key"
+  COMMAND $<TARGET_FILE:plan_grid> --map tests/cli/data/bad_resolution_map.yaml --start 2 2 --goal 8 2
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("cli: plan_grid names a malformed map key" PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_resolution_map.yaml: 'resolution' is not a finite number: '0.25m'")
