@@ -80,7 +80,7 @@ TEST_CASE("BiT-RRT counts its field evaluations") {
   const auto solved = BiTrrt(Counting{&calls}, box, s).solve(Point(1, 5), Point(9, 5));
   REQUIRE(solved.solved());
   CHECK(solved.stats.cost_evaluations == calls);
-  CHECK(calls > 4);
+  CHECK(calls > 2);  // more than the start and goal checks
   calls = 0;
   s.max_iterations = 50;
   const auto unsolved = BiTrrt(Counting{&calls}, box, s, Disc{}).solve(Point(1, 5), Point(5, 5));

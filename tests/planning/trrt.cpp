@@ -220,8 +220,8 @@ TEST_CASE("goal samples extend the node nearest the goal, and a repeat from it c
         CHECK(r.path[i].x() - r.path[i - 1].x() <= 1.0 + 1e-9);
       }
     }
-    // Start and goal are evaluated twice (checked, then recorded), each new state once.
-    CHECK(calls == 4 + (r.stats.nodes - 1));
+    // Start and goal are evaluated once (their check keeps the value), each new state once.
+    CHECK(calls == 2 + (r.stats.nodes - 1));
     CHECK(r.stats.cost_evaluations == calls);
   }
 }

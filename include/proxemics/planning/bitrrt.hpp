@@ -55,10 +55,9 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
       return Core::finish(result, status, std::move(reason), from_start.size() + from_goal.size(),
                           from_start.control, t0);
     };
-    if (!this->check_query(start, goal, result)) return finish(result.status, result.reason);
+    double start_cost = 0.0, goal_cost = 0.0;
+    if (!this->check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
 
-    const double start_cost = this->cost(start, result.stats);
-    const double goal_cost = this->cost(goal, result.stats);
     for (Tree* t : {&from_start, &from_goal}) {
       t->control.observe_cost(start_cost);
       t->control.observe_cost(goal_cost);

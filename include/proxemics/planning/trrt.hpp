@@ -62,12 +62,13 @@ class PlannerCore {
   }
 
   /// @brief Empty if `p` is a valid query state, else the reason it is not.
-  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats) const {
+  /// @param[out] c the field at `p`, once evaluated (the planners keep it for the root).
+  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats, double& c) const {
     const std::string w(which);
     if (!p.allFinite()) return w + " has a non-finite coordinate";
     if (!bounds_.contains(p)) return w + " lies outside the bounds";
     if (!check_validity(validity_, p)) return w + " is in an obstacle (the validity checker rejects it)";
-    const double c = cost(p, stats);
+    c = cost(p, stats);
     if (!std::isfinite(c)) return w + " has a non-finite cost";
     if (c > settings_.cost_max) return w + " has a cost above cost_max";
     return {};
@@ -213,13 +214,15 @@ class PlannerCore {
 
   /// @brief Shared start of a query: checks start and goal; returns false (with the status set)
   /// if the query ends before any search.
-  bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result) const {
-    if (auto why = query_problem(start, "start", result.stats); !why.empty()) {
+  /// @param[out] start_cost, goal_cost the field at start and goal, when both are valid.
+  bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result, double& start_cost,
+                   double& goal_cost) const {
+    if (auto why = query_problem(start, "start", result.stats, start_cost); !why.empty()) {
       result.status = PlanStatus::start_invalid;
       result.reason = why;
       return false;
     }
-    if (auto why = query_problem(goal, "goal", result.stats); !why.empty()) {
+    if (auto why = query_problem(goal, "goal", result.stats, goal_cost); !why.empty()) {
       result.status = PlanStatus::goal_invalid;
       result.reason = why;
       return false;
@@ -327,11 +330,11 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
     auto finish = [&](PlanStatus status, std::string reason) {
       return Core::finish(result, status, std::move(reason), tree.size(), tree.control, t0);
     };
-    if (!this->check_query(start, goal, result)) return finish(result.status, result.reason);
+    double start_cost = 0.0, goal_cost = 0.0;
+    if (!this->check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
 
-    const double start_cost = this->cost(start, result.stats);
     tree.control.observe_cost(start_cost);
-    tree.control.observe_cost(this->cost(goal, result.stats));
+    tree.control.observe_cost(goal_cost);
     tree.add(start, start_cost, detail::SearchTree<Dim>::no_parent);
     if ((start - goal).norm() <= s.goal_tolerance) {
       result.path = {start};
