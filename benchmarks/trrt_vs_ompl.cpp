@@ -262,14 +262,16 @@ void settle_heap() {
 // The mean time of one field evaluation, at 2,000 uniform points of each scene's box (in turn,
 // so that every seed's field counts).
 double seconds_per_evaluation(const std::vector<Scene>& scenes) {
+  constexpr std::size_t per_scene = 2000;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<P2> points;
   for (const Scene& sc : scenes)
-    for (int k = 0; k < 2000; ++k) points.push_back(sc.lower + P2(u(rng), u(rng)).cwiseProduct(sc.upper - sc.lower));
+    for (std::size_t k = 0; k < per_scene; ++k)
+      points.push_back(sc.lower + P2(u(rng), u(rng)).cwiseProduct(sc.upper - sc.lower));
   double sink = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < points.size(); ++i) sink += scenes[i / 2000].field.cost(points[i]);
+  for (std::size_t i = 0; i < points.size(); ++i) sink += scenes[i / per_scene].field.cost(points[i]);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (sink == -1.0) std::printf(" ");  // keeps the loop
   return seconds / static_cast<double>(points.size());
@@ -377,15 +379,17 @@ struct Options {
   int flat_queries = 100;
 };
 
-// The value of option `arg`: the whole text, a finite number (or an integer).
+// The value of option `arg`: the whole text, a finite number, or an integer from `least` to 2^30.
 double number(const std::string& arg, const std::string& text) {
   if (const auto v = proxemics::examples::whole_number(text)) return *v;
   throw std::invalid_argument(arg + " needs a number, got '" + text + "'");
 }
-long long integer(const std::string& arg, const std::string& text) {
-  const double v = number(arg, text);
-  if (v != std::floor(v) || std::abs(v) > 1e15) throw std::invalid_argument(arg + " needs an integer, got '" + text + "'");
-  return static_cast<long long>(v);
+int integer(const std::string& arg, const std::string& text, int least) {
+  const auto v = proxemics::examples::whole_count(text, 1ULL << 30);
+  if (!v || *v < static_cast<unsigned long long>(least))
+    throw std::invalid_argument(arg + " needs an integer from " + std::to_string(least) + " to 2^30, got '" + text +
+                                "'");
+  return static_cast<int>(*v);
 }
 
 Options parse(int argc, char** argv) {
@@ -397,18 +401,14 @@ Options parse(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--seeds") {
-      o.seeds = static_cast<int>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
-      if (o.seeds < 1) throw std::invalid_argument("--seeds must be >= 1");
+      o.seeds = integer(arg, value(), 1);
     } else if (arg == "--time-budget") {
       o.time_budget = number(arg, value());
       if (!(o.time_budget > 0.0)) throw std::invalid_argument("--time-budget must be > 0");
     } else if (arg == "--flat") {
-      o.flat_queries = static_cast<int>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
-      if (o.flat_queries < 0) throw std::invalid_argument("--flat must be >= 0");
+      o.flat_queries = integer(arg, value(), 0);
     } else if (arg == "--growth") {
-      const long long growth = integer(arg, value());
-      if (growth < 0) throw std::invalid_argument("--growth must be >= 0");
-      o.growth = static_cast<std::size_t>(growth);
+      o.growth = static_cast<std::size_t>(integer(arg, value(), 0));
     } else if (arg == "--warm-up") {
       o.warm_up = true;
     } else if (arg == "--no-settle") {
@@ -416,11 +416,9 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--classic-first") {
       o.classic_first = true;
     } else if (arg == "--first-seed") {
-      o.first_seed = static_cast<int>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
-      if (o.first_seed < 0) throw std::invalid_argument("--first-seed must be >= 0");
+      o.first_seed = integer(arg, value(), 0);
     } else if (arg == "--ancestors") {
-      o.ancestors = static_cast<long>(std::clamp(integer(arg, value()), -1LL, 1LL << 30));
-      if (o.ancestors < 0) throw std::invalid_argument("--ancestors must be >= 0");
+      o.ancestors = integer(arg, value(), 0);
     } else if (arg == "--reach") {
       o.reach = number(arg, value());
       if (!(o.reach >= 1.0)) throw std::invalid_argument("--reach must be >= 1");

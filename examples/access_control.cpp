@@ -46,11 +46,8 @@ double parse_double(const std::string& flag, const char* text) {
 }
 
 unsigned long long parse_unsigned(const std::string& flag, const char* text) {
-  const std::string t(text);
-  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) {
-    throw std::invalid_argument(flag + ": not a non-negative integer: " + t);
-  }
-  return std::stoull(t);
+  if (const auto v = proxemics::examples::whole_count(text)) return *v;
+  throw std::invalid_argument(flag + ": not a non-negative integer: " + text);
 }
 
 Options parse(int argc, char** argv) {

@@ -68,6 +68,11 @@ double number(const char* text, const std::string& option) {
   usage(option + ": '" + text + "' is not a finite number");
 }
 
+unsigned long long count(const char* text, const std::string& option) {
+  if (const auto v = proxemics::examples::whole_count(text)) return *v;
+  usage(option + ": '" + text + "' is not a non-negative integer");
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   auto need = [&](int& i, int n, const std::string& option) {
@@ -96,11 +101,11 @@ Options parse(int argc, char** argv) {
     } else if (a == "--step") {
       o.step = number(argv[need(i, 1, a)], a);
     } else if (a == "--seed") {
-      o.seed = static_cast<std::uint64_t>(number(argv[need(i, 1, a)], a));
+      o.seed = count(argv[need(i, 1, a)], a);
     } else if (a == "--max-time") {
       o.max_time = number(argv[need(i, 1, a)], a);
     } else if (a == "--max-iterations") {
-      o.max_iterations = static_cast<std::size_t>(number(argv[need(i, 1, a)], a));
+      o.max_iterations = static_cast<std::size_t>(count(argv[need(i, 1, a)], a));
     } else if (a == "--planner") {
       o.planner = argv[need(i, 1, a)];
       if (o.planner != "trrt" && o.planner != "bitrrt") usage("--planner must be trrt or bitrrt");
@@ -148,22 +153,21 @@ Eigen::MatrixXd read_pgm(const std::string& path, double& maxval) {
     }
     throw std::runtime_error(path + ": truncated PGM header");
   };
-  // A header or pixel value, or a clear error naming the file.
-  auto next_number = [&](const char* what) {
+  // A header or pixel value (a non-negative integer, at most `max`), or a clear error naming
+  // the file.
+  auto next_count = [&](const char* what, unsigned long long max) {
     const std::string t = next_token();
-    if (const auto v = proxemics::examples::whole_number(t)) return *v;
-    throw std::runtime_error(path + ": the PGM " + what + " '" + t + "' is not a number");
+    if (const auto v = proxemics::examples::whole_count(t, max)) return static_cast<long>(*v);
+    throw std::runtime_error(path + ": the PGM " + what + " '" + t + "' is not an integer from 0 to " +
+                             std::to_string(max));
   };
   const std::string magic = next_token();
   if (magic != "P5" && magic != "P2") throw std::runtime_error(path + ": not a PGM image (P2/P5)");
-  const double w = next_number("width");
-  const double h = next_number("height");
-  maxval = next_number("maximum value");
-  if (!(w >= 1 && w <= 1e5 && w == std::floor(w)) || !(h >= 1 && h <= 1e5 && h == std::floor(h)) || maxval <= 0 ||
-      maxval > 65535)
-    throw std::runtime_error(path + ": bad PGM size");
-  const auto width = static_cast<long>(w);
-  const auto height = static_cast<long>(h);
+  const long width = next_count("width", 100000);
+  const long height = next_count("height", 100000);
+  const long max_value = next_count("maximum value", 65535);
+  if (width < 1 || height < 1 || max_value < 1) throw std::runtime_error(path + ": bad PGM size");
+  maxval = static_cast<double>(max_value);
   Eigen::MatrixXd img(height, width);
   if (magic == "P5") {
     in.get();  // the single whitespace after maxval
@@ -177,7 +181,7 @@ Eigen::MatrixXd read_pgm(const std::string& path, double& maxval) {
       }
   } else {
     for (long r = 0; r < height; ++r)
-      for (long c = 0; c < width; ++c) img(r, c) = next_number("pixel");
+      for (long c = 0; c < width; ++c) img(r, c) = static_cast<double>(next_count("pixel", 65535));
   }
   return img;
 }

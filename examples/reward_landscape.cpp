@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--top" && i + 1 < argc) {
-      const long v = std::strtol(argv[++i], nullptr, 10);
-      if (v < 1) return bad_usage(argv[0], "--top must be >= 1");
-      top = static_cast<std::size_t>(v);
+      const auto v = proxemics::examples::whole_count(argv[++i], std::numeric_limits<std::size_t>::max());
+      if (!v || *v < 1) return bad_usage(argv[0], "--top must be an integer >= 1");
+      top = static_cast<std::size_t>(*v);
     } else if (a == "--strict") {
       strict = true;
     } else if (!a.empty() && a[0] != '-' && file.empty()) {

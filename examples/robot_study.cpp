@@ -4,6 +4,8 @@
 // robot's first estimate leaves it beyond B_i for four subjects and inside B_p for one. The robot starts from the paper's initial
 // means and learns from the answers alone. Prints, per subject, the interaction distance per trial
 // and the trial from which it stays inside the band; --data FILE writes a CSV for the plot.
+#include "common/number.hpp"
+
 #include <proxemics/experiment/robot_study.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
@@ -11,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,19 +48,18 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage(argv[0], a == "--help" ? "help" : a + " needs a value");
     const std::string v = argv[++i];
-    char* end = nullptr;
     if (a == "--trials") {
-      const long long n = std::strtoll(v.c_str(), &end, 10);
-      if (*end != '\0' || n < 1) usage(argv[0], "--trials needs an integer >= 1");
-      params.trials = static_cast<std::size_t>(n);
+      const auto n = proxemics::examples::whole_count(v, std::numeric_limits<std::size_t>::max());
+      if (!n || *n < 1) usage(argv[0], "--trials needs an integer >= 1");
+      params.trials = static_cast<std::size_t>(*n);
     } else if (a == "--seed") {
-      const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-      if (*end != '\0') usage(argv[0], "--seed needs an integer >= 0");
-      seed = n;
+      const auto n = proxemics::examples::whole_count(v);
+      if (!n) usage(argv[0], "--seed needs an integer >= 0");
+      seed = *n;
     } else if (a == "--epsilon-min" || a == "--epsilon-decay" || a == "--alpha") {
-      const double x = std::strtod(v.c_str(), &end);
-      if (*end != '\0') usage(argv[0], a + " needs a number");
-      (a == "--alpha" ? params.learning.alpha : a == "--epsilon-min" ? params.learning.epsilon_min : params.learning.epsilon_decay) = x;
+      const auto x = proxemics::examples::whole_number(v);
+      if (!x) usage(argv[0], a + " needs a number");
+      (a == "--alpha" ? params.learning.alpha : a == "--epsilon-min" ? params.learning.epsilon_min : params.learning.epsilon_decay) = *x;
     } else if (a == "--data") {
       data = v;
     } else {

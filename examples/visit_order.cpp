@@ -8,10 +8,13 @@
 // is replaced by a note on stderr.
 #include <proxemics/planning/visit_order.hpp>
 
+#include "common/number.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,11 +23,9 @@
 namespace {
 
 std::size_t parse_count(const std::string& flag, const char* text) {
-  const std::string t(text);
-  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) {
-    throw std::invalid_argument(flag + ": not a non-negative integer: " + t);
-  }
-  return static_cast<std::size_t>(std::stoull(t));
+  if (const auto v = proxemics::examples::whole_count(text, std::numeric_limits<std::size_t>::max()))
+    return static_cast<std::size_t>(*v);
+  throw std::invalid_argument(flag + ": not a non-negative integer: " + text);
 }
 
 Eigen::MatrixX2d read_points(std::istream& in) {

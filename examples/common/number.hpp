@@ -1,7 +1,7 @@
 #pragma once
-// A command-line value as a number, for the examples and benchmarks: the whole text and finite
-// (std::stod alone takes "3x" as 3, throws a bare "stod" on "x", and accepts "inf" and "nan").
-// Each caller reports a failure in its own words.
+// Command-line and file values as numbers, for the examples and benchmarks: the whole text, or
+// nothing (std::stod alone takes "3x" as 3, throws a bare "stod" on "x", and accepts "inf" and
+// "nan"; std::stoull takes "-1" as 2^64 − 1). Each caller reports a failure in its own words.
 
 #include <cmath>
 #include <optional>
@@ -10,6 +10,7 @@
 
 namespace proxemics::examples {
 
+/// The whole text as a finite number.
 inline std::optional<double> whole_number(const std::string& text) {
   std::size_t used = 0;
   double value = 0.0;
@@ -19,6 +20,21 @@ inline std::optional<double> whole_number(const std::string& text) {
     return std::nullopt;
   }
   if (used != text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+/// The whole text as a non-negative integer: decimal digits only (no sign, no exponent), at
+/// most `max`.
+inline std::optional<unsigned long long> whole_count(const std::string& text,
+                                                     unsigned long long max = ~0ULL) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  unsigned long long value = 0;
+  try {
+    value = std::stoull(text);
+  } catch (const std::exception&) {  // above 2^64 − 1
+    return std::nullopt;
+  }
+  if (value > max) return std::nullopt;
   return value;
 }
 

@@ -4,6 +4,7 @@
 // from (--data DIR).
 
 #include "experiment_json.hpp"
+#include "number.hpp"
 
 #include <proxemics/experiment/experiment.hpp>
 #include <proxemics/experiment/summary.hpp>
@@ -19,6 +20,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -68,10 +70,9 @@ struct Options {
 }
 
 inline std::size_t positive(const char* prog, const std::string& flag, const char* v) {
-  char* end = nullptr;
-  const long long n = std::strtoll(v, &end, 10);
-  if (!end || *end != '\0' || n < 1) usage(prog, flag + " needs an integer >= 1, got '" + v + "'");
-  return static_cast<std::size_t>(n);
+  const auto n = proxemics::examples::whole_count(v, std::numeric_limits<std::size_t>::max());
+  if (!n || *n < 1) usage(prog, flag + " needs an integer >= 1, got '" + v + "'");
+  return static_cast<std::size_t>(*n);
 }
 
 inline Options parse_options(int argc, char** argv, std::vector<std::string> default_scenarios) {

@@ -29,3 +29,8 @@ add_test(NAME "cli: plan_grid names a malformed map key"
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("cli: plan_grid names a malformed map key" PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_resolution_map.yaml: 'resolution' is not a finite number: '0.25m'")
+add_test(NAME "cli: plan_grid refuses a negative seed"
+  COMMAND $<TARGET_FILE:plan_grid> --map examples/data/planning_map.yaml --start 2 2 --goal 8 2 --seed -1
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties("cli: plan_grid refuses a negative seed" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--seed: '-1' is not a non-negative integer")
