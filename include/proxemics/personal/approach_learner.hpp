@@ -1,0 +1,245 @@
+#pragma once
+/// @file
+/// @brief The per-person learner of the personal memory (docs/model.md, "Personal proxemics"):
+/// tabular R-learning over the relationship means, whose moves are ranked by the approach
+/// distance they give this person.
+///
+/// The state is the grid of means (μ_Fam, μ_Acq, μ_Str) as in the paper (Sec. 3.2.2), kept strictly
+/// increasing. For one person only σ_si matters, and σ_si orders the states along one line: the
+/// "approach chain", whose nodes are the distinct approach distances the means can give this
+/// person (states with the same σ_si share a node). The actions move along that chain: stay,
+/// one node closer, one node farther, and a long move of about `jump` metres closer or farther.
+/// So every action changes what the person experiences (the paper's one-mean moves often do not,
+/// and their local maxima trap a learner), and a person's preferred distance, one number, is
+/// found by a walk along one line instead of a search in three dimensions.
+
+#include <proxemics/learning/grid_space.hpp>
+#include <proxemics/learning/r_learning.hpp>
+#include <proxemics/personal/signals.hpp>
+#include <proxemics/social/boundary.hpp>
+#include <proxemics/social/field.hpp>
+#include <proxemics/social/relationship_model.hpp>
+#include <proxemics/social/spreads.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace proxemics::personal {
+
+/// @brief The actions of the approach learner (action 0 is stay, so greedy ties stay).
+enum class ApproachMove : std::size_t { stay = 0, closer = 1, farther = 2, much_closer = 3, much_farther = 4 };
+
+/// Number of actions of the approach learner.
+inline constexpr std::size_t approach_moves = 5;
+
+/// @brief The learner's parameters. Defaults are sized for tens to hundreds of trials per person
+/// (docs/model.md, "Personal proxemics", has the reasons).
+struct LearnerParameters {
+  /// Q step size α = max(alpha_min, 1/n) where n counts the tries of (state, action): the first
+  /// reward is taken whole, later ones averaged, so noisy answers cancel instead of steering.
+  double alpha_min = 0.1;
+  double beta = 0.01;            ///< ρ step size, (0, 1]
+  double epsilon_start = 0.3;    ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t), t = trials
+  double epsilon_decay = 0.98;   ///< (0, 1]
+  double epsilon_min = 0.02;     ///< [0, epsilon_start]
+  double jump = 0.03;            ///< length of the long moves along the approach chain, metres, > 0
+
+  /// ε at the person's trial t.
+  double epsilon(std::uint64_t t) const {
+    return std::max(epsilon_min, epsilon_start * std::pow(epsilon_decay, static_cast<double>(t)));
+  }
+
+  /// Throws std::invalid_argument naming the parameter.
+  void validate() const {
+    const auto fail = [](const std::string& what, double v) {
+      throw std::invalid_argument("proxemics::personal::LearnerParameters: " + what + ", got " + std::to_string(v));
+    };
+    if (!(alpha_min > 0.0 && alpha_min <= 1.0)) fail("alpha_min must be in (0, 1]", alpha_min);
+    if (!(beta > 0.0 && beta <= 1.0)) fail("beta must be in (0, 1]", beta);
+    if (!(epsilon_start >= 0.0 && epsilon_start <= 1.0)) fail("epsilon_start must be in [0, 1]", epsilon_start);
+    if (!(epsilon_decay > 0.0 && epsilon_decay <= 1.0)) fail("epsilon_decay must be in (0, 1]", epsilon_decay);
+    if (!(epsilon_min >= 0.0 && epsilon_min <= epsilon_start))
+      fail("epsilon_min must be in [0, epsilon_start]", epsilon_min);
+    if (!(jump > 0.0 && jump < 10.0)) fail("jump must be in (0, 10) metres", jump);
+  }
+};
+
+namespace detail {
+
+/// SplitMix64 (Steele, Lea, Flood 2014): a generator whose whole state is one integer, so a saved
+/// memory resumes its random stream exactly.
+struct SplitMix64 {
+  using result_type = std::uint64_t;
+  std::uint64_t state = 0;
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return std::numeric_limits<result_type>::max(); }
+  result_type operator()() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in [0, 1) with 53 random bits (the same on every standard library).
+  double uniform() { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
+  /// Uniform in [0, n), 1 ≤ n ≤ 2^32 (53 random bits scaled: the bias, below n · 2^-53, is
+  /// immaterial here).
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)); }
+};
+
+/// FNV-1a of a person id: a seed that does not depend on the standard library's std::hash.
+inline std::uint64_t hash_id(const std::string& id) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : id) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+}  // namespace detail
+
+/// @brief The means grid and how a means state becomes σ_si and an approach distance for one
+/// person: the robot's own model (never the person's ground truth).
+struct ApproachGeometry {
+  social::RelationshipModel<double> model;  ///< the base model; its means are replaced per state
+  social::FieldParameters<double> field;    ///< A, σ_f0, γ_f (Eq. 2, 4)
+  double private_level = 0.1353352832366127;  ///< the level f_i = e⁻² of B_p: where the robot stops
+  double approach_angle = 0.7853981633974483; ///< the approach ray, radians from the facing (45°)
+  double grid_step = 0.1;                     ///< the means grid on [0, 1]
+
+  std::size_t grid_size() const { return static_cast<std::size_t>(std::lround(1.0 / grid_step)) + 1; }
+  learning::GridSpace space() const {
+    return learning::GridSpace::uniform(3, learning::GridAxis{0.0, grid_step, grid_size()});
+  }
+  social::RelationshipMeans<double> means_of(const learning::GridPoint& p) const {
+    return {grid_step * static_cast<double>(p.at(0)), grid_step * static_cast<double>(p.at(1)),
+            grid_step * static_cast<double>(p.at(2))};
+  }
+  /// σ_si [m] of the person seen from `robot` with means `m` (Eq. 5–8, r_r in cm).
+  double sigma_si(const social::RelationshipMeans<double>& m, const Observation& o, const Eigen::Vector2d& robot) const {
+    return model.with_means(m).sigma_si(o.gender, 100.0 * (o.position - robot).norm(), o.relationship);
+  }
+  /// The distance along the approach ray at which f_i falls to the private level, for σ_si
+  /// (closed form, social/boundary.hpp).
+  double approach_distance(double sigma_si, const Observation& o) const {
+    social::Person<double> p;
+    p.position = o.position;
+    p.velocity = o.velocity;
+    p.facing = o.facing;
+    p.gender = o.gender;
+    p.relationship = o.relationship;
+    p.sigma_si = sigma_si;
+    const social::SocialField<double> f({p}, field);
+    return social::level_set_distance(f, 0, approach_angle, private_level);
+  }
+
+  void validate() const {
+    if (!(grid_step > 0.0 && grid_step <= 0.25 && std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9))
+      throw std::invalid_argument("proxemics::personal::ApproachGeometry: grid_step must divide 1 into at least 4 steps, got " +
+                                  std::to_string(grid_step));
+    if (!(private_level > 0.0 && private_level < field.amplitude))
+      throw std::invalid_argument("proxemics::personal::ApproachGeometry: private_level must be in (0, amplitude), got " +
+                                  std::to_string(private_level));
+    if (!std::isfinite(approach_angle))
+      throw std::invalid_argument("proxemics::personal::ApproachGeometry: approach_angle must be finite");
+  }
+};
+
+/// @brief The approach chain of one observation: the strictly increasing means states sorted by
+/// the σ_si (and so the approach distance) they give this person, states of equal σ_si merged.
+class ApproachChain {
+ public:
+  ApproachChain() = default;
+
+  ApproachChain(const ApproachGeometry& g, const Observation& o, const Eigen::Vector2d& robot) {
+    const learning::GridSpace space = g.space();
+    const std::size_t n = g.grid_size();
+    node_of_.assign(space.num_states(), npos);
+    struct Entry {
+      double sigma;
+      std::size_t state;
+    };
+    std::vector<Entry> entries;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        for (std::size_t c = b + 1; c < n; ++c) {
+          const learning::GridPoint p{a, b, c};
+          entries.push_back({g.sigma_si(g.means_of(p), o, robot), space.encode(p)});
+        }
+    std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
+      return x.sigma < y.sigma || (x.sigma == y.sigma && x.state < y.state);
+    });
+    for (const Entry& e : entries) {
+      // Equal up to rounding: the same person experience (the fuzzy engine ignores strengths
+      // below 1e-6, so moving a mean far from r_i often changes nothing at all).
+      if (nodes_.empty() || e.sigma - nodes_.back().sigma_si > 1e-12 * e.sigma) {
+        nodes_.push_back({e.sigma, g.approach_distance(e.sigma, o), {}});
+      }
+      nodes_.back().states.push_back(e.state);
+      node_of_[e.state] = nodes_.size() - 1;
+    }
+    space_ = space;
+  }
+
+  struct Node {
+    double sigma_si;               ///< metres
+    double approach_distance;      ///< metres
+    std::vector<std::size_t> states;  ///< flat means states, ascending
+  };
+
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  /// The node of a flat state, npos for a state that is not strictly increasing.
+  std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
+
+  /// @brief The state an action leads to from `state` (a strictly increasing state): the member of
+  /// the target node nearest `state` on the grid (L1; ties to the lower index). A move past either
+  /// end of the chain stays.
+  std::size_t move(std::size_t state, ApproachMove m, double jump) const {
+    const std::size_t k = node_of(state);
+    if (k == npos) throw std::invalid_argument("proxemics::personal::ApproachChain: state is not strictly increasing");
+    std::size_t target = k;
+    const double d = nodes_[k].approach_distance;
+    switch (m) {
+      case ApproachMove::stay: return state;
+      case ApproachMove::closer: target = k == 0 ? k : k - 1; break;
+      case ApproachMove::farther: target = k + 1 < nodes_.size() ? k + 1 : k; break;
+      case ApproachMove::much_closer:
+        target = k == 0 ? k : k - 1;
+        while (target > 0 && nodes_[target - 1].approach_distance >= d - jump) --target;
+        break;
+      case ApproachMove::much_farther:
+        target = k + 1 < nodes_.size() ? k + 1 : k;
+        while (target + 1 < nodes_.size() && nodes_[target + 1].approach_distance <= d + jump) ++target;
+        break;
+    }
+    if (target == k) return state;
+    const learning::GridPoint from = space_.decode(state);
+    std::size_t best = nodes_[target].states.front();
+    std::size_t best_dist = std::numeric_limits<std::size_t>::max();
+    for (std::size_t s : nodes_[target].states) {
+      const learning::GridPoint p = space_.decode(s);
+      std::size_t dist = 0;
+      for (std::size_t i = 0; i < 3; ++i) dist += p[i] > from[i] ? p[i] - from[i] : from[i] - p[i];
+      if (dist < best_dist) {
+        best_dist = dist;
+        best = s;
+      }
+    }
+    return best;
+  }
+
+ private:
+  learning::GridSpace space_ = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
+  std::vector<Node> nodes_;
+  std::vector<std::size_t> node_of_;
+};
+
+}  // namespace proxemics::personal

@@ -1,0 +1,347 @@
+#pragma once
+/// @file
+/// @brief The personal memory: one learner per person id, proposing relationship means (and from
+/// them σ_si and the approach distance) and learning from the feedback a robot can observe
+/// (docs/model.md, "Personal proxemics").
+///
+/// The loop of a robot: `propose(observation, robot)` before an approach (the proposal becomes
+/// the person's pending one), approach to `Proposal::approach_distance`, then `feedback(id, …)`
+/// with what the person did. Save the memory with io/memory_json.hpp to keep it across restarts.
+
+#include <proxemics/learning/grid_space.hpp>
+#include <proxemics/learning/r_learning.hpp>
+#include <proxemics/personal/approach_learner.hpp>
+#include <proxemics/personal/signals.hpp>
+#include <proxemics/social/relationship_model.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace proxemics::personal {
+
+/// @brief Everything the memory needs besides the people.
+struct MemoryParameters {
+  ApproachGeometry geometry;        ///< the robot's model, field, B_p level, approach ray, grid
+  /// The means a new person starts from (on the grid, strictly increasing): the paper's initial
+  /// estimate (0, 0.5, 1).
+  social::RelationshipMeans<double> initial{0.0, 0.5, 1.0};
+  LearnerParameters learner;        ///< exploration and step sizes
+  /// ReactedAt: an approach that ends `reaction_scale` metres or more inside the distance at which
+  /// the person reacted scores −1 (metres, > 0).
+  double reaction_scale = 0.1;
+
+  /// Throws std::invalid_argument naming the parameter.
+  void validate() const {
+    geometry.validate();
+    learner.validate();
+    const auto on_grid = [&](double v) {
+      const double k = v / geometry.grid_step;
+      return std::isfinite(v) && v >= 0.0 && v <= 1.0 && std::abs(k - std::round(k)) < 1e-9;
+    };
+    if (!on_grid(initial.familiar) || !on_grid(initial.acquaintance) || !on_grid(initial.stranger) ||
+        !(initial.familiar < initial.acquaintance && initial.acquaintance < initial.stranger))
+      throw std::invalid_argument(
+          "proxemics::personal::MemoryParameters: initial means must lie on the grid and be strictly increasing");
+    if (!(reaction_scale > 0.0 && reaction_scale < 100.0))
+      throw std::invalid_argument("proxemics::personal::MemoryParameters: reaction_scale must be in (0, 100) metres, got " +
+                                  std::to_string(reaction_scale));
+  }
+};
+
+/// @brief What the memory proposes for one person.
+struct Proposal {
+  social::RelationshipMeans<double> means{0.0, 0.5, 1.0};  ///< μ_Fam, μ_Acq, μ_Str
+  std::size_t state = 0;            ///< the means as a flat grid index
+  double sigma_si = 0.0;            ///< metres (Eq. 5–9 with these means)
+  double approach_distance = 0.0;   ///< metres from the person along the approach ray, where f_i = B_p's level
+  std::uint64_t trial = 0;          ///< the person's trial number (0 = first meeting)
+};
+
+/// @brief One person in the memory: their last observation, their learner and their pending
+/// proposal. Every member is what resuming needs; io/memory_json.hpp saves all of them.
+struct PersonRecord {
+  Observation last_seen;                       ///< the observation of the last proposal
+  Eigen::Vector2d last_robot = Eigen::Vector2d::Zero();  ///< the robot position of the last proposal
+  std::size_t state = 0;                       ///< the current means state (flat grid index)
+  /// Q(s, a) over flat means states × approach_moves, and ρ (R-learning, learning/r_learning.hpp)
+  learning::RLearner<double> learner{1, 1};
+  bool rho_set = false;                        ///< ρ was initialised by the first answer
+  std::vector<std::uint32_t> tries;            ///< n(s, a), row-major states × approach_moves
+  std::uint64_t trials = 0;                    ///< answers learned from
+  std::uint64_t rng_state = 0;                 ///< the person's SplitMix64 state
+  std::optional<Proposal> pending;             ///< the proposal awaiting feedback
+  std::size_t pending_action = 0;              ///< its action (ApproachMove)
+  std::size_t pending_from = 0;                ///< the state it was chosen in
+
+  /// The approach chain of `last_seen` (derived, not saved: rebuilt when the observation changes).
+  std::shared_ptr<const ApproachChain> chain;
+  std::array<double, 4> chain_key{{-1.0, -1.0, -1.0, -1.0}};
+};
+
+/// @brief A memory of people keyed by id. A copyable value; const members are safe to call from
+/// several threads, `propose` and `feedback` need exclusive access.
+class PersonalMemory {
+ public:
+  explicit PersonalMemory(MemoryParameters parameters = {}, std::uint64_t seed = 1)
+      : parameters_((parameters.validate(), std::move(parameters))), seed_(seed) {
+    const learning::GridSpace space = parameters_.geometry.space();
+    initial_state_ = space.encode(space.point_of({parameters_.initial.familiar, parameters_.initial.acquaintance,
+                                                  parameters_.initial.stranger}));
+  }
+
+  /// @brief Proposes the means for the next approach to `person`, seen from `robot` (metres).
+  /// A new id is added. If the person already has a pending proposal, the same means are
+  /// returned, re-evaluated for this observation (no new decision).
+  /// @throws std::invalid_argument for an empty id, a relationship outside [0, 1], non-finite
+  ///   position, facing, velocity or robot.
+  const Proposal& propose(const Observation& person, const Eigen::Vector2d& robot) {
+    check(person, robot);
+    auto it = people_.find(person.id);
+    if (it == people_.end()) it = people_.emplace(person.id, new_record(person.id)).first;
+    PersonRecord& r = it->second;
+    r.last_seen = person;
+    r.last_robot = robot;
+    const ApproachChain& chain = chain_of(r);
+    if (r.pending) {
+      *r.pending = evaluate(r.pending->state, r.pending->trial, person, robot);
+      return *r.pending;
+    }
+    std::size_t a = static_cast<std::size_t>(ApproachMove::stay);
+    if (r.rho_set) a = choose(r);
+    const std::size_t next = chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
+    r.pending_action = a;
+    r.pending_from = r.state;
+    r.pending = evaluate(next, r.trials, person, robot);
+    return *r.pending;
+  }
+
+  /// @brief The paper's reward R for the pending approach. @throws std::invalid_argument for a
+  /// non-finite reward; std::out_of_range for an unknown id; std::logic_error with no pending proposal.
+  void feedback(const std::string& id, Reward reward) {
+    if (!std::isfinite(reward.value))
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: the reward for '" + id +
+                                  "' must be finite, got " + std::to_string(reward.value));
+    learn(pending_record(id), reward.value, std::nullopt);
+  }
+
+  /// @brief Yes/no: +1 / −1 (ρ starts at +1, the best answer: optimism).
+  void feedback(const std::string& id, Acceptable answer) {
+    learn(pending_record(id), answer.yes ? 1.0 : -1.0, 1.0);
+  }
+
+  /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale)
+  /// (0 is best: ρ starts there).
+  void feedback(const std::string& id, ReactedAt d) {
+    if (!(std::isfinite(d.distance) && d.distance >= 0.0))
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: the reaction distance for '" + id +
+                                  "' must be finite and >= 0, got " + std::to_string(d.distance));
+    PersonRecord& r = pending_record(id);
+    const double off = std::abs(r.pending->approach_distance - d.distance) / parameters_.reaction_scale;
+    learn(r, -std::min(1.0, off), 0.0);
+  }
+
+  /// @brief Drops the person's pending proposal without learning (the approach did not happen).
+  void withdraw(const std::string& id) { record(id).pending.reset(); }
+
+  /// The pending proposal of `id`, nullptr if none (or unknown id).
+  const Proposal* pending(const std::string& id) const {
+    const auto it = people_.find(id);
+    return it == people_.end() || !it->second.pending ? nullptr : &*it->second.pending;
+  }
+
+  /// @brief The means the robot should use now for `id`: the pending proposal's, else the current
+  /// state's; the initial means for an unknown id.
+  social::RelationshipMeans<double> means(const std::string& id) const {
+    const auto it = people_.find(id);
+    if (it == people_.end()) return parameters_.initial;
+    return means_of(it->second.pending ? it->second.pending->state : it->second.state);
+  }
+
+  /// @brief The learned model without exploration: greedy moves from the current state (ties stay)
+  /// until the learner prefers to stay, at most 64 moves, on the chain of `person`'s last
+  /// observation. The initial means for an unknown id.
+  social::RelationshipMeans<double> best_means(const std::string& id) const { return means_of(best_state(id)); }
+
+  /// The flat state of best_means (see there).
+  std::size_t best_state(const std::string& id) const {
+    const auto it = people_.find(id);
+    if (it == people_.end()) return initial_state_;
+    const PersonRecord& r = it->second;
+    std::shared_ptr<const ApproachChain> own;
+    if (!r.chain) own = std::make_shared<const ApproachChain>(parameters_.geometry, r.last_seen, r.last_robot);
+    const ApproachChain& chain = r.chain ? *r.chain : *own;
+    std::size_t s = r.state;
+    for (int t = 0; t < 64; ++t) {
+      const std::size_t a = r.learner.q().first_greedy_action(s);
+      const std::size_t n = chain.move(s, static_cast<ApproachMove>(a), parameters_.learner.jump);
+      if (n == s) break;
+      s = n;
+    }
+    return s;
+  }
+
+  /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
+  /// LateralSpread (docs/concepts.md) for social::SocialField.
+  double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
+    return parameters_.geometry.model.with_means(means(person.id))
+        .sigma_si(person.gender, 100.0 * (person.position - robot).norm(), person.relationship);
+  }
+
+  /// @brief A LateralSpread callable reading this memory (which must outlive it).
+  struct Spread {
+    const PersonalMemory* memory;
+    double operator()(const social::Person<double>& p, const Eigen::Vector2d& robot) const {
+      return memory->sigma_si(p, robot);
+    }
+  };
+  Spread lateral_spread() const { return Spread{this}; }
+
+  bool contains(const std::string& id) const { return people_.count(id) != 0; }
+  std::size_t size() const { return people_.size(); }
+  /// @throws std::out_of_range naming the id.
+  const PersonRecord& person(const std::string& id) const {
+    const auto it = people_.find(id);
+    if (it == people_.end()) throw std::out_of_range("proxemics::personal::PersonalMemory: unknown person '" + id + "'");
+    return it->second;
+  }
+  const std::map<std::string, PersonRecord>& people() const { return people_; }
+  const MemoryParameters& parameters() const { return parameters_; }
+  std::uint64_t seed() const { return seed_; }
+  social::RelationshipMeans<double> means_of(std::size_t state) const {
+    return parameters_.geometry.means_of(parameters_.geometry.space().decode(state));
+  }
+
+  /// @brief Puts a saved person back (io/memory_json.hpp). @throws std::invalid_argument if the
+  /// record does not fit these parameters (table size, states).
+  void restore(const std::string& id, PersonRecord r) {
+    const std::size_t states = parameters_.geometry.space().num_states();
+    if (id.empty()) throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
+    if (r.learner.q().num_states() != states || r.learner.q().num_actions() != approach_moves ||
+        r.tries.size() != states * approach_moves ||
+        r.state >= states || !finite_record(r) || (r.pending && (r.pending->state >= states || r.pending_from >= states ||
+                                            r.pending_action >= approach_moves)))
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: the record of '" + id +
+                                  "' does not fit the memory's grid");
+    r.chain.reset();
+    people_[id] = std::move(r);
+  }
+
+ private:
+  static void check(const Observation& o, const Eigen::Vector2d& robot) {
+    const std::string who = "proxemics::personal::PersonalMemory: person '" + o.id + "': ";
+    if (o.id.empty()) throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
+    if (!(o.relationship >= 0.0 && o.relationship <= 1.0))
+      throw std::invalid_argument(who + "relationship must be in [0, 1], got " + std::to_string(o.relationship));
+    if (!o.position.allFinite() || !std::isfinite(o.facing) || !o.velocity.allFinite())
+      throw std::invalid_argument(who + "position, facing and velocity must be finite");
+    if (!robot.allFinite()) throw std::invalid_argument(who + "the robot position must be finite");
+  }
+
+  static bool finite_record(const PersonRecord& r) {
+    const auto& q = r.learner.q();
+    for (std::size_t s = 0; s < q.num_states(); ++s)
+      for (std::size_t a = 0; a < q.num_actions(s); ++a)
+        if (!std::isfinite(q(s, a))) return false;
+    return std::isfinite(r.learner.rho());
+  }
+
+  PersonRecord new_record(const std::string& id) const {
+    PersonRecord r;
+    const std::size_t states = parameters_.geometry.space().num_states();
+    r.state = initial_state_;
+    learning::RLearningParameters<double> p;
+    p.beta = parameters_.learner.beta;
+    r.learner = learning::RLearner<double>(states, approach_moves, p);
+    r.tries.assign(states * approach_moves, 0);
+    r.rng_state = seed_ ^ detail::hash_id(id);
+    return r;
+  }
+
+  // The chain depends on the observation through gender, r_i, r_r and the speed (σ_front): it is
+  // rebuilt only when one of them changes.
+  const ApproachChain& chain_of(PersonRecord& r) const {
+    const Observation& o = r.last_seen;
+    const std::array<double, 4> key{{o.gender == social::Gender::male ? 0.0 : 1.0, o.relationship,
+                                     (o.position - r.last_robot).norm(), o.velocity.norm()}};
+    if (!r.chain || key != r.chain_key) {
+      r.chain = std::make_shared<const ApproachChain>(parameters_.geometry, o, r.last_robot);
+      r.chain_key = key;
+    }
+    return *r.chain;
+  }
+
+  Proposal evaluate(std::size_t state, std::uint64_t trial, const Observation& o, const Eigen::Vector2d& robot) const {
+    Proposal p;
+    p.state = state;
+    p.means = means_of(state);
+    p.sigma_si = parameters_.geometry.sigma_si(p.means, o, robot);
+    p.approach_distance = parameters_.geometry.approach_distance(p.sigma_si, o);
+    p.trial = trial;
+    return p;
+  }
+
+  // ε-greedy on Q(state, ·): explore uniformly over all moves, else the first greedy move (stay
+  // wins ties: a learner moves when it explores or has seen a move pay off).
+  std::size_t choose(PersonRecord& r) const {
+    detail::SplitMix64 rng{r.rng_state};
+    std::size_t a;
+    const double eps = parameters_.learner.epsilon(r.trials);
+    if (eps > 0.0 && rng.uniform() < eps)
+      a = rng.below(approach_moves);
+    else
+      a = r.learner.q().first_greedy_action(r.state);
+    r.rng_state = rng.state;
+    return a;
+  }
+
+  PersonRecord& record(const std::string& id) {
+    const auto it = people_.find(id);
+    if (it == people_.end())
+      throw std::out_of_range("proxemics::personal::PersonalMemory: feedback for unknown person '" + id + "'");
+    return it->second;
+  }
+
+  PersonRecord& pending_record(const std::string& id) {
+    PersonRecord& r = record(id);
+    if (!r.pending)
+      throw std::logic_error("proxemics::personal::PersonalMemory: feedback for '" + id +
+                             "' without a pending proposal (call propose first)");
+    return r;
+  }
+
+  // The first answer sets ρ (to `first_rho` if given, else to the answer itself) and moves
+  // nothing; later answers are one R-learning step on (from, action, r, next).
+  void learn(PersonRecord& r, double reward, std::optional<double> first_rho) {
+    const std::size_t next = r.pending->state;
+    if (!r.rho_set) {
+      r.learner.set_rho(first_rho ? *first_rho : reward);
+      r.rho_set = true;
+    } else {
+      std::uint32_t& n = r.tries[r.pending_from * approach_moves + r.pending_action];
+      if (n < std::numeric_limits<std::uint32_t>::max()) ++n;
+      const double alpha = std::max(parameters_.learner.alpha_min, 1.0 / static_cast<double>(n));
+      r.learner.step(r.pending_from, r.pending_action, reward, next, alpha);
+    }
+    ++r.trials;
+    r.state = next;
+    r.pending.reset();
+  }
+
+  MemoryParameters parameters_;
+  std::uint64_t seed_;
+  std::size_t initial_state_ = 0;
+  std::map<std::string, PersonRecord> people_;
+};
+
+}  // namespace proxemics::personal

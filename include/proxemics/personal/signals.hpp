@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// @brief What a robot observes of a person and the feedback it can get from them
+/// (docs/model.md, "Personal proxemics").
+
+#include <proxemics/social/relationship_model.hpp>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace proxemics::personal {
+
+/// @brief One sighting of a person: who they are, where they stand and their social factors.
+///
+/// Units: metres, radians (counter-clockwise from the world x axis), m/s.
+struct Observation {
+  std::string id;                                         ///< the key of the memory, not empty
+  social::Gender gender = social::Gender::male;           ///< Eq. 5
+  double relationship = 0.0;                              ///< r_i ∈ [0, 1] (Eq. 7)
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();     ///< (x_i, y_i)
+  double facing = 0.0;                                    ///< θ_i
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();     ///< (ẋ_i, ẏ_i), Eq. 3
+};
+
+/// @brief The paper's reward R of Eq. 11 for the last approach (any finite value).
+struct Reward {
+  double value = 0.0;
+};
+
+/// @brief A yes/no answer: "that approach was fine" (yes) or not.
+struct Acceptable {
+  bool yes = false;
+};
+
+/// @brief The person reacted (stepped back, said "too close") when the robot was `distance`
+/// metres from them on its approach: the robot came closer than they accept.
+struct ReactedAt {
+  double distance = 0.0;  ///< metres, finite and ≥ 0
+};
+
+}  // namespace proxemics::personal
