@@ -77,20 +77,13 @@ class RLearner : public detail::TabularLearner<Scalar, RLearningParameters<Scala
   /// @param s_next the next state. Throws std::out_of_range / std::invalid_argument for a state or
   /// action outside the table or a non-finite reward (nothing is changed then).
   Scalar step(std::size_t s, std::size_t a, Scalar r, std::size_t s_next) {
-    return step(s, a, r, s_next, params_.alpha);
-  }
-
-  /// @brief The same step with the Q step size `alpha` ∈ (0, 1] for this step only (e.g. a
-  /// decreasing α = 1/n(s, a), which averages noisy rewards); ρ still uses β.
-  Scalar step(std::size_t s, std::size_t a, Scalar r, std::size_t s_next, Scalar alpha) {
-    detail::require_unit_open_closed(alpha, "RLearner", "alpha");
     detail::check_step(q_, s, a, r, s_next, "RLearner");
     const Scalar max_next = q_.max_value(s_next);
     const Scalar max_here = q_.max_value(s);
     const Scalar q_sa = q_(s, a);
     const bool greedy = q_sa == max_here;  // before the Q update
     const Scalar delta = r - rho_ + max_next - q_sa;
-    q_(s, a) = q_sa + alpha * delta;
+    q_(s, a) = q_sa + params_.alpha * delta;
     if (params_.rho_update == RhoUpdate::differential) {
       rho_ += params_.beta * delta;
     } else if (greedy) {

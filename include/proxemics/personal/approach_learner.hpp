@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// @brief The per-person learner of the personal memory (docs/model.md, "Personal proxemics"):
-/// tabular R-learning over the relationship means, whose moves are ranked by the approach
-/// distance they give this person.
+/// average-reward learning over the relationship means, with a learned reward model and moves
+/// ranked by the approach distance they give this person.
 ///
 /// The state is the grid of means (μ_Fam, μ_Acq, μ_Str) as in the paper (Sec. 3.2.2), kept strictly
 /// increasing. For one person only σ_si matters, and σ_si orders the states along one line: the
@@ -11,10 +11,14 @@
 /// one node closer, one node farther, and a long move of about `jump` metres closer or farther.
 /// So every action changes what the person experiences (the paper's one-mean moves often do not,
 /// and their local maxima trap a learner), and a person's preferred distance, one number, is
-/// found by a walk along one line instead of a search in three dimensions.
+/// found along one line instead of in three dimensions.
+///
+/// The moves are the robot's own and known exactly; only the rewards are learned. So the learner
+/// keeps the mean reward of every state it tried and computes the average-reward values of the
+/// chain from them (relative value iteration, `plan_chain`): model-based R-learning in the manner
+/// of Tadepalli and Ok's H-learning (1998), with optimism for untried and rarely tried nodes.
 
 #include <proxemics/learning/grid_space.hpp>
-#include <proxemics/learning/r_learning.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/field.hpp>
@@ -22,6 +26,7 @@
 #include <proxemics/social/spreads.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -41,13 +46,17 @@ inline constexpr std::size_t approach_moves = 5;
 /// @brief The learner's parameters. Defaults are sized for tens to hundreds of trials per person
 /// (docs/model.md, "Personal proxemics", has the reasons).
 struct LearnerParameters {
-  /// Q step size α = max(alpha_min, 1/n) where n counts the tries of (state, action): the first
-  /// reward is taken whole, later ones averaged, so noisy answers cancel instead of steering.
-  double alpha_min = 0.1;
-  double beta = 0.01;            ///< ρ step size, (0, 1]
-  double epsilon_start = 0.3;    ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t), t = trials
+  /// The mean reward of a means state is a running average with step max(alpha_min, 1/n), n the
+  /// answers at that state: the first answer is taken whole, later ones averaged (noisy answers
+  /// cancel), and a floor above 0 lets a person who changes be followed. [0, 1]
+  double alpha_min = 0.02;
+  /// Optimism: a node's value is its mean reward plus optimism · spread / √n (spread = the range of
+  /// the mean rewards seen so far for the person); a node never tried counts above every tried one,
+  /// so the chain is explored before the robot settles. ≥ 0, ≤ 100.
+  double optimism = 0.25;
+  double epsilon_start = 0.05;   ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t), t = trials
   double epsilon_decay = 0.98;   ///< (0, 1]
-  double epsilon_min = 0.02;     ///< [0, epsilon_start]
+  double epsilon_min = 0.0;      ///< [0, epsilon_start]
   double jump = 0.03;            ///< length of the long moves along the approach chain, metres, > 0
 
   /// ε at the person's trial t.
@@ -60,8 +69,8 @@ struct LearnerParameters {
     const auto fail = [](const std::string& what, double v) {
       throw std::invalid_argument("proxemics::personal::LearnerParameters: " + what + ", got " + std::to_string(v));
     };
-    if (!(alpha_min > 0.0 && alpha_min <= 1.0)) fail("alpha_min must be in (0, 1]", alpha_min);
-    if (!(beta > 0.0 && beta <= 1.0)) fail("beta must be in (0, 1]", beta);
+    if (!(alpha_min >= 0.0 && alpha_min <= 1.0)) fail("alpha_min must be in [0, 1]", alpha_min);
+    if (!(optimism >= 0.0 && optimism <= 100.0)) fail("optimism must be in [0, 100]", optimism);
     if (!(epsilon_start >= 0.0 && epsilon_start <= 1.0)) fail("epsilon_start must be in [0, 1]", epsilon_start);
     if (!(epsilon_decay > 0.0 && epsilon_decay <= 1.0)) fail("epsilon_decay must be in (0, 1]", epsilon_decay);
     if (!(epsilon_min >= 0.0 && epsilon_min <= epsilon_start))
@@ -199,32 +208,35 @@ class ApproachChain {
   /// The node of a flat state, npos for a state that is not strictly increasing.
   std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
 
-  /// @brief The state an action leads to from `state` (a strictly increasing state): the member of
-  /// the target node nearest `state` on the grid (L1; ties to the lower index). A move past either
-  /// end of the chain stays.
-  std::size_t move(std::size_t state, ApproachMove m, double jump) const {
-    const std::size_t k = node_of(state);
-    if (k == npos) throw std::invalid_argument("proxemics::personal::ApproachChain: state is not strictly increasing");
-    std::size_t target = k;
-    const double d = nodes_[k].approach_distance;
+  /// @brief The node an action leads to from node k: one node closer or farther, or the farthest
+  /// node within `jump` metres (at least one node) for the long moves. A move past either end of the
+  /// chain stays.
+  std::size_t target(std::size_t k, ApproachMove m, double jump) const {
+    const double d = nodes_.at(k).approach_distance;
+    std::size_t t = k;
     switch (m) {
-      case ApproachMove::stay: return state;
-      case ApproachMove::closer: target = k == 0 ? k : k - 1; break;
-      case ApproachMove::farther: target = k + 1 < nodes_.size() ? k + 1 : k; break;
+      case ApproachMove::stay: break;
+      case ApproachMove::closer: t = k == 0 ? k : k - 1; break;
+      case ApproachMove::farther: t = k + 1 < nodes_.size() ? k + 1 : k; break;
       case ApproachMove::much_closer:
-        target = k == 0 ? k : k - 1;
-        while (target > 0 && nodes_[target - 1].approach_distance >= d - jump) --target;
+        t = k == 0 ? k : k - 1;
+        while (t > 0 && nodes_[t - 1].approach_distance >= d - jump) --t;
         break;
       case ApproachMove::much_farther:
-        target = k + 1 < nodes_.size() ? k + 1 : k;
-        while (target + 1 < nodes_.size() && nodes_[target + 1].approach_distance <= d + jump) ++target;
+        t = k + 1 < nodes_.size() ? k + 1 : k;
+        while (t + 1 < nodes_.size() && nodes_[t + 1].approach_distance <= d + jump) ++t;
         break;
     }
-    if (target == k) return state;
+    return t;
+  }
+
+  /// @brief The member of node `k` nearest `state` on the grid (L1; ties to the lower index), so
+  /// that a move changes as few means as it can.
+  std::size_t representative(std::size_t k, std::size_t state) const {
     const learning::GridPoint from = space_.decode(state);
-    std::size_t best = nodes_[target].states.front();
+    std::size_t best = nodes_.at(k).states.front();
     std::size_t best_dist = std::numeric_limits<std::size_t>::max();
-    for (std::size_t s : nodes_[target].states) {
+    for (std::size_t s : nodes_[k].states) {
       const learning::GridPoint p = space_.decode(s);
       std::size_t dist = 0;
       for (std::size_t i = 0; i < 3; ++i) dist += p[i] > from[i] ? p[i] - from[i] : from[i] - p[i];
@@ -236,10 +248,104 @@ class ApproachChain {
     return best;
   }
 
+  /// @brief The state an action leads to from `state` (strictly increasing): `state` itself if
+  /// the node does not change, else the representative of the target node.
+  std::size_t move(std::size_t state, ApproachMove m, double jump) const {
+    const std::size_t k = node_of(state);
+    if (k == npos) throw std::invalid_argument("proxemics::personal::ApproachChain: state is not strictly increasing");
+    const std::size_t t = target(k, m, jump);
+    return t == k ? state : representative(t, state);
+  }
+
  private:
   learning::GridSpace space_ = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
   std::vector<Node> nodes_;
   std::vector<std::size_t> node_of_;
 };
+
+/// @brief The values of the approach chain given a person's answers: average-reward relative
+/// values (Puterman §8.5) of the deterministic chain MDP whose reward is the learned mean
+/// reward of the node moved to.
+///
+/// u_k = mean_k + optimism · spread / √n_k for a node answered n_k > 0 times (spread: the range of
+/// the tried nodes' means), and for an untried node the largest tried u plus max(optimism · spread,
+/// 1e-9 (1 + |u|)): untried nodes come first. The gain is ρ = max_k u_k (the robot can stay), the
+/// relative values V solve V(k) = max_a [u(t(k, a)) − ρ + V(t(k, a))] (value iteration from V = 0;
+/// it converges in at most one sweep per node because every move is deterministic), and
+/// Q(k, a) = u(t(k, a)) − ρ + V(t(k, a)).
+struct ChainValues {
+  std::vector<double> u;                                 ///< per node
+  double gain = 0.0;                                     ///< ρ
+  std::vector<std::array<double, approach_moves>> q;     ///< per node and move
+  std::vector<double> mean;                              ///< per node, NaN if untried
+  std::vector<std::uint64_t> answers;                    ///< per node
+};
+
+/// @param mean the mean reward per flat state; @param answers the answers per flat state.
+inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<double>& mean,
+                              const std::vector<std::uint32_t>& answers, const LearnerParameters& p) {
+  const std::size_t n = chain.nodes().size();
+  ChainValues v;
+  v.u.assign(n, 0.0);
+  v.mean.assign(n, std::numeric_limits<double>::quiet_NaN());
+  v.answers.assign(n, 0);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < n; ++k) {
+    double sum = 0.0;
+    std::uint64_t count = 0;
+    for (std::size_t s : chain.nodes()[k].states) {
+      sum += mean.at(s) * answers.at(s);
+      count += answers[s];
+    }
+    if (count > 0) {
+      v.mean[k] = sum / static_cast<double>(count);
+      v.answers[k] = count;
+      lo = std::min(lo, v.mean[k]);
+      hi = std::max(hi, v.mean[k]);
+    }
+  }
+  const double spread = hi >= lo ? hi - lo : 0.0;
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k)
+    if (v.answers[k] > 0) {
+      v.u[k] = v.mean[k] + p.optimism * spread / std::sqrt(static_cast<double>(v.answers[k]));
+      top = std::max(top, v.u[k]);
+    }
+  if (!std::isfinite(top)) top = 0.0;
+  const double untried = top + std::max(p.optimism * spread, 1e-9 * (1.0 + std::abs(top)));
+  for (std::size_t k = 0; k < n; ++k)
+    if (v.answers[k] == 0) v.u[k] = untried;
+  v.gain = *std::max_element(v.u.begin(), v.u.end());
+  std::vector<double> value(n, 0.0);
+  std::vector<std::array<std::size_t, approach_moves>> to(n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t a = 0; a < approach_moves; ++a) to[k][a] = chain.target(k, static_cast<ApproachMove>(a), p.jump);
+  v.q.assign(n, {});
+  for (std::size_t sweep = 0; sweep <= n; ++sweep) {
+    bool changed = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      double best = -std::numeric_limits<double>::infinity();
+      for (std::size_t a = 0; a < approach_moves; ++a) {
+        const std::size_t t = to[k][a];
+        v.q[k][a] = v.u[t] - v.gain + value[t];
+        best = std::max(best, v.q[k][a]);
+      }
+      if (best != value[k]) {
+        value[k] = best;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  return v;
+}
+
+/// The first move of largest Q(k, ·): stay wins ties.
+inline std::size_t greedy_move(const ChainValues& v, std::size_t k) {
+  std::size_t best = 0;
+  for (std::size_t a = 1; a < approach_moves; ++a)
+    if (v.q[k][a] > v.q[k][best]) best = a;
+  return best;
+}
 
 }  // namespace proxemics::personal

@@ -9,7 +9,6 @@
 /// with what the person did. Save the memory with io/memory_json.hpp to keep it across restarts.
 
 #include <proxemics/learning/grid_space.hpp>
-#include <proxemics/learning/r_learning.hpp>
 #include <proxemics/personal/approach_learner.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/relationship_model.hpp>
@@ -68,21 +67,19 @@ struct Proposal {
   std::uint64_t trial = 0;          ///< the person's trial number (0 = first meeting)
 };
 
-/// @brief One person in the memory: their last observation, their learner and their pending
-/// proposal. Every member is what resuming needs; io/memory_json.hpp saves all of them.
+/// @brief One person in the memory: their last observation, their answers per means state, their
+/// random stream and their pending proposal. Every saved member is what resuming needs;
+/// io/memory_json.hpp saves all of them.
 struct PersonRecord {
   Observation last_seen;                       ///< the observation of the last proposal
   Eigen::Vector2d last_robot = Eigen::Vector2d::Zero();  ///< the robot position of the last proposal
   std::size_t state = 0;                       ///< the current means state (flat grid index)
-  /// Q(s, a) over flat means states × approach_moves, and ρ (R-learning, learning/r_learning.hpp)
-  learning::RLearner<double> learner{1, 1};
-  bool rho_set = false;                        ///< ρ was initialised by the first answer
-  std::vector<std::uint32_t> tries;            ///< n(s, a), row-major states × approach_moves
-  std::uint64_t trials = 0;                    ///< answers learned from
+  std::vector<double> mean;                    ///< mean reward per flat state (0 where never answered)
+  std::vector<std::uint32_t> answers;          ///< answers per flat state
+  std::uint64_t trials = 0;                    ///< answers learned from (ε's t)
   std::uint64_t rng_state = 0;                 ///< the person's SplitMix64 state
   std::optional<Proposal> pending;             ///< the proposal awaiting feedback
-  std::size_t pending_action = 0;              ///< its action (ApproachMove)
-  std::size_t pending_from = 0;                ///< the state it was chosen in
+  std::size_t pending_action = 0;              ///< its move (ApproachMove)
 
   /// The approach chain of `last_seen` (derived, not saved: rebuilt when the observation changes).
   std::shared_ptr<const ApproachChain> chain;
@@ -118,10 +115,9 @@ class PersonalMemory {
       return *r.pending;
     }
     std::size_t a = static_cast<std::size_t>(ApproachMove::stay);
-    if (r.rho_set) a = choose(r);
+    if (r.trials > 0) a = choose(r, chain);
     const std::size_t next = chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
     r.pending_action = a;
-    r.pending_from = r.state;
     r.pending = evaluate(next, r.trials, person, robot);
     return *r.pending;
   }
@@ -132,23 +128,20 @@ class PersonalMemory {
     if (!std::isfinite(reward.value))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the reward for '" + id +
                                   "' must be finite, got " + std::to_string(reward.value));
-    learn(pending_record(id), reward.value, std::nullopt);
+    learn(pending_record(id), reward.value);
   }
 
-  /// @brief Yes/no: +1 / −1 (ρ starts at +1, the best answer: optimism).
-  void feedback(const std::string& id, Acceptable answer) {
-    learn(pending_record(id), answer.yes ? 1.0 : -1.0, 1.0);
-  }
+  /// @brief Yes/no: +1 / −1.
+  void feedback(const std::string& id, Acceptable answer) { learn(pending_record(id), answer.yes ? 1.0 : -1.0); }
 
-  /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale)
-  /// (0 is best: ρ starts there).
+  /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale).
   void feedback(const std::string& id, ReactedAt d) {
     if (!(std::isfinite(d.distance) && d.distance >= 0.0))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the reaction distance for '" + id +
                                   "' must be finite and >= 0, got " + std::to_string(d.distance));
     PersonRecord& r = pending_record(id);
     const double off = std::abs(r.pending->approach_distance - d.distance) / parameters_.reaction_scale;
-    learn(r, -std::min(1.0, off), 0.0);
+    learn(r, -std::min(1.0, off));
   }
 
   /// @brief Drops the person's pending proposal without learning (the approach did not happen).
@@ -168,9 +161,9 @@ class PersonalMemory {
     return means_of(it->second.pending ? it->second.pending->state : it->second.state);
   }
 
-  /// @brief The learned model without exploration: greedy moves from the current state (ties stay)
-  /// until the learner prefers to stay, at most 64 moves, on the chain of `person`'s last
-  /// observation. The initial means for an unknown id.
+  /// @brief The learned model without exploration: the tried means state of largest mean reward
+  /// on the chain of the person's last observation (ties: the current node, else the nearest to
+  /// it); the member of that node nearest the current state. The initial means for an unknown id.
   social::RelationshipMeans<double> best_means(const std::string& id) const { return means_of(best_state(id)); }
 
   /// The flat state of best_means (see there).
@@ -181,14 +174,17 @@ class PersonalMemory {
     std::shared_ptr<const ApproachChain> own;
     if (!r.chain) own = std::make_shared<const ApproachChain>(parameters_.geometry, r.last_seen, r.last_robot);
     const ApproachChain& chain = r.chain ? *r.chain : *own;
-    std::size_t s = r.state;
-    for (int t = 0; t < 64; ++t) {
-      const std::size_t a = r.learner.q().first_greedy_action(s);
-      const std::size_t n = chain.move(s, static_cast<ApproachMove>(a), parameters_.learner.jump);
-      if (n == s) break;
-      s = n;
+    const ChainValues v = plan_chain(chain, r.mean, r.answers, parameters_.learner);
+    const std::size_t here = chain.node_of(r.state);
+    std::size_t best = here;
+    for (std::size_t k = 0; k < v.mean.size(); ++k) {
+      if (v.answers[k] == 0) continue;
+      if (v.answers[best] == 0 || v.mean[k] > v.mean[best] ||
+          (v.mean[k] == v.mean[best] && best != here &&
+           (k > here ? k - here : here - k) < (best > here ? best - here : here - best)))
+        best = k;
     }
-    return s;
+    return best == here ? r.state : chain.representative(best, r.state);
   }
 
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
@@ -227,10 +223,8 @@ class PersonalMemory {
   void restore(const std::string& id, PersonRecord r) {
     const std::size_t states = parameters_.geometry.space().num_states();
     if (id.empty()) throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
-    if (r.learner.q().num_states() != states || r.learner.q().num_actions() != approach_moves ||
-        r.tries.size() != states * approach_moves ||
-        r.state >= states || !finite_record(r) || (r.pending && (r.pending->state >= states || r.pending_from >= states ||
-                                            r.pending_action >= approach_moves)))
+    if (r.mean.size() != states || r.answers.size() != states || r.state >= states || !finite_record(r) ||
+        (r.pending && (r.pending->state >= states || r.pending_action >= approach_moves)))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the record of '" + id +
                                   "' does not fit the memory's grid");
     r.chain.reset();
@@ -249,21 +243,17 @@ class PersonalMemory {
   }
 
   static bool finite_record(const PersonRecord& r) {
-    const auto& q = r.learner.q();
-    for (std::size_t s = 0; s < q.num_states(); ++s)
-      for (std::size_t a = 0; a < q.num_actions(s); ++a)
-        if (!std::isfinite(q(s, a))) return false;
-    return std::isfinite(r.learner.rho());
+    for (double m : r.mean)
+      if (!std::isfinite(m)) return false;
+    return true;
   }
 
   PersonRecord new_record(const std::string& id) const {
     PersonRecord r;
     const std::size_t states = parameters_.geometry.space().num_states();
     r.state = initial_state_;
-    learning::RLearningParameters<double> p;
-    p.beta = parameters_.learner.beta;
-    r.learner = learning::RLearner<double>(states, approach_moves, p);
-    r.tries.assign(states * approach_moves, 0);
+    r.mean.assign(states, 0.0);
+    r.answers.assign(states, 0);
     r.rng_state = seed_ ^ detail::hash_id(id);
     return r;
   }
@@ -291,16 +281,16 @@ class PersonalMemory {
     return p;
   }
 
-  // ε-greedy on Q(state, ·): explore uniformly over all moves, else the first greedy move (stay
-  // wins ties: a learner moves when it explores or has seen a move pay off).
-  std::size_t choose(PersonRecord& r) const {
+  // ε-greedy on the planned Q(node, ·): explore uniformly over all moves, else the first greedy
+  // move (stay wins ties).
+  std::size_t choose(PersonRecord& r, const ApproachChain& chain) const {
     detail::SplitMix64 rng{r.rng_state};
     std::size_t a;
     const double eps = parameters_.learner.epsilon(r.trials);
     if (eps > 0.0 && rng.uniform() < eps)
       a = rng.below(approach_moves);
     else
-      a = r.learner.q().first_greedy_action(r.state);
+      a = greedy_move(plan_chain(chain, r.mean, r.answers, parameters_.learner), chain.node_of(r.state));
     r.rng_state = rng.state;
     return a;
   }
@@ -320,21 +310,15 @@ class PersonalMemory {
     return r;
   }
 
-  // The first answer sets ρ (to `first_rho` if given, else to the answer itself) and moves
-  // nothing; later answers are one R-learning step on (from, action, r, next).
-  void learn(PersonRecord& r, double reward, std::optional<double> first_rho) {
-    const std::size_t next = r.pending->state;
-    if (!r.rho_set) {
-      r.learner.set_rho(first_rho ? *first_rho : reward);
-      r.rho_set = true;
-    } else {
-      std::uint32_t& n = r.tries[r.pending_from * approach_moves + r.pending_action];
-      if (n < std::numeric_limits<std::uint32_t>::max()) ++n;
-      const double alpha = std::max(parameters_.learner.alpha_min, 1.0 / static_cast<double>(n));
-      r.learner.step(r.pending_from, r.pending_action, reward, next, alpha);
-    }
+  // The answer updates the running mean of the proposed state (step max(alpha_min, 1/n)).
+  void learn(PersonRecord& r, double reward) {
+    const std::size_t s = r.pending->state;
+    std::uint32_t& n = r.answers[s];
+    if (n < std::numeric_limits<std::uint32_t>::max()) ++n;
+    const double step = std::max(parameters_.learner.alpha_min, 1.0 / static_cast<double>(n));
+    r.mean[s] += step * (reward - r.mean[s]);
     ++r.trials;
-    r.state = next;
+    r.state = s;
     r.pending.reset();
   }
 

@@ -1,0 +1,200 @@
+#include <proxemics/io/memory_json.hpp>
+#include <proxemics/personal.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using Catch::Matchers::Contains;
+using proxemics::io::Error;
+using proxemics::io::load_memory;
+using proxemics::io::save_memory;
+using proxemics::personal::Acceptable;
+using proxemics::personal::MemoryParameters;
+using proxemics::personal::Observation;
+using proxemics::personal::PersonalMemory;
+using proxemics::personal::Reward;
+using proxemics::social::Gender;
+
+namespace {
+std::string temp_path(const std::string& name) {
+  return std::string(PROXEMICS_BINARY_DIR) + "/tests/personal_" + name + "_" + std::to_string(::getpid()) + ".json";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::vector<Observation> cast() {
+  std::vector<Observation> people(3);
+  const double r[3] = {0.15, 0.58, 0.9};
+  for (std::size_t i = 0; i < 3; ++i) {
+    people[i].id = "person " + std::to_string(i);
+    people[i].gender = i == 1 ? Gender::female : Gender::male;
+    people[i].relationship = r[i];
+    people[i].position = Eigen::Vector2d(1.5 + 2.0 * static_cast<double>(i), 3.0 + 0.4 * static_cast<double>(i));
+    people[i].facing = -1.0 + static_cast<double>(i);
+  }
+  return people;
+}
+const Eigen::Vector2d robot(3.75, 0.5);
+
+// One trial for everyone: propose, answer (a reward peaked 0.8 m away, or yes/no for person 2).
+void trial(PersonalMemory& m, std::vector<double>& log) {
+  for (const auto& o : cast()) {
+    const auto& p = m.propose(o, robot);
+    log.push_back(p.approach_distance);
+    log.push_back(p.sigma_si);
+    log.push_back(static_cast<double>(p.state));
+    if (o.id == "person 2")
+      m.feedback(o.id, Acceptable{p.approach_distance > 0.75 && p.approach_distance < 0.85});
+    else
+      m.feedback(o.id, Reward{1.0 - std::abs(p.approach_distance - 0.8) / 0.1});
+  }
+}
+}  // namespace
+
+TEST_CASE("memory file: a memory saved after k trials and loaded resumes exactly like one that never stopped",
+          "[personal][io]") {
+  const std::string path = temp_path("resume");
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{17}}) {
+    PersonalMemory straight(MemoryParameters{}, 42);
+    std::vector<double> a;
+    for (int t = 0; t < 40; ++t) trial(straight, a);
+
+    std::vector<double> b;
+    {
+      PersonalMemory first(MemoryParameters{}, 42);
+      for (std::size_t t = 0; t < k; ++t) trial(first, b);
+      save_memory(first, path);
+    }
+    PersonalMemory resumed = load_memory(path);
+    for (std::size_t t = k; t < 40; ++t) trial(resumed, b);
+    CHECK(a == b);  // bit for bit
+    for (const auto& o : cast()) CHECK(straight.best_state(o.id) == resumed.best_state(o.id));
+  }
+  std::remove(path.c_str());
+}
+
+TEST_CASE("memory file: a pending proposal survives a restart", "[personal][io]") {
+  const std::string path = temp_path("pending");
+  PersonalMemory m(MemoryParameters{}, 5);
+  std::vector<double> log;
+  for (int t = 0; t < 5; ++t) trial(m, log);
+  const auto o = cast()[0];
+  const auto p = m.propose(o, robot);
+  save_memory(m, path);
+  PersonalMemory r = load_memory(path);
+  REQUIRE(r.pending(o.id) != nullptr);
+  CHECK(r.pending(o.id)->state == p.state);
+  CHECK(r.pending(o.id)->approach_distance == p.approach_distance);
+  m.feedback(o.id, Reward{0.5});
+  r.feedback(o.id, Reward{0.5});
+  CHECK(m.propose(o, robot).state == r.propose(o, robot).state);
+  // Parameters round-trip too.
+  MemoryParameters q;
+  q.learner.optimism = 0.5;
+  q.geometry.approach_angle = 0.5;
+  save_memory(PersonalMemory(q, 9), path);
+  const PersonalMemory back = load_memory(path);
+  CHECK(back.parameters().learner.optimism == 0.5);
+  CHECK(back.parameters().geometry.approach_angle == 0.5);
+  CHECK(back.seed() == 9);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("memory file: a corrupt, truncated or newer file is refused naming the file and key, and left untouched",
+          "[personal][io]") {
+  const std::string path = temp_path("bad");
+  PersonalMemory m(MemoryParameters{}, 3);
+  std::vector<double> log;
+  for (int t = 0; t < 3; ++t) trial(m, log);
+  save_memory(m, path);
+  const std::string good = slurp(path);
+  const auto refuse = [&](const std::string& text, const std::string& message) {
+    write(path, text);
+    CHECK_THROWS_AS(load_memory(path), Error);
+    try {
+      load_memory(path);
+    } catch (const Error& e) {
+      CHECK_THAT(e.what(), Contains(path));
+      CHECK_THAT(e.what(), Contains(message));
+      CHECK(e.file() == path);
+    }
+    CHECK(slurp(path) == text);  // never written
+  };
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const auto at = t.find(from);
+    REQUIRE(at != std::string::npos);
+    return t.replace(at, from.size(), to);
+  };
+  SECTION("truncated") { refuse(good.substr(0, good.size() / 2), "line "); }
+  SECTION("empty") { refuse("", "line 1"); }
+  SECTION("newer version") { refuse(replace("\"version\": 1", "\"version\": 2"), "version: is 2, newer than"); }
+  SECTION("wrong format") { refuse(replace("proxemics.personal_memory", "something"), "format:"); }
+  SECTION("duplicate key") { refuse(replace("\"seed\": \"3\",", "\"seed\": \"3\", \"seed\": \"4\","), "seed: key given twice"); }
+  SECTION("unknown key") { refuse(replace("\"seed\": \"3\",", "\"seed\": \"3\", \"extra\": 0,"), "extra: is not a known key"); }
+  SECTION("wrong type") { refuse(replace("\"trials\": 3", "\"trials\": \"three\""), "people[0].trials: must be an integer"); }
+  SECTION("state off the grid") { refuse(replace("\"state\": 1", "\"state\": 99999"), "state"); }
+  SECTION("bad parameter") { refuse(replace("\"optimism\": 0.25", "\"optimism\": -1.0"), "parameters:"); }
+  SECTION("relationship out of range") {
+    refuse(replace("\"relationship\": 0.15", "\"relationship\": 1.5"), "people[0].last_seen.relationship: must be in [0, 1]");
+  }
+  SECTION("missing file and directory") {
+    CHECK_THROWS_WITH(load_memory(path + ".missing"), Contains("cannot open"));
+    CHECK_THROWS_AS(load_memory(std::string(PROXEMICS_BINARY_DIR)), Error);
+  }
+  std::remove(path.c_str());
+}
+
+TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the previous file whole", "[personal][io]") {
+  const std::string path = temp_path("full");
+  PersonalMemory m(MemoryParameters{}, 3);
+  std::vector<double> log;
+  for (int t = 0; t < 2; ++t) trial(m, log);
+  save_memory(m, path);
+  const std::string before = slurp(path);
+  for (int t = 0; t < 30; ++t) trial(m, log);  // a larger document
+  // In a child process whose files may not grow past 200 bytes (RLIMIT_FSIZE): the write of the
+  // temporary file fails as on a full disk.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit lim{200, 200};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    try {
+      save_memory(m, path);
+    } catch (const Error& e) {
+      ::_exit(std::string(e.what()).find("cannot") != std::string::npos ? 3 : 4);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 3);  // it threw io::Error
+  CHECK(slurp(path) == before);     // the previous file is whole
+  std::ifstream tmp(path + ".tmp");
+  CHECK_FALSE(tmp.good());          // and the temporary file is gone
+  CHECK_THROWS_WITH(save_memory(m, "/nonexistent-dir/memory.json"), Contains("cannot create"));
+  std::remove(path.c_str());
+}
