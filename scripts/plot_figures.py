@@ -67,8 +67,11 @@ def fig5(data, out, stem):
         goals = np.array(m["tour"][tour]["goals"])
         ax.plot(goals[:, 0], goals[:, 1], "x", color="red")
         draw_people(ax, m)
-        means = m["means"]["ground_truth" if key == "ground_truth" else key]
-        ax.set_title("%s  μ = (%.1f, %.1f, %.1f)" % (label, means[0], means[1], means[2]))
+        if key == "learned":  # one model per person: the means differ person by person
+            ax.set_title("%s, one model per person" % label)
+        else:
+            means = m["means"][key]
+            ax.set_title("%s  μ = (%.1f, %.1f, %.1f)" % (label, means[0], means[1], means[2]))
         ax.set_xlabel("x [m]")
     axes[0].set_ylabel("y [m]")
     fig.colorbar(im, ax=axes, shrink=0.8, label="F (Eq. 1)")
@@ -90,7 +93,7 @@ def fig6(data, out, stem):
     ys = np.linspace(ext[2], ext[3], a.shape[0], endpoint=False) + m["resolution"] / 2
     level = m["private_level"]
     styles = [("ground_truth", "blue", "-", "ground truth"), ("initial", "green", "--", "initial"),
-              ("learned", "red", "--", "after learning")]
+              ("learned", "red", "--", "after learning (personal memory)")]
     for key, color, ls, label in styles:
         ax.contour(xs, ys, np.array(m["max_map"][key]), levels=[level], colors=color, linestyles=ls, linewidths=1.5)
         ax.plot([], [], color=color, linestyle=ls, label=label)
@@ -117,7 +120,8 @@ def fig7(data, out, stem):
     s = m["spread"]
     r = np.linspace(0, 1, 201)
     fig, axes = plt.subplots(3, 1, figsize=(5.5, 7), sharex=True)
-    for ax, key, label in zip(axes, ("ground_truth", "initial", "learned"), ("ground truth", "initial", "after learning")):
+    for ax, key, label in zip(axes, ("ground_truth", "initial", "learned"),
+                              ("ground truth", "initial", "after learning (one shared model)")):
         for mu, name, color in zip(m["means"][key], ("Fam", "Acq", "Str"), ("tab:blue", "tab:orange", "tab:green")):
             ax.plot(r, np.exp(-((r - mu) ** 2) / (2 * s * s)), color=color, label="%s μ=%.1f" % (name, mu))
         ax.set_title(label, fontsize=9)
@@ -132,13 +136,16 @@ def fig7(data, out, stem):
     return name
 
 
-def load_curves(data, stem):
-    path = os.path.join(data, "curves_%s.csv" % stem)
+def load_csv(path):
     if not os.path.exists(path):
         return None
     with open(path) as f:
         rows = list(csv.DictReader(f))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def load_curves(data, stem):
+    return load_csv(os.path.join(data, "curves_%s.csv" % stem))
 
 
 def curves_figure(data, out, column, ylabel, fig_no, title, name):
@@ -148,13 +155,16 @@ def curves_figure(data, out, column, ylabel, fig_no, title, name):
     fig, axes = plt.subplots(1, len(stems), figsize=(4.3 * len(stems), 3.4), squeeze=False)
     for ax, stem in zip(axes[0], stems):
         c = load_curves(data, stem)
-        ax.plot(c["iteration"], c["learned_" + column], color="red", label="learned (proposed)")
+        p = load_csv(os.path.join(data, "personal_curves_%s.csv" % stem))
+        if p is not None:
+            ax.plot(p["tour"], p["personal_" + column], color="red", label="learned, personal memory (tours)")
+        ax.plot(c["iteration"], c["shared_" + column], color="darkorange", label="learned, one shared model")
         ax.plot(c["iteration"], c["fixed_" + column], color="blue", label="fixed parameters")
         ax.set_title(TITLES[stem], fontsize=9)
-        ax.set_xlabel("iteration")
+        ax.set_xlabel("iteration (tour)")
         ax.set_xscale("log")
     axes[0][0].set_ylabel(ylabel)
-    axes[0][0].legend(fontsize=8)
+    axes[0][0].legend(fontsize=7)
     fig.suptitle("Fig. %d — %s (mean over seeds)" % (fig_no, title), fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, name), dpi=90)

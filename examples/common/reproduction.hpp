@@ -7,6 +7,7 @@
 #include "number.hpp"
 
 #include <proxemics/experiment/experiment.hpp>
+#include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/summary.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
 #include <proxemics/social/relationship_model.hpp>
@@ -54,7 +55,8 @@ inline std::optional<PaperRow> paper_row(const std::string& name) {
 }
 
 struct Options {
-  std::size_t seeds = 20;
+  std::size_t seeds = 100;  // the README's: over 20 seeds a fraction has a standard error of 0.05-0.07
+  std::size_t tours = 300;  // personal runs: tours per seed
   std::optional<std::size_t> iterations;
   std::vector<std::string> scenarios;
   std::string json_path;
@@ -65,7 +67,7 @@ struct Options {
 [[noreturn]] inline void usage(const char* prog, const std::string& why) {
   std::cerr << prog << ": " << why << "\n"
             << "usage: " << prog
-            << " [--seeds N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR] [--threads N]\n";
+            << " [--seeds N] [--tours N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR] [--threads N]\n";
   std::exit(2);
 }
 
@@ -85,6 +87,7 @@ inline Options parse_options(int argc, char** argv, std::vector<std::string> def
     };
     if (a == "--seeds") o.seeds = positive(argv[0], a, value());
     else if (a == "--iterations") o.iterations = positive(argv[0], a, value());
+    else if (a == "--tours") o.tours = positive(argv[0], a, value());
     else if (a == "--scenario") o.scenarios.push_back(value());
     else if (a == "--json") o.json_path = value();
     else if (a == "--data") o.data_dir = value();
@@ -102,7 +105,9 @@ struct ScenarioResult {
   std::string name;
   std::string stem;
   std::size_t people = 0;
-  std::vector<ex::RunRecord> learned, fixed, literal;
+  std::vector<ex::RunRecord> personal;  // the default: one learner per person (personal::PersonalMemory)
+  std::vector<ex::RunRecord> learned, fixed, literal;  // one shared model: factored learner, fixed, literal
+  ex::PersonalRunOptions personal_options;
   std::optional<ex::MeansIndex> target;
   double seconds = 0.0;
   double visit_cost_ga = 0.0, visit_cost_exact = 0.0;  // open tour through the pre-approach points, m
@@ -115,7 +120,8 @@ inline std::string stem_of(const std::string& path) {
   return dot == std::string::npos ? f : f.substr(0, dot);
 }
 
-/// Runs learned (default protocol), fixed and literal over the seeds, `threads` seeds at once.
+/// Runs personal (the default), learned (one shared model), fixed and literal over the seeds,
+/// `threads` seeds at once.
 inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& name, std::size_t people,
                                    const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -123,6 +129,10 @@ inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& 
   r.name = name;
   r.people = people;
   r.target = e.target();
+  r.personal.resize(o.seeds);
+  r.personal_options.tours = o.tours;
+  const proxemics::personal::MemoryParameters mp = ex::memory_parameters_for(e.scenario());
+  const std::vector<ex::PersonReferee> referees = ex::referees_for(e.scenario(), mp);
   r.learned.resize(o.seeds);
   r.fixed.resize(o.seeds);
   r.literal.resize(o.seeds);
@@ -132,6 +142,7 @@ inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& 
   const auto worker = [&] {
     for (std::size_t k; (k = next++) < o.seeds;) {
       try {
+        r.personal[k] = ex::run_personal(e, referees, mp, k + 1, r.personal_options);
         r.learned[k] = e.run(ex::Reading::band, true, k, o.iterations);
         r.fixed[k] = e.run(ex::Reading::band, false, k, o.iterations);
         r.literal[k] = e.run(ex::Reading::literal, true, k, o.iterations);
@@ -175,6 +186,7 @@ inline std::string num(double v, int precision = 4) {
 
 /// Prints one scenario's table and returns its JSON entry.
 inline nlohmann::json report(const ScenarioResult& r) {
+  const auto personal = ex::summarize(r.personal, ex::Reading::band, r.people);
   const auto learned = ex::summarize(r.learned, ex::Reading::band, r.people);
   const auto learned_lit = ex::summarize(r.learned, ex::Reading::literal, r.people);
   const auto fixed = ex::summarize(r.fixed, ex::Reading::band, r.people);
@@ -182,11 +194,20 @@ inline nlohmann::json report(const ScenarioResult& r) {
   const double conv = ex::converged_fraction(r.learned, r.target);
   const double conv_lit = ex::converged_fraction(r.literal, r.target);
   const auto hit = ex::first_hit_median(r.learned);
+  const auto personal_hit = ex::first_hit_median(r.personal);
+  std::size_t all_best = 0, people_best = 0;
+  for (const auto& run : r.personal) {
+    all_best += run.all_best ? 1 : 0;
+    people_best += run.people_best;
+  }
+  const double personal_best = r.personal.empty() ? 0.0 : static_cast<double>(all_best) / static_cast<double>(r.personal.size());
+  const double person_best = r.personal.empty() ? 0.0 : static_cast<double>(people_best) /
+                                                           static_cast<double>(r.personal.size() * r.people);
   const auto paper = paper_row(r.name);
 
   std::cout << "\n== " << r.name << " (" << r.people << " people, " << r.learned.size() << " seeds, "
-            << (r.learned.empty() ? 0 : r.learned.front().iterations.size()) << " iterations, " << num(r.seconds, 1)
-            << " s)\n";
+            << (r.learned.empty() ? 0 : r.learned.front().iterations.size()) << " iterations (personal: "
+            << r.personal_options.tours << " tours), " << num(r.seconds, 1) << " s)\n";
   std::cout << "   visit order: GA tour " << num(r.visit_cost_ga, 3) << " m, exact " << num(r.visit_cost_exact, 3)
             << " m (through the pre-approach points)\n";
   std::cout << "   per person; ours: mean ± sd over seeds; 'after' = at the final greedy means\n";
@@ -202,12 +223,17 @@ inline nlohmann::json report(const ScenarioResult& r) {
               << "           | " << num(paper->ud_initial) << "           | " << num(paper->ud_after)
               << "           | " << num(paper->map_error_initial) << "             | " << num(paper->map_error_after)
               << "\n";
-  row("learned (band reading)", learned);
+  row("learned, personal memory", personal);
+  row("learned, one shared model", learned);
   row("  same runs, literal ID/UD", learned_lit);
   row("fixed parameters", fixed);
   row("literal protocol", literal);
-  std::cout << "   converged (final greedy means = ground truth): learned " << num(conv, 2) << ", literal "
-            << num(conv_lit, 2) << "; median first hit (learned): "
+  std::cout << "   personal memory: every person's final means a best state (reward tie or approach within "
+            << num(r.personal_options.tolerance * 1000, 0) << " mm of a best one): " << num(personal_best, 2)
+            << " of seeds, " << num(person_best, 2) << " of people; median first tour with every proposal best: "
+            << (personal_hit ? num(*personal_hit, 0) : std::string("never")) << "\n";
+  std::cout << "   one shared model: converged (final greedy means = ground truth): learned " << num(conv, 2)
+            << ", literal " << num(conv_lit, 2) << "; median first hit (learned): "
             << (hit ? num(*hit, 0) : std::string("never")) << "\n";
   // Where the learned runs end, most frequent first (grid indices: mean = index × grid step).
   std::map<std::string, std::size_t> finals;
@@ -217,7 +243,7 @@ inline nlohmann::json report(const ScenarioResult& r) {
   }
   std::vector<std::pair<std::string, std::size_t>> by_count(finals.begin(), finals.end());
   std::stable_sort(by_count.begin(), by_count.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-  std::cout << "   final greedy means of the learned runs (grid indices, runs):";
+  std::cout << "   final greedy means of the shared-model runs (grid indices, runs):";
   for (const auto& [state, count] : by_count) std::cout << " (" << state << ") " << count;
   std::cout << "\n";
 
@@ -225,13 +251,19 @@ inline nlohmann::json report(const ScenarioResult& r) {
   const auto says = [](bool ok, const std::string& what) {
     std::cout << "   " << (ok ? "holds:        " : "DOES NOT HOLD:") << " " << what << "\n";
   };
-  says(learned.id_after.mean > learned.id_initial.mean, "learned: ID after > ID initial");
+  says(personal.id_after.mean > personal.id_initial.mean, "personal: ID after > ID initial");
+  says(personal.ud_after.mean < personal.ud_initial.mean || (personal.ud_initial.mean == 0 && personal.ud_after.mean == 0),
+       "personal: UD after < UD initial");
+  says(personal.map_error_after.mean <= 0.1 * personal.map_error_initial.mean,
+       "personal: map error after <= 10% of initial");
+  says(personal_best >= 0.95, "personal: every person at a best state in >= 95% of seeds");
+  says(learned.id_after.mean > learned.id_initial.mean, "shared: ID after > ID initial");
   says(learned.ud_after.mean < learned.ud_initial.mean || (learned.ud_initial.mean == 0 && learned.ud_after.mean == 0),
-       "learned: UD after < UD initial");
-  says(learned.map_error_after.mean <= 0.1 * learned.map_error_initial.mean, "learned: map error after <= 10% of initial");
+       "shared: UD after < UD initial");
+  says(learned.map_error_after.mean <= 0.1 * learned.map_error_initial.mean, "shared: map error after <= 10% of initial");
   says(fixed.id_after.mean == fixed.id_initial.mean && fixed.map_error_after.mean == fixed.map_error_initial.mean,
        "fixed: flat (after = initial)");
-  says(conv >= 0.9, "learned: converged fraction >= 0.9");
+  says(conv >= 0.9, "shared: converged fraction >= 0.9");
   says(literal.id_after.mean > literal.id_initial.mean, "literal protocol: ID after > ID initial");
   says(literal.ud_after.mean < literal.ud_initial.mean, "literal protocol: UD after < UD initial");
   says(literal.map_error_after.mean <= 0.1 * literal.map_error_initial.mean,
@@ -240,6 +272,11 @@ inline nlohmann::json report(const ScenarioResult& r) {
   nlohmann::json j{{"name", r.name},
                    {"people", r.people},
                    {"seeds", r.learned.size()},
+                   {"personal_all_best_fraction", personal_best},
+                   {"personal_person_best_fraction", person_best},
+                   {"personal_first_all_best_median", personal_hit ? nlohmann::json(*personal_hit) : nlohmann::json(nullptr)},
+                   {"personal_tours", r.personal_options.tours},
+                   {"personal", model_json(personal)},
                    {"converged_fraction", conv},
                    {"literal_converged_fraction", conv_lit},
                    {"learned_final_states", finals},
@@ -264,7 +301,7 @@ inline void write_curves(const std::string& path, const ScenarioResult& r) {
   const auto l = ex::mean_curves(r.learned, ex::Reading::band, r.people, stride);
   const auto f = ex::mean_curves(r.fixed, ex::Reading::band, r.people, stride);
   const auto q = ex::mean_curves(r.literal, ex::Reading::literal, r.people, stride);
-  out << "iteration,learned_map_error,learned_id,learned_ud,learned_reward,fixed_map_error,fixed_id,fixed_ud,"
+  out << "iteration,shared_map_error,shared_id,shared_ud,shared_reward,fixed_map_error,fixed_id,fixed_ud,"
          "literal_map_error,literal_id,literal_ud\n";
   out.precision(9);
   for (std::size_t k = 0; k < l.iteration.size(); ++k)
@@ -273,11 +310,24 @@ inline void write_curves(const std::string& path, const ScenarioResult& r) {
         << q.ud[k] << '\n';
 }
 
-/// Maps (ground truth, initial, learned), the max-combined per-person maps for the boundaries,
-/// the people, the tours with the initial and the learned means, the membership means.
+/// The personal runs' curves, per tour (the first tour its own window, then windows of 5 tours).
+inline void write_personal_curves(const std::string& path, const ScenarioResult& r) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  const auto c = ex::mean_curves(r.personal, ex::Reading::band, r.people, 5);
+  out << "tour,personal_map_error,personal_id,personal_ud,personal_reward\n";
+  out.precision(9);
+  for (std::size_t k = 0; k < c.iteration.size(); ++k)
+    out << c.iteration[k] << ',' << c.map_error[k] << ',' << c.id[k] << ',' << c.ud[k] << ',' << c.reward[k] << '\n';
+}
+
+/// Maps (ground truth, initial, learned: the personal memory's final means of the first seed), the
+/// max-combined per-person maps for the boundaries, the people, the tours with the initial and the
+/// learned means, the membership means (learned: the shared model's most frequent final means).
 inline void write_maps(const std::string& path, const PaperExperiment& e, const ex::Scenario& s,
                        const ScenarioResult& r) {
   const ex::MeansIndex learned = modal_final(r.learned);
+  const proxemics::personal::MemoryParameters mp = ex::memory_parameters_for(s);
   const auto& g = e.grid();
   const auto grid_json = [](const proxemics::social::GridArray<double>& a) {
     nlohmann::json rows = nlohmann::json::array();
@@ -305,7 +355,9 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
                           s.protocol.means.value_of(static_cast<int>(m[2]))};
   };
   const auto est0 = e.robot().estimate(e.initial_state());
-  const auto est1 = e.robot().estimate(learned);
+  const auto est1 = ex::personal_estimate(e, r.personal.at(0).final_personal, mp);
+  nlohmann::json personal_means = nlohmann::json::array();
+  for (const auto& m : r.personal.at(0).final_personal) personal_means.push_back(means(m));
   nlohmann::json people = nlohmann::json::array();
   for (const auto& p : s.people)
     people.push_back({{"position", {p.position.x(), p.position.y()}},
@@ -318,7 +370,8 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
                    {"private_level", s.protocol.feedback.private_level()},
                    {"interaction_level", s.protocol.feedback.interaction_level()},
                    {"spread", s.protocol.means.spread},
-                   {"means", {{"ground_truth", s.truth.means}, {"initial", means(e.initial_state())}, {"learned", means(learned)}}},
+                   {"means", {{"ground_truth", s.truth.means}, {"initial", means(e.initial_state())}, {"learned", means(learned)},
+                              {"personal", personal_means}}},
                    {"people", people},
                    {"robot_start", {s.robot_start.x(), s.robot_start.y()}},
                    {"map", {{"ground_truth", grid_json(e.ground_truth_map())},
@@ -327,7 +380,8 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
                    {"max_map", {{"ground_truth", grid_json(max_map(e.ground_truth_field()))},
                                 {"initial", grid_json(max_map(est0))},
                                 {"learned", grid_json(max_map(est1))}}},
-                   {"tour", {{"initial", tour_json(e.tour(e.initial_state()))}, {"learned", tour_json(e.tour(learned))}}}};
+                   {"tour", {{"initial", tour_json(e.tour(e.initial_state()))}, {"learned", tour_json(e.robot().tour(std::make_shared<const proxemics::social::SocialField<double>>(est1),
+                                                                      s.protocol.planner.seed))}}}};
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << j.dump() << "\n";
@@ -350,6 +404,7 @@ inline int main_for(int argc, char** argv, const std::vector<std::string>& defau
       all["scenarios"].push_back(report(r));
       if (!o.data_dir.empty()) {
         write_curves(o.data_dir + "/curves_" + r.stem + ".csv", r);
+        write_personal_curves(o.data_dir + "/personal_curves_" + r.stem + ".csv", r);
         write_maps(o.data_dir + "/maps_" + r.stem + ".json", e, s, r);
       }
     }

@@ -166,7 +166,8 @@ class Experiment {
   /// @param legs the leg planner
   /// @param plan the visit order and sides (see `visit_plan_for`)
   Experiment(const Scenario& s, const Model& base_model, LegPlanner legs, VisitPlan plan)
-      : robot_(validated(s).people, s.field, s.frontal_law, s.robot_start, s.protocol, base_model, std::move(legs), plan),
+      : scenario_(validated(s)),
+        robot_(s.people, s.field, s.frontal_law, s.robot_start, s.protocol, base_model, std::move(legs), plan),
         human_(make_human(s, base_model)),
         grid_(social::Grid<double>::covering(Eigen::Vector2d(0, 0), Eigen::Vector2d(s.protocol.room.width, s.protocol.room.height),
                                              s.protocol.room.cell)),
@@ -247,6 +248,15 @@ class Experiment {
   /// The ground-truth field (the referee's, for figures).
   const social::SocialField<double>& ground_truth_field() const { return *gt_field_; }
 
+  /// @brief The social map error of an estimated field: mean |F_est − F_gt| over the room grid (the
+  /// referee's; reported, never learned from). Cells where every f_i < 1e-9 are skipped (the
+  /// rasterizer's cut-off): the error bound n·1e-9 is far below any map error reported.
+  double map_error(const social::SocialField<double>& est) const {
+    return social::map_error(social::rasterize(est, grid_, raster_options()), gt_map_).mean;
+  }
+  /// The scenario (validated).
+  const Scenario& scenario() const { return scenario_; }
+
  private:
   struct OutcomeStore {
     explicit OutcomeStore(std::size_t count) : n(count), values(count * count * count) {}
@@ -262,11 +272,7 @@ class Experiment {
 
   std::size_t flat_index(const MeansIndex& s) const { return s.at(0) + store_->n * (s.at(1) + store_->n * s.at(2)); }
 
-  // Mean |F_est − F_gt| over the room grid. Cells where every f_i < 1e-9 are skipped (the
-  // rasterizer's cut-off): the error bound n·1e-9 is far below any map error reported.
-  double map_error(const social::SocialField<double>& est) const {
-    return social::map_error(social::rasterize(est, grid_, raster_options()), gt_map_).mean;
-  }
+
   static social::RasterOptions<double> raster_options() {
     social::RasterOptions<double> o;
     o.cutoff = true;
@@ -288,6 +294,7 @@ class Experiment {
     return SimulatedHuman<PersonTerm>(std::move(terms), std::move(positions), s.protocol.feedback);
   }
 
+  Scenario scenario_;
   RobotType robot_;
   std::shared_ptr<const social::SocialField<double>> gt_field_;  // set by make_human
   SimulatedHuman<PersonTerm> human_;

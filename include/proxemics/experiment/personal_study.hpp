@@ -88,6 +88,26 @@ inline Scenario random_cast(std::uint64_t seed, const CastOptions& o = {}) {
   return s;
 }
 
+/// @brief The memory parameters that match a scenario's robot: its relationship model, field,
+/// B_p level, approach ray (visit.side_angle_deg), means grid and initial means.
+inline personal::MemoryParameters memory_parameters_for(const Scenario& s,
+                                                        const social::RelationshipModel<double>& model = {}) {
+  for (const auto& q : s.people)
+    if (s.frontal_law != FrontalLaw::paper && q.velocity.norm() > 0.0)
+      throw std::invalid_argument(
+          "proxemics::experiment::memory_parameters_for: the personal memory uses the paper's frontal law; "
+          "this scenario has walking people and frontal_law 'growing'");
+  personal::MemoryParameters p;
+  p.geometry.model = model;
+  p.geometry.field = s.field;
+  p.geometry.private_level = s.protocol.feedback.private_level();
+  p.geometry.approach_angle = s.protocol.visit.side_angle_deg * 3.141592653589793 / 180.0;
+  p.geometry.grid_step = s.protocol.means.grid_step;
+  p.initial = {s.protocol.means.initial[0], s.protocol.means.initial[1], s.protocol.means.initial[2]};
+  p.validate();
+  return p;
+}
+
 /// @brief What the simulated people say about an approach.
 enum class Answer {
   reward,   ///< the band reward R_i = ID_i / (UD_i + c_per_person) (Eq. 11–13)
@@ -125,6 +145,7 @@ class PersonReferee {
     const std::size_t n = g.grid_size();
     reward_.assign(space.num_states(), -std::numeric_limits<double>::infinity());
     distance_.assign(space.num_states(), 0.0);
+    degrees_.assign(space.num_states(), Degrees{});
     const personal::Observation o = observation();
     best_ = -std::numeric_limits<double>::infinity();
     worst_ = std::numeric_limits<double>::infinity();
@@ -133,7 +154,8 @@ class PersonReferee {
         for (std::size_t c = b + 1; c < n; ++c) {
           const std::size_t k = space.encode({a, b, c});
           distance_[k] = g.approach_distance(g.sigma_si(g.means_of({a, b, c}), o, robot_), o);
-          reward_[k] = band_reward(distance_[k]);
+          degrees_[k] = band(distance_[k]);
+          reward_[k] = reward(degrees_[k], feedback_.k1, feedback_.k2, feedback_.c_per_person);
           best_ = std::max(best_, reward_[k]);
           worst_ = std::min(worst_, reward_[k]);
         }
@@ -154,13 +176,18 @@ class PersonReferee {
   }
   const Point& robot() const { return robot_; }
 
-  /// The band reward of a straight approach from the pre-approach point to `distance` (Eq. 11–13).
-  double band_reward(double distance) const {
+  /// ID and UD of a straight approach from the pre-approach point to `distance` (Eq. 12, 13; the
+  /// band reading). The field is symmetric about the facing, so either side's ray gives the same.
+  Degrees band(double distance) const {
     const Point u(std::cos(person_.facing + angle_), std::sin(person_.facing + angle_));
     const auto f = [this](const Point& q) { return truth_.person_cost(0, q); };
-    const Degrees d = band_degrees(f, Point(person_.position + u * pre_approach_),
-                                   Point(person_.position + u * std::min(distance, pre_approach_)), feedback_);
-    return reward(d, feedback_.k1, feedback_.k2, feedback_.c_per_person);
+    return band_degrees(f, Point(person_.position + u * pre_approach_),
+                        Point(person_.position + u * std::min(distance, pre_approach_)), feedback_);
+  }
+
+  /// The band reward R_i = k1 ID / (k2 UD + c_per_person) of that approach (Eq. 11).
+  double band_reward(double distance) const {
+    return reward(band(distance), feedback_.k1, feedback_.k2, feedback_.c_per_person);
   }
 
   /// The person's hidden boundaries on the approach ray, metres.
@@ -169,6 +196,10 @@ class PersonReferee {
 
   /// The reward of a means state (flat index), −∞ for a state the memory never proposes.
   double state_reward(std::size_t state) const { return reward_.at(state); }
+  /// ID and UD of the approach a means state gives (zero for a state the memory never proposes).
+  const Degrees& state_degrees(std::size_t state) const { return degrees_.at(state); }
+  /// The approach distance of a means state, metres.
+  double state_distance(std::size_t state) const { return distance_.at(state); }
   double best_reward() const { return best_; }
   double reward_range() const { return best_ - worst_; }
 
@@ -220,6 +251,7 @@ class PersonReferee {
   social::SocialField<double> truth_;
   double b_p_ = 0.0, b_i_ = 0.0;
   std::vector<double> reward_, distance_, best_distances_;
+  std::vector<Degrees> degrees_;
   double best_ = 0.0, worst_ = 0.0;
 };
 

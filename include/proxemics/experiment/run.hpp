@@ -42,6 +42,10 @@ struct RunRecord {
   Outcome final_outcome;                  ///< the tour with final_greedy
   std::optional<std::size_t> first_hit;   ///< first iteration whose means equal the target
   std::size_t distinct_states = 0;        ///< tours actually planned (the rest came from the cache)
+  /// Personal protocol (personal_run.hpp): each person's final means and whether it is a best one.
+  std::vector<MeansIndex> final_personal;
+  std::size_t people_best = 0;            ///< people whose final means are a best state
+  bool all_best = false;                  ///< every person's final means are a best state
 };
 
 /// @brief What a run is asked to do.
