@@ -1,13 +1,17 @@
 // The humanoid-robot study of Sec. 4.2 (Figs. 13-17) in simulation. Five subjects, each with
 // hidden boundaries B_p < B_i (metres from the subject along the approach ray), answer each
-// approach with +1 inside [B_p, B_i] and -1 inside B_p or beyond B_i. As in the paper, the
-// robot's first estimate leaves it beyond B_i for four subjects and inside B_p for one. The robot starts from the paper's initial
-// means and learns from the answers alone. Prints, per subject, the interaction distance per trial
-// and the trial from which it stays inside the band; --data FILE writes a CSV for the plot.
+// approach yes inside [B_p, B_i] and no inside B_p or beyond B_i. As in the paper, the robot's
+// first estimate leaves it beyond B_i for four subjects and inside B_p for one. The robot starts
+// from the paper's initial means and learns from the answers alone, with the personal memory.
+// Prints a summary per subject (where it started, the trial from which it stays inside the band);
+// --verbose adds the interaction distance per trial, --data FILE writes them as CSV for the plot.
 #include "common/number.hpp"
 
+#include <proxemics/experiment/experiment.hpp>
 #include <proxemics/experiment/robot_study.hpp>
 #include <proxemics/social/relationship_model.hpp>
+
+#include <stdexcept>
 
 #include <cstdio>
 #include <cstdlib>
@@ -31,35 +35,34 @@ struct SubjectSpec {
 };
 
 [[noreturn]] void usage(const char* prog, const std::string& why) {
-  std::cerr << prog << ": " << why << "\nusage: " << prog << " [--trials N] [--seed S] [--alpha A] [--epsilon-decay D] [--epsilon-min E] [--data FILE]\n";
-  std::exit(2);
+  (why.empty() ? std::cout : std::cerr) << (why.empty() ? "" : std::string(prog) + ": " + why + "\n") << "usage: " << prog
+                                       << " [--trials N] [--seed S] [--verbose] [--data FILE]\n";
+  std::exit(why.empty() ? 0 : 2);
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   ex::StudyParameters params;
-  params.trials = 150;
-  params.learning.epsilon_start = 0.3;  // a short study: explore early, then settle
-  params.learning.epsilon_decay = 0.97;
-  params.learning.epsilon_min = 0.0;
   std::uint64_t seed = 1;
   std::string data;
+  bool verbose = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (i + 1 >= argc) usage(argv[0], a == "--help" ? "help" : a + " needs a value");
+    if (a == "--help" || a == "-h") usage(argv[0], "");
+    if (a == "--verbose") {
+      verbose = true;
+      continue;
+    }
+    if (i + 1 >= argc) usage(argv[0], a + " needs a value");
     const std::string v = argv[++i];
     if (a == "--trials") {
-      const auto n = proxemics::examples::whole_count(v, std::numeric_limits<std::size_t>::max());
-      if (!n || *n < 1) usage(argv[0], "--trials needs an integer >= 1");
+      const auto n = proxemics::examples::whole_count(v, 1000000);
+      if (!n || *n < 1) usage(argv[0], "--trials needs an integer in [1, 1000000]");
       params.trials = static_cast<std::size_t>(*n);
     } else if (a == "--seed") {
       const auto n = proxemics::examples::whole_count(v);
       if (!n) usage(argv[0], "--seed needs an integer >= 0");
       seed = *n;
-    } else if (a == "--epsilon-min" || a == "--epsilon-decay" || a == "--alpha") {
-      const auto x = proxemics::examples::whole_number(v);
-      if (!x) usage(argv[0], a + " needs a number");
-      (a == "--alpha" ? params.learning.alpha : a == "--epsilon-min" ? params.learning.epsilon_min : params.learning.epsilon_decay) = *x;
     } else if (a == "--data") {
       data = v;
     } else {
@@ -74,56 +77,60 @@ int main(int argc, char** argv) {
                                           {"Person 3", Gender::male, 0.8, 2.0, 0.86, 0.93},
                                           {"Person 4", Gender::female, 0.8, 4.0, 0.70, 0.76},
                                           {"Person 5", Gender::female, 0.6, 4.0, 0.72, 0.78}};
-
-  const ex::MeansGrid grid;  // the robot starts from the paper's initial means (0, 0.5, 1)
-  const proxemics::social::FieldParameters<double> field;
-  std::ofstream csv;
-  if (!data.empty()) {
-    csv.open(data);
-    if (!csv) {
-      std::cerr << argv[0] << ": cannot write " << data << "\n";
-      return 1;
+  try {
+    std::ofstream csv;
+    if (!data.empty()) {
+      csv.open(data);
+      if (!csv) throw std::runtime_error("cannot write " + data);
+      csv << "subject,trial,distance,answer,b_p,b_i\n";
     }
-    csv << "subject,trial,distance,answer,b_p,b_i\n";
+    std::printf("Robot study in simulation (Sec. 4.2): %zu trials per subject, seed %llu, personal memory\n",
+                params.trials, static_cast<unsigned long long>(seed));
+    int inside_all = 0;
+    for (std::size_t k = 0; k < subjects.size(); ++k) {
+      const SubjectSpec& sub = subjects[k];
+      proxemics::social::Person<double> person;
+      person.position = ex::Point(0.0, 0.0);
+      person.facing = 0.0;
+      person.gender = sub.gender;
+      person.relationship = sub.relationship;
+      person.id = sub.name;
+      const ex::Point robot(sub.distance_m, 0.0);
+      ex::HiddenBoundaries b;
+      b.private_distance = sub.b_p;
+      b.interaction_distance = sub.b_i;
+      const ex::StudySubject subject(b);
+      const ex::StudyRecord rec = ex::run_study(person, robot, subject, params, ex::detail::mix(seed + k));
+      std::printf("%s (%s, relationship %.1f, robot from %.1f m): B_p = %.3f m, B_i = %.3f m; ", sub.name,
+                  sub.gender == Gender::male ? "M" : "Fe", sub.relationship, sub.distance_m, b.private_distance,
+                  b.interaction_distance);
+      std::printf("starts at %.3f m (%s); ", rec.distance.front(),
+                  rec.answer.front() > 0 ? "inside the band"
+                  : rec.distance.front() < b.private_distance ? "inside the private area"
+                                                              : "beyond the interaction boundary");
+      if (rec.stays_from) {
+        ++inside_all;
+        std::printf("stays inside [B_p, B_i] from trial %zu on, at %.3f m\n", *rec.stays_from, rec.distance.back());
+      } else {
+        std::printf("does NOT end inside [B_p, B_i]\n");
+      }
+      for (std::size_t t = 0; t < rec.distance.size(); ++t) {
+        if (verbose) std::printf("%s   %4zu: %.3f %s\n", t == 0 ? "  trial, interaction distance (m), answer:\n" : "",
+                                 t + 1, rec.distance[t], rec.answer[t] > 0 ? "yes" : "no");
+        if (csv) csv << k + 1 << ',' << t + 1 << ',' << rec.distance[t] << ',' << rec.answer[t] << ','
+                     << b.private_distance << ',' << b.interaction_distance << '\n';
+      }
+    }
+    std::printf("\n%d of %zu subjects: the interaction distance converges into [B_p, B_i]\n", inside_all,
+                subjects.size());
+    if (csv) {
+      csv.close();
+      if (!csv) throw std::runtime_error("cannot write " + data);
+    }
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw std::runtime_error("cannot write the standard output");
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": " << e.what() << "\n";
+    return 1;
   }
-  std::printf("Robot study in simulation (Sec. 4.2): %zu trials per subject, seed %llu\n", params.trials,
-              static_cast<unsigned long long>(seed));
-  int inside_all = 0;
-  for (std::size_t k = 0; k < subjects.size(); ++k) {
-    const SubjectSpec& sub = subjects[k];
-    proxemics::social::Person<double> person;
-    person.position = ex::Point(0.0, 0.0);
-    person.facing = 0.0;
-    person.gender = sub.gender;
-    person.relationship = sub.relationship;
-    const ex::Point robot(sub.distance_m, 0.0);
-    ex::HiddenBoundaries b;
-    b.private_distance = sub.b_p;
-    b.interaction_distance = sub.b_i;
-    const ex::StudySubject subject(b);
-    const ex::StudyRecord rec =
-        ex::run_study(Model{}, person, robot, field, grid, subject, params, ex::detail::mix(seed + k));
-    std::printf("\n%s (%s, relationship %.1f, robot from %.1f m): B_p = %.3f m, B_i = %.3f m\n", sub.name,
-                sub.gender == Gender::male ? "M" : "Fe", sub.relationship, sub.distance_m, b.private_distance,
-                b.interaction_distance);
-    std::printf("  interaction distance per trial (m):");
-    for (std::size_t t = 0; t < rec.distance.size(); ++t) {
-      if (t % 15 == 0) std::printf("\n   %4zu:", t + 1);
-      std::printf(" %.3f%s", rec.distance[t], rec.answer[t] > 0 ? "+" : "-");
-      if (csv) csv << k + 1 << ',' << t + 1 << ',' << rec.distance[t] << ',' << rec.answer[t] << ','
-                   << b.private_distance << ',' << b.interaction_distance << '\n';
-    }
-    std::printf("\n  initially %s; ", rec.answer.front() > 0 ? "inside the band"
-                                     : rec.distance.front() < b.private_distance ? "inside the private area"
-                                                                                   : "beyond the interaction boundary");
-    if (rec.stays_from) {
-      ++inside_all;
-      std::printf("stays inside [B_p, B_i] from trial %zu on\n", *rec.stays_from);
-    } else {
-      std::printf("does NOT end inside [B_p, B_i]\n");
-    }
-  }
-  std::printf("\n%d of %zu subjects: the interaction distance converges into [B_p, B_i]\n", inside_all,
-              subjects.size());
   return 0;
 }
