@@ -172,3 +172,19 @@ TEST_CASE("the initial means must respect the order constraint", "[experiment][l
   proto.learning.order_constraint = false;
   CHECK_NOTHROW(proto.validate());
 }
+
+TEST_CASE("learners: learn or follow before propose is a clear error, not undefined behaviour", "[learners]") {
+  const MeansGrid g;
+  FactoredMeansLearner f(g, LearningParameters{}, 0.0);
+  CHECK_THROWS_AS(f.learn(1.0), std::logic_error);
+  CHECK_THROWS_WITH(f.follow(), Catch::Matchers::Contains("without a pending proposal"));
+  std::mt19937_64 rng(1);
+  f.propose(rng);
+  f.learn(1.0);
+  CHECK_THROWS_AS(f.learn(1.0), std::logic_error);  // one answer per proposal
+  JointMeansLearner j(g, LiteralLearningParameters{});
+  CHECK_THROWS_WITH(j.learn(1.0), Catch::Matchers::Contains("JointMeansLearner"));
+  j.propose(rng);
+  j.follow();
+  CHECK_THROWS_AS(j.follow(), std::logic_error);
+}

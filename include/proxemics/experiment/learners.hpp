@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -89,13 +91,20 @@ class FactoredMeansLearner {
   }
 
   /// @brief Learns from the reward of the means `propose` returned, and moves there.
+  /// @throws std::logic_error without a proposal to learn about (propose first).
   void learn(double reward) {
+    require_proposal("learn");
     for (std::size_t k = 0; k < 3; ++k) learners_[k].step(state_[k], actions_[k], reward, next_[k]);
     state_ = next_;
+    next_.clear();
   }
 
   /// @brief Moves to the proposed means without learning (the fixed model never calls this).
-  void follow() { state_ = next_; }
+  void follow() {
+    require_proposal("follow");
+    state_ = next_;
+    next_.clear();
+  }
 
   /// @brief The greedy fixed point from the current means: follow greedy moves (ties → stay) until
   /// every learner prefers to stay, at most `max_steps` steps.
@@ -112,6 +121,15 @@ class FactoredMeansLearner {
   }
 
   double rho(std::size_t k) const { return learners_.at(k).rho(); }
+
+ private:
+  void require_proposal(const char* what) const {
+    if (next_.size() != 3)
+      throw std::logic_error(std::string("proxemics::experiment::FactoredMeansLearner: ") + what +
+                             " without a pending proposal (call propose first)");
+  }
+
+ public:
   /// Sets every learner's average-reward estimate.
   void set_rho(double rho) {
     for (auto& l : learners_) l.set_rho(rho);
@@ -146,15 +164,23 @@ class JointMeansLearner {
   MeansIndex propose(Rng& rng) {
     action_ = policy_.select(learner_.q(), state_, rng);
     next_ = moves_.apply(state_, action_);
+    pending_ = true;
     return moves_.space().decode(next_);
   }
 
+  /// @throws std::logic_error without a proposal to learn about (propose first).
   void learn(double reward) {
+    require_proposal("learn");
     learner_.step(state_, action_, reward, next_);
     state_ = next_;
+    pending_ = false;
   }
 
-  void follow() { state_ = next_; }
+  void follow() {
+    require_proposal("follow");
+    state_ = next_;
+    pending_ = false;
+  }
 
   double rho() const { return learner_.rho(); }
   void set_rho(double rho) { learner_.set_rho(rho); }
@@ -187,6 +213,13 @@ class JointMeansLearner {
   std::size_t next_ = 0;
   std::size_t action_ = 0;
   learning::EpsilonGreedyPolicy policy_;
+  bool pending_ = false;
+
+  void require_proposal(const char* what) const {
+    if (!pending_)
+      throw std::logic_error(std::string("proxemics::experiment::JointMeansLearner: ") + what +
+                             " without a pending proposal (call propose first)");
+  }
 };
 
 }  // namespace proxemics::experiment
