@@ -1,4 +1,4 @@
-// reward_landscape: the band reward of every ordered means state of a scenario (SPEC §8), as the
+// reward_landscape: the band reward of every ordered means state of a scenario (docs/reproduction.md, The protocol), as the
 // robot would receive it. Prints the best states, where the ground truth ranks, and the local
 // maxima under one-mean moves, the traps of a learner that moves one grid step at a time.
 //

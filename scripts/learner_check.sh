@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Checks the default learner and band reading of the reproduction beyond the paper's ground truth:
 # it writes copies of the 3-, 4- and 5-person scenarios with other ground-truth means, with the
-# learner of SPEC §8 as printed (beta 0.01, non-strict order, random ties) for comparison, and with
+# learner as first tried (docs/reproduction.md: beta 0.01, non-strict order, random ties) for comparison, and with
 # the resampled band reading (band_quadrature "points") on the paper's ground truth, and runs
 # `table2` on them. The learner never sees the ground truth; settings that only worked for
 # (0.2, 0.5, 0.8) would show here as a drop in the converged fraction.

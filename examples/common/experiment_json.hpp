@@ -1,7 +1,7 @@
 #pragma once
 // The experiment's scenario files: field_eval's scenario format (field, robot, people; parsed by
 // scenario_json.hpp) plus one key "experiment" holding the protocol, the means and the ground
-// truth. Every key of "experiment" is optional (SPEC §8 defaults); an unknown key, a wrong type or
+// truth. Every key of "experiment" is optional (defaults: docs/reproduction.md, The protocol); an unknown key, a wrong type or
 // an out-of-range value is a std::invalid_argument naming the key. See docs/reproduction.md.
 
 #include <proxemics/experiment/protocol.hpp>
@@ -106,7 +106,7 @@ struct ExperimentSection {
   proxemics::experiment::GroundTruth truth;
 };
 
-/// Parses the value of the "experiment" key (all members optional, defaults of SPEC §8).
+/// Parses the value of the "experiment" key (all members optional, defaults of docs/reproduction.md).
 inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
   namespace d = experiment_json_detail;
   ExperimentSection out;

@@ -40,7 +40,7 @@ std::string people4_with(const std::string& from, const std::string& to) {
 }
 }  // namespace
 
-TEST_CASE("the five paper scenarios load with the SPEC §8 geometry", "[experiment][scenario]") {
+TEST_CASE("the five paper scenarios load with the geometry of docs/reproduction.md", "[experiment][scenario]") {
   const auto s3 = load_experiment_scenario(kScenarios + "people3.json");
   CHECK(s3.people.size() == 3);
   CHECK(s3.name == "3 people");

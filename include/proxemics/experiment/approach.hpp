@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// @brief Where the robot goes to interact with a person (SPEC §8): a goal on the ray
+/// @brief Where the robot goes to interact with a person (docs/reproduction.md, The protocol): a goal on the ray
 /// θ_i ± side angle at the distance where the robot's ESTIMATED f_i falls to the private level.
 
 #include <proxemics/experiment/protocol.hpp>

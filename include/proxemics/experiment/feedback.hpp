@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief The simulated human feedback: interaction degree ID (Eq. 12), unacceptable degree UD
-/// (Eq. 13) and the reward R (Eq. 11), in the band reading of SPEC §8 and the paper-literal one.
+/// (Eq. 13) and the reward R (Eq. 11), in the band reading (docs/reproduction.md) and the paper-literal one.
 ///
 /// Every function here is generic over a callable `f(const Point&) -> double`: one person's
 /// ground-truth field f_i^gt. Only `SimulatedHuman` holds those callables, and it hands out
@@ -142,7 +142,7 @@ Degrees band_integral(const PersonField& f_gt, const Point& from, const Point& t
 }
 }  // namespace detail
 
-/// @brief Band reading (SPEC §8) on one straight approach from `from` to `to` against one
+/// @brief Band reading (docs/reproduction.md, The protocol) on one straight approach from `from` to `to` against one
 /// person's ground-truth field, by `p.band_quadrature`:
 /// - `integral` (default): ID = (1/spacing) ∫ (1 − f) ds over the band, UD = (1/spacing) ∫ f ds
 ///   inside the private area — what a sample every `spacing` metres tends to as the samples get
@@ -175,7 +175,7 @@ Degrees literal_degrees(const PersonField& f_gt, const Point& person_position, c
 
 /// @brief What the simulated people answer about one tour, in both readings.
 struct Feedback {
-  Degrees band;            ///< SPEC §8 reading, summed over people
+  Degrees band;            ///< band reading (docs/reproduction.md), summed over people
   Degrees literal;         ///< paper-literal reading, summed over people
   double band_reward = 0.0;     ///< Eq. 11 on `band`, c = c_per_person · n
   double literal_reward = 0.0;  ///< Eq. 11 on `literal`, c = c_per_person · n

@@ -41,7 +41,7 @@ inline MeansIndex initial_index(const MeansGrid& m) {
 }
 }  // namespace detail
 
-/// @brief The default learner (SPEC §8): one R-learner per membership mean (each over that mean's
+/// @brief The default learner (docs/reproduction.md, The protocol): one R-learner per membership mean (each over that mean's
 /// grid values × {stay, +step, −step}), all three learning from the same reward; ε_t decays;
 /// moves breaking μ_Fam < μ_Acq < μ_Str (or ≤, see LearningParameters) are no-ops (parameter by
 /// parameter); greedy ties stay (or are broken at random).
@@ -49,7 +49,7 @@ class FactoredMeansLearner {
  public:
   /// @param means the grid and the initial means
   /// @param p learning parameters (validated)
-  /// @param rho0 the initial average-reward estimate (SPEC §8: the reward of the initial means)
+  /// @param rho0 the initial average-reward estimate (the reward of the initial means)
   FactoredMeansLearner(const MeansGrid& means, const LearningParameters& p, double rho0)
       : moves_(detail::means_space(means), detail::means_constraint(p.order_constraint, p.strict_order),
                learning::ConstraintMode::per_parameter),
@@ -148,7 +148,7 @@ class FactoredMeansLearner {
   learning::GreedyPolicy greedy_;
 };
 
-/// @brief The paper-literal learner (SPEC §4): one R-learner over all 11³ means × 27 joint
+/// @brief The paper-literal learner (Sec. 3.2.2 read literally): one R-learner over all 11³ means × 27 joint
 /// actions, constant ε, zero initial values, off-grid moves clamp, no order constraint.
 class JointMeansLearner {
  public:

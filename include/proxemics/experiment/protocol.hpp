@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// @brief The experiment's protocol parameters (SPEC §8 defaults), with validation.
+/// @brief The experiment's protocol parameters (defaults: docs/reproduction.md, The protocol), with validation.
 ///
 /// Every number the paper leaves open is a named member here, with the default we use and a
 /// check that names the parameter when it is out of range. Lengths are in metres.
@@ -24,7 +24,7 @@ inline bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 /// @brief Which reading of Eq. 11–13 (and which learner) a run uses.
 enum class Reading {
-  band,    ///< SPEC §8: band/private feedback on the straight approaches, factored learners.
+  band,    ///< our reading: band/private feedback on the straight approaches, factored learners.
   literal  ///< The paper read literally: every path point within a distance limit, joint learner.
 };
 
@@ -42,7 +42,7 @@ struct Room {
   }
 };
 
-/// @brief Where and how each person is visited (SPEC §8).
+/// @brief Where and how each person is visited (docs/reproduction.md, The protocol).
 struct VisitParameters {
   /// The goal lies on the ray θ_i ± side_angle_deg from the person (degrees, in (0, 180)).
   double side_angle_deg = 45.0;
@@ -109,11 +109,11 @@ struct FeedbackParameters {
   }
 };
 
-/// @brief The learner of the default protocol (SPEC §8): one R-learner per membership mean.
+/// @brief The learner of the default protocol (docs/reproduction.md, The protocol): one R-learner per membership mean.
 struct LearningParameters {
   std::size_t iterations = 20000;  ///< learning iterations (one tour each), ≥ 1
   double alpha = 0.5;              ///< Q step size, (0, 1]
-  /// Average-reward step size, (0, 1]. 0.001 (SPEC §8 has 0.01): ρ on a slower time scale than Q
+  /// Average-reward step size, (0, 1]. 0.001 (0.01 was tried first): ρ on a slower time scale than Q
   /// (β/α = 0.002), so ρ averages over the other learners' exploration instead of chasing it; at
   /// 0.01 the learners locked into a neighbour of the optimum (docs/reproduction.md).
   double beta = 0.001;
@@ -151,7 +151,7 @@ struct LearningParameters {
   }
 };
 
-/// @brief The learner of the paper-literal protocol (SPEC §4): 27 joint actions, constant ε.
+/// @brief The learner of the paper-literal protocol (Sec. 3.2.2 read literally): 27 joint actions, constant ε.
 struct LiteralLearningParameters {
   double alpha = 0.1;    ///< (0, 1]
   double beta = 0.01;    ///< (0, 1]

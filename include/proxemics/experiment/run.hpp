@@ -54,7 +54,7 @@ struct RunOptions {
   bool learn = true;                 ///< false: the fixed-parameter model (means never change)
   std::size_t iterations = 20000;
   std::optional<MeansIndex> target;  ///< for first_hit (the ground truth, if on the grid)
-  bool rho0_from_initial_reward = true;  ///< ρ0 = the reward of the initial means (SPEC §8)
+  bool rho0_from_initial_reward = true;  ///< ρ0 = the reward of the initial means (docs/reproduction.md, The protocol)
 };
 
 /// @brief Caches a pure function of the means state (see `run`).
@@ -82,7 +82,7 @@ class OutcomeCache {
 /// the outcome of a tour with them, and the learner learns from the reward of `opts.reading`.
 ///
 /// `evaluate` must be a pure function of the means (the planner seeded from the run seed and the
-/// means, SPEC §8), so outcomes are cached per state and each state is planned once per run.
+/// means, docs/reproduction.md), so outcomes are cached per state and each state is planned once per run.
 /// @tparam Learner FactoredMeansLearner or JointMeansLearner (constructed by the caller)
 /// @tparam Evaluate callable `Outcome(const MeansIndex&)`
 /// @tparam Rng UniformRandomBitGenerator, the learner's exploration

@@ -15,7 +15,7 @@
 
 namespace proxemics::experiment {
 
-/// @brief Which frontal-spread law of Eq. 4 the field uses (SPEC §2).
+/// @brief Which frontal-spread law of Eq. 4 the field uses (docs/model.md, Social field).
 enum class FrontalLaw { paper, growing };
 
 /// @brief Everything one experiment needs. The robot side is built from all of it except `truth`.
