@@ -195,7 +195,7 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(l, k, "step", p.planner.step);
     d::number(l, k, "goal_bias", p.planner.goal_bias);
     d::number(l, k, "goal_tolerance", p.planner.goal_tolerance);
-    using T = proxemics::experiment::PlannerParameters::Transition;
+    using T = proxemics::planning::TransitionTest;
     d::choice(l, k, "transition", {"devaurs", T::devaurs}, {"jaillet", T::jaillet}, p.planner.transition);
     if (l.contains("shortcut_attempts")) {
       const auto& v = l.at("shortcut_attempts");

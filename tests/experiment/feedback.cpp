@@ -2,6 +2,8 @@
 #include <proxemics/experiment/approach.hpp>
 #include <proxemics/experiment/feedback.hpp>
 
+#include <proxemics/social/field.hpp>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -170,17 +172,20 @@ TEST_CASE("the simulated people judge a tour: their own approach (band) and all 
 }
 
 TEST_CASE("the goal lies where the estimated field falls to the private level", "[experiment][approach]") {
-  // An isotropic Gaussian of spread 0.5 m: f = e^-2 at d = 2 sigma = 1 m.
-  const auto f = [](const Point& q) { return std::exp(-q.squaredNorm() / (2 * 0.25)); };
-  const Point u(std::sqrt(0.5), std::sqrt(0.5));
-  CHECK_THAT(level_distance(f, Point(0, 0), u, std::exp(-2.0), 1.45), WithinAbs(1.0, 1e-9));
-  CHECK(level_distance(f, Point(0, 0), u, std::exp(-2.0), 0.5) == 0.5);  // still inside: stop at the cap
+  // An isotropic Gaussian of spread 0.5 m (σ_f0 = σ_si = 0.5, v = 0): f = e^-2 at d = 2σ = 1 m.
+  proxemics::social::Person<double> person;
+  person.position = Point(1, 2);
+  person.sigma_si = 0.5;
+  const proxemics::social::SocialField<double> f({person, person});
   VisitParameters v;
-  const auto g = [&](const Point& q) { return f(q - Point(1, 2)); };  // the same person at (1, 2)
-  const Approach a = make_approach(g, 3, Point(1, 2), 0.0, -1, v, std::exp(-2.0));
-  CHECK(a.person == 3);
+  const Approach a = make_approach(f, 1, -1, v, std::exp(-2.0));
+  CHECK(a.person == 1);
+  CHECK(a.side == -1);
   CHECK_THAT(a.pre_approach.x(), WithinAbs(1 + 1.45 * std::sqrt(0.5), 1e-12));
   CHECK_THAT(a.pre_approach.y(), WithinAbs(2 - 1.45 * std::sqrt(0.5), 1e-12));
-  CHECK_THAT((a.goal - Point(1, 2)).norm(), WithinAbs(1.0, 1e-9));
-  CHECK(g(a.goal) <= std::exp(-2.0));  // never inside the estimated private area
+  CHECK_THAT((a.goal - Point(1, 2)).norm(), WithinAbs(1.0, 1e-12));
+  CHECK_THAT(f.person_cost(1, a.goal), WithinAbs(std::exp(-2.0), 1e-12));
+  // A private area reaching past the pre-approach point: the goal stops there.
+  v.pre_approach_distance = 0.5;
+  CHECK((make_approach(f, 0, +1, v, std::exp(-2.0)).goal - Point(1, 2)).norm() == Approx(0.5));
 }

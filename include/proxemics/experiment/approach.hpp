@@ -5,8 +5,12 @@
 
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/tour.hpp>
+#include <proxemics/social/boundary.hpp>
+#include <proxemics/social/field.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace proxemics::experiment {
 
@@ -17,34 +21,21 @@ inline Point approach_direction(double facing, int side, const VisitParameters& 
   return Point(std::cos(a), std::sin(a));
 }
 
-/// @brief Distance along `direction` from `origin` at which `f_est` falls to `level`, by bisection
-/// on [0, max_distance] (f_est decreasing along the ray, as every Gaussian private area is).
-/// Returns max_distance when f_est is still above the level there, 0 when already below at the origin.
-/// @tparam PersonField callable `double(const Point&)`.
-template <class PersonField>
-double level_distance(const PersonField& f_est, const Point& origin, const Point& direction, double level,
-                      double max_distance) {
-  if (static_cast<double>(f_est(Point(origin + direction * max_distance))) > level) return max_distance;
-  if (static_cast<double>(f_est(origin)) <= level) return 0.0;
-  double lo = 0.0, hi = max_distance;  // f(lo) > level ≥ f(hi)
-  for (int it = 0; it < 80 && hi - lo > 1e-12; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (static_cast<double>(f_est(Point(origin + direction * mid))) > level) lo = mid; else hi = mid;
-  }
-  return hi;  // on or just outside the level set: never an intrusion by construction
-}
-
-/// @brief The approach to person `person` at `position` facing `facing` from side `side`:
-/// pre-approach point on the ray at the visit distance, goal on the estimated private boundary.
-template <class PersonField>
-Approach make_approach(const PersonField& f_est, std::size_t person, const Point& position, double facing,
-                       int side, const VisitParameters& v, double private_level) {
-  const Point u = approach_direction(facing, side, v);
+/// @brief The approach to person `person` of the estimated field `f_est` from side `side` (±1):
+/// the pre-approach point on the ray θ_i ± side angle at the visit distance, and the goal where the
+/// estimated f_i falls to `private_level` on that ray (closed form, social::level_set_distance),
+/// never beyond the pre-approach point.
+inline Approach make_approach(const social::SocialField<double>& f_est, std::size_t person, int side,
+                              const VisitParameters& v, double private_level) {
+  const social::Person<double>& p = f_est.people().at(person);
+  const Point u = approach_direction(p.facing, side, v);
+  const double relative = side * v.side_angle_deg * 3.14159265358979323846 / 180.0;
   Approach a;
   a.person = person;
   a.side = side;
-  a.pre_approach = position + u * v.pre_approach_distance;
-  a.goal = position + u * level_distance(f_est, position, u, private_level, v.pre_approach_distance);
+  a.pre_approach = p.position + u * v.pre_approach_distance;
+  const double d = social::level_set_distance(f_est, person, relative, private_level);
+  a.goal = p.position + u * std::min(d, v.pre_approach_distance);
   return a;
 }
 

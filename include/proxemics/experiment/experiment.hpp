@@ -121,9 +121,7 @@ class Robot {
     Point at = start_;
     for (std::size_t k = 0; k < plan_.order.size(); ++k) {
       const std::size_t i = plan_.order[k];
-      const auto& p = people_[i];
-      const Approach a = make_approach(PersonTerm{est, i}, i, p.position, p.facing, plan_.sides[k], protocol_.visit,
-                                       protocol_.feedback.private_level());
+      const Approach a = make_approach(*est, i, plan_.sides[k], protocol_.visit, protocol_.feedback.private_level());
       const LegResult leg = legs_(*est, at, a.pre_approach, detail::mix(seed + k));
       t.legs_reached = t.legs_reached && leg.reached;
       for (std::size_t q = 1; q < leg.path.size(); ++q) t.path.push_back(leg.path[q]);
@@ -172,7 +170,7 @@ class Experiment {
         grid_(social::Grid<double>::covering(Eigen::Vector2d(0, 0), Eigen::Vector2d(s.protocol.room.width, s.protocol.room.height),
                                              s.protocol.room.cell)),
         gt_map_(social::rasterize(*gt_field_, grid_, raster_options())),
-        store_(std::make_shared<OutcomeStore>(static_cast<std::size_t>(s.protocol.means.grid_size()))) {
+        store_(std::make_shared<OutcomeStore>(means_space_.num_states())) {
     const auto& g = s.protocol.means;
     initial_ = detail::means_space(g).point_of({g.initial[0], g.initial[1], g.initial[2]});
     bool on = true;
@@ -259,8 +257,7 @@ class Experiment {
 
  private:
   struct OutcomeStore {
-    explicit OutcomeStore(std::size_t count) : n(count), values(count * count * count) {}
-    std::size_t n;
+    explicit OutcomeStore(std::size_t states) : values(states) {}
     std::mutex mutex;
     std::vector<std::optional<Outcome>> values;
   };
@@ -270,7 +267,7 @@ class Experiment {
     return s;
   }
 
-  std::size_t flat_index(const MeansIndex& s) const { return s.at(0) + store_->n * (s.at(1) + store_->n * s.at(2)); }
+  std::size_t flat_index(const MeansIndex& s) const { return means_space_.encode(s); }
 
 
   static social::RasterOptions<double> raster_options() {
@@ -295,6 +292,7 @@ class Experiment {
   }
 
   Scenario scenario_;
+  learning::GridSpace means_space_ = detail::means_space(scenario_.protocol.means);
   RobotType robot_;
   std::shared_ptr<const social::SocialField<double>> gt_field_;  // set by make_human
   SimulatedHuman<PersonTerm> human_;

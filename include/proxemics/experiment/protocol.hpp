@@ -5,6 +5,8 @@
 /// Every number the paper leaves open is a named member here, with the default we use and a
 /// check that names the parameter when it is out of range. Lengths are in metres.
 
+#include <proxemics/planning/trrt_settings.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -133,10 +135,6 @@ struct LearningParameters {
   bool rho0_from_initial_reward = true;
   double rho0_value = 0.0;
 
-  double epsilon(std::size_t t) const {
-    return std::max(epsilon_min, epsilon_start * std::pow(epsilon_decay, static_cast<double>(t)));
-  }
-
   void validate() const {
     detail::require(iterations >= 1, "learning.iterations must be >= 1");
     detail::require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "learning.alpha must be in (0, 1]");
@@ -209,8 +207,8 @@ struct PlannerParameters {
   double step = 0.15;                 ///< extension step, metres, > 0
   double goal_bias = 0.05;            ///< [0, 1]
   double goal_tolerance = 0.1;        ///< metres, > 0
-  /// The transition test: Devaurs/OMPL's (default) or Jaillet's (see planning/trrt_settings.hpp).
-  enum class Transition { devaurs, jaillet } transition = Transition::devaurs;
+  /// The transition test: Devaurs/OMPL's (default) or Jaillet's (planning/trrt_settings.hpp).
+  planning::TransitionTest transition = planning::TransitionTest::devaurs;
   std::size_t shortcut_attempts = 20;  ///< random shortcuts per leg (mechanical work never increases)
   /// The legs of the tour with means s are planned with seeds derived from (seed, s): a state's
   /// outcome is a pure function of the state, shared by every learning run of the scenario.

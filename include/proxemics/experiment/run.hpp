@@ -7,6 +7,7 @@
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/learners.hpp>
 #include <proxemics/experiment/protocol.hpp>
+#include <proxemics/learning/grid_space.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -60,10 +61,12 @@ struct RunOptions {
 /// @brief Caches a pure function of the means state (see `run`).
 class OutcomeCache {
  public:
-  explicit OutcomeCache(std::size_t states_per_axis) : n_(states_per_axis), slots_(n_ * n_ * n_) {}
+  explicit OutcomeCache(std::size_t states_per_axis)
+      : space_(learning::GridSpace::uniform(3, learning::GridAxis{0.0, 1.0, states_per_axis})),
+        slots_(space_.num_states()) {}
   template <class Evaluate>
   const Outcome& get(const MeansIndex& s, Evaluate& evaluate) {
-    auto& slot = slots_.at(s[0] + n_ * (s[1] + n_ * s[2]));
+    auto& slot = slots_.at(space_.encode(s));
     if (!slot) {
       slot = evaluate(s);
       ++misses_;
@@ -73,7 +76,7 @@ class OutcomeCache {
   std::size_t misses() const { return misses_; }
 
  private:
-  std::size_t n_;
+  learning::GridSpace space_;
   std::vector<std::optional<Outcome>> slots_;
   std::size_t misses_ = 0;
 };

@@ -28,8 +28,7 @@ class TrrtLegs {
     settings_.goal_bias = p.goal_bias;
     settings_.goal_tolerance = p.goal_tolerance;
     settings_.max_iterations = p.max_iterations;
-    settings_.transition = p.transition == PlannerParameters::Transition::devaurs ? planning::TransitionTest::devaurs
-                                                                                 : planning::TransitionTest::jaillet;
+    settings_.transition = p.transition;
   }
 
   LegResult operator()(const social::SocialField<double>& estimated, const Point& from, const Point& to,

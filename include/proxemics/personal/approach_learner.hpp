@@ -19,6 +19,7 @@
 /// of Tadepalli and Ok's H-learning (1998), with optimism for untried and rarely tried nodes.
 
 #include <proxemics/learning/grid_space.hpp>
+#include <proxemics/learning/policies.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/field.hpp>
@@ -58,11 +59,6 @@ struct LearnerParameters {
   double epsilon_decay = 0.98;   ///< (0, 1]
   double epsilon_min = 0.0;      ///< [0, epsilon_start]
   double jump = 0.03;            ///< length of the long moves along the approach chain, metres, > 0
-
-  /// ε at the person's trial t.
-  double epsilon(std::uint64_t t) const {
-    return std::max(epsilon_min, epsilon_start * std::pow(epsilon_decay, static_cast<double>(t)));
-  }
 
   /// Throws std::invalid_argument naming the parameter.
   void validate() const {
@@ -118,7 +114,8 @@ inline std::uint64_t hash_id(const std::string& id) {
 struct ApproachGeometry {
   social::RelationshipModel<double> model;  ///< the base model; its means are replaced per state
   social::FieldParameters<double> field;    ///< A, σ_f0, γ_f (Eq. 2, 4)
-  double private_level = 0.1353352832366127;  ///< the level f_i = e⁻² of B_p: where the robot stops
+  /// The level of B_p, where the robot stops (default e⁻², social::BoundaryThresholds).
+  double private_level = social::BoundaryThresholds<double>{}.private_area;
   double approach_angle = 0.7853981633974483; ///< the approach ray, radians from the facing (45°)
   double grid_step = 0.1;                     ///< the means grid on [0, 1]
 

@@ -286,7 +286,8 @@ class PersonalMemory {
   std::size_t choose(PersonRecord& r, const ApproachChain& chain) const {
     detail::SplitMix64 rng{r.rng_state};
     std::size_t a;
-    const double eps = parameters_.learner.epsilon(r.trials);
+    const LearnerParameters& l = parameters_.learner;
+    const double eps = learning::EpsilonSchedule::exponential(l.epsilon_start, l.epsilon_decay, l.epsilon_min).at(r.trials);
     if (eps > 0.0 && rng.uniform() < eps)
       a = rng.below(approach_moves);
     else
