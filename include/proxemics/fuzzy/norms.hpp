@@ -228,7 +228,7 @@ inline constexpr bool is_tnorm_v = is_norm_v<N, T> && !declares_snorm<N>::value;
 /// @brief Detection trait for s-norms (disjunction, aggregation): a norm deriving from the built-in
 /// s-norm tag or declaring `static constexpr bool is_snorm = true`.
 template <class N, class T = double>
-inline constexpr bool is_snorm_v = is_norm_v<N, T> && declares_snorm<N>::value;
+inline constexpr bool is_snorm_v = declares_snorm<N>::value && is_norm_v<N, T>;
 
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
 /// @brief C++20 spelling of `is_norm_v`.
