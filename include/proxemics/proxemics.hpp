@@ -3,6 +3,7 @@
 /// @brief Umbrella header: every core area of proxemics (not the optional OMPL adapter).
 
 #include <proxemics/version.hpp>
+#include <proxemics/constants.hpp>
 #include <proxemics/fuzzy.hpp>
 #include <proxemics/learning.hpp>
 #include <proxemics/planning.hpp>

@@ -6,6 +6,7 @@
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/export.hpp>
 #include <proxemics/social/field.hpp>
+#include <proxemics/social/gender.hpp>
 #include <proxemics/social/grid.hpp>
 #include <proxemics/social/person.hpp>
 #include <proxemics/social/relationship_model.hpp>

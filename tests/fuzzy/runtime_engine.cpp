@@ -151,7 +151,7 @@ TEST_CASE("runtime engine: building errors name the variable, term or token", "[
   CHECK_THROWS_WITH(e.add_output(dup), Contains("duplicate variable name 'x'"));
   CHECK_THROWS_WITH(make_runtime_term<double>("Wiggle", {1.0}, "w", 1), Contains("unknown term type 'Wiggle'"));
   CHECK_THROWS_WITH(make_runtime_term<double>("Linear", {1.0}, "l", 2), Contains("expected 3 coefficients"));
-  CHECK_THROWS_WITH(make_runtime_term<double>("Gaussian", {0.0, -1.0}, "g", 0), Contains("term 'g'"));
+  CHECK_THROWS_WITH(make_runtime_term<double>("Gaussian", {0.0, -1.0}, "g", 0), Contains("proxemics::fuzzy::Gaussian 'g': standard deviation"));
 }
 
 TEST_CASE("runtime engine: the engine and its workspace are copyable values", "[fuzzy][runtime]") {

@@ -100,7 +100,7 @@ TEST_CASE("batch evaluation of an Eigen matrix of rows equals row-by-row evaluat
     CHECK((result(r, 1) == y1[1] || (std::isnan(result(r, 1)) && std::isnan(y1[1]))));
   }
   CHECK_THROWS_WITH(engine.evaluate_rows(Eigen::MatrixXd(2, 3)),
-                    "StaticEngine::evaluate_rows: rows must have one column per input (2), got 3");
+                    "proxemics::fuzzy::StaticEngine::evaluate_rows: rows must have one column per input (2), got 3");
 }
 
 TEST_CASE("evaluation is const and may run on several threads at once", "[fuzzy][static_engine]") {
@@ -133,18 +133,18 @@ TEMPLATE_TEST_CASE("a float engine gives the double engine's values to float pre
 TEST_CASE("configuration errors name the variable and the parameter", "[fuzzy][static_engine]") {
   using namespace fz;
   CHECK_THROWS_WITH(InputVariable(std::string("d"), 1.0, 0.0, term("A", Triangle<>(0, 1, 2))),
-                    "InputVariable 'd': range minimum must be < maximum (0), both finite, got 1");
+                    "proxemics::fuzzy::InputVariable 'd': range minimum must be < maximum (0), both finite, got 1");
   CHECK_THROWS_WITH(InputVariable(std::string("d"), 0.0, 1.0, term("A", Triangle<>(0, 1, 2)), term("A", Ramp<>(0, 1))),
-                    "InputVariable 'd': duplicate term name 'A'");
+                    "proxemics::fuzzy::InputVariable 'd': duplicate term name 'A'");
   CHECK_THROWS_WITH(InputVariable(std::string(""), 0.0, 1.0, term("A", Triangle<>(0, 1, 2))),
-                    "InputVariable: the name must not be empty");
+                    "proxemics::fuzzy::InputVariable: the name must not be empty");
   const OutputVariable out(std::string("o"), 0.0, 1.0, Centroid{}, term("A", Triangle<>(0, 1, 2)));
-  CHECK_THROWS_WITH(out.with_resolution(0), "OutputVariable 'o': resolution must be in [1, 1024], got 0");
-  CHECK_THROWS_WITH(out.with_resolution(5000), "OutputVariable 'o': resolution must be in [1, 1024], got 5000");
-  CHECK_THROWS_WITH(rule(is<0, 0>(), then<0, 0>()).with(1.5), "Rule: weight must be in [0, 1], got 1.5");
+  CHECK_THROWS_WITH(out.with_resolution(0), "proxemics::fuzzy::OutputVariable 'o': resolution must be in [1, 1024], got 0");
+  CHECK_THROWS_WITH(out.with_resolution(5000), "proxemics::fuzzy::OutputVariable 'o': resolution must be in [1, 1024], got 5000");
+  CHECK_THROWS_WITH(rule(is<0, 0>(), then<0, 0>()).with(1.5), "proxemics::fuzzy::Rule: weight must be in [0, 1], got 1.5");
   CHECK_THROWS_WITH(StaticEngine(inputs(InputVariable(std::string("o"), 0.0, 1.0, term("A", Ramp<>(0, 1)))),
                                  outputs(out), rules(rule(is<0, 0>(), then<0, 0>()))),
-                    "StaticEngine: duplicate variable name 'o'");
+                    "proxemics::fuzzy::StaticEngine: duplicate variable name 'o'");
 }
 
 TEST_CASE("'is any' holds for every input value; hedges and not apply to propositions", "[fuzzy][static_engine]") {

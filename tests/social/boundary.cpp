@@ -1,4 +1,5 @@
 // Boundaries B_p, B_i as level sets of f_i, and approach poses.
+#include <proxemics/constants.hpp>
 #include <proxemics/social/boundary.hpp>
 
 #include <catch2/catch.hpp>
@@ -95,8 +96,8 @@ TEST_CASE("the level set of a standing person: 2σ along each axis for e^-2 with
   const double e2 = std::exp(-2.0);
   const double e3 = std::exp(-3.0);
   CHECK_THAT(level_set_distance(field, 0, 0.0, e2), WithinRel(1.0, 1e-15));   // 2 σ_f0
-  CHECK_THAT(level_set_distance(field, 0, 3.14159265358979, e2), WithinRel(1.0, 1e-15));
-  CHECK_THAT(level_set_distance(field, 0, 1.5707963267948966, e2), WithinRel(0.8, 1e-14));  // 2 σ_si
+  CHECK_THAT(level_set_distance(field, 0, proxemics::pi, e2), WithinRel(1.0, 1e-15));
+  CHECK_THAT(level_set_distance(field, 0, proxemics::pi / 2, e2), WithinRel(0.8, 1e-14));  // 2 σ_si
   CHECK_THAT(level_set_distance(field, 0, 0.0, e3), WithinRel(std::sqrt(6.0) * 0.5, 1e-15));
   // Vertex 0 of the polygon is straight ahead.
   const auto poly = private_area_boundary(field, 0, 4);
@@ -107,14 +108,14 @@ TEST_CASE("the level set of a standing person: 2σ along each axis for e^-2 with
 TEST_CASE("approach poses stand on the boundary and face the person", "[social][boundary]") {
   Person<double> p;
   p.position = {1, 1};
-  p.facing = 1.5707963267948966;  // facing +y
+  p.facing = proxemics::pi / 2;  // facing +y
   p.sigma_si = 0.4;
   const SocialField<double> field({p}, {}, {0, 0}, FixedLateralSpread<double>{});
   SECTION("from the front: 1 m ahead, heading −y") {
     const auto pose = approach_pose(field, 0, Side::front);
     CHECK_THAT(pose.position.x(), WithinAbs(1.0, 1e-14));
     CHECK_THAT(pose.position.y(), WithinRel(2.0, 1e-14));
-    CHECK_THAT(pose.heading, WithinRel(-1.5707963267948966, 1e-14));
+    CHECK_THAT(pose.heading, WithinRel(-proxemics::pi / 2, 1e-14));
   }
   SECTION("from the left of a person facing +y: the −x side at 2 σ_si") {
     const auto pose = approach_pose(field, 0, Side::left);

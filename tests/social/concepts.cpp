@@ -23,6 +23,10 @@ struct ReturnsString {
 struct TwoArgumentLaw {
   double operator()(double, double) const { return 0.5; }
 };
+// The form docs/concepts.md warns about: a named member, not the call operator.
+struct NamedSigmaSi {
+  double sigma_si(const Person<double>&, const Eigen::Vector2d&) const { return 0.4; }
+};
 struct NonConstLateral {
   double operator()(const Person<double>&, const Eigen::Vector2d&) { return 0.4; }
 };
@@ -32,6 +36,8 @@ static_assert(is_lateral_spread_v<FixedLateralSpread<float>, float>, "");
 static_assert(!is_lateral_spread_v<TakesDistanceOnly, double>, "");
 static_assert(!is_lateral_spread_v<ReturnsString, double>, "");
 static_assert(!is_lateral_spread_v<NonConstLateral, double>, "");
+static_assert(!is_lateral_spread_v<NamedSigmaSi, double>, "");
+static_assert(is_lateral_spread_v<proxemics::social::PaperLateralSpread<double>, double>, "");
 static_assert(is_frontal_spread_law_v<PaperFrontalLaw, double>, "");
 static_assert(is_frontal_spread_law_v<GrowingFrontalLaw, float>, "");
 static_assert(!is_frontal_spread_law_v<TwoArgumentLaw, double>, "");

@@ -130,3 +130,16 @@ TEMPLATE_TEST_CASE("bad field parameters are rejected, naming the parameter",
     CHECK_THROWS_AS(build<T>({}, params), std::invalid_argument);
   }
 }
+
+TEST_CASE("messages follow the library's style: proxemics::social::<Name>: <what>, got <value>",
+          "[social][errors]") {
+  std::vector<Person<double>> people(1);
+  people[0].id = "ann";
+  people[0].relationship = 1.5;
+  CHECK_THROWS_WITH(SocialField<double>(people, {}, Eigen::Vector2d::Zero(), FixedLateralSpread<double>{0.4}),
+                    "proxemics::social::SocialField: person 0 ('ann'): 'relationship' must lie in [0, 1], got 1.5");
+  FieldParameters<double> params;
+  params.amplitude = -1;
+  CHECK_THROWS_WITH(SocialField<double>({}, params),
+                    "proxemics::social::SocialField: parameter 'amplitude' must be positive and finite, got -1");
+}

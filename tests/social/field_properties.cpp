@@ -1,5 +1,6 @@
 // Properties of the social field on random people and points: the Kirby quadratic form, the
 // closed-form gradient against finite differences.
+#include <proxemics/constants.hpp>
 #include <proxemics/social/field.hpp>
 
 #include <catch2/catch.hpp>
@@ -22,7 +23,7 @@ namespace {
 
 template <class T>
 std::vector<Person<T>> random_people(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> pos(-3, 3), vel(-0.8, 0.8), angle(-3.14159, 3.14159),
+  std::uniform_real_distribution<double> pos(-3, 3), vel(-0.8, 0.8), angle(-proxemics::pi, proxemics::pi),
       spread(0.2, 0.6), unit(0, 1);
   std::vector<Person<T>> people;
   for (int i = 0; i < n; ++i) {

@@ -1,5 +1,6 @@
 // Hand-computed values of the social field: Eq. 2 (corrected sign), Eq. 4 (front/behind and
 // the frontal laws), Eq. 9 (lateral), Eq. 1 (sum) and the max alternative.
+#include <proxemics/constants.hpp>
 #include <proxemics/social/field.hpp>
 
 #include <catch2/catch.hpp>
@@ -66,7 +67,7 @@ TEMPLATE_TEST_CASE("f_i at, in front of, behind and beside a standing person", "
 TEMPLATE_TEST_CASE("the facing rotates the frame", "[social][field]", float, double) {
   using T = TestType;
   using V = Eigen::Matrix<T, 2, 1>;
-  const T half_pi = T(1.5707963267948966);
+  const T half_pi = proxemics::pi_v<T> / T(2);
   const SocialField<T> field({person_at<T>(0, 0, half_pi, T(0.4))}, FieldParameters<T>{},
                              V(0, 0), FixedLateralSpread<T>{});
   const T tol = std::is_same<T, float>::value ? T(1e-6) : T(1e-14);
@@ -184,7 +185,7 @@ TEST_CASE("by default σ_si is the paper's fuzzy model at the robot distance, in
              WithinRel(10 * model.output(Gender::male, 500.0, 0.8), 1e-15));
   CHECK_THAT(field.terms(1).sigma_si,
              WithinRel(10 * model.output(Gender::female, 100.0, 0.4), 1e-15));
-  // The spreads are the paper's 0.28–0.45 m range (SPEC §8).
+  // The spreads are the paper's 0.28–0.45 m range (docs/model.md, Units).
   CHECK(field.terms(0).sigma_si > 0.25);
   CHECK(field.terms(0).sigma_si < 0.5);
   // A learned model changes σ_si; the robot position matters through the distance.

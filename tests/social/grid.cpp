@@ -1,5 +1,6 @@
 // Rasterizing the field: the grid equals point evaluation, the cut-off error stays within its
 // bound, threads change nothing, and the social map error.
+#include <proxemics/constants.hpp>
 #include <proxemics/social/grid.hpp>
 
 #include <catch2/catch.hpp>
@@ -41,7 +42,7 @@ SocialField<T> random_field(unsigned seed, int n, Combination combination = Comb
   }
   // Axis-aligned facings hit the du = 0 / dw = 0 paths of the row kernel.
   people[0].facing = T(0);
-  if (n > 1) people[1].facing = T(1.5707963267948966);
+  if (n > 1) people[1].facing = proxemics::pi_v<T> / T(2);
   FieldParameters<T> params;
   params.amplitude = T(1.2);
   params.combination = combination;

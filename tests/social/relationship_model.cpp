@@ -106,20 +106,20 @@ TEST_CASE("bad parameters throw std::invalid_argument naming the parameter", "[s
     return std::string("(no error)");
   };
   using P = RelationshipModeld::Parameters;
-  CHECK(error_of([](P& p) { p.means.familiar = -0.1; }) == "RelationshipModel: means.familiar must be in [0, 1], got -0.1");
-  CHECK(error_of([](P& p) { p.means.stranger = 1.5; }) == "RelationshipModel: means.stranger must be in [0, 1], got 1.5");
+  CHECK(error_of([](P& p) { p.means.familiar = -0.1; }) == "proxemics::social::RelationshipModel: means.familiar must be in [0, 1], got -0.1");
+  CHECK(error_of([](P& p) { p.means.stranger = 1.5; }) == "proxemics::social::RelationshipModel: means.stranger must be in [0, 1], got 1.5");
   CHECK(error_of([](P& p) { p.means.acquaintance = std::nan(""); }) ==
-        "RelationshipModel: means.acquaintance must be in [0, 1], got nan");
-  CHECK(error_of([](P& p) { p.relationship_sd = 0; }) == "RelationshipModel: relationship_sd must be > 0 and finite, got 0");
-  CHECK(error_of([](P& p) { p.near_slope = 0.35; }) == "RelationshipModel: near_slope must be in [-inf, 0], got 0.35");
-  CHECK(error_of([](P& p) { p.far_slope = 0; }) == "RelationshipModel: far_slope must be > 0 and finite, got 0");
+        "proxemics::social::RelationshipModel: means.acquaintance must be in [0, 1], got nan");
+  CHECK(error_of([](P& p) { p.relationship_sd = 0; }) == "proxemics::social::RelationshipModel: relationship_sd must be > 0 and finite, got 0");
+  CHECK(error_of([](P& p) { p.near_slope = 0.35; }) == "proxemics::social::RelationshipModel: near_slope must be in [-inf, 0], got 0.35");
+  CHECK(error_of([](P& p) { p.far_slope = 0; }) == "proxemics::social::RelationshipModel: far_slope must be > 0 and finite, got 0");
   CHECK(error_of([](P& p) { p.pa.standard_deviation = -1; }) ==
-        "RelationshipModel: pa.standard_deviation must be > 0 and finite, got -1");
-  CHECK(error_of([](P& p) { p.npa.mean = std::nan(""); }) == "RelationshipModel: npa.mean must be finite, got nan");
+        "proxemics::social::RelationshipModel: pa.standard_deviation must be > 0 and finite, got -1");
+  CHECK(error_of([](P& p) { p.npa.mean = std::nan(""); }) == "proxemics::social::RelationshipModel: npa.mean must be finite, got nan");
   CHECK(error_of([](P& p) { p.output_maximum = 0; }) ==
-        "RelationshipModel: output_minimum must be < output_maximum (0), both finite, got 0");
-  CHECK(error_of([](P& p) { p.resolution = 0; }) == "RelationshipModel: resolution must be in [1, 1024], got 0");
-  CHECK(error_of([](P& p) { p.fallback_output = std::nan(""); }) == "RelationshipModel: fallback_output must be finite, got nan");
-  CHECK(error_of([](P& p) { p.output_to_metres = 0; }) == "RelationshipModel: output_to_metres must be > 0 and finite, got 0");
+        "proxemics::social::RelationshipModel: output_minimum must be < output_maximum (0), both finite, got 0");
+  CHECK(error_of([](P& p) { p.resolution = 0; }) == "proxemics::social::RelationshipModel: resolution must be in [1, 1024], got 0");
+  CHECK(error_of([](P& p) { p.fallback_output = std::nan(""); }) == "proxemics::social::RelationshipModel: fallback_output must be finite, got nan");
+  CHECK(error_of([](P& p) { p.output_to_metres = 0; }) == "proxemics::social::RelationshipModel: output_to_metres must be > 0 and finite, got 0");
   CHECK_THROWS_AS(RelationshipModeld().with_means({0.2, 0.5, 2.0}), std::invalid_argument);
 }

@@ -17,7 +17,7 @@
 /// - `std::vector<T> parameters() const`: the FLL parameter list back (height appended when not 1).
 ///
 /// Constructors validate their parameters and throw `std::invalid_argument` with a message naming the
-/// term type, the parameter and its value, e.g. "Gaussian: standard deviation must be > 0, got -1".
+/// term type, the parameter and its value, e.g. "proxemics::fuzzy::Gaussian: standard deviation must be > 0, got -1".
 
 #include <proxemics/fuzzy/detail/scalar.hpp>
 

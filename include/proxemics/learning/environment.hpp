@@ -3,6 +3,8 @@
 /// @brief The Environment concept (see docs/concepts.md "Environment") and a small driver loop
 /// for users who do not want to write their own.
 
+#include <proxemics/learning/detail/validate.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -117,8 +119,10 @@ std::size_t run(Env& env, Learner& learner, Policy& policy, std::uint64_t steps,
   for (std::uint64_t t = 0; t < steps; ++t) {
     const std::size_t n = static_cast<std::size_t>(env.actions(s));
     if (s >= learner.q().num_states() || n != learner.q().num_actions(s)) {
-      throw std::logic_error("run: the environment's state " + std::to_string(s) + " with " +
-                             std::to_string(n) + " actions does not match the learner's table");
+      detail::fail<std::logic_error>("run",
+                                     "the environment's state " + std::to_string(s) +
+                                         " must be in the learner's table with as many actions",
+                                     n);
     }
     const std::size_t a = policy.select(learner.q(), s, rng);
     const auto transition = env.step(s, a);

@@ -3,6 +3,8 @@
 /// @brief A grid state space (k discretized parameters, stored as integer indices) and action sets
 /// over it: joint moves (3^k actions) and one-parameter-at-a-time moves (2k + 1 actions).
 
+#include <proxemics/learning/detail/validate.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -31,7 +33,7 @@ struct GridAxis {
   std::size_t index_of(double v) const {
     const double x = (v - lower) / step;
     if (!std::isfinite(x) || x < -0.5 || x > static_cast<double>(count - 1) + 0.5) {
-      throw std::invalid_argument("GridAxis: value " + std::to_string(v) + " is off the grid");
+      detail::fail("GridAxis", "the value must lie on the grid (within half a step)", v);
     }
     const double r = std::round(x);
     return r <= 0.0 ? 0 : std::min(count - 1, static_cast<std::size_t>(r));
@@ -48,24 +50,24 @@ class GridSpace {
   /// @param axes one per parameter (k ≥ 1, each valid, product of counts representable)
   explicit GridSpace(std::vector<GridAxis> axes) : axes_(std::move(axes)) {
     if (axes_.empty()) {
-      throw std::invalid_argument("GridSpace: axes must not be empty");
+      detail::fail("GridSpace", "axes must not be empty");
     }
     strides_.resize(axes_.size());
     std::size_t n = 1;
     for (std::size_t i = 0; i < axes_.size(); ++i) {
       const GridAxis& ax = axes_[i];
-      const std::string which = "GridSpace: axis " + std::to_string(i);
+      const std::string which = "axis " + std::to_string(i);
       if (ax.count == 0) {
-        throw std::invalid_argument(which + " count must be at least 1");
+        detail::fail("GridSpace", which + " count must be at least 1", ax.count);
       }
       if (!std::isfinite(ax.lower)) {
-        throw std::invalid_argument(which + " lower must be finite");
+        detail::fail("GridSpace", which + " lower must be finite", ax.lower);
       }
       if (!(std::isfinite(ax.step) && ax.step > 0.0)) {
-        throw std::invalid_argument(which + " step must be finite and positive");
+        detail::fail("GridSpace", which + " step must be finite and positive", ax.step);
       }
       if (n > std::numeric_limits<std::size_t>::max() / ax.count) {
-        throw std::invalid_argument("GridSpace: too many states");
+        detail::fail("GridSpace", "the number of states must fit in std::size_t");
       }
       strides_[i] = n;
       n *= ax.count;
@@ -85,15 +87,15 @@ class GridSpace {
   /// The flat index of a point; throws std::out_of_range for a wrong size or an index off the grid.
   std::size_t encode(const GridPoint& p) const {
     if (p.size() != axes_.size()) {
-      throw std::out_of_range("GridSpace: point has " + std::to_string(p.size()) +
-                              " indices, expected " + std::to_string(axes_.size()));
+      detail::fail<std::out_of_range>("GridSpace", "a point must have " + std::to_string(axes_.size()) + " indices",
+                                      p.size());
     }
     std::size_t flat = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p[i] >= axes_[i].count) {
-        throw std::out_of_range("GridSpace: index " + std::to_string(p[i]) + " of axis " +
-                                std::to_string(i) + " is not below " +
-                                std::to_string(axes_[i].count));
+        detail::fail<std::out_of_range>(
+            "GridSpace", "index of axis " + std::to_string(i) + " must be below " + std::to_string(axes_[i].count),
+            p[i]);
       }
       flat += p[i] * strides_[i];
     }
@@ -130,8 +132,7 @@ class GridSpace {
   /// The point nearest to the given values (see GridAxis::index_of).
   GridPoint point_of(const std::vector<double>& values) const {
     if (values.size() != axes_.size()) {
-      throw std::invalid_argument("GridSpace: expected " + std::to_string(axes_.size()) +
-                                  " values, got " + std::to_string(values.size()));
+      detail::fail("GridSpace", "expected " + std::to_string(axes_.size()) + " values", values.size());
     }
     GridPoint p(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) {
@@ -142,8 +143,7 @@ class GridSpace {
 
   void check_state(std::size_t flat) const {
     if (flat >= states_) {
-      throw std::out_of_range("GridSpace: state " + std::to_string(flat) + " is not below " +
-                              std::to_string(states_));
+      detail::fail<std::out_of_range>("GridSpace", "state must be below " + std::to_string(states_), flat);
     }
   }
 
@@ -194,7 +194,7 @@ class JointMoves {
     actions_ = 1;
     for (std::size_t i = 0; i < space_.dimensions(); ++i) {
       if (actions_ > std::numeric_limits<std::size_t>::max() / 3) {
-        throw std::invalid_argument("JointMoves: too many parameters");
+        detail::fail("JointMoves", "3^parameters actions must fit in std::size_t", space_.dimensions());
       }
       actions_ *= 3;
     }
@@ -217,8 +217,7 @@ class JointMoves {
   /// The joint action of per-parameter moves (one per parameter).
   std::size_t compose(const std::vector<Move>& moves) const {
     if (moves.size() != space_.dimensions()) {
-      throw std::invalid_argument("JointMoves: expected " + std::to_string(space_.dimensions()) +
-                                  " moves, got " + std::to_string(moves.size()));
+      detail::fail("JointMoves", "expected " + std::to_string(space_.dimensions()) + " moves", moves.size());
     }
     std::size_t a = 0;
     for (std::size_t i = moves.size(); i-- > 0;) {
@@ -231,8 +230,7 @@ class JointMoves {
   GridPoint apply(const GridPoint& p, const std::vector<Move>& moves) const {
     space_.encode(p);  // validates p
     if (moves.size() != p.size()) {
-      throw std::invalid_argument("JointMoves: expected " + std::to_string(p.size()) +
-                                  " moves, got " + std::to_string(moves.size()));
+      detail::fail("JointMoves", "expected " + std::to_string(p.size()) + " moves", moves.size());
     }
     GridPoint q = p;
     if (mode_ == ConstraintMode::per_parameter && constraint_) {
@@ -261,8 +259,7 @@ class JointMoves {
 
   void check_action(std::size_t a) const {
     if (a >= actions_) {
-      throw std::out_of_range("JointMoves: action " + std::to_string(a) + " is not below " +
-                              std::to_string(actions_));
+      detail::fail<std::out_of_range>("JointMoves", "action must be below " + std::to_string(actions_), a);
     }
   }
 
@@ -311,8 +308,8 @@ class SingleParameterMoves {
 
   void check_action(std::size_t a) const {
     if (a >= num_actions()) {
-      throw std::out_of_range("SingleParameterMoves: action " + std::to_string(a) +
-                              " is not below " + std::to_string(num_actions()));
+      detail::fail<std::out_of_range>("SingleParameterMoves", "action must be below " + std::to_string(num_actions()),
+                                      a);
     }
   }
 

@@ -34,13 +34,12 @@ class TabularMdp {
   explicit TabularMdp(std::vector<std::size_t> actions_per_state)
       : counts_(std::move(actions_per_state)) {
     if (counts_.empty()) {
-      throw std::invalid_argument("TabularMdp: states must be at least 1");
+      detail::fail("TabularMdp", "states must be at least 1", counts_.size());
     }
     offsets_.resize(counts_.size() + 1, 0);
     for (std::size_t s = 0; s < counts_.size(); ++s) {
       if (counts_[s] == 0) {
-        throw std::invalid_argument("TabularMdp: actions of state " + std::to_string(s) +
-                                    " must be at least 1");
+        detail::fail("TabularMdp", "actions of state " + std::to_string(s) + " must be at least 1", counts_[s]);
       }
       offsets_[s + 1] = offsets_[s] + counts_[s];
     }
@@ -57,11 +56,11 @@ class TabularMdp {
   void add_transition(std::size_t s, std::size_t a, std::size_t next, double p, double r = 0.0) {
     const std::size_t k = index(s, a);
     if (next >= counts_.size()) {
-      throw std::out_of_range("TabularMdp: next state " + std::to_string(next) + " is not below " +
-                              std::to_string(counts_.size()));
+      detail::fail<std::out_of_range>("TabularMdp", "next state must be below " + std::to_string(counts_.size()),
+                                      next);
     }
     if (!(p > 0.0 && p <= 1.0)) {
-      throw std::invalid_argument("TabularMdp: probability must be in (0, 1]");
+      detail::fail("TabularMdp", "probability must be in (0, 1]", p);
     }
     detail::require_finite(r, "TabularMdp", "reward");
     outcomes_[k].push_back({next, p});
@@ -88,9 +87,9 @@ class TabularMdp {
           sum += o.probability;
         }
         if (std::abs(sum - 1.0) > 1e-9) {
-          throw std::invalid_argument("TabularMdp: probabilities of state " + std::to_string(s) +
-                                      " action " + std::to_string(a) + " sum to " +
-                                      std::to_string(sum) + ", not 1");
+          detail::fail("TabularMdp",
+                       "probabilities of state " + std::to_string(s) + " action " + std::to_string(a) + " must sum to 1",
+                       sum);
         }
       }
     }
@@ -108,8 +107,8 @@ class TabularMdp {
  private:
   std::size_t index(std::size_t s, std::size_t a) const {
     if (s >= counts_.size() || a >= counts_[s]) {
-      throw std::out_of_range("TabularMdp: (state " + std::to_string(s) + ", action " +
-                              std::to_string(a) + ") is not in the MDP");
+      detail::fail<std::out_of_range>("TabularMdp", "(state, action) must be in the MDP",
+                                      "(" + std::to_string(s) + ", " + std::to_string(a) + ")");
     }
     return offsets_[s] + a;
   }
@@ -131,11 +130,10 @@ struct RelativeValueIterationParameters {
 
   void validate() const {
     if (!(tolerance > 0.0 && std::isfinite(tolerance))) {
-      throw std::invalid_argument("RelativeValueIterationParameters: tolerance must be positive");
+      detail::fail("RelativeValueIterationParameters", "tolerance must be positive", tolerance);
     }
     if (max_iterations == 0) {
-      throw std::invalid_argument(
-          "RelativeValueIterationParameters: max_iterations must be at least 1");
+      detail::fail("RelativeValueIterationParameters", "max_iterations must be at least 1", max_iterations);
     }
     detail::require_unit_open_closed(tau, "RelativeValueIterationParameters", "tau");
   }
@@ -159,8 +157,9 @@ inline RelativeValueIterationResult relative_value_iteration(
   mdp.validate();
   const std::size_t n = mdp.num_states();
   if (params.reference_state >= n) {
-    throw std::invalid_argument("RelativeValueIterationParameters: reference_state " +
-                                std::to_string(params.reference_state) + " is not a state");
+    detail::fail("RelativeValueIterationParameters",
+                 "reference_state must be below the number of states " + std::to_string(mdp.num_states()),
+                 params.reference_state);
   }
   const double tau = params.tau;
   // One Bellman backup of the transformed MDP at state s for action a.
@@ -218,8 +217,8 @@ inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_
   mdp.validate();
   const std::size_t n = mdp.num_states();
   if (policy.size() != n) {
-    throw std::invalid_argument("average_reward: policy has " + std::to_string(policy.size()) +
-                                " actions, expected " + std::to_string(n));
+    detail::fail("average_reward", "the policy must have one action per state, " + std::to_string(n),
+                 policy.size());
   }
   const auto N = static_cast<Eigen::Index>(n);
   // A = Pᵀ − I with its last row replaced by ones; A π = e_last.
@@ -227,8 +226,9 @@ inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_
   Eigen::VectorXd r(N);
   for (std::size_t s = 0; s < n; ++s) {
     if (policy[s] >= mdp.num_actions(s)) {
-      throw std::invalid_argument("average_reward: action " + std::to_string(policy[s]) +
-                                  " is not an action of state " + std::to_string(s));
+      detail::fail("average_reward", "the policy's action of state " + std::to_string(s) + " must be below " +
+                                         std::to_string(mdp.num_actions(s)),
+                   policy[s]);
     }
     r(static_cast<Eigen::Index>(s)) = mdp.expected_reward(s, policy[s]);
     for (const auto& o : mdp.outcomes(s, policy[s])) {
@@ -241,7 +241,7 @@ inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_
   Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
   lu.setThreshold(1e-10);
   if (lu.rank() < N) {
-    throw std::domain_error("average_reward: the policy's chain has several recurrent classes");
+    detail::fail<std::domain_error>("average_reward", "the policy's chain must have one recurrent class");
   }
   const Eigen::VectorXd pi = lu.solve(b);
   return pi.dot(r);

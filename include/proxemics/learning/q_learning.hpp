@@ -26,8 +26,7 @@ struct QLearningParameters {
     detail::require_unit_open_closed(alpha, "QLearningParameters", "alpha");
     const double g = static_cast<double>(gamma);
     if (!(g >= 0.0 && g < 1.0)) {
-      throw std::invalid_argument("QLearningParameters: gamma must be in [0, 1), got " +
-                                  std::to_string(g));
+      detail::fail("QLearningParameters", "gamma must be in [0, 1)", g);
     }
     detail::require_finite(initial_q, "QLearningParameters", "initial_q");
   }

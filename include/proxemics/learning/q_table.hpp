@@ -39,12 +39,11 @@ class QTable {
   explicit QTable(std::vector<std::size_t> actions_per_state, Scalar initial = Scalar(0))
       : counts_(std::move(actions_per_state)) {
     if (counts_.empty()) {
-      throw std::invalid_argument("QTable: states must be at least 1");
+      detail::fail("QTable", "states must be at least 1", counts_.size());
     }
     for (std::size_t s = 0; s < counts_.size(); ++s) {
       if (counts_[s] == 0) {
-        throw std::invalid_argument("QTable: actions of state " + std::to_string(s) +
-                                    " must be at least 1");
+        detail::fail("QTable", "actions of state " + std::to_string(s) + " must be at least 1", counts_[s]);
       }
     }
     detail::require_finite(initial, "QTable", "initial");
@@ -104,12 +103,11 @@ class QTable {
   /// Throws std::out_of_range unless s is a state and a one of its actions.
   void check(std::size_t s, std::size_t a) const {
     if (s >= counts_.size()) {
-      throw std::out_of_range("QTable: state " + std::to_string(s) + " is not below " +
-                              std::to_string(counts_.size()));
+      detail::fail<std::out_of_range>("QTable", "state must be below " + std::to_string(counts_.size()), s);
     }
     if (a >= counts_[s]) {
-      throw std::out_of_range("QTable: action " + std::to_string(a) + " of state " +
-                              std::to_string(s) + " is not below " + std::to_string(counts_[s]));
+      detail::fail<std::out_of_range>(
+          "QTable", "action of state " + std::to_string(s) + " must be below " + std::to_string(counts_[s]), a);
     }
   }
 

@@ -8,6 +8,7 @@
 /// (Eq. 2, 4, 9) with k = 1/(2σ_front²) if cos α > 0 else 1/(2σ_f0²), so the level set f_i = τ
 /// lies at ρ(α) = √(ln(A/τ) / (k cos²α + k_si sin²α)): exact, no root finding.
 
+#include <proxemics/constants.hpp>
 #include <proxemics/social/field.hpp>
 
 #include <Eigen/Core>
@@ -35,7 +36,7 @@ enum class Side { front, front_left, left, back_left, back, back_right, right, f
 /// @brief The angle of a side relative to the facing, radians (front 0, left π/2, …).
 template <class T = double>
 T side_angle(Side side) {
-  const T quarter = T(0.7853981633974483096157);  // π/4
+  const T quarter = pi_v<T> / T(4);
   switch (side) {
     case Side::front: return T(0);
     case Side::front_left: return quarter;
@@ -46,7 +47,7 @@ T side_angle(Side side) {
     case Side::right: return T(-2) * quarter;
     case Side::front_right: return -quarter;
   }
-  detail::fail("side_angle: unknown side");
+  detail::fail("side_angle", "unknown side", static_cast<int>(side));
 }
 
 /// @brief A planar pose: position (metres) and heading (radians, from the world x axis).
@@ -62,8 +63,7 @@ template <class T>
 T level_of(const SocialField<T>& field, T threshold, const char* who) {
   const T amplitude = field.parameters().amplitude;
   if (!(threshold > T(0) && threshold < amplitude))
-    fail(std::string(who) + ": 'threshold' must lie in (0, amplitude = " +
-         format_value(amplitude) + ") (got " + format_value(threshold) + ")");
+    fail(who, "'threshold' must lie in (0, amplitude = " + format_value(amplitude) + ")", threshold);
   using std::log;
   return log(amplitude / threshold);
 }
@@ -107,11 +107,10 @@ std::vector<Eigen::Matrix<T, 2, 1>> level_set_polygon(const SocialField<T>& fiel
   const auto& t = field.terms(i);
   const T level = detail::level_of(field, threshold, "level_set_polygon");
   if (vertices < 3)
-    detail::fail("level_set_polygon: 'vertices' must be at least 3 (got " +
-                 std::to_string(vertices) + ")");
+    detail::fail("level_set_polygon", "'vertices' must be at least 3", vertices);
   std::vector<Eigen::Matrix<T, 2, 1>> polygon;
   polygon.reserve(vertices);
-  const T step = T(6.283185307179586476925) / T(vertices);
+  const T step = T(2) * pi_v<T> / T(vertices);
   using std::cos;
   using std::sin;
   for (std::size_t k = 0; k < vertices; ++k) {
@@ -180,8 +179,9 @@ Pose2<T> approach_pose_from(const SocialField<T>& field, std::size_t i,
   const auto& t = field.terms(i);
   const Eigen::Matrix<T, 2, 1> d = from - t.position;
   if (!detail::is_finite_value(d.x()) || !detail::is_finite_value(d.y()) || d.isZero(T(0)))
-    detail::fail("approach_pose_from: 'from' must be finite and differ from the position of " +
-                 detail::person_label(i, field.people()[i].id));
+    detail::fail("approach_pose_from",
+                 "'from' must be finite and differ from the position of " + detail::person_label(i, field.people()[i].id),
+                 detail::format_point(from));
   using std::atan2;
   const T u = t.cos_facing * d.x() + t.sin_facing * d.y();
   const T w = t.cos_facing * d.y() - t.sin_facing * d.x();

@@ -41,8 +41,7 @@ std::vector<std::uint8_t> costmap_costs(const Eigen::DenseBase<Derived>& values,
                                         typename Derived::Scalar lethal_value) {
   using T = typename Derived::Scalar;
   if (!(lethal_value > T(0)) || !detail::is_finite_value(lethal_value))
-    detail::fail("costmap_costs: 'lethal_value' must be positive and finite (got " +
-                 detail::format_value(lethal_value) + ")");
+    detail::fail("costmap_costs", "'lethal_value' must be positive and finite", lethal_value);
   std::vector<std::uint8_t> costs;
   costs.reserve(static_cast<std::size_t>(values.size()));
   using std::lround;
@@ -62,8 +61,9 @@ std::vector<std::uint8_t> costmap_costs(const Eigen::DenseBase<Derived>& values,
 inline std::string pgm_image(const std::vector<std::uint8_t>& costs, Eigen::Index rows,
                              Eigen::Index cols) {
   if (rows < 0 || cols < 0 || costs.size() != static_cast<std::size_t>(rows * cols))
-    detail::fail("pgm_image: 'costs' holds " + std::to_string(costs.size()) + " values, not " +
-                 std::to_string(rows) + " x " + std::to_string(cols));
+    detail::fail("pgm_image", "'costs' must hold rows x cols = " + std::to_string(rows) + " x " +
+                                  std::to_string(cols) + " values",
+                 costs.size());
   std::string out = "P5\n" + std::to_string(cols) + " " + std::to_string(rows) + "\n255\n";
   const std::size_t header = out.size();
   out.resize(header + costs.size());
@@ -117,9 +117,9 @@ template <class T>
 void write_ros_map(const std::string& basename, const GridArray<T>& values, const Grid<T>& grid,
                    const CostmapOptions<T>& options = {}) {
   if (values.rows() != grid.rows || values.cols() != grid.cols)
-    detail::fail("write_ros_map: 'values' is " + std::to_string(values.rows()) + " x " +
-                 std::to_string(values.cols()) + ", the grid " + std::to_string(grid.rows) +
-                 " x " + std::to_string(grid.cols));
+    detail::fail("write_ros_map",
+                 "'values' must have the grid's shape " + std::to_string(grid.rows) + " x " + std::to_string(grid.cols),
+                 std::to_string(values.rows()) + " x " + std::to_string(values.cols()));
   T lethal = T(1);
   if (options.lethal_value) {
     lethal = *options.lethal_value;
@@ -133,7 +133,7 @@ void write_ros_map(const std::string& basename, const GridArray<T>& values, cons
   const auto write = [](const std::string& path, const std::string& bytes) {
     std::ofstream file(path, std::ios::binary);
     file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!file) throw std::runtime_error("write_ros_map: cannot write '" + path + "'");
+    if (!file) throw std::runtime_error(proxemics::detail::error_message("social", "write_ros_map", "cannot write '" + path + "'"));
   };
   write(pgm_path, image);
   write(basename + ".yaml", map_yaml(image_name, grid, options));

@@ -7,6 +7,7 @@
 /// Units: world coordinates in metres, velocities in m/s, angles in radians, spreads in metres,
 /// γ_f in s/m; f_i and F are dimensionless costs (A = 1 gives f_i ∈ (0, 1]).
 
+#include <proxemics/detail/scalar.hpp>
 #include <proxemics/social/person.hpp>
 #include <proxemics/social/spreads.hpp>
 
@@ -14,9 +15,9 @@
 
 #include <cmath>
 #include <cstddef>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -64,6 +65,24 @@ bool is_finite_value(const T& x) {
   return static_cast<bool>(isfinite(x));
 }
 
+using proxemics::detail::format_value;
+
+/// "(x, y)" for an error message.
+template <class V>
+std::string format_point(const V& p) {
+  return "(" + format_value(p.x()) + ", " + format_value(p.y()) + ")";
+}
+
+/// Throws "proxemics::social::<name>: <what>, got <value>" (docs/model.md, "Errors").
+template <class T>
+[[noreturn]] void fail(std::string_view name, std::string_view what, const T& value) {
+  proxemics::detail::fail("social", name, what, value);
+}
+/// Throws "proxemics::social::<name>: <what>".
+[[noreturn]] inline void fail(std::string_view name, std::string_view what) {
+  proxemics::detail::fail("social", name, what);
+}
+
 inline std::string person_label(std::size_t index, const std::string& id) {
   std::string label = "person " + std::to_string(index);
   if (!id.empty()) label += " ('" + id + "')";
@@ -71,28 +90,15 @@ inline std::string person_label(std::size_t index, const std::string& id) {
 }
 
 template <class T>
-std::string format_value(const T& x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
-
-[[noreturn]] inline void fail(const std::string& message) { throw std::invalid_argument(message); }
-
-template <class T>
 void check_field_parameters(const FieldParameters<T>& p) {
   if (!(p.amplitude > T(0)) || !is_finite_value(p.amplitude))
-    fail("social field: parameter 'amplitude' must be positive and finite (got " +
-         format_value(p.amplitude) + ")");
+    fail("SocialField", "parameter 'amplitude' must be positive and finite", p.amplitude);
   if (!(p.sigma_f0 > T(0)) || !is_finite_value(p.sigma_f0))
-    fail("social field: parameter 'sigma_f0' must be positive and finite, in metres (got " +
-         format_value(p.sigma_f0) + ")");
+    fail("SocialField", "parameter 'sigma_f0' must be positive and finite, in metres", p.sigma_f0);
   if (!is_finite_value(p.gamma_f))
-    fail("social field: parameter 'gamma_f' must be finite, in s/m (got " +
-         format_value(p.gamma_f) + ")");
+    fail("SocialField", "parameter 'gamma_f' must be finite, in s/m", p.gamma_f);
   if (p.combination != Combination::sum && p.combination != Combination::max)
-    fail("social field: parameter 'combination' must be sum or max");
+    fail("SocialField", "parameter 'combination' must be sum or max", static_cast<int>(p.combination));
 }
 
 // A spread σ is usable if σ > 0, finite, and 1/(2σ²) is finite in T.
@@ -154,9 +160,7 @@ class SocialField {
     detail::check_field_parameters(parameters_);
     if (!detail::is_finite_value(robot_position_.x()) ||
         !detail::is_finite_value(robot_position_.y()))
-      detail::fail("social field: the robot position must be finite (got (" +
-                   detail::format_value(robot_position_.x()) + ", " +
-                   detail::format_value(robot_position_.y()) + "))");
+      detail::fail("SocialField", "the robot position must be finite", detail::format_point(robot_position_));
     terms_.reserve(people_.size());
     for (std::size_t i = 0; i < people_.size(); ++i)
       terms_.push_back(resolve(i, people_[i], lateral_spread, frontal_law));
@@ -235,8 +239,8 @@ class SocialField {
  private:
   const PersonTerms<T>& at(std::size_t i) const {
     if (i >= terms_.size())
-      throw std::out_of_range("social field: person index " + std::to_string(i) +
-                              " out of range (size " + std::to_string(terms_.size()) + ")");
+      throw std::out_of_range(proxemics::detail::error_message(
+          "social", "SocialField", "person index must be below " + std::to_string(terms_.size()), i));
     return terms_[i];
   }
 
@@ -266,19 +270,15 @@ class SocialField {
                          const FrontalLaw& frontal_law) const {
     using detail::format_value;
     using detail::is_finite_value;
-    const std::string who = "social field: " + detail::person_label(i, person.id);
+    const std::string who = detail::person_label(i, person.id) + ": ";
+    auto fail = [&](const std::string& what, const auto& value) { detail::fail("SocialField", who + what, value); };
     if (!is_finite_value(person.position.x()) || !is_finite_value(person.position.y()))
-      detail::fail(who + ": 'position' must be finite (got (" + format_value(person.position.x()) +
-                   ", " + format_value(person.position.y()) + "))");
+      fail("'position' must be finite", detail::format_point(person.position));
     if (!is_finite_value(person.velocity.x()) || !is_finite_value(person.velocity.y()))
-      detail::fail(who + ": 'velocity' must be finite (got (" + format_value(person.velocity.x()) +
-                   ", " + format_value(person.velocity.y()) + "))");
-    if (!is_finite_value(person.facing))
-      detail::fail(who + ": 'facing' must be finite, in radians (got " +
-                   format_value(person.facing) + ")");
+      fail("'velocity' must be finite", detail::format_point(person.velocity));
+    if (!is_finite_value(person.facing)) fail("'facing' must be finite, in radians", person.facing);
     if (!(person.relationship >= T(0) && person.relationship <= T(1)))
-      detail::fail(who + ": 'relationship' must lie in [0, 1] (got " +
-                   format_value(person.relationship) + ")");
+      fail("'relationship' must lie in [0, 1]", person.relationship);
 
     PersonTerms<T> t;
     using std::cos;
@@ -290,24 +290,22 @@ class SocialField {
     const T speed = person.speed();
     t.sigma_front = static_cast<T>(frontal_law(parameters_.sigma_f0, parameters_.gamma_f, speed));
     if (!detail::usable_spread(t.sigma_front))
-      detail::fail(who + ": frontal spread 'sigma_front' = " + format_value(t.sigma_front) +
-                   " m must be positive and finite (sigma_f0 = " +
-                   format_value(parameters_.sigma_f0) + " m, gamma_f = " +
-                   format_value(parameters_.gamma_f) + " s/m, v = " + format_value(speed) +
-                   " m/s, 1 + gamma_f * v = " +
-                   format_value(T(1) + parameters_.gamma_f * speed) + ")");
+      fail("frontal spread 'sigma_front' must be positive and finite (sigma_f0 = " +
+               format_value(parameters_.sigma_f0) + " m, gamma_f = " + format_value(parameters_.gamma_f) +
+               " s/m, v = " + format_value(speed) + " m/s, 1 + gamma_f * v = " +
+               format_value(T(1) + parameters_.gamma_f * speed) + ")",
+           t.sigma_front);
     t.sigma_behind = parameters_.sigma_f0;
 
     if (person.sigma_si) {
       t.sigma_si = *person.sigma_si;
       if (!detail::usable_spread(t.sigma_si))
-        detail::fail(who + ": 'sigma_si' override must be positive and finite, in metres (got " +
-                     format_value(t.sigma_si) + ")");
+        fail("'sigma_si' override must be positive and finite, in metres", t.sigma_si);
     } else {
       t.sigma_si = static_cast<T>(lateral_spread(person, robot_position_));
       if (!detail::usable_spread(t.sigma_si))
-        detail::fail(who + ": lateral spread 'sigma_si' from the lateral-spread model = " +
-                     format_value(t.sigma_si) + " m must be positive and finite");
+        fail("lateral spread 'sigma_si' from the lateral-spread model must be positive and finite, in metres",
+             t.sigma_si);
     }
     t.k_front = T(1) / (T(2) * t.sigma_front * t.sigma_front);
     t.k_behind = T(1) / (T(2) * t.sigma_behind * t.sigma_behind);

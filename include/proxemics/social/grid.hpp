@@ -50,7 +50,8 @@ struct Grid {
     g.check_geometry();
     if (!(upper.x() > lower.x()) || !(upper.y() > lower.y()) ||
         !detail::is_finite_value(upper.x()) || !detail::is_finite_value(upper.y()))
-      detail::fail("grid: the box to cover must have upper > lower and be finite");
+      detail::fail("Grid", "the box to cover must have upper > lower and be finite, upper",
+                   detail::format_point(upper));
     // A box that is a whole number of cells up to rounding (7 m / 0.05 m) gets exactly that many.
     using std::ceil;
     const T slack = T(1) - T(64) * std::numeric_limits<T>::epsilon();
@@ -63,17 +64,16 @@ struct Grid {
   void validate() const {
     check_geometry();
     if (rows < 0 || cols < 0)
-      detail::fail("grid: 'rows' and 'cols' must be non-negative (got " + std::to_string(rows) +
-                   " x " + std::to_string(cols) + ")");
+      detail::fail("Grid", "'rows' and 'cols' must be non-negative",
+                   std::to_string(rows) + " x " + std::to_string(cols));
   }
 
  private:
   void check_geometry() const {
     if (!(resolution > T(0)) || !detail::is_finite_value(resolution))
-      detail::fail("grid: 'resolution' must be positive and finite, in metres (got " +
-                   detail::format_value(resolution) + ")");
+      detail::fail("Grid", "'resolution' must be positive and finite, in metres", resolution);
     if (!detail::is_finite_value(origin.x()) || !detail::is_finite_value(origin.y()))
-      detail::fail("grid: 'origin' must be finite");
+      detail::fail("Grid", "'origin' must be finite", detail::format_point(origin));
   }
 };
 
@@ -97,8 +97,7 @@ struct RasterOptions {
 template <class T>
 T cutoff_radius(const PersonTerms<T>& terms, T amplitude, T epsilon) {
   if (!(epsilon > T(0)))
-    detail::fail("cutoff_radius: 'epsilon' must be positive (got " + detail::format_value(epsilon) +
-                 ")");
+    detail::fail("cutoff_radius", "'epsilon' must be positive", epsilon);
   using std::log;
   using std::sqrt;
   if (amplitude <= epsilon) return T(0);
@@ -108,14 +107,15 @@ T cutoff_radius(const PersonTerms<T>& terms, T amplitude, T epsilon) {
 
 namespace detail {
 
-// The block length of the row kernel: a whole number of packets, aligned like Eigen's
-// allocations, so that every segment is aligned and has no scalar remainder (a scalar exp on
-// the edges of each segment would cost more than the packets in between).
+// The block length of the row kernel: aligned like Eigen's allocations, so that every segment
+// is aligned and has no scalar remainder (a scalar exp on the edges of each segment would cost
+// more than the packets in between). Eigen's alignment EIGEN_MAX_ALIGN_BYTES (public, unlike
+// its packet sizes) is at least the widest packet it vectorizes with; 16 bytes (SSE2, NEON) when
+// alignment is turned off.
 template <class T>
 constexpr Eigen::Index row_block() {
-  constexpr Eigen::Index packet = Eigen::internal::packet_traits<T>::size;
-  constexpr Eigen::Index align = Eigen::Index(EIGEN_MAX_ALIGN_BYTES) / Eigen::Index(sizeof(T));
-  return std::max<Eigen::Index>(Eigen::Index(1), std::max(packet, align));
+  constexpr Eigen::Index bytes = std::max<Eigen::Index>(Eigen::Index(EIGEN_MAX_ALIGN_BYTES), Eigen::Index(16));
+  return std::max<Eigen::Index>(Eigen::Index(1), bytes / Eigen::Index(sizeof(T)));
 }
 
 // The smallest exponent passed to exp: exp of it is a normal number (≈ 6.6e-305 in double,
@@ -291,8 +291,7 @@ void rasterize_terms(const std::vector<PersonTerms<T>>& terms, T amplitude,
                      const RasterOptions<T>& options, GridArray<T>& out) {
   grid.validate();
   if (options.cutoff && (!(options.cutoff_epsilon > T(0)) || !is_finite_value(options.cutoff_epsilon)))
-    fail("rasterize: option 'cutoff_epsilon' must be positive and finite (got " +
-         format_value(options.cutoff_epsilon) + ")");
+    fail("rasterize", "option 'cutoff_epsilon' must be positive and finite", options.cutoff_epsilon);
   if (out.rows() != grid.rows || out.cols() != grid.cols) out.resize(grid.rows, grid.cols);
   if (grid.rows == 0 || grid.cols == 0) return;
   constexpr Eigen::Index block = row_block<T>();
@@ -373,10 +372,10 @@ MapError<typename DerivedA::Scalar> map_error(const Eigen::ArrayBase<DerivedA>& 
                                               const Eigen::ArrayBase<DerivedB>& b) {
   using T = typename DerivedA::Scalar;
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    detail::fail("map_error: the maps differ in shape (" + std::to_string(a.rows()) + "x" +
-                 std::to_string(a.cols()) + " vs " + std::to_string(b.rows()) + "x" +
-                 std::to_string(b.cols()) + ")");
-  if (a.size() == 0) detail::fail("map_error: the maps are empty");
+    detail::fail("map_error", "the maps must have the same shape (" + std::to_string(a.rows()) + "x" +
+                                  std::to_string(a.cols()) + ")",
+                 std::to_string(b.rows()) + "x" + std::to_string(b.cols()));
+  if (a.size() == 0) detail::fail("map_error", "the maps must not be empty");
   const auto diff = (a.derived() - b.derived()).abs();
   MapError<T> e;
   e.mean = diff.mean();

@@ -8,10 +8,12 @@
 /// centroid over 100 midpoints; σ_si [m] = 10 × output; FPA/NPA as printed (the swapped reading is
 /// `Parameters::swapped_fpa_npa()`); with no rule firing the output is `fallback_output`.
 
+#include <proxemics/detail/scalar.hpp>
 #include <proxemics/fuzzy/defuzzifiers.hpp>
 #include <proxemics/fuzzy/membership.hpp>
 #include <proxemics/fuzzy/norms.hpp>
 #include <proxemics/fuzzy/static_engine.hpp>
+#include <proxemics/social/gender.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -20,9 +22,6 @@
 #include <string>
 
 namespace proxemics::social {
-
-/// @brief Crisp gender input, Eq. 5: M → 0, Fe → 1.
-enum class Gender { male, female };
 
 /// @brief The means μ_Fam, μ_Acq, μ_Str of the relationship-degree Gaussians (Eq. 7): what the
 /// learner adjusts.
@@ -53,7 +52,7 @@ struct GaussianParameters {
   T standard_deviation;
 };
 
-/// @brief Every number of the model; the defaults are the paper's as printed (SPEC §3, §8).
+/// @brief Every number of the model; the defaults are the paper's as printed (docs/model.md, "Fuzzy social-relationship model").
 template <class T>
 struct RelationshipModelParameters {
   RelationshipMeans<T> means = paper_initial_means<T>();  ///< μ_Fam, μ_Acq, μ_Str in [0, 1], Eq. 7
@@ -71,7 +70,7 @@ struct RelationshipModelParameters {
   /// Output when no rule fires (relationship degree far outside [0, 1]): the SA mean, the widest
   /// printed narrow term, so that an unknown person gets a large, cautious social area (σ_si 0.45 m).
   T fallback_output = T(0.045);
-  T output_to_metres = T(10);                              ///< σ_si [m] = output_to_metres × output (SPEC §8)
+  T output_to_metres = T(10);                              ///< σ_si [m] = output_to_metres × output (docs/model.md, "Units")
 
   /// @brief The other reading of Eq. 8, with FPA's and NPA's means and spreads swapped:
   /// FPA (0.06, 0.0035), NPA (0.065, 0.0035).
@@ -85,12 +84,18 @@ struct RelationshipModelParameters {
 
 namespace detail {
 
+// "proxemics::social::RelationshipModel: <what>, got <value>" (docs/model.md, "Errors").
+template <class T>
+[[noreturn]] void fail_model(const std::string& what, const T& value) {
+  proxemics::detail::fail("social", "RelationshipModel", what, value);
+}
+
 template <class T>
 void require_in(const char* name, T value, T lo, T hi) {
   if (!(value >= lo && value <= hi))
-    fuzzy::detail::fail("RelationshipModel", std::string(name) + " must be in [" + fuzzy::detail::format_value(lo) +
-                                                 ", " + fuzzy::detail::format_value(hi) + "]",
-                        value);
+    fail_model(std::string(name) + " must be in [" + proxemics::detail::format_value(lo) + ", " +
+                   proxemics::detail::format_value(hi) + "]",
+               value);
 }
 
 template <class T>
@@ -101,35 +106,33 @@ void validate(const RelationshipModelParameters<T>& p) {
   require_in("means.stranger", p.means.stranger, T(0), T(1));
   auto positive = [](const char* name, T v) {
     if (!(v > T(0) && v < std::numeric_limits<T>::infinity()))
-      fuzzy::detail::fail("RelationshipModel", std::string(name) + " must be > 0 and finite", v);
+      fail_model(std::string(name) + " must be > 0 and finite", v);
   };
   positive("relationship_sd", p.relationship_sd);
   require_in("near_slope", p.near_slope, -inf, T(0));
-  if (p.near_slope == T(0)) fuzzy::detail::fail("RelationshipModel", "near_slope must be < 0", p.near_slope);
+  if (p.near_slope == T(0)) fail_model("near_slope must be < 0", p.near_slope);
   require_in("far_slope", p.far_slope, T(0), inf);
-  if (p.far_slope == T(0) || p.far_slope == inf) fuzzy::detail::fail("RelationshipModel", "far_slope must be > 0 and finite", p.far_slope);
-  if (p.near_slope == -inf) fuzzy::detail::fail("RelationshipModel", "near_slope must be finite", p.near_slope);
-  if (!fuzzy::detail::is_finite(p.distance_inflection_cm))
-    fuzzy::detail::fail("RelationshipModel", "distance_inflection_cm must be finite", p.distance_inflection_cm);
+  if (p.far_slope == T(0) || p.far_slope == inf) fail_model("far_slope must be > 0 and finite", p.far_slope);
+  if (p.near_slope == -inf) fail_model("near_slope must be finite", p.near_slope);
+  if (!proxemics::detail::is_finite(p.distance_inflection_cm))
+    fail_model("distance_inflection_cm must be finite", p.distance_inflection_cm);
   positive("pa.standard_deviation", p.pa.standard_deviation);
   positive("sa.standard_deviation", p.sa.standard_deviation);
   positive("fpa.standard_deviation", p.fpa.standard_deviation);
   positive("npa.standard_deviation", p.npa.standard_deviation);
   for (const auto& [name, g] : {std::pair{"pa.mean", p.pa}, std::pair{"sa.mean", p.sa}, std::pair{"fpa.mean", p.fpa},
                                 std::pair{"npa.mean", p.npa}})
-    if (!fuzzy::detail::is_finite(g.mean)) fuzzy::detail::fail("RelationshipModel", std::string(name) + " must be finite", g.mean);
-  if (!fuzzy::detail::is_finite(p.output_minimum) || !fuzzy::detail::is_finite(p.output_maximum) ||
+    if (!proxemics::detail::is_finite(g.mean)) fail_model(std::string(name) + " must be finite", g.mean);
+  if (!proxemics::detail::is_finite(p.output_minimum) || !proxemics::detail::is_finite(p.output_maximum) ||
       !(p.output_minimum < p.output_maximum))
-    fuzzy::detail::fail("RelationshipModel",
-                        "output_minimum must be < output_maximum (" + fuzzy::detail::format_value(p.output_maximum) +
-                            "), both finite",
-                        p.output_minimum);
+    fail_model("output_minimum must be < output_maximum (" + proxemics::detail::format_value(p.output_maximum) +
+                   "), both finite",
+               p.output_minimum);
   if (p.resolution < 1 || p.resolution > fuzzy::static_engine_max_resolution)
-    fuzzy::detail::fail("RelationshipModel",
-                        "resolution must be in [1, " + std::to_string(fuzzy::static_engine_max_resolution) + "]",
-                        p.resolution);
-  if (!fuzzy::detail::is_finite(p.fallback_output))
-    fuzzy::detail::fail("RelationshipModel", "fallback_output must be finite", p.fallback_output);
+    fail_model("resolution must be in [1, " + std::to_string(fuzzy::static_engine_max_resolution) + "]",
+               p.resolution);
+  if (!proxemics::detail::is_finite(p.fallback_output))
+    fail_model("fallback_output must be finite", p.fallback_output);
   positive("output_to_metres", p.output_to_metres);
 }
 
@@ -201,7 +204,7 @@ class RelationshipModel {
   T output(Gender g, T distance_cm, T relationship) const {
     return engine_.evaluate({g == Gender::male ? T(0) : T(1), distance_cm, relationship})[0];
   }
-  /// @brief σ_si [m] = output_to_metres × output() (SPEC §8).
+  /// @brief σ_si [m] = output_to_metres × output() (docs/model.md, "Units").
   T sigma_si(Gender g, T distance_cm, T relationship) const {
     return parameters_.output_to_metres * output(g, distance_cm, relationship);
   }

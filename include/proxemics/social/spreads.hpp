@@ -52,7 +52,7 @@ struct FixedLateralSpread {
 /// of the person's gender, relative distance to the robot and relationship degree.
 ///
 /// σ_si [m] = model.sigma_si(gender, 100 · ‖position − robot‖ [cm], relationship), i.e. 10 × the
-/// fuzzy output over [0, 0.06] with the default model parameters (SPEC §8).
+/// fuzzy output over [0, 0.06] with the default model parameters (docs/model.md, "Units").
 /// @tparam T the scalar type.
 template <class T = double>
 class PaperLateralSpread {

@@ -1,73 +1,31 @@
 #pragma once
 /// @file
-/// @brief Internal helpers shared by the fuzzy area: scalar-generic NaN/finite tests, parameter
-/// validation with readable messages.
+/// @brief Internal helpers of the fuzzy area: parameter validation with messages in the
+/// library's style, "proxemics::fuzzy::<Type>: <what>, got <value>" (docs/model.md, "Errors").
 
-#include <limits>
-#include <sstream>
+#include <proxemics/detail/scalar.hpp>
+
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <type_traits>
-#include <utility>
 
 namespace proxemics::fuzzy::detail {
 
-/// NaN test that needs only `operator!=` (works for autodiff-like scalars).
-template <class T>
-constexpr bool is_nan(const T& x) {
-  return x != x;
-}
+using proxemics::detail::format_value;
+using proxemics::detail::infinity;
+using proxemics::detail::is_finite;
+using proxemics::detail::is_nan;
+using proxemics::detail::quiet_nan;
 
-/// Finite test that needs only arithmetic and `operator==`: inf - inf and NaN - NaN are NaN.
-template <class T>
-constexpr bool is_finite(const T& x) {
-  return (x - x) == (x - x);
-}
-
-template <class T>
-T quiet_nan() {
-  return std::numeric_limits<T>::quiet_NaN();
-}
-
-template <class T>
-T infinity() {
-  return std::numeric_limits<T>::infinity();
-}
-
-template <class T, class = void>
-struct is_streamable : std::false_type {};
-template <class T>
-struct is_streamable<T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
-    : std::true_type {};
-
-/// Formats a parameter value for an error message ("-1", "0.15", "inf", "nan").
-template <class T>
-std::string format_value(const T& x) {
-  std::ostringstream os;
-  os.precision(10);
-  if constexpr (std::is_arithmetic_v<T>) {
-    os << static_cast<double>(x);
-  } else if constexpr (is_streamable<T>::value) {
-    os << x;
-  } else {
-    os << "(value)";
-  }
-  return os.str();
-}
-
-/// Throws `std::invalid_argument("<type>: <what>, got <value>")`.
+/// Throws `std::invalid_argument("proxemics::fuzzy::<type>: <what>, got <value>")`.
 template <class T>
 [[noreturn]] void fail(std::string_view type, std::string_view what, const T& value) {
-  std::string msg;
-  msg.append(type).append(": ").append(what).append(", got ").append(format_value(value));
-  throw std::invalid_argument(msg);
+  proxemics::detail::fail("fuzzy", type, what, value);
 }
 
+/// Throws `std::invalid_argument("proxemics::fuzzy::<type>: <what>")`.
 [[noreturn]] inline void fail_message(std::string_view type, std::string_view what) {
-  std::string msg;
-  msg.append(type).append(": ").append(what);
-  throw std::invalid_argument(msg);
+  proxemics::detail::fail("fuzzy", type, what);
 }
 
 template <class T>
@@ -103,16 +61,24 @@ void require_ordered(std::string_view type, std::string_view lo_name, const T& l
   }
 }
 
-/// Runs `make()` and, when `term_name` is not empty, prefixes any `std::invalid_argument` message
-/// with "term '<name>': ".
+/// Runs `make()` and, when `term_name` is not empty, names the term in any
+/// `std::invalid_argument`: "proxemics::fuzzy::<Type>: …" becomes
+/// "proxemics::fuzzy::<Type> '<name>': …" (other messages get the prefix "term '<name>': ").
 template <class Make>
 auto with_term_name(std::string_view term_name, Make&& make) -> decltype(make()) {
   if (term_name.empty()) return make();
   try {
     return make();
   } catch (const std::invalid_argument& e) {
-    std::string msg = "term '";
-    msg.append(term_name).append("': ").append(e.what());
+    std::string msg = e.what();
+    const std::string quoted = " '" + std::string(term_name) + "'";
+    const std::string_view prefix = "proxemics::fuzzy::";
+    const auto colon = msg.find(": ");
+    if (msg.compare(0, prefix.size(), prefix) == 0 && colon != std::string::npos) {
+      msg.insert(colon, quoted);
+    } else {
+      msg.insert(0, "term" + quoted + ": ");
+    }
     throw std::invalid_argument(msg);
   }
 }

@@ -19,8 +19,7 @@ void check_step(const QTable<Scalar>& q, std::size_t s, std::size_t a, Scalar r,
                 std::size_t s_next, const char* who) {
   q.check(s, a);
   if (s_next >= q.num_states()) {
-    throw std::out_of_range(std::string(who) + ": next state " + std::to_string(s_next) +
-                            " is not below " + std::to_string(q.num_states()));
+    fail<std::out_of_range>(who, "next state must be below " + std::to_string(q.num_states()), s_next);
   }
   require_finite(r, who, "reward");
 }
