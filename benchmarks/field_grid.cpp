@@ -1,7 +1,8 @@
 // Rasterizing the social field on a 1000 x 1000 grid of 1 cm cells, with 5 and 50 people:
 // proxemics (vectorized, with and without the cut-off) against the plain per-cell loop that
 // ROS cost-map layers use, and against the machine's limit, Eigen's array exp over the same
-// number of values (one exp per cell and person is the irreducible work of Eq. 2).
+// number of values (one exp per cell and person is the irreducible work of Eq. 2). The ratios
+// go to stderr after the run; stdout is Google Benchmark's (`--benchmark_format=json` gives JSON).
 // GCC 12.2 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics
 // (_mm512_undefined_pd, GCC bug 105593, fixed in 12.3) when Eigen's packet exp is inlined
 // with -march=native.
@@ -9,6 +10,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
+#include <proxemics/constants.hpp>
 #include <proxemics/social/grid.hpp>
 
 #include <benchmark/benchmark.h>
@@ -38,7 +40,7 @@ constexpr double kResolution = 0.01;   // m: a 10 m x 10 m room
 
 std::vector<Person<double>> bench_people(int n) {
   std::mt19937 rng(2019);
-  std::uniform_real_distribution<double> pos(0.5, 9.5), angle(-3.14159, 3.14159), speed(0, 1),
+  std::uniform_real_distribution<double> pos(0.5, 9.5), angle(-proxemics::pi, proxemics::pi), speed(0, 1),
       spread(0.28, 0.45), unit(0, 1);
   std::vector<Person<double>> people;
   for (int i = 0; i < n; ++i) {
@@ -153,19 +155,23 @@ BENCHMARK(BM_FieldGrid_NaiveLoop)->Arg(5)->Arg(50)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_ExpLimit)->Arg(5)->Arg(50)->Unit(benchmark::kMillisecond);
 
 // Records the CPU and real time of each benchmark (the median when repeated) to print the
-// ratios. CPU time is the primary measure: every benchmark is single-threaded, and on a shared
-// machine the real time also counts the time other processes held the core.
-class RatioReporter : public benchmark::ConsoleReporter {
+// ratios, and passes every report on to the reporter Google Benchmark's flags chose
+// (`--benchmark_format`). CPU time is the primary measure: every benchmark is single-threaded,
+// and on a shared machine the real time also counts the time other processes held the core.
+class RatioReporter : public benchmark::BenchmarkReporter {
  public:
+  explicit RatioReporter(benchmark::BenchmarkReporter* display) : display_(display) {}
+  bool ReportContext(const Context& context) override { return display_->ReportContext(context); }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
       times_[run.run_name.str()] = {run.GetAdjustedCPUTime(), run.GetAdjustedRealTime()};
     }
-    ConsoleReporter::ReportRuns(runs);
+    display_->ReportRuns(runs);
   }
+  void Finalize() override { display_->Finalize(); }
   void print_ratios() const {
-    std::printf("\nratios of CPU time (of real time in parentheses), medians when repeated:\n");
+    std::fprintf(stderr, "\nratios of CPU time (of real time in parentheses), medians when repeated:\n");
     for (const char* n : {"5", "50"}) {
       const std::string s(n);
       ratio("BM_FieldGrid_Proxemics/" + s, "BM_ExpLimit/" + s, "<= 1/0.6 = 1.667");
@@ -181,9 +187,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
     const auto ia = times_.find(a);
     const auto ib = times_.find(b);
     if (ia == times_.end() || ib == times_.end()) return;
-    std::printf("  %-34s / %-30s = %7.3f (%7.3f) %s\n", a.c_str(), b.c_str(),
+    std::fprintf(stderr, "  %-34s / %-30s = %7.3f (%7.3f) %s\n", a.c_str(), b.c_str(),
                 ia->second.first / ib->second.first, ia->second.second / ib->second.second, target);
   }
+  benchmark::BenchmarkReporter* display_;                   // Google Benchmark's, not owned
   std::map<std::string, std::pair<double, double>> times_;  // CPU, real
 };
 
@@ -192,7 +199,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  RatioReporter reporter(benchmark::CreateDefaultDisplayReporter());
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_ratios();
   benchmark::Shutdown();

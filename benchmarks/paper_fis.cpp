@@ -1,7 +1,9 @@
-// The paper's fuzzy social-relationship model (SPEC §3, resolution 100): one evaluation per
-// iteration, cycling through 1024 fixed random rows, with the compile-time preset engine and (when
-// libfuzzylite-dev is present) fuzzylite 6 on examples/data/paper_social_relationship.fll. At
-// startup every row is checked to agree to 1e-9 × the output range.
+// The paper's fuzzy social-relationship model (docs/model.md, "Fuzzy social-relationship model";
+// Eq. 5–8, Table 1, resolution 100): one evaluation per iteration, cycling through 1024 fixed
+// random rows, with the compile-time preset engine and (when libfuzzylite-dev is present)
+// fuzzylite 6 on examples/data/paper_social_relationship.fll. At startup every row is checked to
+// agree to 1e-9 × the output range; the check prints to stderr, so that stdout is Google
+// Benchmark's alone (`--benchmark_format=json` gives JSON).
 #include <proxemics/fuzzy/fll.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
@@ -100,7 +102,7 @@ bool parsed_agrees() {
     }
     worst = err > worst ? err : worst;
   }
-  std::printf("paper_fis: 1024 rows, parsed engine = preset (largest difference %.3g, tolerance %.3g)\n", worst, tol);
+  std::fprintf(stderr, "paper_fis: 1024 rows, parsed engine = preset (largest difference %.3g, tolerance %.3g)\n", worst, tol);
   return true;
 }
 
@@ -146,7 +148,7 @@ bool outputs_agree() {
     }
     worst = err > worst ? err : worst;
   }
-  std::printf("paper_fis: 1024 rows agree with fuzzylite (largest difference %.3g, tolerance %.3g)\n", worst, tol);
+  std::fprintf(stderr, "paper_fis: 1024 rows agree with fuzzylite (largest difference %.3g, tolerance %.3g)\n", worst, tol);
   return true;
 }
 #endif
@@ -154,12 +156,12 @@ bool outputs_agree() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   if (!parsed_agrees()) return 1;
 #ifdef PROXEMICS_HAVE_FUZZYLITE
   if (!outputs_agree()) return 1;
 #endif
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
