@@ -93,8 +93,8 @@ struct Scene {
   P2 lower, upper, start, goal;
 };
 
-// SPEC §8: 7.5 m room, robot at (3.75, 0.5), n people on a ring of radius 1.6 m around
-// (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. The social field with A = 1,
+// The room of docs/model.md, Experiment protocol: 7.5 m, robot at (3.75, 0.5), n people on a
+// ring of radius 1.6 m around (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. The social field with A = 1,
 // σ_f0 = 0.5 m, v = 0; the lateral spreads are fixed stand-ins in the fuzzy model's output range
 // (0.28–0.45 m), one per cast member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5). The goal is across
 // the room, behind the group.

@@ -20,7 +20,7 @@ mkdir -p "$data" docs/figures
 
 seconds() { date +%s.%N; }
 t0=$(seconds)
-echo "== the paper's fuzzy social-relationship model (SPEC §3, Table 1) on a few inputs"
+echo "== the paper's fuzzy social-relationship model (docs/model.md, Fuzzy social-relationship model; Eq. 5–8, Table 1) on a few inputs"
 echo "# gender(0=M,1=Fe) distance_cm relationship -> sigma_si (fuzzy output)"
 printf '0 150 0.2\n1 450 0.4\n0 300 0.7\n' | tee /dev/stderr | "$bin/fis_eval" examples/data/paper_social_relationship.fll
 t1=$(seconds)
