@@ -108,7 +108,7 @@ TEST_CASE("runtime engine: batch evaluation equals row-by-row evaluation", "[fuz
   REQUIRE(out.rows() == 5);
   REQUIRE(out.cols() == 1);
   for (Eigen::Index r = 0; r < 5; ++r) CHECK(out(r, 0) == e.evaluate(std::vector<double>{rows(r, 0)})[0]);
-  CHECK_THROWS_WITH(e.evaluate_batch(Eigen::MatrixXd(2, 3)), Contains("expected 1 columns"));
+  CHECK_THROWS_WITH(e.evaluate_batch(Eigen::MatrixXd(2, 3)), Contains("proxemics::fuzzy::RuntimeEngine::evaluate_batch: expected 1 columns, got 3"));
 }
 
 TEST_CASE("runtime engine: const evaluation from several threads, one workspace each", "[fuzzy][runtime]") {
@@ -142,7 +142,7 @@ TEST_CASE("runtime engine: building errors name the variable, term or token", "[
   Engine e = two_rule_engine();
   CHECK_THROWS_WITH(e.add_rule(0, "if x is lo then z is a"), Contains("unknown output variable 'z'"));
   CHECK_THROWS_WITH(e.add_rule(0, "if x is lo then y is very"), Contains("end of rule"));
-  CHECK_THROWS_WITH(e.add_rule(5, "if x is lo then y is a"), Contains("no rule block 5"));
+  CHECK_THROWS_WITH(e.add_rule(5, "if x is lo then y is a"), Contains("proxemics::fuzzy::RuntimeEngine::add_rule: block must be below 1, got 5"));
   Engine::InputVariable late;
   late.name = "late";
   CHECK_THROWS_WITH(e.add_input(late), Contains("before the output variables"));

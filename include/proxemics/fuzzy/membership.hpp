@@ -19,6 +19,7 @@
 /// Constructors validate their parameters and throw `std::invalid_argument` with a message naming the
 /// term type, the parameter and its value, e.g. "proxemics::fuzzy::Gaussian: standard deviation must be > 0, got -1".
 
+#include <proxemics/constants.hpp>
 #include <proxemics/fuzzy/detail/scalar.hpp>
 
 #include <cmath>
@@ -310,8 +311,7 @@ class Cosine : public detail::FixedArityTerm<Cosine<T>, T, 2> {
     using std::cos;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     if (x < center_ - T(0.5) * width_ || x > center_ + T(0.5) * width_) return T(0);
-    const T pi = T(3.141592653589793238462643383279502884L);
-    return this->height_ * T(0.5) * (T(1) + cos(T(2) / width_ * pi * (x - center_)));
+    return this->height_ * T(0.5) * (T(1) + cos(T(2) / width_ * pi_v<T> * (x - center_)));
   }
   T center() const { return center_; }
   T width() const { return width_; }

@@ -266,7 +266,8 @@ public:
   /// @brief Parses a rule and adds it to block `block`.
   /// @throws RuleError for syntax errors, unknown variables/terms, or an operator the block lacks.
   std::size_t add_rule(std::size_t block, std::string_view text, const RuleParserLimits& limits = {}) {
-    if (block >= blocks_.size()) throw std::invalid_argument("add_rule: no rule block " + std::to_string(block));
+    if (block >= blocks_.size())
+      detail::fail("RuntimeEngine::add_rule", "block must be below " + std::to_string(blocks_.size()), block);
     RuleSyntax syntax = parse_rule(text, limits);
     CompiledRule rule;
     rule.block = block;
@@ -387,8 +388,8 @@ public:
   /// @brief Evaluates one row given as a vector; allocates the result and a workspace.
   [[nodiscard]] std::vector<T> evaluate(const std::vector<T>& inputs) const {
     if (inputs.size() != inputs_.size())
-      throw std::invalid_argument("evaluate: expected " + std::to_string(inputs_.size()) + " input values, got " +
-                                  std::to_string(inputs.size()));
+      detail::fail("RuntimeEngine::evaluate", "expected " + std::to_string(inputs_.size()) + " input values",
+                   inputs.size());
     Workspace ws = make_workspace();
     std::vector<T> out(outputs_.size());
     evaluate(inputs.data(), out.data(), ws);
@@ -401,8 +402,8 @@ public:
   template <class Derived>
   [[nodiscard]] Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> evaluate_batch(const Eigen::MatrixBase<Derived>& rows) const {
     if (static_cast<std::size_t>(rows.cols()) != inputs_.size())
-      throw std::invalid_argument("evaluate_batch: expected " + std::to_string(inputs_.size()) + " columns, got " +
-                                  std::to_string(rows.cols()));
+      detail::fail("RuntimeEngine::evaluate_batch", "expected " + std::to_string(inputs_.size()) + " columns",
+                   rows.cols());
     Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> result(rows.rows(), static_cast<Eigen::Index>(outputs_.size()));
     Workspace ws = make_workspace();
     std::vector<T> in(inputs_.size()), out(outputs_.size());
