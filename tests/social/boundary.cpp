@@ -144,7 +144,7 @@ TEST_CASE("approach poses stand on the boundary and face the person", "[social][
     CHECK_THROWS_WITH(approach_pose_from(field, 0, p.position), Contains("'from'"));
   }
   SECTION("front-right at ±45° as the experiment visits") {
-    const auto pose = approach_pose(field, 0, -0.7853981633974483);
+    const auto pose = approach_pose(field, 0, -proxemics::pi / 4);
     const auto named = approach_pose(field, 0, Side::front_right);
     CHECK((pose.position - named.position).norm() < 1e-15);
     CHECK(pose.position.x() > 1.0);  // right of a person facing +y is +x

@@ -152,7 +152,7 @@ TEST_CASE("cut-off radius: beyond it f_i < ε", "[social][grid]") {
     const double radius =
         proxemics::social::cutoff_radius(field.terms(i), field.parameters().amplitude, eps);
     for (int k = 0; k < 64; ++k) {
-      const double a = 6.283185307179586 * k / 64;
+      const double a = 2 * proxemics::pi * k / 64;
       const Eigen::Vector2d p =
           field.terms(i).position + (radius * 1.0001) * Eigen::Vector2d(std::cos(a), std::sin(a));
       CHECK(field.person_cost(i, p) < eps);
