@@ -1,5 +1,6 @@
 // The composed experiment on a paper-like scene with a small stand-in relationship model:
 // determinism of a state's outcome, the referee's map error, tours and visit plans.
+#include <proxemics/constants.hpp>
 #include <proxemics/experiment/experiment.hpp>
 
 #include <catch2/catch.hpp>
@@ -29,7 +30,7 @@ struct StandInModel {
 Scenario ring(int n, bool facing_in) {
   Scenario s;
   s.name = "ring";
-  const double kPi = 3.14159265358979323846;
+  const double kPi = proxemics::pi;
   const double off[] = {0, 0, 0, 0, 45, 36};
   const Gender g[] = {Gender::male, Gender::female, Gender::male, Gender::male, Gender::female};
   const double r[] = {0.8, 0.4, 0.7, 0.9, 0.5};

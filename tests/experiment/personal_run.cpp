@@ -1,5 +1,6 @@
 // The paper's scenarios and random casts learned person by person with the personal memory: the
 // referee, the random-cast generator and the loop (docs/reproduction.md).
+#include <proxemics/constants.hpp>
 #include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/personal_study.hpp>
 
@@ -16,7 +17,7 @@ namespace {
 Scenario paper_like() {
   Scenario s = random_cast(7);  // a room like the paper's; the cast below replaces the random one
   s.people.clear();
-  const double pi = 3.141592653589793;
+  const double pi = proxemics::pi;
   const double r[3] = {0.8, 0.4, 0.7};
   for (int k = 0; k < 3; ++k) {
     proxemics::social::Person<double> p;

@@ -52,8 +52,8 @@ TEST_CASE("the five paper scenarios load with the geometry of docs/reproduction.
   const auto in = load_experiment_scenario(kScenarios + "people4_facing_in.json");
   const auto out = load_experiment_scenario(kScenarios + "people4_facing_out.json");
   for (std::size_t i = 0; i < 4; ++i) {
-    const double d = std::remainder(in.people[i].facing - out.people[i].facing, 2 * 3.14159265358979323846);
-    CHECK_THAT(std::abs(d), Catch::Matchers::WithinAbs(3.14159265358979323846, 1e-6));
+    const double d = std::remainder(in.people[i].facing - out.people[i].facing, 2 * proxemics::pi);
+    CHECK_THAT(std::abs(d), Catch::Matchers::WithinAbs(proxemics::pi, 1e-6));
   }
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// @brief Where the robot goes to interact with a person (docs/reproduction.md, The protocol): a goal on the ray
+/// @brief Where the robot goes to interact with a person (docs/model.md, Experiment protocol): a goal on the ray
 /// θ_i ± side angle at the distance where the robot's ESTIMATED f_i falls to the private level.
 
+#include <proxemics/constants.hpp>
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/tour.hpp>
 #include <proxemics/social/boundary.hpp>
@@ -16,8 +17,7 @@ namespace proxemics::experiment {
 
 /// @brief Unit direction of the approach ray of a person facing `facing` (radians), `side` = ±1.
 inline Point approach_direction(double facing, int side, const VisitParameters& v) {
-  const double kPi = 3.14159265358979323846;
-  const double a = facing + side * v.side_angle_deg * kPi / 180.0;
+  const double a = facing + side * v.side_angle_deg * pi / 180.0;
   return Point(std::cos(a), std::sin(a));
 }
 
@@ -29,7 +29,7 @@ inline Approach make_approach(const social::SocialField<double>& f_est, std::siz
                               const VisitParameters& v, double private_level) {
   const social::Person<double>& p = f_est.people().at(person);
   const Point u = approach_direction(p.facing, side, v);
-  const double relative = side * v.side_angle_deg * 3.14159265358979323846 / 180.0;
+  const double relative = side * v.side_angle_deg * pi / 180.0;
   Approach a;
   a.person = person;
   a.side = side;

@@ -142,7 +142,7 @@ Degrees band_integral(const PersonField& f_gt, const Point& from, const Point& t
 }
 }  // namespace detail
 
-/// @brief Band reading (docs/reproduction.md, The protocol) on one straight approach from `from` to `to` against one
+/// @brief Band reading (docs/model.md, Experiment protocol) on one straight approach from `from` to `to` against one
 /// person's ground-truth field, by `p.band_quadrature`:
 /// - `integral` (default): ID = (1/spacing) ∫ (1 − f) ds over the band, UD = (1/spacing) ∫ f ds
 ///   inside the private area — what a sample every `spacing` metres tends to as the samples get

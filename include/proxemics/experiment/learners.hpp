@@ -41,7 +41,7 @@ inline MeansIndex initial_index(const MeansGrid& m) {
 }
 }  // namespace detail
 
-/// @brief The default learner (docs/reproduction.md, The protocol): one R-learner per membership mean (each over that mean's
+/// @brief The default learner (docs/model.md, Experiment protocol): one R-learner per membership mean (each over that mean's
 /// grid values × {stay, +step, −step}), all three learning from the same reward; ε_t decays;
 /// moves breaking μ_Fam < μ_Acq < μ_Str (or ≤, see LearningParameters) are no-ops (parameter by
 /// parameter); greedy ties stay (or are broken at random).

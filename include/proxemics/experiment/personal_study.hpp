@@ -9,6 +9,7 @@
 /// truth and the robot's model, ranks every means state by the reward it earns, and judges
 /// whether a final model is a best one; it is never handed to the memory.
 
+#include <proxemics/constants.hpp>
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/scenario.hpp>
@@ -72,7 +73,7 @@ inline Scenario random_cast(std::uint64_t seed, const CastOptions& o = {}) {
       for (const auto& q : s.people) ok = ok && (p.position - q.position).norm() >= o.min_separation;
       if (ok) break;
     }
-    p.facing = uniform(-3.141592653589793, 3.141592653589793);
+    p.facing = uniform(-pi, pi);
     p.gender = std::bernoulli_distribution(0.5)(rng) ? social::Gender::female : social::Gender::male;
     const int third = thirds[i % 3];
     p.relationship = uniform(third / 3.0, (third + 1) / 3.0);
@@ -101,7 +102,7 @@ inline personal::MemoryParameters memory_parameters_for(const Scenario& s,
   p.geometry.model = model;
   p.geometry.field = s.field;
   p.geometry.private_level = s.protocol.feedback.private_level();
-  p.geometry.approach_angle = s.protocol.visit.side_angle_deg * 3.141592653589793 / 180.0;
+  p.geometry.approach_angle = s.protocol.visit.side_angle_deg * pi / 180.0;
   p.geometry.grid_step = s.protocol.means.grid_step;
   p.initial = {s.protocol.means.initial[0], s.protocol.means.initial[1], s.protocol.means.initial[2]};
   p.validate();

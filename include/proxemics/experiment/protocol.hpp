@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// @brief The experiment's protocol parameters (defaults: docs/reproduction.md, The protocol), with validation.
+/// @brief The experiment's protocol parameters (defaults: docs/model.md, Experiment protocol), with validation.
 ///
 /// Every number the paper leaves open is a named member here, with the default we use and a
 /// check that names the parameter when it is out of range. Lengths are in metres.
@@ -44,7 +44,7 @@ struct Room {
   }
 };
 
-/// @brief Where and how each person is visited (docs/reproduction.md, The protocol).
+/// @brief Where and how each person is visited (docs/model.md, Experiment protocol).
 struct VisitParameters {
   /// The goal lies on the ray θ_i ± side_angle_deg from the person (degrees, in (0, 180)).
   double side_angle_deg = 45.0;
@@ -111,7 +111,7 @@ struct FeedbackParameters {
   }
 };
 
-/// @brief The learner of the default protocol (docs/reproduction.md, The protocol): one R-learner per membership mean.
+/// @brief The learner of the default protocol (docs/model.md, Experiment protocol): one R-learner per membership mean.
 struct LearningParameters {
   std::size_t iterations = 20000;  ///< learning iterations (one tour each), ≥ 1
   double alpha = 0.5;              ///< Q step size, (0, 1]

@@ -55,7 +55,7 @@ struct RunOptions {
   bool learn = true;                 ///< false: the fixed-parameter model (means never change)
   std::size_t iterations = 20000;
   std::optional<MeansIndex> target;  ///< for first_hit (the ground truth, if on the grid)
-  bool rho0_from_initial_reward = true;  ///< ρ0 = the reward of the initial means (docs/reproduction.md, The protocol)
+  bool rho0_from_initial_reward = true;  ///< ρ0 = the reward of the initial means (docs/model.md, Experiment protocol)
 };
 
 /// @brief Caches a pure function of the means state (see `run`).
