@@ -28,6 +28,7 @@ option(PROXEMICS_BENCH_NATIVE "Build the benchmarks with -march=native" ON)
 option(PROXEMICS_SANITIZE "Build tests and examples with -fsanitize=address,undefined" OFF)
 option(PROXEMICS_INSTALL "Generate the install rules" ON)
 set(PROXEMICS_WITH_OMPL "AUTO" CACHE STRING "Build the optional OMPL component: AUTO, ON or OFF")
+set(PROXEMICS_WITH_ROS "AUTO" CACHE STRING "Build the ROS 1 node in ros/ (top level only): AUTO, ON or OFF")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -103,4 +104,13 @@ if(PROXEMICS_BUILD_BENCHMARKS)
 endif()
 if(PROXEMICS_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+# The ROS node (docs/ros.md): only with the tests, examples or benchmarks, and only when the ROS
+# packages are found. The library and its package config never depend on ROS.
+if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_ROS STREQUAL "OFF" AND
+   (PROXEMICS_BUILD_TESTS OR PROXEMICS_BUILD_EXAMPLES OR PROXEMICS_BUILD_BENCHMARKS))
+  add_subdirectory(ros)
+  if(PROXEMICS_WITH_ROS STREQUAL "ON" AND NOT PROXEMICS_HAVE_ROS)
+    message(FATAL_ERROR "PROXEMICS_WITH_ROS=ON but the ROS packages were not found")
+  endif()
 endif()

@@ -1,0 +1,1 @@
+# Google Benchmark of the node's pipeline (added with the benchmark).
