@@ -27,7 +27,7 @@
     <param name="gamma_f" value="1.0"/>
     <param name="combination" value="sum"/>
     <param name="lethal_value" value="1.0"/>
-    <param name="cutoff_epsilon" value="1e-6"/>
+    <param name="cutoff_epsilon" type="double" value="0.000001"/>
     <!-- people nobody described -->
     <param name="default_gender" value="male"/>
     <param name="default_relationship" value="0.0"/>

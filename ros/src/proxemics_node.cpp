@@ -18,6 +18,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace {
 
@@ -36,8 +37,12 @@ template <class T>
 T parameter(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
   if (!nh.hasParam(name)) return fallback;
   T value{};
-  if (!nh.getParam(name, value)) bad_parameter(name, "has the wrong type");
-  return value;
+  if (nh.getParam(name, value)) return value;
+  if constexpr (std::is_same_v<T, double>) {  // an integer is a number too (_robot_x:=0)
+    int whole = 0;
+    if (nh.getParam(name, whole)) return whole;
+  }
+  bad_parameter(name, std::is_same_v<T, double> ? "must be a number" : "has the wrong type");
 }
 
 double positive(const ros::NodeHandle& nh, const std::string& name, double fallback) {
