@@ -14,10 +14,12 @@ find_path(PROXEMICS_GENCPP_TEMPLATES msg.h.template PATHS /usr/share/gencpp NO_D
 find_path(PROXEMICS_ROS_GEOMETRY_MSGS Point.msg PATHS /usr/share/geometry_msgs/msg NO_DEFAULT_PATH)
 find_path(PROXEMICS_ROS_STD_MSGS Header.msg PATHS /usr/share/std_msgs/msg NO_DEFAULT_PATH)
 find_program(PROXEMICS_ROSMASTER rosmaster)
+find_package(nlohmann_json 3.10 QUIET)  # the memory file
 find_program(PROXEMICS_ROS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(_missing "")
 foreach(_v PROXEMICS_ROSCPP_FOUND PROXEMICS_ROS_NAV_MSGS PROXEMICS_ROS_MARKERS PROXEMICS_GENCPP
-           PROXEMICS_GENCPP_TEMPLATES PROXEMICS_ROS_GEOMETRY_MSGS PROXEMICS_ROS_STD_MSGS PROXEMICS_ROS_PYTHON)
+           PROXEMICS_GENCPP_TEMPLATES PROXEMICS_ROS_GEOMETRY_MSGS PROXEMICS_ROS_STD_MSGS PROXEMICS_ROS_PYTHON
+           nlohmann_json_FOUND)
   if(NOT ${_v})
     list(APPEND _missing ${_v})
   endif()
@@ -56,7 +58,8 @@ add_library(proxemics_ros_common INTERFACE)
 target_include_directories(proxemics_ros_common SYSTEM INTERFACE "${_gen_dir}")
 target_include_directories(proxemics_ros_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/include"
   "${PROJECT_SOURCE_DIR}/examples/common")
-target_link_libraries(proxemics_ros_common INTERFACE proxemics::proxemics PkgConfig::PROXEMICS_ROSCPP)
+target_link_libraries(proxemics_ros_common INTERFACE proxemics::proxemics PkgConfig::PROXEMICS_ROSCPP
+  nlohmann_json::nlohmann_json)
 function(proxemics_ros_program target)
   target_link_libraries(${target} PRIVATE proxemics_ros_common)
   add_dependencies(${target} proxemics_ros_messages)

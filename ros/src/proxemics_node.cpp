@@ -2,18 +2,25 @@
 // B_p / B_i boundaries as RViz markers, and nav_msgs/GetPlan answered by T-RRT over the field
 // (docs/ros.md lists the topics, the service and the parameters).
 
+#include <proxemics_ros/memory_file.hpp>
 #include <proxemics_ros/planner.hpp>
 #include <proxemics_ros/social_layer.hpp>
+
+#include <proxemics/personal/memory.hpp>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <people_msgs/People.h>
+#include <proxemics_msgs/Feedback.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
+#include <csignal>
 #include <exception>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -26,6 +33,7 @@ using proxemics_ros::LayerParameters;
 using proxemics_ros::MapObstacles;
 using proxemics_ros::SocialLayer;
 namespace planning = proxemics::planning;
+namespace personal = proxemics::personal;
 namespace social = proxemics::social;
 
 [[noreturn]] void bad_parameter(const std::string& name, const std::string& what) {
@@ -195,12 +203,15 @@ class ProxemicsNode {
     const double rate = parameter(pnh, "publish_rate", 1.0);
     if (!(rate >= 0.0) || !std::isfinite(rate)) bad_parameter("publish_rate", "must be finite and >= 0 (0: on change only)");
     layer_.set_robot(Eigen::Vector2d(finite(pnh, "robot_x", 0.0), finite(pnh, "robot_y", 0.0)));
+    load_memory(pnh);
+    layer_.set_lateral_spread(memory_.lateral_spread());
 
     grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("social_grid", 1, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("social_markers", 1, true);
     people_sub_ = nh.subscribe("people", 10, &ProxemicsNode::on_people, this);
     map_sub_ = nh.subscribe("map", 1, &ProxemicsNode::on_map, this);
     robot_sub_ = nh.subscribe("robot_pose", 10, &ProxemicsNode::on_robot, this);
+    feedback_sub_ = nh.subscribe("feedback", 10, &ProxemicsNode::on_feedback, this);
     plan_srv_ = nh.advertiseService("make_plan", &ProxemicsNode::on_plan, this);
     if (rate > 0.0) timer_ = nh.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { publish(); });
     publish();
@@ -209,12 +220,109 @@ class ProxemicsNode {
              g.resolution, layer_.parameters().frame_id.c_str(), rate);
   }
 
+  /// @brief Saves the memory (at shutdown).
+  void shutdown() {
+    if (save_memory()) ROS_INFO("saved the personal memory to '%s' at shutdown", memory_file_.c_str());
+  }
+
  private:
+  void load_memory(const ros::NodeHandle& pnh) {
+    personal::MemoryParameters mp;
+    mp.geometry.field = layer_.parameters().field;  // the memory's B_p is the published field's
+    const int seed = parameter(pnh, "memory_seed", 1);
+    if (seed < 0) bad_parameter("memory_seed", "must be >= 0");
+    memory_ = personal::PersonalMemory(mp, static_cast<std::uint64_t>(seed));
+    memory_file_ = parameter<std::string>(pnh, "memory_file", "");
+    if (memory_file_.empty()) {
+      ROS_INFO("no ~memory_file: the personal memory is not kept across restarts");
+      return;
+    }
+    if (!std::ifstream(memory_file_).good()) {
+      ROS_INFO("personal memory: no file '%s' yet, starting empty", memory_file_.c_str());
+      return;
+    }
+    memory_ = proxemics_ros::load_memory_file(memory_file_, mp);  // a bad file is fatal: never overwrite it
+    ROS_INFO("loaded the personal memory from '%s': %zu people", memory_file_.c_str(), memory_.size());
+  }
+
+  bool save_memory() {
+    if (memory_file_.empty()) return false;
+    try {
+      proxemics_ros::save_memory_file(memory_, memory_file_);
+      return true;
+    } catch (const std::exception& e) {
+      warnings_.warn(std::string("could not save the personal memory: ") + e.what());
+      return false;
+    }
+  }
+
+  static personal::Observation observation(const social::Person<double>& p) {
+    personal::Observation o;
+    o.id = p.id;
+    o.gender = p.gender;
+    o.relationship = p.relationship;
+    o.position = p.position;
+    o.facing = p.facing;
+    o.velocity = p.velocity;
+    return o;
+  }
+
+  // Every tracked person has a pending proposal: the means the grid uses for them (Eq. 5-9).
+  void propose(const social::Person<double>& p) {
+    try {
+      memory_.propose(observation(p), layer_.robot());
+    } catch (const std::exception& e) {
+      warnings_.warn("personal memory: no proposal for '" + p.id + "': " + e.what());
+    }
+  }
+
   void on_people(const people_msgs::People& message) {
     if (std::string why = layer_.set_people(message); !why.empty()) {
       warnings_.warn("dropped a people message: " + why);
       return;
     }
+    bool proposed = false;
+    for (const auto& p : layer_.people())
+      if (memory_.pending(p.id) == nullptr) {
+        propose(p);
+        proposed = true;
+      }
+    if (proposed) {
+      layer_.invalidate();
+      save_memory();
+    }
+    publish();
+  }
+
+  void on_feedback(const proxemics_msgs::Feedback& f) {
+    const std::string who = "dropped feedback for '" + f.id + "': ";
+    if (!std::isfinite(f.value)) return warnings_.warn(who + "the value is not finite");
+    try {
+      switch (f.kind) {
+        case proxemics_msgs::Feedback::REWARD:
+          memory_.feedback(f.id, personal::Reward{f.value});
+          break;
+        case proxemics_msgs::Feedback::ACCEPTABLE:
+          if (f.value != 0.0 && f.value != 1.0) return warnings_.warn(who + "ACCEPTABLE takes 1 (yes) or 0 (no), got " + std::to_string(f.value));
+          memory_.feedback(f.id, personal::Acceptable{f.value == 1.0});
+          break;
+        case proxemics_msgs::Feedback::REACTED_DISTANCE:
+          memory_.feedback(f.id, personal::ReactedAt{f.value});
+          break;
+        default:
+          return warnings_.warn(who + "unknown kind " + std::to_string(int(f.kind)) + " (0 reward, 1 acceptable, 2 reacted distance)");
+      }
+    } catch (const std::exception& e) {
+      return warnings_.warn(who + e.what());
+    }
+    // The next proposal for them, if they are here (else at their next sighting).
+    for (const auto& p : layer_.people())
+      if (p.id == f.id) propose(p);
+    const auto m = memory_.means(f.id);
+    ROS_INFO("feedback for '%s' (kind %d, value %g): means now (%.2f, %.2f, %.2f)", f.id.c_str(), int(f.kind), f.value,
+             m.familiar, m.acquaintance, m.stranger);
+    save_memory();
+    layer_.invalidate();
     publish();
   }
 
@@ -296,6 +404,8 @@ class ProxemicsNode {
   }
 
   SocialLayer layer_;
+  personal::PersonalMemory memory_;
+  std::string memory_file_;
   planning::TrrtSettings settings_;
   ThrottledWarnings warnings_;
   MapObstacles obstacles_;
@@ -308,22 +418,34 @@ class ProxemicsNode {
   ros::Subscriber people_sub_;
   ros::Subscriber map_sub_;
   ros::Subscriber robot_sub_;
+  ros::Subscriber feedback_sub_;
   ros::ServiceServer plan_srv_;
   ros::Timer timer_;
 };
 
 }  // namespace
 
+namespace {
+volatile std::sig_atomic_t stop_requested = 0;
+void request_stop(int) { stop_requested = 1; }
+}  // namespace
+
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "proxemics_node");
+  // Our own SIGINT/SIGTERM handling: the memory is saved while ROS (and its log) still runs.
+  ros::init(argc, argv, "proxemics_node", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   try {
     ProxemicsNode node(nh, pnh);
-    ros::spin();
+    while (ros::ok() && !stop_requested) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+    node.shutdown();
   } catch (const std::exception& e) {
     ROS_FATAL("proxemics_node: %s", e.what());
+    ros::shutdown();
     return 2;
   }
+  ros::shutdown();
   return 0;
 }

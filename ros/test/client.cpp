@@ -7,6 +7,7 @@
 //   proxemics_ros_client first <memory_file>    checks against a node started fresh
 //   proxemics_ros_client restart <memory_file>  checks against the node started again
 
+#include <proxemics_ros/memory_file.hpp>
 #include <proxemics_ros/planner.hpp>
 #include <proxemics_ros/social_layer.hpp>
 
@@ -17,6 +18,7 @@
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <people_msgs/People.h>
+#include <proxemics_msgs/Feedback.h>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -88,7 +90,8 @@ const Eigen::Vector2d robot_position(2.0, -1.0);
 
 // What the node should compute, written out here rather than taken from the node's code: bob's
 // attributes are those integration.sh sets as ~people/bob; the others' come from the tags.
-social::SocialField<double> expected_field(const std::vector<std::optional<double>>& sigma_si = {}) {
+// With a memory, σ_si is the memory's (the means of each person's pending proposal).
+social::SocialField<double> expected_field(const proxemics::personal::PersonalMemory* memory = nullptr) {
   std::vector<social::Person<double>> people(3);
   people[0].id = "alice";
   people[0].position = {1.0, 0.5};
@@ -105,7 +108,7 @@ social::SocialField<double> expected_field(const std::vector<std::optional<doubl
   people[2].facing = std::atan2(-0.4, 0.0);
   people[2].gender = social::Gender::male;
   people[2].relationship = 0.0;
-  for (std::size_t i = 0; i < sigma_si.size() && i < people.size(); ++i) people[i].sigma_si = sigma_si[i];
+  if (memory) return social::SocialField<double>(people, {}, robot_position, memory->lateral_spread());
   return social::SocialField<double>(people, {}, robot_position);
 }
 
@@ -198,11 +201,30 @@ geometry_msgs::PoseStamped pose(double x, double y, const std::string& frame = "
   return p;
 }
 
-[[maybe_unused]] std::string file_text(const std::string& path) {
+std::string file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
+}
+
+proxemics_msgs::Feedback feedback(const std::string& id, std::uint8_t kind, double value) {
+  proxemics_msgs::Feedback f;
+  f.id = id;
+  f.kind = kind;
+  f.value = value;
+  return f;
+}
+
+// The memory file as the node's parameters read it (the field's defaults).
+proxemics::personal::PersonalMemory load(const std::string& path) {
+  proxemics::personal::MemoryParameters mp;
+  try {
+    return proxemics_ros::load_memory_file(path, mp);
+  } catch (const std::exception& e) {
+    check(false, std::string("the memory file loads: ") + e.what());
+    return proxemics::personal::PersonalMemory(mp);
+  }
 }
 
 bool call_plan(ros::ServiceClient& client, const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
@@ -327,14 +349,64 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
         "a NaN goal gets an empty plan");
   check(call_plan(plan, pose(-4.0, -2.0), pose(4.0, -2.0, "odom"), 0.0, path) && path.poses.empty(),
         "a goal in another frame gets an empty plan");
-  (void)memory_file;
+
+  // The personal memory: each person got a proposal at first sight, and the node saved them.
+  check(wait_for([&] { return !file_text(memory_file).empty(); }, 3.0), "the node saved the memory file");
+  auto memory = load(memory_file);
+  check(memory.size() == 3 && memory.pending("alice") && memory.pending("bob") && memory.pending("carol"),
+        "the memory file holds alice, bob and carol with a pending proposal each");
+  auto feedback_pub = nh.advertise<proxemics_msgs::Feedback>("feedback", 10);
+  check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0), "the node subscribes to feedback");
+  // Bad feedback is dropped (integration.sh reads the reasons in the log): the file stays.
+  const std::string saved = file_text(memory_file);
+  feedback_pub.publish(feedback("zoe", proxemics_msgs::Feedback::REWARD, 1.0));
+  feedback_pub.publish(feedback("alice", 7, 1.0));
+  feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::REWARD, std::numeric_limits<double>::quiet_NaN()));
+  feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::ACCEPTABLE, 0.5));
+  ros::WallDuration(0.5).sleep();
+  check(file_text(memory_file) == saved, "bad feedback leaves the memory file as it was");
+  // alice says yes, then no three times: the first answer sets ρ, the next ones move her means.
+  const std::vector<double> answers{1.0, 0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < answers.size(); ++k) {
+    const std::string previous = file_text(memory_file);
+    feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::ACCEPTABLE, answers[k]));
+    check(wait_for([&] { return file_text(memory_file) != previous; }, 5.0),
+          "the memory file changes after feedback " + std::to_string(k + 1));
+  }
+  memory = load(memory_file);
+  check(memory.person("alice").trials == answers.size(), "alice's record counts " + std::to_string(answers.size()) + " answers");
+  check(memory.pending("alice") != nullptr, "alice has a new pending proposal");
+  const auto m = memory.means("alice");
+  check(!(m.familiar == 0.0 && m.acquaintance == 0.5 && m.stranger == 1.0),
+        "alice's means moved from the initial (0, 0.5, 1) (so that the restart check can tell)");
+  check_grid_and_markers(l, expected_field(&memory), "after feedback");
   return failures == 0 ? 0 : 1;
 }
 
 int run_restart(ros::NodeHandle& nh, const std::string& memory_file) {
+  Listener l;
+  auto grid_sub = nh.subscribe("social_grid", 1, &Listener::on_grid, &l);
+  auto marker_sub = nh.subscribe("social_markers", 1, &Listener::on_markers, &l);
+  auto people_pub = nh.advertise<people_msgs::People>("people", 10);
+  auto robot_pub = nh.advertise<geometry_msgs::PoseStamped>("robot_pose", 1, true);
+  auto feedback_pub = nh.advertise<proxemics_msgs::Feedback>("feedback", 10);
   ros::ServiceClient plan = nh.serviceClient<nav_msgs::GetPlan>("make_plan");
   check(plan.waitForExistence(ros::Duration(10.0)), "the restarted node serves make_plan");
-  (void)memory_file;
+  // The memory as the first node left it (saved at its shutdown).
+  const auto memory = load(memory_file);
+  check(memory.size() == 3 && memory.person("alice").trials == 4, "the memory file holds the first run's people and answers");
+  robot_pub.publish(pose(robot_position.x(), robot_position.y()));
+  const auto good = test_people();
+  ros::WallTimer republish = nh.createWallTimer(ros::WallDuration(0.3), [&](const ros::WallTimerEvent&) { people_pub.publish(good); });
+  people_pub.publish(good);
+  check_grid_and_markers(l, expected_field(&memory), "restarted, memory loaded");
+  republish.stop();
+  // Learning goes on from the loaded record.
+  check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0), "the restarted node subscribes to feedback");
+  const std::string before = file_text(memory_file);
+  feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::REACTED_DISTANCE, 0.6));
+  check(wait_for([&] { return file_text(memory_file) != before; }, 5.0), "the memory file changes after feedback");
+  check(load(memory_file).person("alice").trials == 5, "alice's answers go on from the loaded 4 to 5");
   return failures == 0 ? 0 : 1;
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The ROS integration test (docs/ros.md): a real rosmaster on 127.0.0.1 at a free port,
-# proxemics_node, and the test client (client.cpp), then the node again on the same memory file.
-# Every process started here is stopped by its PID on exit.
+# proxemics_node, and the test client (client.cpp), then the node again on the same memory file,
+# started by roslaunch from the launch file. Every process started here is stopped by its PID.
+# The node's log must name the reason of every bad message the client sends.
 #   integration.sh <proxemics_node> <proxemics_ros_client> <work directory>
 set -euo pipefail
 node="$1"
@@ -52,21 +53,33 @@ fail() {
   exit 1
 }
 
+logged() {  # $1: log file, $2: text the log must hold (a grep pattern)
+  grep -q -- "$2" "$1" || fail "$(basename "$1") holds: $2"
+  echo "ok: $(basename "$1") holds: $2" >&2
+}
+
 start_node "$work/node1.log"
 "$client" first "$memory" || fail "the client's checks against the first node"
-for reason in "person 1 ('bob'): the position is not finite" \
-              "person 0 ('alice'): unknown gender 'robot'" \
-              "frame 'odom' is not the grid frame 'map'" \
-              "person 0 ('alice'): relationship '1.5' is not a number in \[0, 1\]" \
-              "make_plan: empty plan: goal_invalid: goal is in an obstacle"; do
-  grep -q "$reason" "$work/node1.log" || fail "the node's log names the reason: $reason"
-  echo "ok: the node's log names the reason: $reason" >&2
-done
+logged "$work/node1.log" "personal memory: no file '$memory' yet, starting empty"
+logged "$work/node1.log" "dropped a people message: person 1 ('bob'): the position is not finite"
+logged "$work/node1.log" "dropped a people message: person 0 ('alice'): unknown gender 'robot'"
+logged "$work/node1.log" "dropped a people message: frame 'odom' is not the grid frame 'map'"
+logged "$work/node1.log" "dropped a people message: person 0 ('alice'): relationship '1.5' is not a number in \[0, 1\]"
+logged "$work/node1.log" "make_plan: empty plan: goal_invalid: goal is in an obstacle"
+logged "$work/node1.log" "dropped feedback for 'zoe': .*unknown person 'zoe'"
+logged "$work/node1.log" "dropped feedback for 'alice': unknown kind 7"
+logged "$work/node1.log" "dropped feedback for 'alice': the value is not finite"
+logged "$work/node1.log" "dropped feedback for 'alice': ACCEPTABLE takes 1 (yes) or 0 (no)"
 kill -0 "$node_pid" 2>/dev/null || fail "the node exited"
 kill -INT "$node_pid"
 wait "$node_pid" || fail "the node's exit status after SIGINT"
 pids=("$master_pid")
+logged "$work/node1.log" "saved the personal memory to '$memory' at shutdown"
 
-start_node "$work/node2.log"
-"$client" restart "$memory" || fail "the client's checks against the restarted node"
+# Again, from the launch file (roslaunch finds the package through ROS_PACKAGE_PATH).
+ROS_PACKAGE_PATH="$(dirname "$(dirname "$node")")" roslaunch proxemics_ros proxemics.launch \
+  memory_file:="$memory" >"$work/node2.log" 2>&1 &
+pids+=($!)
+"$client" restart "$memory" || fail "the client's checks against the node restarted by roslaunch"
+logged "$work/node2.log" "loaded the personal memory from '$memory': 3 people"
 echo "integration test passed" >&2

@@ -21,6 +21,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -79,10 +80,13 @@ inline std::int8_t occupancy(double f, double lethal_value) {
 
 /// @brief The social layer: the current people, the field over them and its messages.
 ///
-/// The people come from set_people(); σ_si of each comes from set_sigma_si() when given (the
-/// personal memory's proposal), else from the paper's fuzzy model at the robot's distance.
+/// The people come from set_people(); σ_si from the lateral spread (the paper's fuzzy model by
+/// default; the node's personal memory when it has one), at the robot's current distance.
 class SocialLayer {
  public:
+  /// σ_si [m] of a person seen from the robot.
+  using LateralSpread = std::function<double(const social::Person<double>&, const Eigen::Vector2d&)>;
+
   explicit SocialLayer(LayerParameters parameters) : parameters_(std::move(parameters)) {
     parameters_.grid.validate();
     social::SocialField<double>({}, parameters_.field);  // checks the field parameters
@@ -126,21 +130,18 @@ class SocialLayer {
     robot_ = robot;
   }
 
-  /// @brief σ_si of person `id` in metres (the memory's proposal), or the fuzzy model if unset.
-  void set_sigma_si(const std::string& id, std::optional<double> sigma_si) {
-    auto& slot = sigma_si_[id];
-    if (slot != sigma_si) field_.reset();
-    slot = sigma_si;
+  /// @brief Where σ_si comes from (a LateralSpread, docs/concepts.md; it must outlive the layer).
+  void set_lateral_spread(LateralSpread spread) {
+    spread_ = std::move(spread);
+    field_.reset();
   }
+
+  /// @brief Rebuild the field at the next use (the lateral spread's source changed).
+  void invalidate() { field_.reset(); }
 
   /// @brief The field over the current people (built once per change).
   const social::SocialField<double>& field() const {
-    if (!field_) {
-      std::vector<social::Person<double>> people = people_;
-      for (auto& p : people)
-        if (auto it = sigma_si_.find(p.id); it != sigma_si_.end()) p.sigma_si = it->second;
-      field_ = social::SocialField<double>(std::move(people), parameters_.field, robot_);
-    }
+    if (!field_) field_ = social::SocialField<double>(people_, parameters_.field, robot_, spread_);
     return *field_;
   }
 
@@ -274,7 +275,7 @@ class SocialLayer {
   LayerParameters parameters_;
   std::vector<social::Person<double>> people_;
   std::map<std::string, double> last_facing_;
-  std::map<std::string, std::optional<double>> sigma_si_;
+  LateralSpread spread_ = social::PaperLateralSpread<double>{};
   Eigen::Vector2d robot_ = Eigen::Vector2d::Zero();
   mutable std::optional<social::SocialField<double>> field_;
   mutable social::GridArray<double> values_;
