@@ -21,9 +21,17 @@ proxemics_install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# The ROS 1 node (ros/) and its integration test, from Debian's ROS packages.
+PROXEMICS_ROS_DEPS=(pkg-config libroscpp-dev libnav-msgs-dev libvisualization-msgs-dev
+  libgeometry-msgs-dev libstd-msgs-dev ros-geometry-msgs ros-std-msgs python3-gencpp python3-genmsg
+  python3-rosmaster python3-rosparam python3-roslaunch)
+
 # What building everything needs: the core (Eigen), tests (Catch2), examples (JSON, images,
-# k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang).
+# k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang),
+# and the ROS 1 node with its integration test (ros/, docs/ros.md: roscpp, the message headers
+# and definitions, gencpp, rosmaster, rosparam, roslaunch).
 PROXEMICS_BUILD_DEPS=(cmake make g++ libeigen3-dev catch2 nlohmann-json3-dev libstb-dev
-  libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev)
+  libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev
+  "${PROXEMICS_ROS_DEPS[@]}")
 PROXEMICS_FUZZ_DEPS=(clang-14 libclang-rt-14-dev)
 PROXEMICS_PLOT_DEPS=(python3 python3-matplotlib python3-numpy)
