@@ -52,16 +52,7 @@ people_msgs::People ten_people(double shift) {
 // The node's memory after the first sighting of each person: one pending proposal each.
 proxemics::personal::PersonalMemory memory_for(proxemics_ros::SocialLayer& layer) {
   proxemics::personal::PersonalMemory memory;
-  for (const auto& p : layer.people()) {
-    proxemics::personal::Observation o;
-    o.id = p.id;
-    o.gender = p.gender;
-    o.relationship = p.relationship;
-    o.position = p.position;
-    o.facing = p.facing;
-    o.velocity = p.velocity;
-    memory.propose(o, layer.robot());
-  }
+  for (const auto& p : layer.people()) memory.propose(proxemics_ros::observation_of(p), layer.robot());
   return memory;
 }
 

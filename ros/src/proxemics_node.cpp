@@ -256,21 +256,10 @@ class ProxemicsNode {
     }
   }
 
-  static personal::Observation observation(const social::Person<double>& p) {
-    personal::Observation o;
-    o.id = p.id;
-    o.gender = p.gender;
-    o.relationship = p.relationship;
-    o.position = p.position;
-    o.facing = p.facing;
-    o.velocity = p.velocity;
-    return o;
-  }
-
   // Every tracked person has a pending proposal: the means the grid uses for them (Eq. 5-9).
   void propose(const social::Person<double>& p) {
     try {
-      memory_.propose(observation(p), layer_.robot());
+      memory_.propose(proxemics_ros::observation_of(p), layer_.robot());
     } catch (const std::exception& e) {
       warnings_.warn("personal memory: no proposal for '" + p.id + "': " + e.what());
     }

@@ -10,3 +10,12 @@ if(PROXEMICS_ROSMASTER)
 else()
   message(STATUS "proxemics: rosmaster not found, the ROS integration test is not run")
 endif()
+
+# The pieces without a master (Catch2, the runner of tests/).
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+add_executable(test_ros units.cpp $<TARGET_OBJECTS:proxemics_catch_main>)
+proxemics_ros_program(test_ros)
+target_link_libraries(test_ros PRIVATE Catch2::Catch2)
+target_compile_definitions(test_ros PRIVATE PROXEMICS_ROS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+catch_discover_tests(test_ros TEST_PREFIX "ros: ")

@@ -81,6 +81,18 @@ class Reader {
 
 }  // namespace detail
 
+/// @brief What the memory observes of a tracked person.
+inline personal::Observation observation_of(const proxemics::social::Person<double>& p) {
+  personal::Observation o;
+  o.id = p.id;
+  o.gender = p.gender;
+  o.relationship = p.relationship;
+  o.position = p.position;
+  o.facing = p.facing;
+  o.velocity = p.velocity;
+  return o;
+}
+
 /// @brief Writes `memory` to `path` (through `path`.tmp and a rename).
 /// @throws MemoryFileError naming the file if it cannot be written.
 inline void save_memory_file(const personal::PersonalMemory& memory, const std::string& path) {
