@@ -250,22 +250,24 @@ void check_grid_and_markers(Listener& l, const social::SocialField<double>& fiel
   check(l.grid.header.frame_id == "map" && l.grid.info.width == 400 && l.grid.info.height == 400 &&
             std::abs(l.grid.info.resolution - 0.05f) < 1e-7f && l.grid.info.origin.position.x == -10.0,
         when + ": the grid's frame, size, resolution and origin are the parameters'");
-  // Markers: DELETEALL, then B_p and B_i per person on f_i = e^-2 and e^-3.
+  // Markers: DELETEALL, then B_p and B_i per person on f_i = e^-2 and e^-3 (waiting, as for the
+  // grid, until the node has published the array of this field).
   const std::size_t n = field.size();
-  const bool got_markers = wait_for([&] { return l.markers.markers.size() == 1 + 2 * n; }, 4.0);
-  check(got_markers, when + ": the marker array holds DELETEALL and 2 markers per person");
-  if (!got_markers) return;
-  double worst = 0.0;
-  for (std::size_t k = 1; k < l.markers.markers.size(); ++k) {
-    const auto& m = l.markers.markers[k];
-    const std::size_t i = std::size_t(m.id);
-    const double level = m.ns == "private_area" ? std::exp(-2.0) : std::exp(-3.0);
-    if (i >= n || m.points.size() < 4) {
-      worst = std::numeric_limits<double>::infinity();
-      continue;
+  const auto marker_error = [&] {
+    if (l.markers.markers.size() != 1 + 2 * n) return std::numeric_limits<double>::infinity();
+    double worst = 0.0;
+    for (std::size_t k = 1; k < l.markers.markers.size(); ++k) {
+      const auto& m = l.markers.markers[k];
+      const std::size_t i = std::size_t(m.id);
+      const double level = m.ns == "private_area" ? std::exp(-2.0) : std::exp(-3.0);
+      if (i >= n || m.points.size() < 4) return std::numeric_limits<double>::infinity();
+      for (const auto& q : m.points) worst = std::max(worst, std::abs(field.person_cost(i, Eigen::Vector2d(q.x, q.y)) - level));
     }
-    for (const auto& q : m.points) worst = std::max(worst, std::abs(field.person_cost(i, Eigen::Vector2d(q.x, q.y)) - level));
-  }
+    return worst;
+  };
+  double worst = marker_error();
+  wait_for([&] { return (worst = marker_error()) < 1e-9; }, 4.0);
+  check(l.markers.markers.size() == 1 + 2 * n, when + ": the marker array holds DELETEALL and 2 markers per person");
   check(worst < 1e-9, when + ": every marker vertex lies on its level set of f_i (worst |f_i - level| " +
                           std::to_string(worst) + ")");
 }
