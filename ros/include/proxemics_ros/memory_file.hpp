@@ -1,14 +1,22 @@
 #pragma once
 /// @file
-/// @brief The personal memory (proxemics/personal/memory.hpp) as a JSON file, for the node's
-/// `memory_file`: every member of each PersonRecord that resuming needs (the learner's Q and ρ,
-/// the tries, the generator state, the pending proposal), so a restarted node continues where it
-/// stopped. Written to a temporary file and renamed, so a crash never leaves half a file.
+/// @brief The personal memory (proxemics/personal/memory.hpp) as a file, for the node's
+/// `memory_file`: everything resuming needs, so a restarted node continues where it stopped;
+/// written through a temporary file and a rename, so a crash never leaves half a file.
 ///
-/// (The library's io/memory_json.hpp had not reached this branch when the node was written; this
-/// file can give way to it.)
+/// With the library's io/memory_json.hpp (on main since this node was written) the file is the
+/// library's format and holds the memory's parameters too. Without it, the format below (JSON: the
+/// seed and every member of each PersonRecord, the memory of this branch).
 
 #include <proxemics/personal/memory.hpp>
+#include <proxemics/social/person.hpp>
+
+#if __has_include(<proxemics/io/memory_json.hpp>)
+#include <proxemics/io/memory_json.hpp>
+#define PROXEMICS_ROS_LIBRARY_MEMORY_FILE 1
+#else
+#define PROXEMICS_ROS_LIBRARY_MEMORY_FILE 0
+#endif
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +38,46 @@ class MemoryFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// @brief What the memory observes of a tracked person.
+inline personal::Observation observation_of(const proxemics::social::Person<double>& p) {
+  personal::Observation o;
+  o.id = p.id;
+  o.gender = p.gender;
+  o.relationship = p.relationship;
+  o.position = p.position;
+  o.facing = p.facing;
+  o.velocity = p.velocity;
+  return o;
+}
+
+#if PROXEMICS_ROS_LIBRARY_MEMORY_FILE
+
+/// @brief Writes `memory` to `path` (through a temporary file and a rename).
+/// @throws MemoryFileError naming the file if it cannot be written.
+inline void save_memory_file(const personal::PersonalMemory& memory, const std::string& path) {
+  try {
+    proxemics::io::save_memory(memory, path);
+  } catch (const proxemics::io::Error& e) {
+    throw MemoryFileError(std::string("memory file ") + e.what());
+  }
+}
+
+/// @brief Reads a memory written by save_memory_file; the file holds its parameters, so
+/// `parameters` is not used.
+/// @throws MemoryFileError naming the file and the key.
+inline personal::PersonalMemory load_memory_file(const std::string& path, const personal::MemoryParameters& parameters) {
+  (void)parameters;
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw MemoryFileError("memory file '" + path + "': cannot be opened");
+  try {
+    return proxemics::io::load_memory(path);
+  } catch (const proxemics::io::Error& e) {
+    throw MemoryFileError(std::string("memory file ") + e.what());
+  }
+}
+
+#else
 
 namespace detail {
 
@@ -80,18 +128,6 @@ class Reader {
 };
 
 }  // namespace detail
-
-/// @brief What the memory observes of a tracked person.
-inline personal::Observation observation_of(const proxemics::social::Person<double>& p) {
-  personal::Observation o;
-  o.id = p.id;
-  o.gender = p.gender;
-  o.relationship = p.relationship;
-  o.position = p.position;
-  o.facing = p.facing;
-  o.velocity = p.velocity;
-  return o;
-}
 
 /// @brief Writes `memory` to `path` (through `path`.tmp and a rename).
 /// @throws MemoryFileError naming the file if it cannot be written.
@@ -240,5 +276,7 @@ inline personal::PersonalMemory load_memory_file(const std::string& path, const 
   }
   return memory;
 }
+
+#endif
 
 }  // namespace proxemics_ros
