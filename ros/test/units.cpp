@@ -45,6 +45,15 @@ people_msgs::People message(std::vector<people_msgs::Person> people, const std::
 
 std::string temp_path(const std::string& name) { return std::string(PROXEMICS_ROS_TEST_DIR) + "/" + name; }
 
+// A memory file of one person with a pending proposal.
+void save_alice(const std::string& path) {
+  personal::PersonalMemory memory;
+  personal::Observation o;
+  o.id = "alice";
+  memory.propose(o, Eigen::Vector2d(1.0, 0.0));
+  proxemics_ros::save_memory_file(memory, path);
+}
+
 }  // namespace
 
 TEST_CASE("people messages: attributes from tags, then parameters, then defaults") {
@@ -285,11 +294,7 @@ TEST_CASE("memory file: a bad file names the file and the key") {
     CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("memory_bad.json"));
   }
   SECTION("truncated") {
-    personal::PersonalMemory memory(mp);
-    personal::Observation o;
-    o.id = "alice";
-    memory.propose(o, Eigen::Vector2d(1.0, 0.0));
-    proxemics_ros::save_memory_file(memory, path);
+    save_alice(path);
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     write(text.substr(0, text.size() / 2));
@@ -305,11 +310,7 @@ TEST_CASE("memory file: a bad file names the file and the key") {
     CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("key 'format'"));
   }
   SECTION("a state off the grid") {
-    personal::PersonalMemory memory(mp);
-    personal::Observation o;
-    o.id = "alice";
-    memory.propose(o, Eigen::Vector2d(1.0, 0.0));
-    proxemics_ros::save_memory_file(memory, path);
+    save_alice(path);
     std::ifstream in(path);
     auto j = nlohmann::json::parse(in);
     j["people"]["alice"]["state"] = 99999;
