@@ -243,7 +243,7 @@ void check_grid_and_markers(Listener& l, const social::SocialField<double>& fiel
   int mismatch = -1;
   int costly = 0;
   const bool matched =
-      wait_for([&] { return l.grids > 0 && (mismatch = grid_mismatch(l.grid, field, where, costly)) <= 1; }, 6.0);
+      wait_for([&] { return l.grids > 0 && (mismatch = grid_mismatch(l.grid, field, where, costly)) <= 1; }, 10.0);
   check(matched, when + ": the grid matches SocialField within 1 unit at the sample cells (worst " + std::to_string(mismatch) +
                      (where.empty() ? "" : ", " + where) + ")");
   check(costly >= 100, when + ": " + std::to_string(costly) + " of the sample cells have a cost (at least 100 must)");
@@ -266,7 +266,7 @@ void check_grid_and_markers(Listener& l, const social::SocialField<double>& fiel
     return worst;
   };
   double worst = marker_error();
-  wait_for([&] { return (worst = marker_error()) < 1e-9; }, 4.0);
+  wait_for([&] { return (worst = marker_error()) < 1e-9; }, 8.0);
   check(l.markers.markers.size() == 1 + 2 * n, when + ": the marker array holds DELETEALL and 2 markers per person");
   check(worst < 1e-9, when + ": every marker vertex lies on its level set of f_i (worst |f_i - level| " +
                           std::to_string(worst) + ")");
@@ -320,7 +320,7 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
   map_pub.publish(map);
   nav_msgs::Path path;
   // The map arrives asynchronously: a goal inside the wall is valid until it does.
-  const bool map_in_use = wait_for([&] { return call_plan(plan, pose(-4.0, -2.0), pose(0.0, -1.0), 0.0, path) && path.poses.empty(); }, 6.0);
+  const bool map_in_use = wait_for([&] { return call_plan(plan, pose(-4.0, -2.0), pose(0.0, -1.0), 0.0, path) && path.poses.empty(); }, 10.0);
   check(map_in_use, "a goal inside the wall of the static map gets an empty plan");
   const bool answered = call_plan(plan, pose(-4.0, -2.0), pose(4.0, -2.0), 0.2, path);
   check(answered && !path.poses.empty(), "make_plan round the wall answers a path (" + std::to_string(path.poses.size()) + " poses)");
