@@ -1,5 +1,6 @@
 # Build-system tests: a project that uses an installed proxemics through find_package, and one
-# that embeds it with add_subdirectory. Each builds and runs tests/consumer/main.cpp.
+# that embeds it with add_subdirectory. Each builds and runs tests/consumer/main.cpp; the first
+# also builds and runs README.md's "On your robot" program (the io component).
 set(_work "${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME "build: find_package consumer of an installed prefix"
   COMMAND "${CMAKE_COMMAND}"
@@ -9,6 +10,7 @@ add_test(NAME "build: find_package consumer of an installed prefix"
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/installed
     -DWORK_DIR=${_work}/installed-work
     -DEXPECT_OMPL=${PROXEMICS_HAVE_OMPL}
+    -DEXPECT_IO=${PROXEMICS_HAVE_IO}
     -DCXX=${CMAKE_CXX_COMPILER}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake")
 add_test(NAME "build: add_subdirectory consumer"

@@ -14,10 +14,31 @@ if(MODE STREQUAL "installed")
   set(prefix "${WORK_DIR}/prefix")
   run("${CMAKE_COMMAND}" --install "${PROXEMICS_BINARY_DIR}" --prefix "${prefix}")
   run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build"
-      -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix} -DEXPECT_OMPL=${EXPECT_OMPL})
+      -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix} -DEXPECT_OMPL=${EXPECT_OMPL}
+      -DEXPECT_IO=${EXPECT_IO} -DPROXEMICS_README=${PROXEMICS_SOURCE_DIR}/README.md)
 else()
   run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build"
       -DCMAKE_CXX_COMPILER=${CXX} -DPROXEMICS_SOURCE_DIR=${PROXEMICS_SOURCE_DIR})
 endif()
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer")
+
+# The README's "On your robot" program (installed mode, io component): two runs on one memory
+# file, the second loading what the first saved.
+if(EXISTS "${WORK_DIR}/build/on_your_robot")
+  file(MAKE_DIRECTORY "${WORK_DIR}/robot")
+  foreach(_run 1 2)
+    execute_process(COMMAND "${WORK_DIR}/build/on_your_robot" WORKING_DIRECTORY "${WORK_DIR}/robot"
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "^reached the goal tolerance, [0-9]+ waypoints, [0-9.]+ m from ann\n$")
+      message(FATAL_ERROR "on_your_robot run ${_run} (exit ${rc}):\n${out}${err}")
+    endif()
+    message(STATUS "on_your_robot run ${_run}: ${out}")
+  endforeach()
+  file(READ "${WORK_DIR}/robot/memory.json" _memory)
+  if(NOT _memory MATCHES "\"id\": \"ann\"" OR NOT _memory MATCHES "\"trials\": 2")
+    message(FATAL_ERROR "after two runs the memory file does not hold ann's two answers:\n${_memory}")
+  endif()
+elseif(MODE STREQUAL "installed" AND EXPECT_IO)
+  message(FATAL_ERROR "the io component is installed but on_your_robot was not built")
+endif()
