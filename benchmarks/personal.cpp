@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>  // isatty
+
 namespace {
 namespace ex = proxemics::experiment;
 namespace pe = proxemics::personal;
@@ -254,13 +256,19 @@ class RecordingReporter : public benchmark::BenchmarkReporter {
 };
 
 // The display reporter of --benchmark_format=<console|json> (read before Initialize consumes
-// it); nullptr for another format.
+// it), coloured as --benchmark_color says (auto: on a terminal); nullptr for another format.
 std::unique_ptr<benchmark::BenchmarkReporter> display_reporter(int argc, char** argv) {
-  std::string format = "console";
-  for (int i = 1; i < argc; ++i)
+  std::string format = "console", color = "auto";
+  for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--benchmark_format=", 19) == 0) format = argv[i] + 19;
+    if (std::strncmp(argv[i], "--benchmark_color=", 18) == 0) color = argv[i] + 18;
+  }
   if (format == "json") return std::make_unique<benchmark::JSONReporter>();
-  if (format == "console") return std::make_unique<benchmark::ConsoleReporter>();
+  if (format == "console") {
+    const bool on = color == "auto" ? isatty(fileno(stdout)) != 0 : color == "true" || color == "yes" || color == "1";
+    return std::make_unique<benchmark::ConsoleReporter>(on ? benchmark::ConsoleReporter::OO_Color
+                                                           : benchmark::ConsoleReporter::OO_None);
+  }
   std::fprintf(stderr, "personal: --benchmark_format must be console or json here, got '%s'\n", format.c_str());
   return nullptr;
 }
