@@ -78,9 +78,10 @@ struct Cast {
   }
 };
 
-// The parts of a step, on person 0 of the trained 20: one σ_si of the fuzzy model (Eq. 5-8), the
-// approach chain of an observation (σ_si and the approach distance of every means state: what a
-// moving person costs), and the chain's values from the person's answers (every propose).
+// The parts of a step, on person 0 of the trained 20: one σ_si of the fuzzy model (Eq. 5-8; the
+// model for the means built first, as ApproachGeometry::sigma_si does), the approach chain of an
+// observation (σ_si and the approach distance of every means state: what a moving person costs),
+// and the chain's values from the person's answers (every propose).
 const Cast& cast_20() {
   static const Cast cast(20, 1);
   return cast;
@@ -91,6 +92,47 @@ void BM_part_sigma_si(benchmark::State& state) {
   double m = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(g.sigma_si({0.1, 0.4 + 1e-3 * m, 0.9}, o, cast_20().referees[0].robot()));
+    m = m < 50.0 ? m + 1.0 : 0.0;
+  }
+}
+// The same σ_si with the model for those means built once (what the fuzzy inference itself costs).
+void BM_part_sigma_si_model_built(benchmark::State& state) {
+  const pe::ApproachGeometry g;
+  const pe::Observation o = cast_20().observation(0, 0, false);
+  const auto model = g.model.with_means({0.1, 0.4, 0.9});
+  const double r_r = 100.0 * (o.position - cast_20().referees[0].robot()).norm();
+  double m = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model.sigma_si(o.gender, r_r + 1e-3 * m, o.relationship));
+    m = m < 50.0 ? m + 1.0 : 0.0;
+  }
+}
+// The approach distance of a σ_si (ApproachGeometry::approach_distance, closed form).
+void BM_part_approach_distance(benchmark::State& state) {
+  const pe::ApproachGeometry g;
+  const pe::Observation o = cast_20().observation(0, 0, false);
+  double m = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(g.approach_distance(0.3 + 1e-4 * m, o));
+    m = m < 50.0 ? m + 1.0 : 0.0;
+  }
+}
+// The same distance on a one-person field given a trivial lateral spread (approach_distance leaves
+// the field's default, the paper's relationship model, which is built although σ_si is set).
+void BM_part_approach_distance_given_spread(benchmark::State& state) {
+  const pe::ApproachGeometry g;
+  const pe::Observation o = cast_20().observation(0, 0, false);
+  const auto spread = [](const proxemics::social::Person<double>& p, const Eigen::Vector2d&) { return *p.sigma_si; };
+  double m = 0.0;
+  for (auto _ : state) {
+    proxemics::social::Person<double> p;
+    p.position = o.position;
+    p.facing = o.facing;
+    p.gender = o.gender;
+    p.relationship = o.relationship;
+    p.sigma_si = 0.3 + 1e-4 * m;
+    const proxemics::social::SocialField<double> f({p}, g.field, Eigen::Vector2d::Zero(), spread);
+    benchmark::DoNotOptimize(proxemics::social::level_set_distance(f, 0, g.approach_angle, g.private_level));
     m = m < 50.0 ? m + 1.0 : 0.0;
   }
 }
@@ -278,6 +320,9 @@ std::unique_ptr<benchmark::BenchmarkReporter> display_reporter(int argc, char** 
 BENCHMARK(BM_personal_step_still)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_personal_step_moving)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_sigma_si)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_part_sigma_si_model_built)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_part_approach_distance)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_part_approach_distance_given_spread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_chain_build)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_plan_chain)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_save_1000)->Unit(benchmark::kMillisecond);
