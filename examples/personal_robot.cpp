@@ -151,6 +151,17 @@ int main(int argc, char** argv) {
           memory.parameters().initial.stranger);
     }
 
+    // The memory keys people by id, and scenario files name them p1, p2, …: a memory from another
+    // scenario would carry one person's answers over to another. Say so when the social factors differ.
+    for (const auto& person : s.people)
+      if (memory.contains(person.id)) {
+        const pe::Observation& seen = memory.person(person.id).last_seen;
+        if (seen.gender != person.gender || seen.relationship != person.relationship)
+          std::fprintf(stderr, "%s: warning: '%s' in %s had another gender or relationship degree (%g) than in %s (%g): "
+                       "a different person under the same id?\n", argv[0], person.id.c_str(), memory_file.c_str(),
+                       seen.relationship, scenario_file.c_str(), person.relationship);
+      }
+
     const pe::MemoryParameters& mp = memory.parameters();
     std::vector<ex::PersonReferee> people;
     for (std::size_t i = 0; i < s.people.size(); ++i) people.emplace_back(s, i, mp);

@@ -1,6 +1,7 @@
 # personal_robot: two runs on one memory file (the second resumes and starts from what the first
 # learned), a corrupt or refused memory file (exit 1 with the io::Error message, file untouched),
-# usage and option errors, and a failing standard output. In script mode (cmake -P) this file is
+# a warning for an id whose social factors changed, usage and option errors, and a failing
+# standard output. In script mode (cmake -P) this file is
 # the checker.
 if(CMAKE_SCRIPT_MODE_FILE)
   cmake_policy(SET CMP0007 NEW)  # list() keeps empty elements ("--memory" with an empty value)
@@ -81,6 +82,20 @@ if(CMAKE_SCRIPT_MODE_FILE)
         message(FATAL_ERROR "a temporary file was left beside the refused memory file")
       endif()
     endforeach()
+  elseif(MODE STREQUAL "other")
+    # The memory of one scenario, then a scenario whose p1 has another relationship degree: a
+    # warning naming p1 (the memory keys people by id), and the run goes on.
+    run_robot(--memory "${memory}" --trials 1 --scenario "${SCENARIO}")
+    file(READ "${SCENARIO}" text)
+    string(REPLACE "\"relationship\": 0.8" "\"relationship\": 0.3" text "${text}")
+    file(WRITE "${WORK}/other.json" "${text}")
+    run_robot(--memory "${memory}" --trials 1 --scenario "${WORK}/other.json")
+    if(NOT rc EQUAL 0 OR NOT err MATCHES "warning: 'p1' in [^\n]*memory.json had another gender or relationship")
+      message(FATAL_ERROR "no warning for p1 (exit ${rc}):\n${err}")
+    endif()
+    if(err MATCHES "'p[2-5]'")
+      message(FATAL_ERROR "a warning for a person whose factors did not change:\n${err}")
+    endif()
   elseif(MODE STREQUAL "usage")
     run_robot(--help)
     if(NOT rc EQUAL 0 OR NOT out MATCHES "^usage: .*--memory FILE" OR NOT out MATCHES "--answer KIND")
@@ -113,10 +128,12 @@ set(_personal_robot_checker "${CMAKE_CURRENT_LIST_FILE}")
 function(proxemics_personal_robot_test mode name)
   add_test(NAME "cli: personal_robot ${name}"
     COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:personal_robot> -DMODE=${mode} -DTRIALS=20
+            -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/people5.json
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/personal_robot/${mode} -P "${_personal_robot_checker}")
 endfunction()
 proxemics_personal_robot_test(resume "resumes from its memory file and is inside the band more often")
 proxemics_personal_robot_test(refused "refuses a corrupt memory file and leaves it untouched")
+proxemics_personal_robot_test(other "warns when an id's social factors differ from the memory's")
 proxemics_personal_robot_test(usage "--help and bad options")
 if(EXISTS /dev/full)
   proxemics_personal_robot_test(full "exits 1 when standard output fails")
