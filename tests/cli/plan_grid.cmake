@@ -1,36 +1,78 @@
-# plan_grid: CSV grid and ROS map inputs, both planners, invalid start, bad usage.
-# The data files (examples/data/planning_hill.csv, planning_map.{yaml,pgm}) are small hand-made
-# examples: a cost hill of height 10 at (5, 5), and a 40×30 map with a wall at x ≈ 5 with a gap.
-set(_summary "summary solved=1 time_ms=[0-9.e+-]+ iterations=[0-9]+ nodes=[0-9]+ length=[0-9.e+-]+ mechanical_work=[0-9.e+-]+ integral_cost=[0-9.e+-]+ max_cost=[0-9.e+-]+")
-add_test(NAME "cli: plan_grid plans over a CSV grid"
-  COMMAND $<TARGET_FILE:plan_grid> --cost examples/data/planning_hill.csv --resolution 0.25 --origin 0 0
-          --start 1 5 --goal 9 5 --seed 3
-  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-set_tests_properties("cli: plan_grid plans over a CSV grid" PROPERTIES PASS_REGULAR_EXPRESSION "^1 5\n.*9 5\n${_summary}")
-add_test(NAME "cli: plan_grid --planner bitrrt plans over a ROS map"
-  COMMAND $<TARGET_FILE:plan_grid> --map examples/data/planning_map.yaml --start 2 2 --goal 8 2 --planner bitrrt
-  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-set_tests_properties("cli: plan_grid --planner bitrrt plans over a ROS map" PROPERTIES PASS_REGULAR_EXPRESSION "${_summary}")
-add_test(NAME "cli: plan_grid reports a start in an obstacle"
-  COMMAND $<TARGET_FILE:plan_grid> --map examples/data/planning_map.yaml --start 5 1 --goal 8 2
-  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-set_tests_properties("cli: plan_grid reports a start in an obstacle" PROPERTIES
-  PASS_REGULAR_EXPRESSION "summary solved=0 .*start_invalid: start is in an obstacle")
-add_test(NAME "cli: plan_grid rejects bad arguments"
-  COMMAND $<TARGET_FILE:plan_grid> --cost examples/data/planning_hill.csv --start 1 5 --goal 9 5)
-set_tests_properties("cli: plan_grid rejects bad arguments" PROPERTIES
-  PASS_REGULAR_EXPRESSION "--cost needs --resolution and --origin.*usage: plan_grid")
+# plan_grid: CSV grid and ROS map inputs, both planners, queries from stdin, and one test per
+# class of bad input. examples/data/planning_hill.csv and planning_map.{yaml,pgm} are small
+# hand-made examples: a cost hill of height 10 at (5, 5), and a 40×30 map with a wall at x ≈ 5
+# with a gap. tests/cli/data/plan_grid_* are the bad inputs (and a closed wall on a 1 m grid).
+set(_summary "summary solved=1 time_ms=[0-9.e+-]+ iterations=[0-9]+ nodes=[0-9]+ goal_distance=[0-9.e+-]+ length=[0-9.e+-]+ mechanical_work=[0-9.e+-]+ integral_cost=[0-9.e+-]+ max_cost=[0-9.e+-]+")
+set(_map examples/data/planning_map.yaml)
+set(_data tests/cli/data)
+
+# Runs plan_grid with `args`, passes if the output (stdout and stderr) matches `regex`.
+function(proxemics_plan_grid_test name regex)
+  add_test(NAME "cli: plan_grid ${name}" COMMAND $<TARGET_FILE:plan_grid> ${ARGN}
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("cli: plan_grid ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+# The same through sh (for redirections); the exit status is printed last as "exit=N".
+function(proxemics_plan_grid_shell_test name regex script)
+  add_test(NAME "cli: plan_grid ${name}" COMMAND sh -c "${script}; echo exit=$?" plan_grid $<TARGET_FILE:plan_grid>
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties("cli: plan_grid ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+
+proxemics_plan_grid_test("plans over a CSV grid" "^1 5\n.*9 5\n${_summary}\n$"
+  --cost examples/data/planning_hill.csv --resolution 0.25 --origin 0 0 --start 1 5 --goal 9 5 --seed 3)
+proxemics_plan_grid_test("--planner bitrrt plans over a ROS map" "${_summary}"
+  --map ${_map} --start 2 2 --goal 8 2 --planner bitrrt)
+proxemics_plan_grid_test("reports a start in an obstacle" "summary solved=0 .*start_invalid: start is in an obstacle"
+  --map ${_map} --start 5 1 --goal 8 2)
+proxemics_plan_grid_test("rejects bad arguments" "--cost needs --resolution and --origin.*usage: plan_grid"
+  --cost examples/data/planning_hill.csv --start 1 5 --goal 9 5)
 add_test(NAME "cli: plan_grid exits 1 when unsolved"
-  COMMAND $<TARGET_FILE:plan_grid> --map examples/data/planning_map.yaml --start 2 2 --goal 8 2 --max-iterations 1
+  COMMAND $<TARGET_FILE:plan_grid> --map ${_map} --start 2 2 --goal 8 2 --max-iterations 1
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("cli: plan_grid exits 1 when unsolved" PROPERTIES WILL_FAIL ON)
-add_test(NAME "cli: plan_grid names a malformed map key"
-  COMMAND $<TARGET_FILE:plan_grid> --map tests/cli/data/bad_resolution_map.yaml --start 2 2 --goal 8 2
-  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-set_tests_properties("cli: plan_grid names a malformed map key" PROPERTIES
-  PASS_REGULAR_EXPRESSION "bad_resolution_map.yaml: 'resolution' is not a finite number: '0.25m'")
-add_test(NAME "cli: plan_grid refuses a negative seed"
-  COMMAND $<TARGET_FILE:plan_grid> --map examples/data/planning_map.yaml --start 2 2 --goal 8 2 --seed -1
-  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-set_tests_properties("cli: plan_grid refuses a negative seed" PROPERTIES
-  PASS_REGULAR_EXPRESSION "--seed: '-1' is not a non-negative integer")
+proxemics_plan_grid_test("--help prints the options" "^usage: plan_grid .*--queries -.*--help"
+  --help)
+proxemics_plan_grid_test("names a malformed map key"
+  "bad_resolution_map.yaml:2: resolution: must be a finite number > 0, got '0.25m'"
+  --map ${_data}/bad_resolution_map.yaml --start 2 2 --goal 8 2)
+proxemics_plan_grid_test("refuses a negative seed" "--seed: '-1' is not an integer from 0 to"
+  --map ${_map} --start 2 2 --goal 8 2 --seed -1)
+proxemics_plan_grid_test("caps the iteration budget" "--max-iterations: '100000001' is not an integer from 1 to 100000000"
+  --map ${_map} --start 2 2 --goal 8 2 --max-iterations 100000001)
+proxemics_plan_grid_test("names a non-positive step" "--step: '0' is not a finite number > 0"
+  --map ${_map} --start 2 2 --goal 8 2 --step 0)
+
+# The goal tolerance is in metres whatever the resolution: on a 1 m grid a closed wall is not
+# "solved" from its near side (a five-cell default tolerance was 5 m).
+proxemics_plan_grid_test("does not reach across a wall on a 1 m grid" "summary solved=0 .* goal_distance=nan"
+  --map ${_data}/plan_grid_wall_1m.yaml --start 4.5 2.5 --goal 7.5 2.5 --max-iterations 3000)
+
+# Map readers: sizes before allocation, pixels against maxval, duplicate keys, thresholds, yaw.
+proxemics_plan_grid_test("refuses a huge PGM before allocating"
+  "plan_grid_huge.pgm:2: size: 100000 x 100000 pixels exceeds the limit of 25000000 cells"
+  --map ${_data}/plan_grid_huge.yaml --start 1 1 --goal 2 2)
+proxemics_plan_grid_test("checks pixels against maxval"
+  "plan_grid_above_maxval.pgm:5: pixel \\(row 1, column 1\\): must be an integer from 0 to maxval 200, got '255'"
+  --map ${_data}/plan_grid_above_maxval.yaml --start 0.1 0.1 --goal 0.6 0.4)
+proxemics_plan_grid_test("rejects a duplicate map key" "plan_grid_duplicate_key.yaml:3: resolution: given twice"
+  --map ${_data}/plan_grid_duplicate_key.yaml --start 2 2 --goal 8 2)
+proxemics_plan_grid_test("checks the map thresholds"
+  "plan_grid_thresholds.yaml:5: free_thresh: must be below occupied_thresh, got free_thresh 0.500000 and occupied_thresh 0.300000"
+  --map ${_data}/plan_grid_thresholds.yaml --start 2 2 --goal 8 2)
+proxemics_plan_grid_test("refuses a rotated map" "plan_grid_yaw.yaml: origin: a yaw of 0.500000 rad is not supported"
+  --map ${_data}/plan_grid_yaw.yaml --start 2 2 --goal 8 2)
+proxemics_plan_grid_test("names the CSV file and line" "plan_grid_ragged.csv:2: has 2 values, the first row 3"
+  --cost ${_data}/plan_grid_ragged.csv --resolution 1 --origin 0 0 --start 0.5 0.5 --goal 1.5 0.5)
+
+# Many queries on one map from stdin; a malformed line names its line.
+proxemics_plan_grid_shell_test("answers queries from stdin" "^${_summary}\n${_summary}\nexit=0\n$"
+  "\"$1\" --map ${_map} --queries - --no-path < ${_data}/plan_grid_queries.txt")
+proxemics_plan_grid_shell_test("names a malformed query line"
+  "stdin:2: a query is 'XS YS XG YG' \\(four finite numbers\\), got '2 2 8'\nexit=2"
+  "\"$1\" --map ${_map} --queries - --no-path < ${_data}/plan_grid_bad_query.txt")
+# Every write is checked: a full device fails the run with a message.
+proxemics_plan_grid_shell_test("fails on a full stdout" "cannot write to stdout: No space left on device\nexit=2"
+  "\"$1\" --map ${_map} --start 2 2 --goal 8 2 > /dev/full")
+proxemics_plan_grid_shell_test("fails on a full --out file" "cannot write to /dev/full: No space left on device\nexit=2"
+  "\"$1\" --map ${_map} --start 2 2 --goal 8 2 --out /dev/full")

@@ -36,9 +36,9 @@ TEST_CASE("CSV grids: reading, errors, and NaN cells as obstacles") {
   REQUIRE(m.cols() == 3);
   CHECK(m(1, 2) == 5.0);
   std::istringstream ragged("0,1\n2\n");
-  CHECK_THROWS_WITH(read_csv_grid(ragged), Catch::Matchers::Contains("line 2"));
+  CHECK_THROWS_WITH(read_csv_grid(ragged), Catch::Matchers::Contains("<csv>:2: has 1 values, the first row 2"));
   std::istringstream bad("0,x\n");
-  CHECK_THROWS_WITH(read_csv_grid(bad), Catch::Matchers::Contains("'x' is not a number"));
+  CHECK_THROWS_WITH(read_csv_grid(bad), Catch::Matchers::Contains("<csv>:1: 'x' is not a number"));
   CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd(0, 0), 1.0), std::invalid_argument);
   CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd::Zero(2, 2), 0.0), std::invalid_argument);
 
@@ -56,4 +56,27 @@ TEST_CASE("CSV grids: reading, errors, and NaN cells as obstacles") {
   bool through_gap = false;
   for (const Point& p : r.path) through_gap = through_gap || (p.y() > 6.5 && p.y() < 9.5);
   CHECK(through_gap);
+}
+
+TEST_CASE("the grid field stores rows as social::rasterize does, and moves them in") {
+  GridValues v(2, 3);
+  v << 0, 1, 2, 10, 11, 12;
+  const double* data = v.data();
+  const GridCostField f(std::move(v), 1.0);
+  CHECK(f.values().data() == data);  // no copy
+  CHECK(f.cost(Point(2.5, 1.5)) == 12.0);
+  CHECK_THROWS_WITH(GridCostField(GridValues(0, 0), 1.0),
+                    "proxemics::planning::GridCostField: the grid must have at least one cell, got 0 x 0");
+  CHECK_THROWS_WITH(GridCostField(GridValues::Zero(1, 1), -1.0),
+                    Catch::Matchers::Contains("resolution must be finite and > 0, got -1"));
+}
+
+TEST_CASE("CSV grids: limits and file names") {
+  std::istringstream wide("0,1,2,3\n");
+  proxemics::io::MapLimits limits;
+  limits.max_side = 3;
+  CHECK_THROWS_WITH(read_csv_grid(wide, "w.csv", limits), Catch::Matchers::Contains("w.csv:1: more than 3 values in a row"));
+  std::istringstream empty("# nothing\n");
+  CHECK_THROWS_WITH(read_csv_grid(empty, "e.csv"), "e.csv: no values");
+  CHECK_THROWS_WITH(read_csv_grid_file("/nonexistent.csv"), "/nonexistent.csv: cannot open the file");
 }

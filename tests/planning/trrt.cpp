@@ -1,3 +1,4 @@
+#include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/planning/trrt.hpp>
 
@@ -268,6 +269,7 @@ TEST_CASE("every status, with a reason") {
     CHECK(r.status == PlanStatus::start_invalid);
     CHECK_THAT(r.reason, Catch::Matchers::Contains("obstacle"));
     CHECK(r.path.empty());
+    CHECK(std::isnan(r.goal_distance));
   }
   SECTION("start outside the bounds") {
     CHECK(planner.solve(Point(-1, 5), Point(9, 9)).status == PlanStatus::start_invalid);
@@ -299,6 +301,7 @@ TEST_CASE("every status, with a reason") {
     CHECK(r.status == PlanStatus::no_solution);
     CHECK(r.stats.iterations == 3000);
     CHECK_THAT(r.reason, Catch::Matchers::Contains("iteration budget"));
+    CHECK(std::isnan(r.goal_distance));
   }
   SECTION("unreachable goal: no solution within the time budget") {
     TrrtSettings s;
@@ -359,7 +362,30 @@ TEST_CASE("invalid settings are rejected with the setting's name") {
   expect(s, "ancestor_reach");
   s.ancestor_reach = std::numeric_limits<double>::infinity();
   expect(s, "ancestor_reach");
-  CHECK_THROWS_WITH(Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}), Catch::Matchers::Contains("Box"));
+  CHECK_THROWS_WITH(Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}),
+                    "proxemics::planning::Box: lower and upper must be finite with upper > lower in every "
+                    "dimension, got lower (0.000000, 0.000000), upper (0.000000, 1.000000)");
+  s = {};
+  s.step = -1.0;
+  CHECK_THROWS_WITH(s.validate(), "proxemics::planning::TrrtSettings: step must be finite and > 0, got -1");
+}
+
+TEST_CASE("the result says how far the path ends from the goal") {
+  TrrtSettings s;
+  s.goal_tolerance = 0.4;
+  const auto appended = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+  REQUIRE(appended.solved());
+  CHECK(appended.goal_distance == 0.0);
+  s.append_goal = false;  // the path ends at the tree node within the tolerance
+  s.goal_bias = 0.0;      // (a goal sample within a step would add the goal itself)
+  const auto at_node = Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+  REQUIRE(at_node.solved());
+  CHECK(at_node.goal_distance == (at_node.path.back() - Point(9, 5)).norm());
+  CHECK(at_node.goal_distance > 0.0);
+  CHECK(at_node.goal_distance <= s.goal_tolerance);
+  const auto bidirectional = BiTrrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5));
+  REQUIRE(bidirectional.solved());
+  CHECK(bidirectional.goal_distance == 0.0);
 }
 
 TEST_CASE("paths never enter obstacles, edges included") {

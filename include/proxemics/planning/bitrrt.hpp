@@ -26,7 +26,7 @@ namespace proxemics::planning {
 /// @tparam Validity a ValidityChecker (AlwaysValid: no obstacles).
 /// @tparam Rng a UniformRandomBitGenerator.
 template <class Field, int Dim = 2, class Validity = AlwaysValid, class Rng = std::mt19937_64>
-class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
+class BiTrrt {
   using Core = detail::PlannerCore<Field, Dim, Validity>;
   using Tree = detail::SearchTree<Dim>;
 
@@ -36,27 +36,34 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
 
   /// @brief A planner over `field` inside `bounds` (see Trrt::Trrt).
   BiTrrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
-      : Core(std::move(field), bounds, settings, std::move(validity)) {}
+      : core_(std::move(field), bounds, settings, std::move(validity)) {}
+
+  const TrrtSettings& settings() const noexcept { return core_.settings(); }
+  const Box<Dim>& bounds() const noexcept { return core_.bounds(); }
+  const Field& field() const noexcept { return core_.field(); }
+  const Validity& validity() const noexcept { return core_.validity(); }
+  /// @brief Replaces the settings (validated first: std::invalid_argument names the setting).
+  void set_settings(const TrrtSettings& s) { core_.set_settings(s); }
 
   /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
   Result solve(const Point& start, const Point& goal) const {
-    Rng rng = this->template seeded_rng<Rng>();
+    Rng rng = core_.template seeded_rng<Rng>();
     return solve(start, goal, rng);
   }
 
   /// @brief Plans from `start` to `goal`, drawing random numbers from `rng`.
   Result solve(const Point& start, const Point& goal, Rng& rng) const {
     const auto t0 = Core::Clock::now();
-    const TrrtSettings& s = this->settings_;
+    const TrrtSettings& s = core_.settings();
     Result result;
-    Tree from_start(s, this->bounds_.extent());
-    Tree from_goal(s, this->bounds_.extent());
+    Tree from_start(s, core_.bounds().extent());
+    Tree from_goal(s, core_.bounds().extent());
     auto finish = [&](PlanStatus status, std::string reason) {
       return Core::finish(result, status, std::move(reason), from_start.size() + from_goal.size(),
-                          from_start.control, t0);
+                          from_start.control, t0, goal);
     };
     double start_cost = 0.0, goal_cost = 0.0;
-    if (!this->check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
+    if (!core_.check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
 
     for (Tree* t : {&from_start, &from_goal}) {
       t->control.observe_cost(start_cost);
@@ -64,25 +71,25 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
     }
     from_start.add(start, start_cost, Tree::no_parent);
     from_goal.add(goal, goal_cost, Tree::no_parent);
-    if ((start - goal).norm() <= s.goal_tolerance && this->edge_valid(start, goal)) {
+    if ((start - goal).norm() <= s.goal_tolerance && core_.edge_valid(start, goal)) {
       result.path = {start};
-      this->finish_path(result.path, goal);
+      core_.finish_path(result.path, goal);
       return finish(PlanStatus::solved, "the start is within the goal tolerance");
     }
 
     Tree* a = &from_start;
     Tree* b = &from_goal;
     while (result.stats.iterations < s.max_iterations) {
-      if (this->out_of_time(t0, result.stats.iterations)) break;
+      if (core_.out_of_time(t0, result.stats.iterations)) break;
       ++result.stats.iterations;
-      const Point target = this->sample_uniform(rng);
+      const Point target = core_.sample_uniform(rng);
       std::size_t added = 0;
-      if (this->extend(*a, target, rng, added, result.stats, a == &from_goal) == Core::Extension::added) {
+      if (core_.extend(*a, target, rng, added, result.stats, a == &from_goal) == Core::Extension::added) {
         const Point& bridge = a->point(added);
         std::size_t reached = 0;
         bool connected = false;
         for (;;) {
-          if (this->extend(*b, bridge, rng, reached, result.stats, b == &from_goal) != Core::Extension::added)
+          if (core_.extend(*b, bridge, rng, reached, result.stats, b == &from_goal) != Core::Extension::added)
             break;
           if (b->point(reached) == bridge) {
             connected = true;
@@ -100,8 +107,11 @@ class BiTrrt : public detail::PlannerCore<Field, Dim, Validity> {
       }
       std::swap(a, b);
     }
-    return finish(PlanStatus::no_solution, this->budget_reason(t0, result.stats.iterations));
+    return finish(PlanStatus::no_solution, core_.budget_reason(t0, result.stats.iterations));
   }
+
+ private:
+  Core core_;
 };
 
 /// @brief Deduction guides: the dimension comes from the box.

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
-/// @brief A cost field sampled on a regular grid, bilinear between cell centres, and a CSV reader.
+/// @brief A cost field sampled on a regular grid, bilinear between cell centres, and CSV and
+/// occupancy-map readers.
 
+#include <proxemics/io/occupancy_map.hpp>
 #include <proxemics/planning/trrt_settings.hpp>
 
 #include <Eigen/Core>
@@ -9,15 +11,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <fstream>
 #include <istream>
 #include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace proxemics::planning {
+
+/// @brief The storage of a grid: row-major, row k along y. The same type as
+/// `social::GridArray<double>`, so that a rasterized social field moves into GridCostField
+/// without a copy.
+using GridValues = Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// @brief A CostField over the plane from a grid of values.
 ///
@@ -30,22 +39,26 @@ class GridCostField {
  public:
   using Point = Eigen::Vector2d;
 
-  /// @brief A field from `values` (rows along y, columns along x).
+  /// @brief A field from `values` (rows along y, columns along x), taken over without a copy
+  /// when moved in (e.g. `std::move` of what `social::rasterize` returns).
   /// @param values the cell values; at least one cell.
   /// @param resolution R, the cell size (distance units). > 0.
   /// @param origin (X0, Y0), the lower-left corner of the grid.
-  GridCostField(Eigen::MatrixXd values, double resolution, const Point& origin = Point::Zero())
-      : values_(std::make_shared<const Eigen::MatrixXd>(std::move(values))), resolution_(resolution), origin_(origin) {
-    if (values_->size() == 0) throw std::invalid_argument("GridCostField: the grid has no cells");
-    if (!(resolution_ > 0.0) || !std::isfinite(resolution_))
-      throw std::invalid_argument("GridCostField: resolution must be finite and > 0");
-    if (!origin_.allFinite()) throw std::invalid_argument("GridCostField: origin must be finite");
+  /// @throws std::invalid_argument naming the argument.
+  GridCostField(GridValues values, double resolution, const Point& origin = Point::Zero())
+      : values_(std::make_shared<const GridValues>(std::move(values))), resolution_(resolution), origin_(origin) {
+    validate();
   }
+
+  /// @brief A field from any Eigen matrix or array expression (copied into row-major storage).
+  template <class Derived>
+  GridCostField(const Eigen::DenseBase<Derived>& values, double resolution, const Point& origin = Point::Zero())
+      : GridCostField(GridValues(values.derived()), resolution, origin) {}
 
   /// @brief The bilinearly interpolated cost at `p` (NaN if `p` is not finite).
   double cost(const Point& p) const {
     if (!p.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-    const Eigen::MatrixXd& v = *values_;
+    const GridValues& v = *values_;
     double wj = 0.0;
     double wk = 0.0;
     const Eigen::Index j = cell_index((p.x() - origin_.x()) / resolution_ - 0.5, v.cols(), wj);
@@ -64,9 +77,22 @@ class GridCostField {
   }
   double resolution() const noexcept { return resolution_; }
   const Point& origin() const noexcept { return origin_; }
-  const Eigen::MatrixXd& values() const noexcept { return *values_; }
+  const GridValues& values() const noexcept { return *values_; }
 
  private:
+  void validate() const {
+    const auto fail = [](const std::string& what) {
+      throw std::invalid_argument("proxemics::planning::GridCostField: " + what);
+    };
+    if (values_->size() == 0)
+      fail("the grid must have at least one cell, got " + std::to_string(values_->rows()) + " x " +
+           std::to_string(values_->cols()));
+    if (!(resolution_ > 0.0) || !std::isfinite(resolution_))
+      fail("resolution must be finite and > 0, got " + std::to_string(resolution_));
+    if (!origin_.allFinite())
+      fail("origin must be finite, got (" + std::to_string(origin_.x()) + ", " + std::to_string(origin_.y()) + ")");
+  }
+
   // Lower cell index and weight of the upper neighbour for the continuous index u, clamped.
   static Eigen::Index cell_index(double u, Eigen::Index n, double& weight) {
     const double hi = static_cast<double>(n - 1);
@@ -77,27 +103,37 @@ class GridCostField {
     return i;
   }
 
-  std::shared_ptr<const Eigen::MatrixXd> values_;
+  std::shared_ptr<const GridValues> values_;
   double resolution_;
   Point origin_;
 };
 
 /// @brief Reads a grid of numbers separated by commas (or blanks), one grid row per line; row k
-/// of the text is row k of the matrix (y grows with k). Empty lines and lines starting with '#'
+/// of the text is row k of the grid (y grows with k). Empty lines and lines starting with '#'
 /// are skipped; "nan" and "inf" are accepted.
-/// @throws std::invalid_argument on a malformed number or rows of unequal length, naming the line.
-inline Eigen::MatrixXd read_csv_grid(std::istream& in) {
-  std::vector<std::vector<double>> rows;
+/// @param in the text.
+/// @param name the file name, for messages.
+/// @param limits the largest grid accepted (checked as rows are read).
+/// @throws std::invalid_argument "<name>:<line>: <reason>" on a malformed number, rows of unequal
+/// length, a grid above the limits, or no values.
+inline GridValues read_csv_grid(std::istream& in, const std::string& name = "<csv>",
+                                const io::MapLimits& limits = {}) {
+  const auto fail = [&](std::size_t line, const std::string& reason) {
+    throw std::invalid_argument(io::detail::map_message(name, line, "", reason));
+  };
+  std::vector<double> cells;
+  std::size_t cols = 0;
+  std::size_t rows = 0;
   std::string line;
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream fields(line);
-    std::vector<double> row;
+    std::size_t count = 0;
     std::string token;
     while (fields >> token) {
-      if (row.empty() && token[0] == '#') break;
+      if (count == 0 && token[0] == '#') break;
       std::size_t used = 0;
       double value = 0.0;
       try {
@@ -105,24 +141,43 @@ inline Eigen::MatrixXd read_csv_grid(std::istream& in) {
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used != token.size())
-        throw std::invalid_argument("read_csv_grid: line " + std::to_string(line_number) + ": '" + token +
-                                    "' is not a number");
-      row.push_back(value);
+      if (used != token.size()) fail(line_number, "'" + token + "' is not a number");
+      if (rows == 0 && count >= limits.max_side)
+        fail(line_number, "more than " + std::to_string(limits.max_side) + " values in a row (the limit)");
+      cells.push_back(value);
+      ++count;
     }
-    if (row.empty()) continue;
-    if (!rows.empty() && row.size() != rows.front().size())
-      throw std::invalid_argument("read_csv_grid: line " + std::to_string(line_number) + " has " +
-                                  std::to_string(row.size()) + " values, the first row " +
-                                  std::to_string(rows.front().size()));
-    rows.push_back(std::move(row));
+    if (count == 0) continue;
+    if (rows == 0) cols = count;
+    if (count != cols)
+      fail(line_number, "has " + std::to_string(count) + " values, the first row " + std::to_string(cols));
+    ++rows;
+    if (rows > limits.max_side || rows * cols > limits.max_cells)
+      fail(line_number, "the grid exceeds the limit of " + std::to_string(limits.max_side) + " rows and " +
+                            std::to_string(limits.max_cells) + " cells");
   }
-  if (rows.empty()) throw std::invalid_argument("read_csv_grid: no values");
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.front().size()));
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    for (std::size_t j = 0; j < rows[k].size(); ++j)
-      out(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = rows[k][j];
+  if (in.bad()) fail(line_number, "read error");
+  if (rows == 0) fail(0, "no values");
+  GridValues out(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  std::copy(cells.begin(), cells.end(), out.data());
   return out;
+}
+
+/// @brief Reads a CSV grid file (see read_csv_grid()).
+/// @throws std::invalid_argument naming the file (and the line).
+inline GridValues read_csv_grid_file(const std::string& path, const io::MapLimits& limits = {}) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open the file");
+  return read_csv_grid(in, path, limits);
+}
+
+/// @brief The cost field of an occupancy map: each cell costs its occupancy p, obstacles
+/// (p > occupied_thresh) are NaN; the grid's origin is the map's (its yaw is not applied).
+inline GridCostField occupancy_cost_field(const io::OccupancyMap& map) {
+  GridValues values(static_cast<Eigen::Index>(map.rows()), static_cast<Eigen::Index>(map.cols()));
+  map.write_costs(values.data());
+  return GridCostField(std::move(values), map.metadata.resolution,
+                       Eigen::Vector2d(map.metadata.origin_x, map.metadata.origin_y));
 }
 
 }  // namespace proxemics::planning

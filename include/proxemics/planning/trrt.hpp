@@ -26,7 +26,8 @@ namespace proxemics::planning {
 namespace detail {
 
 /// @brief What the T-RRT and BiT-RRT planners share: the field, the box, the checker, the
-/// settings, and the state and edge checks.
+/// settings, and the state and edge checks. Each planner holds one (composition: no detail type
+/// is a base of a public one).
 template <class Field, int Dim, class Validity>
 class PlannerCore {
  public:
@@ -38,9 +39,7 @@ class PlannerCore {
     static_assert(assert_cost_field<Field, Point>(), "see docs/concepts.md");
     static_assert(assert_validity_checker<Validity, Point>(), "see docs/concepts.md");
     settings_.validate();
-    if (!bounds_.lower.allFinite() || !bounds_.upper.allFinite() ||
-        !(bounds_.upper.array() > bounds_.lower.array()).all())
-      throw std::invalid_argument("Box: bounds must be finite with upper > lower in every dimension");
+    bounds_.validate();
   }
 
   const TrrtSettings& settings() const noexcept { return settings_; }
@@ -54,7 +53,6 @@ class PlannerCore {
     settings_ = s;
   }
 
- protected:
   /// @brief The field at `p`, counted in `stats`.
   double cost(const Point& p, PlanStatistics& stats) const {
     ++stats.cost_evaluations;
@@ -247,8 +245,9 @@ class PlannerCore {
 
   /// @brief Fills in status, reason and the final statistics.
   static PlanResult<Dim> finish(PlanResult<Dim>& result, PlanStatus status, std::string reason, std::size_t nodes,
-                                const TransitionControl& control, Clock::time_point t0) {
+                                const TransitionControl& control, Clock::time_point t0, const Point& goal) {
     result.status = status;
+    if (!result.path.empty()) result.goal_distance = (result.path.back() - goal).norm();
     result.reason = std::move(reason);
     result.stats.nodes = nodes;
     result.stats.final_temperature = control.temperature();
@@ -273,6 +272,8 @@ class PlannerCore {
     return "iteration budget of " + std::to_string(iterations) + " iterations exhausted";
   }
 
+
+ private:
   Field field_;
   Box<Dim> bounds_;
   TrrtSettings settings_;
@@ -299,7 +300,7 @@ class PlannerCore {
 /// @tparam Validity a ValidityChecker (AlwaysValid: no obstacles).
 /// @tparam Rng a UniformRandomBitGenerator; solve(start, goal) seeds it with settings().seed.
 template <class Field, int Dim = 2, class Validity = AlwaysValid, class Rng = std::mt19937_64>
-class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
+class Trrt {
   using Core = detail::PlannerCore<Field, Dim, Validity>;
 
  public:
@@ -312,11 +313,18 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
   /// @param settings the settings (validated: std::invalid_argument names a setting out of range).
   /// @param validity the obstacles (copied).
   Trrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
-      : Core(std::move(field), bounds, settings, std::move(validity)) {}
+      : core_(std::move(field), bounds, settings, std::move(validity)) {}
+
+  const TrrtSettings& settings() const noexcept { return core_.settings(); }
+  const Box<Dim>& bounds() const noexcept { return core_.bounds(); }
+  const Field& field() const noexcept { return core_.field(); }
+  const Validity& validity() const noexcept { return core_.validity(); }
+  /// @brief Replaces the settings (validated first: std::invalid_argument names the setting).
+  void set_settings(const TrrtSettings& s) { core_.set_settings(s); }
 
   /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
   Result solve(const Point& start, const Point& goal) const {
-    Rng rng = this->template seeded_rng<Rng>();
+    Rng rng = core_.template seeded_rng<Rng>();
     return solve(start, goal, rng);
   }
 
@@ -324,21 +332,21 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
   /// @pre `rng` models UniformRandomBitGenerator.
   Result solve(const Point& start, const Point& goal, Rng& rng) const {
     const auto t0 = Core::Clock::now();
-    const TrrtSettings& s = this->settings_;
+    const TrrtSettings& s = core_.settings();
     Result result;
-    detail::SearchTree<Dim> tree(s, this->bounds_.extent());
+    detail::SearchTree<Dim> tree(s, core_.bounds().extent());
     auto finish = [&](PlanStatus status, std::string reason) {
-      return Core::finish(result, status, std::move(reason), tree.size(), tree.control, t0);
+      return Core::finish(result, status, std::move(reason), tree.size(), tree.control, t0, goal);
     };
     double start_cost = 0.0, goal_cost = 0.0;
-    if (!this->check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
+    if (!core_.check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
 
     tree.control.observe_cost(start_cost);
     tree.control.observe_cost(goal_cost);
     tree.add(start, start_cost, detail::SearchTree<Dim>::no_parent);
     if ((start - goal).norm() <= s.goal_tolerance) {
       result.path = {start};
-      this->finish_path(result.path, goal);
+      core_.finish_path(result.path, goal);
       return finish(PlanStatus::solved, "the start is within the goal tolerance");
     }
 
@@ -349,13 +357,13 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
     double nearest_goal_d2 = (start - goal).squaredNorm();
     typename Core::TargetMemo goal_memo;
     while (result.stats.iterations < s.max_iterations) {
-      if (this->out_of_time(t0, result.stats.iterations)) break;
+      if (core_.out_of_time(t0, result.stats.iterations)) break;
       ++result.stats.iterations;
       std::size_t added = 0;
-      const bool to_goal = this->sample_goal(rng);
+      const bool to_goal = core_.sample_goal(rng);
       const auto extension =
-          to_goal ? this->extend_from(tree, nearest_goal, goal, rng, added, result.stats, false, &goal_memo)
-                  : this->extend(tree, this->sample_uniform(rng), rng, added, result.stats);
+          to_goal ? core_.extend_from(tree, nearest_goal, goal, rng, added, result.stats, false, &goal_memo)
+                  : core_.extend(tree, core_.sample_uniform(rng), rng, added, result.stats);
       if (extension != Core::Extension::added) continue;
       const double goal_d2 = (tree.point(added) - goal).squaredNorm();
       if (goal_d2 < nearest_goal_d2) {
@@ -364,12 +372,15 @@ class Trrt : public detail::PlannerCore<Field, Dim, Validity> {
       }
       if (std::sqrt(goal_d2) <= s.goal_tolerance) {  // the norm, as Eigen computes it
         result.path = tree.branch(added);
-        this->finish_path(result.path, goal);
+        core_.finish_path(result.path, goal);
         return finish(PlanStatus::solved, "reached the goal tolerance");
       }
     }
-    return finish(PlanStatus::no_solution, this->budget_reason(t0, result.stats.iterations));
+    return finish(PlanStatus::no_solution, core_.budget_reason(t0, result.stats.iterations));
   }
+
+ private:
+  Core core_;
 };
 
 /// @brief Deduction guides: the dimension comes from the box.

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +43,18 @@ struct Box {
   }
   /// @brief Length of the diagonal.
   double extent() const { return (upper - lower).norm(); }
+  /// @brief Throws std::invalid_argument unless both corners are finite and upper > lower in
+  /// every dimension.
+  void validate() const {
+    if (lower.allFinite() && upper.allFinite() && (upper.array() > lower.array()).all()) return;
+    const auto text = [](const Point& p) {
+      std::string s = "(";
+      for (int i = 0; i < Dim; ++i) s += (i > 0 ? ", " : "") + std::to_string(p[i]);
+      return s + ")";
+    };
+    throw std::invalid_argument("proxemics::planning::Box: lower and upper must be finite with upper > lower in "
+                                "every dimension, got lower " + text(lower) + ", upper " + text(upper));
+  }
 };
 
 /// @brief Every setting of the T-RRT planner, with its default and valid range.
@@ -130,36 +143,41 @@ struct TrrtSettings {
   /// path ends at the tree node within the tolerance, as OMPL's does).
   bool append_goal = true;
 
-  /// @brief Throws std::invalid_argument naming the first setting out of its range.
+  /// @brief Throws std::invalid_argument naming the first setting out of its range and its value
+  /// ("proxemics::planning::TrrtSettings: step must be finite and > 0, got -1").
   void validate() const {
-    auto fail = [](const char* name, const char* range) {
-      throw std::invalid_argument(std::string("TrrtSettings::") + name + " must be " + range);
+    auto fail = [](const char* name, const char* range, double value) {
+      std::ostringstream got;
+      got << value;
+      throw std::invalid_argument(std::string("proxemics::planning::TrrtSettings: ") + name + " must be " + range +
+                                  ", got " + got.str());
     };
     auto finite = [](double v) { return std::isfinite(v); };
-    if (!(step > 0.0) || !finite(step)) fail("step", "finite and > 0");
-    if (!(goal_tolerance >= 0.0) || !finite(goal_tolerance)) fail("goal_tolerance", "finite and >= 0");
-    if (!(goal_bias >= 0.0 && goal_bias <= 1.0)) fail("goal_bias", "in [0, 1]");
-    if (max_iterations < 1) fail("max_iterations", ">= 1");
-    if (!(max_time > 0.0)) fail("max_time", "> 0 (infinity: no time budget)");
+    if (!(step > 0.0) || !finite(step)) fail("step", "finite and > 0", step);
+    if (!(goal_tolerance >= 0.0) || !finite(goal_tolerance)) fail("goal_tolerance", "finite and >= 0", goal_tolerance);
+    if (!(goal_bias >= 0.0 && goal_bias <= 1.0)) fail("goal_bias", "in [0, 1]", goal_bias);
+    if (max_iterations < 1) fail("max_iterations", ">= 1", static_cast<double>(max_iterations));
+    if (!(max_time > 0.0)) fail("max_time", "> 0 (infinity: no time budget)", max_time);
     if (!(initial_temperature > 0.0) || !finite(initial_temperature))
-      fail("initial_temperature", "finite and > 0");
+      fail("initial_temperature", "finite and > 0", initial_temperature);
     if (!(temperature_factor > 1.0) || !finite(temperature_factor))
-      fail("temperature_factor", "finite and > 1");
-    if (max_failures < 1) fail("max_failures", ">= 1");
+      fail("temperature_factor", "finite and > 1", temperature_factor);
+    if (max_failures < 1) fail("max_failures", ">= 1", static_cast<double>(max_failures));
     if (!(initial_temperature_devaurs > 0.0) || !finite(initial_temperature_devaurs))
-      fail("initial_temperature_devaurs", "finite and > 0");
+      fail("initial_temperature_devaurs", "finite and > 0", initial_temperature_devaurs);
     if (!(temp_change_factor > 0.0) || !finite(temp_change_factor))
-      fail("temp_change_factor", "finite and > 0");
+      fail("temp_change_factor", "finite and > 0", temp_change_factor);
     if (!(path_length_weight >= 0.0) || !finite(path_length_weight))
-      fail("path_length_weight", "finite and >= 0");
-    if (std::isnan(cost_max)) fail("cost_max", "a number (infinity: no limit)");
+      fail("path_length_weight", "finite and >= 0", path_length_weight);
+    if (std::isnan(cost_max)) fail("cost_max", "a number (infinity: no limit)", cost_max);
     if (!(frontier_threshold >= 0.0) || !finite(frontier_threshold))
-      fail("frontier_threshold", "finite and >= 0 (0: the variant's default)");
-    if (!(refinement_ratio >= 0.0 && refinement_ratio <= 1.0)) fail("refinement_ratio", "in [0, 1]");
-    if (!(ancestor_reach >= 1.0) || !finite(ancestor_reach)) fail("ancestor_reach", "finite and >= 1");
+      fail("frontier_threshold", "finite and >= 0 (0: the variant's default)", frontier_threshold);
+    if (!(refinement_ratio >= 0.0 && refinement_ratio <= 1.0)) fail("refinement_ratio", "in [0, 1]", refinement_ratio);
+    if (!(ancestor_reach >= 1.0) || !finite(ancestor_reach)) fail("ancestor_reach", "finite and >= 1", ancestor_reach);
     if (!(collision_resolution >= 0.0) || !finite(collision_resolution))
-      fail("collision_resolution", "finite and >= 0 (0: step / 10)");
+      fail("collision_resolution", "finite and >= 0 (0: step / 10)", collision_resolution);
   }
+
 };
 
 /// @brief Outcome of a planning query.
@@ -202,6 +220,10 @@ struct PlanResult {
   PlanStatus status = PlanStatus::no_solution;
   std::string reason;       ///< human-readable explanation of the status
   std::vector<Point> path;  ///< start … goal (empty unless solved)
+  /// Distance from the path's last point to the goal (distance units): 0 when the path ends at
+  /// the goal, at most goal_tolerance when solved (the exact goal is not appended if the last
+  /// segment to it is invalid, or without append_goal); NaN when the path is empty.
+  double goal_distance = std::numeric_limits<double>::quiet_NaN();
   PlanStatistics stats;
   /// @brief True if status == solved.
   bool solved() const noexcept { return status == PlanStatus::solved; }

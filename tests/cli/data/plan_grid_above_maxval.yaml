@@ -1,0 +1,3 @@
+image: plan_grid_above_maxval.pgm
+resolution: 0.25
+origin: [0.0, 0.0, 0.0]

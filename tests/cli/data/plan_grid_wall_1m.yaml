@@ -1,0 +1,6 @@
+image: plan_grid_wall_1m.pgm
+resolution: 1.0
+origin: [0.0, 0.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

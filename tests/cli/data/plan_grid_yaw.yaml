@@ -1,0 +1,3 @@
+image: ../../../examples/data/planning_map.pgm
+resolution: 0.25
+origin: [0.0, 0.0, 0.5]

@@ -1,0 +1,36 @@
+// libFuzzer target: map_server YAML text and PGM images -> std::runtime_error or a map, whose
+// cost grid is then built and probed. The input's first byte picks the reader (even: PGM, odd:
+// YAML); the rest is the file. Any crash, leak, hang, std::bad_alloc or sanitizer report is a bug;
+// std::runtime_error (naming the file, line and key) is the expected outcome of malformed input.
+#include <proxemics/io/occupancy_map.hpp>
+#include <proxemics/planning/grid_cost_field.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  proxemics::io::MapLimits limits;  // small enough for the fuzzer's memory limit
+  limits.max_side = 4096;
+  limits.max_cells = 1 << 20;
+  try {
+    if (data[0] % 2 == 0) {
+      proxemics::io::OccupancyMap map;
+      map.metadata.resolution = 0.05;
+      map.image = proxemics::io::parse_pgm(text, "fuzz.pgm", limits);
+      const auto field = proxemics::planning::occupancy_cost_field(map);
+      const auto b = field.bounds();
+      (void)field.cost(b.lower);
+      (void)field.cost(0.5 * (b.lower + b.upper));
+      (void)field.cost(b.upper);
+    } else {
+      const auto m = proxemics::io::parse_map_yaml(text, "fuzz.yaml");
+      if (!(m.resolution > 0.0) || !(m.free_thresh < m.occupied_thresh)) __builtin_trap();
+    }
+  } catch (const std::runtime_error&) {
+  }
+  return 0;
+}
