@@ -78,8 +78,11 @@ void nn_workload(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 void BM_NearestKdTree(benchmark::State& state) { nn_workload<detail::KdTree<2>>(state); }
+// The wide bucket layout (64 points, comparison masks), for AVX2 builds (-DPROXEMICS_BENCH_NATIVE=ON).
+void BM_NearestKdTreeWide(benchmark::State& state) { nn_workload<detail::KdTree<2, true>>(state); }
 void BM_NearestLinear(benchmark::State& state) { nn_workload<detail::LinearNearest<2>>(state); }
 BENCHMARK(BM_NearestKdTree)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestKdTreeWide)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NearestLinear)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
 }  // namespace
 

@@ -9,12 +9,13 @@
 using proxemics::planning::detail::KdTree;
 using proxemics::planning::detail::LinearNearest;
 
-TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear scan", "", ((int D), D), 1, 2,
-                       3, 5) {
+// Every test runs on both bucket layouts (KdTree's Wide parameter).
+TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear scan", "", ((int D, bool W), D, W),
+                       (1, false), (2, false), (3, false), (5, false), (1, true), (2, true), (3, true), (5, true)) {
   using Point = Eigen::Matrix<double, D, 1>;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  KdTree<D> tree;
+  KdTree<D, W> tree;
   LinearNearest<D> scan;
   for (int n = 0; n < 3000; ++n) {
     // Clustered, RRT-like insertions: each point near the previous one, plus some jumps.
@@ -32,8 +33,8 @@ TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear sc
   CHECK(tree.size() == 3000);
 }
 
-TEST_CASE("ties go to the smallest index, as in the linear scan") {
-  KdTree<2> tree;
+TEMPLATE_TEST_CASE_SIG("ties go to the smallest index, as in the linear scan", "", ((bool W), W), false, true) {
+  KdTree<2, W> tree;
   LinearNearest<2> scan;
   for (int n = 0; n < 100; ++n) {  // duplicated grid points
     const Eigen::Vector2d p(n % 5, (n / 5) % 4);
@@ -45,10 +46,11 @@ TEST_CASE("ties go to the smallest index, as in the linear scan") {
       CHECK(tree.nearest(Eigen::Vector2d(x, y)) == scan.nearest(Eigen::Vector2d(x, y)));
 }
 
-TEST_CASE("many copies of a point: full buckets of identical points stay exact") {
+TEMPLATE_TEST_CASE_SIG("many copies of a point: full buckets of identical points stay exact", "", ((bool W), W),
+                       false, true) {
   // A full bucket is split at the middle of its widest dimension; when all its points are the
   // same, nothing lies below the middle and the general rebuild takes over.
-  KdTree<2> tree;
+  KdTree<2, W> tree;
   LinearNearest<2> scan;
   for (int n = 0; n < 600; ++n) {
     const Eigen::Vector2d p = n % 10 == 9 ? Eigen::Vector2d(0.001 * n, 1.0) : Eigen::Vector2d(0.0, 1.0);
@@ -61,10 +63,11 @@ TEST_CASE("many copies of a point: full buckets of identical points stay exact")
   CHECK(tree.nearest(Eigen::Vector2d(-5.0, 1.0)) == 0);
 }
 
-TEST_CASE("the k-d tree stays shallow and exact when points arrive in sorted order") {
+TEMPLATE_TEST_CASE_SIG("the k-d tree stays shallow and exact when points arrive in sorted order", "", ((bool W), W),
+                       false, true) {
   // A frontier that keeps growing in one direction (a corridor) and a spiral: without the
   // partial rebuilds the leaves on the growing side would chain.
-  KdTree<2> line, spiral;
+  KdTree<2, W> line, spiral;
   LinearNearest<2> line_scan, spiral_scan;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-50.0, 150.0);
@@ -85,10 +88,15 @@ TEST_CASE("the k-d tree stays shallow and exact when points arrive in sorted ord
   // Balanced (half-full leaves): log2(20000 / 16) ≈ 10.3 levels; the rebuild rule keeps the
   // height within one level of 2·⌈log2(n / bucket_size + 1)⌉ + 4.
   const double bound =
-      2.0 * std::ceil(std::log2(20000.0 / static_cast<double>(KdTree<2>::bucket_size) + 1.0)) + 5.0;
+      2.0 * std::ceil(std::log2(20000.0 / static_cast<double>(KdTree<2, W>::bucket_size) + 1.0)) + 5.0;
   CHECK(static_cast<double>(line.height()) <= bound);
   CHECK(static_cast<double>(spiral.height()) <= bound);
-  CHECK(line.height() >= 9);  // at least the balanced depth: the tree really splits
+  CHECK(line.height() >= (W ? 8 : 9));  // at least the balanced depth: the tree really splits
+}
+
+TEST_CASE("the bucket layouts are two types, whatever the instruction set") {
+  STATIC_REQUIRE(KdTree<2>::bucket_size == 32);
+  STATIC_REQUIRE(KdTree<2, true>::bucket_size == 64);
 }
 
 TEST_CASE("an empty k-d tree has height 0, one point height 1") {

@@ -12,15 +12,6 @@
 #include <limits>
 #include <vector>
 
-// Wide vectors (AVX2): bucket scans build 64-bit comparison masks and buckets split at 64.
-#ifndef PROXEMICS_KD_WIDE_VECTORS
-#if defined(__AVX2__) && (defined(__GNUC__) || defined(__clang__))
-#define PROXEMICS_KD_WIDE_VECTORS 1
-#else
-#define PROXEMICS_KD_WIDE_VECTORS 0
-#endif
-#endif
-
 namespace proxemics::planning::detail {
 
 /// @brief Exact nearest neighbour by scanning every point. Ties go to the smallest index.
@@ -67,7 +58,13 @@ class LinearNearest {
 /// exactly whatever the shape (ties go to the smallest index). Const queries are safe for
 /// concurrent readers.
 /// @tparam Dim the dimension of the points.
-template <int Dim>
+/// @tparam Wide the bucket layout: false (the planner's) scans buckets of 32 points and finds the
+/// minimum's slot by an early-exit loop, which suits SSE2; true scans buckets of 64 through a
+/// 64-bit comparison mask, which pays off only where the compiler may use AVX2 (compare
+/// trrt_growth's BM_NearestKdTree and BM_NearestKdTreeWide). A template parameter, not a macro
+/// on the instruction set, so that translation units compiled with different flags agree on
+/// every definition.
+template <int Dim, bool Wide = false>
 class KdTree {
  public:
   using Point = Eigen::Matrix<double, Dim, 1>;
@@ -94,8 +91,7 @@ class KdTree {
     }
     Leaf& leaf = leaves_[nodes_[n].leaf];
     leaf.set(leaf.size, p, id);
-    // ≥, not ==: a tree built by code compiled for another instruction set may hold more.
-    if (++leaf.size >= bucket_size) split_leaf(n);
+    if (++leaf.size == bucket_size) split_leaf(n);
     if (path_.size() > max_depth()) rebalance();
   }
 
@@ -117,15 +113,7 @@ class KdTree {
       if (n != none && bound <= best_d2) {  // ties included: a smaller index may lie that far
         const Node& node = nodes_[n];
         if (node.leaf != none) {
-          const Leaf& leaf = leaves_[node.leaf];
-#if PROXEMICS_KD_WIDE_VECTORS
-          scan_leaf<leaf_capacity>(leaf, q, best_index, best_d2);
-#else
-          if (leaf.size <= leaf_capacity / 2)
-            scan_leaf<leaf_capacity / 2>(leaf, q, best_index, best_d2);
-          else
-            scan_leaf<leaf_capacity>(leaf, q, best_index, best_d2);
-#endif
+          scan_leaf(leaves_[node.leaf], q, best_index, best_d2);
         } else {
           // Nearer box first; the other waits.
           const double left = box_distance(nodes_[node.left], q);
@@ -164,14 +152,11 @@ class KdTree {
     leaves_.reserve(n / (bucket_size / 2) + 1);
   }
 
-  /// Slots of a leaf bucket. The same in every build, so that code compiled for different
-  /// instruction sets agrees on the layout and can use each other's trees.
-  static constexpr std::size_t leaf_capacity = 64;
-  /// A bucket splits when it holds this many points; rebuilt subtrees fill buckets to half.
-  /// Buckets are scanned in one vectorized pass: with AVX2's wide vectors (and masks) a 64-point
-  /// scan costs little and saves tree levels, with SSE2 32 points do better (compare
-  /// trrt_growth's BM_NearestKdTree built with and without -march=native).
-  static constexpr std::size_t bucket_size = PROXEMICS_KD_WIDE_VECTORS ? 64 : 32;
+  /// Slots of a leaf bucket; a bucket splits when it is full, and rebuilt subtrees fill buckets
+  /// to half. Buckets are scanned in one vectorized pass: with AVX2's wide vectors (and masks) a
+  /// 64-point scan costs little and saves tree levels, with SSE2 32 points do better.
+  static constexpr std::size_t bucket_size = Wide ? 64 : 32;
+  static constexpr std::size_t leaf_capacity = bucket_size;
 
  private:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -230,8 +215,8 @@ class KdTree {
   // Slots [0, N) of a bucket (empty ones sit at infinity) in a branch-free pass, then the first
   // slot at the minimum: slots are in id order, so it holds the smallest index among the
   // bucket's ties; across buckets the smaller index wins a tie.
-  template <std::size_t N>
   static void scan_leaf(const Leaf& leaf, const Point& q, std::size_t& best_index, double& best_d2) {
+    constexpr std::size_t N = leaf_capacity;
     std::array<double, N> d2{};
     for (int i = 0; i < Dim; ++i)
       for (std::size_t k = 0; k < N; ++k) {
@@ -247,21 +232,28 @@ class KdTree {
     }
   }
 
-  // The first slot holding `value` (N if none). With AVX2 the comparisons vectorize
-  // into a bit mask; without it the mask is scalar code, slower than an early exit. (An early
-  // exit after the vectorized pass stalls on reading back the just-stored distances.)
+  // The first slot holding `value` (N if none). Wide: the comparisons vectorize into a bit
+  // mask with AVX2 (an early exit after the vectorized pass stalls on reading back the
+  // just-stored distances); without AVX2 the mask is scalar code, slower than an early exit.
   template <std::size_t N>
   static std::size_t first_equal(const std::array<double, N>& v, double value) {
-#if PROXEMICS_KD_WIDE_VECTORS
-    static_assert(N <= 64, "the mask is 64 bits");
-    std::uint64_t mask = 0;
-    for (std::size_t k = 0; k < N; ++k) mask |= static_cast<std::uint64_t>(v[k] == value) << k;
-    return mask == 0 ? N : static_cast<std::size_t>(__builtin_ctzll(mask));
+    if constexpr (Wide) {
+      static_assert(N <= 64, "the mask is 64 bits");
+      std::uint64_t mask = 0;
+      for (std::size_t k = 0; k < N; ++k) mask |= static_cast<std::uint64_t>(v[k] == value) << k;
+      if (mask == 0) return N;
+#if defined(__GNUC__) || defined(__clang__)
+      return static_cast<std::size_t>(__builtin_ctzll(mask));
 #else
-    std::size_t k = 0;
-    while (k < N && v[k] != value) ++k;
-    return k;
+      std::size_t first = 0;  // the lowest set bit
+      for (; (mask & 1u) == 0; mask >>= 1) ++first;
+      return first;
 #endif
+    } else {
+      std::size_t k = 0;
+      while (k < N && v[k] != value) ++k;
+      return k;
+    }
   }
 
   std::size_t height(std::uint32_t n) const {
