@@ -24,6 +24,7 @@
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
 #include "../examples/common/number.hpp"
+#include "planner_common.hpp"
 
 #include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/cost_field.hpp>
@@ -57,6 +58,8 @@
 
 namespace {
 
+using proxemics::benchmarks::median;
+using proxemics::benchmarks::settle_heap;
 using P2 = Eigen::Vector2d;
 constexpr double pi = 3.14159265358979323846;
 
@@ -93,7 +96,7 @@ struct Scene {
   P2 lower, upper, start, goal;
 };
 
-// SPEC §8: 7.5 m room, robot at (3.75, 0.5), n people on a ring of radius 1.6 m around
+// The paper's room (docs/model.md): 7.5 m, robot at (3.75, 0.5), n people on a ring of radius 1.6 m around
 // (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. The social field with A = 1,
 // σ_f0 = 0.5 m, v = 0; the lateral spreads are fixed stand-ins in the fuzzy model's output range
 // (0.28–0.45 m), one per cast member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5). The goal is across
@@ -211,8 +214,7 @@ Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
 #ifdef PROXEMICS_HAVE_OMPL
 proxemics::ompl::BoxProblem<2> ompl_problem(const Scene& scene, const Common& c) {
   proxemics::ompl::BoxProblem<2> q;
-  q.lower = scene.lower;
-  q.upper = scene.upper;
+  q.bounds = proxemics::planning::Box<2>{scene.lower, scene.upper};
   q.start = scene.start;
   q.goal = scene.goal;
   q.goal_tolerance = c.goal_tolerance;
@@ -247,18 +249,6 @@ Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed,
 }
 #endif
 
-// Untimed, before every timed run: one allocation of 64 KiB (above glibc's small-bin sizes,
-// below its mmap threshold) and its release. glibc defers merging the small blocks a run frees
-// (its fast bins) to the next large allocation, so without this the first large allocation of a
-// run pays for the previous run's frees: OMPL's planners free thousands of small motions and
-// states, and our trees allocate k-d buckets of 1.5 KB, so our first solve after OMPL's paid for
-// OMPL's frees (compare --no-settle; docs/benchmarks.md, "Heap"). Every planner gets it,
-// whatever ran before.
-void settle_heap() {
-  void* volatile block = std::malloc(std::size_t(64) << 10);
-  std::free(block);
-}
-
 // The mean time of one field evaluation, at 2,000 uniform points of each scene's box (in turn,
 // so that every seed's field counts).
 double seconds_per_evaluation(const std::vector<Scene>& scenes) {
@@ -278,13 +268,6 @@ double seconds_per_evaluation(const std::vector<Scene>& scenes) {
 }
 
 // ---- Statistics and the table ------------------------------------------------------------------
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Summary {
   std::string planner;

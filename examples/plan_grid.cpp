@@ -207,12 +207,6 @@ GridCostField load_field(const Options& o) {
   return proxemics::planning::occupancy_cost_field(map);
 }
 
-// Cells with a non-finite cost (obstacles) are checked along every edge, not only at nodes.
-struct FiniteCost {
-  GridCostField field;
-  bool is_valid(const Point& p) const { return std::isfinite(field.cost(p)); }
-};
-
 struct Query {
   Point start, goal;
 };
@@ -275,7 +269,7 @@ class Planner {
  private:
   const Options& o_;
   const GridCostField& field_;
-  FiniteCost obstacles_;
+  proxemics::planning::GridObstacles obstacles_;
   proxemics::planning::TrrtSettings s_;
 };
 

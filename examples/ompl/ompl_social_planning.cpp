@@ -85,8 +85,7 @@ int main(int argc, char** argv) try {
   }
 
   proxemics::ompl::BoxProblem<2> problem;
-  problem.lower = P2(0.0, 0.0);
-  problem.upper = P2(6.0, 5.0);
+  problem.bounds = proxemics::planning::Box<2>{P2(0.0, 0.0), P2(6.0, 5.0)};
   problem.start = P2(0.5, 0.5);
   problem.goal = P2(5.5, 4.5);
   problem.goal_tolerance = 0.2;

@@ -30,8 +30,7 @@ struct Disc {
 
 proxemics::ompl::BoxProblem<2> room() {
   proxemics::ompl::BoxProblem<2> q;
-  q.lower = P2(0, 0);
-  q.upper = P2(10, 10);
+  q.bounds = proxemics::planning::Box<2>{P2(0, 0), P2(10, 10)};
   q.start = P2(1, 1);
   q.goal = P2(9, 9);
   q.goal_tolerance = 0.3;
@@ -140,8 +139,8 @@ TEST_CASE("OMPL planners solve over a proxemics field through the adapter", "[om
   CHECK((solution.path.front() - q.start).norm() < 1e-12);
   CHECK((solution.path.back() - q.goal).norm() <= q.goal_tolerance + 1e-12);
   for (const P2& p : solution.path) {
-    CHECK((p.array() >= q.lower.array()).all());
-    CHECK((p.array() <= q.upper.array()).all());
+    CHECK((p.array() >= q.bounds.lower.array()).all());
+    CHECK((p.array() <= q.bounds.upper.array()).all());
     CHECK(Disc{}.is_valid(p));
   }
   // Every segment is collision-free at the motion-check resolution.
@@ -198,8 +197,9 @@ TEST_CASE("bad problems and settings are rejected with a message naming the para
   using Catch::Matchers::Contains;
   auto q = room();
   SECTION("empty box") {
-    q.upper.x() = q.lower.x();
-    CHECK_THROWS_WITH(proxemics::ompl::make_simple_setup(q, Bump{}), Contains("lower must be < upper"));
+    q.bounds.upper.x() = q.bounds.lower.x();
+    CHECK_THROWS_WITH(proxemics::ompl::make_simple_setup(q, Bump{}),
+                      Contains("proxemics::planning::Box: lower and upper must be finite with upper > lower"));
   }
   SECTION("start outside") {
     q.start = P2(-1, 0);
@@ -271,7 +271,7 @@ TEST_CASE("our devaurs T-RRT grows trees of OMPL TRRT's size on the same field a
     s.max_iterations = budget;
     s.seed = seed;
     s.collision_resolution = q.motion_check_step;
-    const proxemics::planning::Trrt planner(Bump{}, proxemics::planning::Box<2>{q.lower, q.upper}, s);
+    const proxemics::planning::Trrt planner(Bump{}, q.bounds, s);
     ours.push_back(static_cast<double>(planner.solve(q.start, q.goal).stats.nodes));
 
     ::ompl::RNG::setSeed(seed);

@@ -80,3 +80,14 @@ TEST_CASE("CSV grids: limits and file names") {
   CHECK_THROWS_WITH(read_csv_grid(empty, "e.csv"), "e.csv: no values");
   CHECK_THROWS_WITH(read_csv_grid_file("/nonexistent.csv"), "/nonexistent.csv: cannot open the file");
 }
+
+TEST_CASE("GridObstacles: NaN cells are obstacles, with the half cell the interpolation spreads them") {
+  GridValues v = GridValues::Zero(3, 3);
+  v(1, 1) = std::nan("");
+  const GridObstacles obstacles{GridCostField(std::move(v), 1.0)};
+  STATIC_REQUIRE(is_validity_checker_v<GridObstacles, Point>);
+  CHECK_FALSE(obstacles.is_valid(Point(1.5, 1.5)));  // the cell's centre
+  CHECK_FALSE(obstacles.is_valid(Point(1.0, 1.2)));  // between its centre and a neighbour's
+  CHECK(obstacles.is_valid(Point(0.5, 0.5)));        // a neighbour's centre: zero weight on the NaN
+  CHECK(obstacles.is_valid(Point(2.7, 0.2)));
+}

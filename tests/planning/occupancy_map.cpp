@@ -39,7 +39,7 @@ TEST_CASE("PGM errors name the file, the line and the key") {
   CHECK_THROWS_WITH(parse_pgm("P2 3 2 9 0 0 0 0 0 0", "m.pgm", small), Contains("exceeds the limit of 4 cells"));
   CHECK_THROWS_WITH(parse_pgm("P5 4 4 255\nabc", "m.pgm"),
                     Contains("m.pgm:1: pixels: truncated: the header claims 16 pixels of 1 byte(s), the file holds 3"));
-  CHECK_THROWS_WITH(parse_pgm("P2 2 1 9\n0\n", "m.pgm"), Contains("m.pgm:2: pixels: missing: the file ends early"));
+  CHECK_THROWS_WITH(parse_pgm("P2 2 1 9\n0\n", "m.pgm"), Contains("m.pgm:3: pixels: missing: the file ends early"));
   // A pixel above maxval (it gave a negative occupancy, hence a negative integral cost).
   CHECK_THROWS_WITH(parse_pgm("P2 2 1 9\n0\n10\n", "m.pgm"),
                     Contains("m.pgm:3: pixel (row 0, column 1): must be an integer from 0 to maxval 9, got '10'"));

@@ -6,6 +6,7 @@
 #include <proxemics/ompl/objective.hpp>
 #include <proxemics/ompl/validity.hpp>
 #include <proxemics/planning/cost_field.hpp>
+#include <proxemics/planning/trrt_settings.hpp>
 
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
@@ -35,8 +36,8 @@ namespace proxemics::ompl {
 /// @tparam Dim the dimension (2 for the plane).
 template <int Dim = 2>
 struct BoxProblem {
-  Point<Dim> lower = Point<Dim>::Zero();  ///< Lower corner of the box; every lower < upper.
-  Point<Dim> upper = Point<Dim>::Ones();  ///< Upper corner of the box.
+  /// The box (planning::Box, as our planners take it): finite, upper > lower in every coordinate.
+  planning::Box<Dim> bounds{Point<Dim>::Zero(), Point<Dim>::Ones()};
   Point<Dim> start = Point<Dim>::Zero();  ///< Start, inside the box.
   Point<Dim> goal = Point<Dim>::Ones();   ///< Goal, inside the box.
   double goal_tolerance = 0.1;      ///< Goal reached within this distance, > 0 [world unit].
@@ -50,16 +51,15 @@ void validate(const BoxProblem<Dim>& problem) {
   const auto fail = [](const std::string& what) {
     throw std::invalid_argument("proxemics::ompl::BoxProblem: " + what);
   };
-  if (!problem.lower.allFinite() || !problem.upper.allFinite()) fail("lower/upper must be finite");
-  if (!(problem.lower.array() < problem.upper.array()).all()) {
-    fail("lower must be < upper in every coordinate");
-  }
-  const auto inside = [&](const Point<Dim>& p) {
-    return p.allFinite() && (p.array() >= problem.lower.array()).all() &&
-           (p.array() <= problem.upper.array()).all();
+  problem.bounds.validate();
+  const auto text = [](const Point<Dim>& p) {
+    std::string s = "(";
+    for (int i = 0; i < Dim; ++i) s += (i > 0 ? ", " : "") + std::to_string(p[i]);
+    return s + ")";
   };
-  if (!inside(problem.start)) fail("start must lie inside the box [lower, upper]");
-  if (!inside(problem.goal)) fail("goal must lie inside the box [lower, upper]");
+  const auto inside = [&](const Point<Dim>& p) { return p.allFinite() && problem.bounds.contains(p); };
+  if (!inside(problem.start)) fail("start must lie inside the bounds, got " + text(problem.start));
+  if (!inside(problem.goal)) fail("goal must lie inside the bounds, got " + text(problem.goal));
   if (!(problem.goal_tolerance > 0.0) || !std::isfinite(problem.goal_tolerance)) {
     fail("goal_tolerance must be finite and > 0, got " + std::to_string(problem.goal_tolerance));
   }
@@ -92,8 +92,8 @@ template <int Dim = 2, class Field, class Checker = planning::AlwaysValid>
   auto space = std::make_shared<::ompl::base::RealVectorStateSpace>(static_cast<unsigned>(Dim));
   ::ompl::base::RealVectorBounds bounds(static_cast<unsigned>(Dim));
   for (int i = 0; i < Dim; ++i) {
-    bounds.setLow(static_cast<unsigned>(i), problem.lower[i]);
-    bounds.setHigh(static_cast<unsigned>(i), problem.upper[i]);
+    bounds.setLow(static_cast<unsigned>(i), problem.bounds.lower[i]);
+    bounds.setHigh(static_cast<unsigned>(i), problem.bounds.upper[i]);
   }
   space->setBounds(bounds);
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief BiT-RRT (Devaurs, Siméon, Cortés 2013): two T-RRT trees, from the start and from the
-/// goal, each with its own temperature, joined by a greedy connection (SPEC §5).
+/// goal, each with its own temperature, joined by a greedy connection.
 
 #include <proxemics/planning/trrt.hpp>
 

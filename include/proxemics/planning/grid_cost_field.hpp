@@ -108,6 +108,14 @@ class GridCostField {
   Point origin_;
 };
 
+/// @brief The obstacles of a GridCostField, as a ValidityChecker: a point is valid where the
+/// field's cost is finite, so that NaN cells are obstacles along every edge, not only at nodes.
+struct GridObstacles {
+  GridCostField field;
+  /// @brief True where the cost at `p` is finite.
+  bool is_valid(const Eigen::Vector2d& p) const { return std::isfinite(field.cost(p)); }
+};
+
 /// @brief Reads a grid of numbers separated by commas (or blanks), one grid row per line; row k
 /// of the text is row k of the grid (y grows with k). Empty lines and lines starting with '#'
 /// are skipped; "nan" and "inf" are accepted.

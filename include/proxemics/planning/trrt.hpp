@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief T-RRT (Jaillet, Cortés, Siméon 2008/2010) over any CostField, with OMPL's Devaurs
-/// variant and plain RRT as options (SPEC §5).
+/// variant and plain RRT as options.
 
 #include <proxemics/planning/cost_field.hpp>
 #include <proxemics/planning/detail/transition.hpp>

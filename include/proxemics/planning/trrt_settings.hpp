@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// @brief Settings, bounds and result types of the T-RRT planner (SPEC §5).
+/// @brief Settings, bounds and result types of the T-RRT planner.
 
 #include <Eigen/Core>
 

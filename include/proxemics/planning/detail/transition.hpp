@@ -25,7 +25,7 @@ inline double motion_work(double ci, double cj, double d, double length_weight) 
   return climb(ci, cj) + length_weight * d;
 }
 
-/// @brief The state of the transition test of one tree (SPEC §5).
+/// @brief The state of the transition test of one tree.
 class TransitionControl {
  public:
   /// @param s the settings.
