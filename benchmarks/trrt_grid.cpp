@@ -12,7 +12,10 @@
 // scripts/make_grid_maps.py.
 //
 //   trrt_grid --maps DIR [--seeds N] [--process-seeds N] [--time-budget S] [--frontier T]
-//             [--mode many|process|both]
+//             [--mode many|process|both|first]
+//
+// --mode first: our planner only, each query's first solve in a fresh process against the same
+// solve repeated there, with the minor page faults of each (the first-query profile).
 //
 // Needs OMPL (PROXEMICS_HAVE_OMPL); without it the program says so and exits 1.
 
@@ -32,6 +35,7 @@
 
 #include <Eigen/Core>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -118,7 +122,14 @@ struct Run {
   bool solved = false;
   double time_s = 0.0;
   double work = std::nan("");  // mechanical work of the solved path
+  long page_faults = 0;        // minor page faults during the solve (ours)
 };
+
+long minor_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
 
 double work_of(const GridCostField& field, const std::vector<P2>& path, const Common& c) {
   return proxemics::planning::evaluate_path(
@@ -139,8 +150,10 @@ Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, con
   s.append_goal = false;  // end at the node within the tolerance, as OMPL does
   s.frontier_threshold = c.frontier_threshold;
   const proxemics::planning::Trrt planner(field, field.bounds(), s, proxemics::planning::GridObstacles{field});
+  const long faults = minor_faults();
   const auto result = planner.solve(q.start, q.goal);
   Run r;
+  r.page_faults = minor_faults() - faults;
   r.solved = result.solved();
   r.time_s = result.stats.time_seconds;
   if (r.solved) r.work = work_of(field, result.path, c);
@@ -235,6 +248,7 @@ struct Options {
   std::string single_map, single_planner;
   std::size_t single_query = 0;
   std::uint32_t single_seed = 0;
+  int single_repeat = 1;
 };
 
 Options parse(int argc, char** argv) {
@@ -271,17 +285,21 @@ Options parse(int argc, char** argv) {
       o.frontier = *v;
     } else if (arg == "--mode") {
       o.mode = value();
-      if (o.mode != "many" && o.mode != "process" && o.mode != "both")
-        throw std::invalid_argument("--mode: must be many, process or both, got '" + o.mode + "'");
+      if (o.mode != "many" && o.mode != "process" && o.mode != "both" && o.mode != "first")
+        throw std::invalid_argument("--mode: must be many, process, both or first, got '" + o.mode + "'");
     } else if (arg == "--single") {
       o.single = true;
       o.single_map = value();
       o.single_query = static_cast<std::size_t>(integer(0, 1000000));
       o.single_seed = static_cast<std::uint32_t>(integer(0, 1u << 31));
       o.single_planner = value();
+      if (o.single_planner != "ours" && o.single_planner != "ompl")
+        throw std::invalid_argument("--single: the planner must be ours or ompl, got '" + o.single_planner + "'");
+    } else if (arg == "--repeat") {
+      o.single_repeat = static_cast<int>(integer(1, 100));
     } else {
       throw std::invalid_argument("unknown option " + arg +
-                                  " (use --maps DIR --seeds N --process-seeds N --time-budget S --frontier T --mode many|process|both)");
+                                  " (use --maps DIR --seeds N --process-seeds N --time-budget S --frontier T --mode many|process|both|first)");
     }
   }
   if (o.maps.empty()) throw std::invalid_argument("--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
@@ -296,9 +314,11 @@ int single(const Options& o, const Common& c) {
     const std::vector<Query> queries = read_queries(o.maps, m.name);
     if (o.single_query >= queries.size()) throw std::invalid_argument("--single: no such query");
     const GridCostField field = load(m);
-    const Run r = o.single_planner == "ours" ? run_ours(field, queries[o.single_query], o.single_seed, c)
-                                             : run_ompl(field, queries[o.single_query], o.single_seed, c);
-    std::printf("%d %.9g %.9g\n", r.solved ? 1 : 0, r.time_s, r.work);
+    for (int k = 0; k < o.single_repeat; ++k) {  // the same solve again: the first against a warm process
+      const Run r = o.single_planner == "ours" ? run_ours(field, queries[o.single_query], o.single_seed, c)
+                                               : run_ompl(field, queries[o.single_query], o.single_seed, c);
+      std::printf("%d %.9g %.9g %ld\n", r.solved ? 1 : 0, r.time_s, r.work, r.page_faults);
+    }
     return 0;
   }
   throw std::invalid_argument("--single: no map named " + o.single_map);
@@ -311,19 +331,46 @@ std::string self_path() {
   return std::string(buffer, static_cast<std::size_t>(n));
 }
 
-Run spawn(const std::string& self, const Options& o, const std::string& map, std::size_t query, std::uint32_t seed,
-          const char* planner) {
+std::vector<Run> spawn(const std::string& self, const Options& o, const std::string& map, std::size_t query,
+                       std::uint32_t seed, const char* planner, int repeat = 1) {
   std::ostringstream cmd;
-  cmd << "'" << self << "' --maps '" << o.maps << "' --time-budget " << o.time_budget << " --single " << map << ' '
-      << query << ' ' << seed << ' ' << planner;
+  cmd << "'" << self << "' --maps '" << o.maps << "' --time-budget " << o.time_budget << " --frontier " << o.frontier
+      << " --repeat " << repeat << " --single " << map << ' ' << query << ' ' << seed << ' ' << planner;
   FILE* pipe = popen(cmd.str().c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("cannot run " + cmd.str());
-  int solved = 0;
-  Run r;
-  const int got = std::fscanf(pipe, "%d %lf %lf", &solved, &r.time_s, &r.work);
-  if (pclose(pipe) != 0 || got != 3) throw std::runtime_error("the child failed: " + cmd.str());
-  r.solved = solved == 1;
-  return r;
+  std::vector<Run> runs(static_cast<std::size_t>(repeat));
+  int got = 4;
+  for (Run& r : runs) {
+    int solved = 0;
+    if (got == 4) got = std::fscanf(pipe, "%d %lf %lf %ld", &solved, &r.time_s, &r.work, &r.page_faults);
+    r.solved = solved == 1;
+  }
+  if (pclose(pipe) != 0 || got != 4) throw std::runtime_error("the child failed: " + cmd.str());
+  return runs;
+}
+
+// The first query of a process against the same query repeated in it: our planner only, each
+// map's queries, one process per query.
+void first_query_table(const std::string& self, const Options& o, const std::vector<MapEntry>& maps) {
+  std::printf("\n### Our first query in a fresh process against the same query repeated (%d seeds)\n\n",
+              o.process_seeds);
+  std::printf("| map | runs | median first [ms] | median repeat [ms] | first / repeat | median page faults, first "
+              "| median page faults, repeat |\n|---|---|---|---|---|---|---|\n");
+  for (const MapEntry& m : maps) {
+    std::vector<double> first, again, first_faults, again_faults;
+    const std::size_t n = read_queries(o.maps, m.name).size();
+    for (int seed = 0; seed < o.process_seeds; ++seed)
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::vector<Run> runs = spawn(self, o, m.name, q, static_cast<std::uint32_t>(seed), "ours", 3);
+        first.push_back(runs[0].time_s);
+        first_faults.push_back(static_cast<double>(runs[0].page_faults));
+        again.push_back(std::min(runs[1].time_s, runs[2].time_s));
+        again_faults.push_back(static_cast<double>(runs[2].page_faults));
+      }
+    std::printf("| %s | %zu | %.3g | %.3g | %.2f | %.0f | %.0f |\n", m.name.c_str(), first.size(), 1e3 * median(first),
+                1e3 * median(again), median(first) / median(again), median(first_faults), median(again_faults));
+  }
+  std::fflush(stdout);
 }
 #endif
 
@@ -345,6 +392,10 @@ int main(int argc, char** argv) try {
   std::printf("trrt_grid: maps from %s, step (range) %g m, goal tolerance %g m, goal bias %g, motion checks every "
               "resolution/4, frontier threshold %g m, time budget %g s; our time: PlanStatistics::time_seconds, OMPL's: solve()\n",
               o.maps.c_str(), c.step, c.goal_tolerance, c.goal_bias, c.frontier_threshold, c.time_budget);
+  if (o.mode == "first") {
+    first_query_table(self_path(), o, maps);
+    return 0;
+  }
   if (o.mode != "process") {
     std::vector<Row> rows;
     for (const MapEntry& m : maps) {
@@ -376,9 +427,9 @@ int main(int argc, char** argv) try {
         for (std::size_t q = 0; q < n; ++q) {
           const auto s = static_cast<std::uint32_t>(seed);
           const bool ours_first = (q + static_cast<std::size_t>(seed)) % 2 == 0;  // alternate the order
-          if (ours_first) row.ours.push_back(spawn(self, o, m.name, q, s, "ours"));
-          row.ompl.push_back(spawn(self, o, m.name, q, s, "ompl"));
-          if (!ours_first) row.ours.push_back(spawn(self, o, m.name, q, s, "ours"));
+          if (ours_first) row.ours.push_back(spawn(self, o, m.name, q, s, "ours").front());
+          row.ompl.push_back(spawn(self, o, m.name, q, s, "ompl").front());
+          if (!ours_first) row.ours.push_back(spawn(self, o, m.name, q, s, "ours").front());
         }
       rows.push_back(std::move(row));
     }

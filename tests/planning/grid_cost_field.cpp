@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <sstream>
 
 using namespace proxemics::planning;
@@ -90,4 +91,23 @@ TEST_CASE("GridObstacles: NaN cells are obstacles, with the half cell the interp
   CHECK_FALSE(obstacles.is_valid(Point(1.0, 1.2)));  // between its centre and a neighbour's
   CHECK(obstacles.is_valid(Point(0.5, 0.5)));        // a neighbour's centre: zero weight on the NaN
   CHECK(obstacles.is_valid(Point(2.7, 0.2)));
+}
+
+TEST_CASE("GridObstacles answers as the field's cost does, on random grids and points") {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int grid = 0; grid < 20; ++grid) {
+    GridValues v(7, 9);
+    for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = u(rng) < 0.15 ? std::nan("") : u(rng);
+    if (grid == 0) v.setOnes();  // no obstacle at all
+    const GridCostField field(v, 0.5, Point(-1.0, 2.0));
+    const GridObstacles obstacles(field);
+    for (int k = 0; k < 2000; ++k) {
+      // Random points, and points on the centre lines and cell edges (zero weights, borders).
+      Point p(-1.5 + 5.5 * u(rng), 1.5 + 4.5 * u(rng));
+      if (k % 4 == 1) p.x() = -1.0 + 0.25 * std::floor(20.0 * u(rng));
+      if (k % 4 == 2) p.y() = 2.0 + 0.25 * std::floor(16.0 * u(rng));
+      REQUIRE(obstacles.is_valid(p) == std::isfinite(field.cost(p)));
+    }
+  }
 }

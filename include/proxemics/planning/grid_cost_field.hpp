@@ -109,11 +109,62 @@ class GridCostField {
 };
 
 /// @brief The obstacles of a GridCostField, as a ValidityChecker: a point is valid where the
-/// field's cost is finite, so that NaN cells are obstacles along every edge, not only at nodes.
-struct GridObstacles {
-  GridCostField field;
+/// field's cost is finite, so that non-finite (NaN) cells are obstacles along every edge, not
+/// only at nodes.
+///
+/// The answer is exactly `std::isfinite(field.cost(p))` for finite grids of finite-range values
+/// (a sum of finite values that overflows is not treated as an obstacle here). The construction
+/// marks, once, every square between four cell centres that touches a non-finite cell, so that a
+/// point inside a square costs one byte lookup instead of an interpolation; a grid without
+/// non-finite cells answers true at once. Points on a centre line (a zero weight) or in the
+/// clamped border band take the exact test. Copies share the marks.
+class GridObstacles {
+ public:
+  /// @brief The obstacles of `field` (O(cells) once).
+  explicit GridObstacles(GridCostField field) : field_(std::move(field)) {
+    const GridValues& v = field_.values();
+    const Eigen::Index rows = v.rows(), cols = v.cols();
+    if (v.allFinite() || rows < 2 || cols < 2) {
+      any_ = !v.allFinite();
+      return;
+    }
+    any_ = true;
+    auto blocked = std::make_shared<std::vector<unsigned char>>(static_cast<std::size_t>((rows - 1) * (cols - 1)));
+    for (Eigen::Index k = 0; k + 1 < rows; ++k)
+      for (Eigen::Index j = 0; j + 1 < cols; ++j)
+        (*blocked)[static_cast<std::size_t>(k * (cols - 1) + j)] =
+            std::isfinite(v(k, j)) && std::isfinite(v(k, j + 1)) && std::isfinite(v(k + 1, j)) &&
+                    std::isfinite(v(k + 1, j + 1))
+                ? 0
+                : 1;
+    blocked_ = std::move(blocked);
+  }
+
   /// @brief True where the cost at `p` is finite.
-  bool is_valid(const Eigen::Vector2d& p) const { return std::isfinite(field.cost(p)); }
+  bool is_valid(const Eigen::Vector2d& p) const {
+    if (!any_) return p.allFinite();
+    if (blocked_) {
+      // Continuous cell-centre coordinates, computed as cost() does; strictly inside a square
+      // (both weights in (0, 1)), the interpolation reads its four cells: its mark decides.
+      const double u = (p.x() - field_.origin().x()) / field_.resolution() - 0.5;
+      const double w = (p.y() - field_.origin().y()) / field_.resolution() - 0.5;
+      const auto cols = static_cast<double>(field_.values().cols() - 1);
+      const auto rows = static_cast<double>(field_.values().rows() - 1);
+      if (u > 0.0 && u < cols && w > 0.0 && w < rows) {
+        const double fu = std::floor(u), fw = std::floor(w);
+        if (fu != u && fw != w)
+          return (*blocked_)[static_cast<std::size_t>(fw * cols + fu)] == 0;
+      }
+    }
+    return std::isfinite(field_.cost(p));
+  }
+
+  const GridCostField& field() const noexcept { return field_; }
+
+ private:
+  GridCostField field_;
+  bool any_ = false;  // some cell is not finite
+  std::shared_ptr<const std::vector<unsigned char>> blocked_;  // per square, row-major
 };
 
 /// @brief Reads a grid of numbers separated by commas (or blanks), one grid row per line; row k
