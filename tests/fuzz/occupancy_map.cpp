@@ -21,6 +21,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       proxemics::io::OccupancyMap map;
       map.metadata.resolution = 0.05;
       map.image = proxemics::io::parse_pgm(text, "fuzz.pgm", limits);
+      // What a reader must guarantee: the size it read, and no pixel above maxval (an occupancy
+      // outside [0, 1] gave negative costs).
+      if (map.image.pixels.size() != map.image.width * map.image.height) __builtin_trap();
+      for (const auto pixel : map.image.pixels)
+        if (pixel > map.image.maxval) __builtin_trap();
       const auto field = proxemics::planning::occupancy_cost_field(map);
       const auto b = field.bounds();
       (void)field.cost(b.lower);

@@ -43,6 +43,9 @@ TEST_CASE("PGM errors name the file, the line and the key") {
   // A pixel above maxval (it gave a negative occupancy, hence a negative integral cost).
   CHECK_THROWS_WITH(parse_pgm("P2 2 1 9\n0\n10\n", "m.pgm"),
                     Contains("m.pgm:3: pixel (row 0, column 1): must be an integer from 0 to maxval 9, got '10'"));
+  CHECK_THROWS_WITH(parse_pgm("P2 1 1 1\n5\n", "m.pgm"),  // a digit above a one-digit maxval
+                    Contains("m.pgm:2: pixel (row 0, column 0): must be an integer from 0 to maxval 1, got '5'"));
+  CHECK(parse_pgm("P2 2 1 1\n1 0\n", "m.pgm").at(0, 0) == 1);
   CHECK_THROWS_WITH(parse_pgm(std::string("P5 2 1 200\n") + char(0) + char(201), "m.pgm"),
                     Contains("m.pgm: pixel (row 0, column 1): 201 is above maxval 200"));
   CHECK_THROWS_WITH(read_pgm("/nonexistent/m.pgm"), Contains("/nonexistent/m.pgm: cannot open the file"));

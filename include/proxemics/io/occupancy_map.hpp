@@ -81,7 +81,7 @@ inline bool parse_count(std::string_view text, unsigned long long max, unsigned 
   for (const char ch : text) {
     if (ch < '0' || ch > '9') return false;
     const auto digit = static_cast<unsigned long long>(ch - '0');
-    if (value > (max - digit) / 10) return false;
+    if (digit > max || value > (max - digit) / 10) return false;  // value·10 + digit > max
     value = value * 10 + digit;
   }
   return true;
