@@ -54,7 +54,7 @@ TEST_CASE("path functionals on hand-computed paths") {
   }
   SECTION("bad settings are named") {
     CHECK_THROWS_WITH(evaluate_path(Linear{}, std::vector<Point>{}, PathCostSettings{0.0, 0.0}),
-                      Catch::Matchers::Contains("spacing"));
+                      "proxemics::planning::PathCostSettings: spacing must be finite and > 0, got 0.000000");
   }
 }
 

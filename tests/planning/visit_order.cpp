@@ -207,7 +207,8 @@ TEST_CASE("visit order: bad parameters and inputs are rejected, naming them") {
   const auto inf_cost = [](std::size_t, std::size_t) { return HUGE_VAL; };
   CHECK_THROWS_WITH(pp::visit_order_genetic(inf_cost, 3), Contains("finite"));
   const auto unit = [](std::size_t, std::size_t) { return 1.0; };
-  CHECK_THROWS_WITH(pp::visit_order_held_karp(unit, 18), Contains("at most 16"));
+  CHECK_THROWS_WITH(pp::visit_order_held_karp(unit, 18),
+                    "proxemics::planning::visit_order_held_karp: at most 16 people (use visit_order_genetic), got 17");
   CHECK_NOTHROW(pp::visit_order_held_karp(unit, 13));
   CHECK_THROWS_WITH(pp::visit_order_brute_force(unit, 12), Contains("at most 10"));
   CHECK_THROWS_AS(pp::visit_order_genetic(unit, 0), std::invalid_argument);

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace proxemics::planning {
@@ -28,9 +29,12 @@ struct PathCostSettings {
   /// @brief Throws std::invalid_argument naming the setting out of range.
   void validate() const {
     if (!(spacing > 0.0) || !std::isfinite(spacing))
-      throw std::invalid_argument("PathCostSettings::spacing must be finite and > 0");
+      throw std::invalid_argument("proxemics::planning::PathCostSettings: spacing must be finite and > 0, got " +
+                                  std::to_string(spacing));
     if (!(length_weight >= 0.0) || !std::isfinite(length_weight))
-      throw std::invalid_argument("PathCostSettings::length_weight must be finite and >= 0");
+      throw std::invalid_argument(
+          "proxemics::planning::PathCostSettings: length_weight must be finite and >= 0, got " +
+          std::to_string(length_weight));
   }
 };
 
@@ -61,7 +65,9 @@ struct PathCosts {
 /// @pre spacing > 0.
 template <class Point>
 std::vector<Point> resample_path(const std::vector<Point>& path, double spacing) {
-  if (!(spacing > 0.0)) throw std::invalid_argument("resample_path: spacing must be > 0");
+  if (!(spacing > 0.0))
+    throw std::invalid_argument("proxemics::planning::resample_path: spacing must be > 0, got " +
+                                std::to_string(spacing));
   std::vector<Point> out;
   if (path.empty()) return out;
   out.push_back(path.front());

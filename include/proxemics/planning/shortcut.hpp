@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace proxemics::planning {
@@ -33,7 +34,9 @@ struct ShortcutSettings {
   void validate() const {
     evaluation.validate();
     if (!(collision_resolution > 0.0) || !std::isfinite(collision_resolution))
-      throw std::invalid_argument("ShortcutSettings::collision_resolution must be finite and > 0");
+      throw std::invalid_argument(
+          "proxemics::planning::ShortcutSettings: collision_resolution must be finite and > 0, got " +
+          std::to_string(collision_resolution));
   }
 };
 

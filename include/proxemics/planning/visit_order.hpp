@@ -62,7 +62,7 @@ struct VisitOrderParameters {
   /// Throws std::invalid_argument naming the first bad parameter.
   void validate() const {
     auto fail = [](const std::string& what) {
-      throw std::invalid_argument("VisitOrderParameters: " + what);
+      throw std::invalid_argument("proxemics::planning::VisitOrderParameters: " + what);
     };
     auto rate = [&](double v, const char* name) {
       if (!(v >= 0.0 && v <= 1.0)) {
@@ -101,7 +101,7 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
                 "VisitCost: missing `double operator()(std::size_t from, std::size_t to) const` "
                 "(see docs/concepts.md \"VisitCost\")");
   if (nodes == 0) {
-    throw std::invalid_argument("visit order: nodes must be at least 1 (the start)");
+    throw std::invalid_argument("proxemics::planning::visit_order: nodes must be at least 1 (the start), got 0");
   }
   const auto n = static_cast<Eigen::Index>(nodes);
   Eigen::MatrixXd m(n, n);
@@ -109,8 +109,8 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
     for (std::size_t b = 0; b < nodes; ++b) {
       const double c = a == b ? 0.0 : static_cast<double>(cost(a, b));
       if (!std::isfinite(c)) {
-        throw std::invalid_argument("visit order: cost(" + std::to_string(a) + ", " +
-                                    std::to_string(b) + ") is not finite");
+        throw std::invalid_argument("proxemics::planning::visit_order: cost(" + std::to_string(a) + ", " +
+                                    std::to_string(b) + ") must be finite, got " + std::to_string(c));
       }
       m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = c;
     }
@@ -120,19 +120,19 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
 
 inline void check_square(const Eigen::MatrixXd& m) {
   if (m.rows() != m.cols() || m.rows() == 0) {
-    throw std::invalid_argument("visit order: the cost matrix must be square and non-empty");
+    throw std::invalid_argument("proxemics::planning::visit_order: the cost matrix must be square and non-empty, got " +
+                                std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
   }
   if (!m.allFinite()) {
-    throw std::invalid_argument("visit order: the cost matrix has a non-finite entry");
+    throw std::invalid_argument("proxemics::planning::visit_order: the cost matrix must be finite, got a non-finite entry");
   }
 }
 
 /// Throws std::invalid_argument when an exact solver is asked for too many people.
 inline void check_people(std::size_t people, std::size_t most, const char* who) {
   if (people > most) {
-    throw std::invalid_argument(std::string(who) + ": " + std::to_string(people) +
-                                " people, at most " + std::to_string(most) +
-                                " (use visit_order_genetic)");
+    throw std::invalid_argument("proxemics::planning::" + std::string(who) + ": at most " + std::to_string(most) +
+                                " people (use visit_order_genetic), got " + std::to_string(people));
   }
 }
 
@@ -299,7 +299,7 @@ inline double visit_order_cost(const Eigen::MatrixXd& cost, const std::vector<st
   detail::check_square(cost);
   for (std::size_t node : order) {
     if (node >= static_cast<std::size_t>(cost.rows())) {
-      throw std::out_of_range("visit_order_cost: node " + std::to_string(node) +
+      throw std::out_of_range("proxemics::planning::visit_order_cost: node " + std::to_string(node) +
                               " is not in the cost matrix");
     }
   }
