@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <sstream>
 
 using namespace proxemics::planning;
@@ -36,9 +37,9 @@ TEST_CASE("CSV grids: reading, errors, and NaN cells as obstacles") {
   REQUIRE(m.cols() == 3);
   CHECK(m(1, 2) == 5.0);
   std::istringstream ragged("0,1\n2\n");
-  CHECK_THROWS_WITH(read_csv_grid(ragged), Catch::Matchers::Contains("line 2"));
+  CHECK_THROWS_WITH(read_csv_grid(ragged), Catch::Matchers::Contains("<csv>:2: has 1 values, the first row 2"));
   std::istringstream bad("0,x\n");
-  CHECK_THROWS_WITH(read_csv_grid(bad), Catch::Matchers::Contains("'x' is not a number"));
+  CHECK_THROWS_WITH(read_csv_grid(bad), Catch::Matchers::Contains("<csv>:1: 'x' is not a number"));
   CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd(0, 0), 1.0), std::invalid_argument);
   CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd::Zero(2, 2), 0.0), std::invalid_argument);
 
@@ -56,4 +57,57 @@ TEST_CASE("CSV grids: reading, errors, and NaN cells as obstacles") {
   bool through_gap = false;
   for (const Point& p : r.path) through_gap = through_gap || (p.y() > 6.5 && p.y() < 9.5);
   CHECK(through_gap);
+}
+
+TEST_CASE("the grid field stores rows as social::rasterize does, and moves them in") {
+  GridValues v(2, 3);
+  v << 0, 1, 2, 10, 11, 12;
+  const double* data = v.data();
+  const GridCostField f(std::move(v), 1.0);
+  CHECK(f.values().data() == data);  // no copy
+  CHECK(f.cost(Point(2.5, 1.5)) == 12.0);
+  CHECK_THROWS_WITH(GridCostField(GridValues(0, 0), 1.0),
+                    "proxemics::planning::GridCostField: the grid must have at least one cell, got 0 x 0");
+  CHECK_THROWS_WITH(GridCostField(GridValues::Zero(1, 1), -1.0),
+                    Catch::Matchers::Contains("resolution must be finite and > 0, got -1"));
+}
+
+TEST_CASE("CSV grids: limits and file names") {
+  std::istringstream wide("0,1,2,3\n");
+  proxemics::io::MapLimits limits;
+  limits.max_side = 3;
+  CHECK_THROWS_WITH(read_csv_grid(wide, "w.csv", limits), Catch::Matchers::Contains("w.csv:1: more than 3 values in a row"));
+  std::istringstream empty("# nothing\n");
+  CHECK_THROWS_WITH(read_csv_grid(empty, "e.csv"), "e.csv: no values");
+  CHECK_THROWS_WITH(read_csv_grid_file("/nonexistent.csv"), "/nonexistent.csv: cannot open the file");
+}
+
+TEST_CASE("GridObstacles: NaN cells are obstacles, with the half cell the interpolation spreads them") {
+  GridValues v = GridValues::Zero(3, 3);
+  v(1, 1) = std::nan("");
+  const GridObstacles obstacles{GridCostField(std::move(v), 1.0)};
+  STATIC_REQUIRE(is_validity_checker_v<GridObstacles, Point>);
+  CHECK_FALSE(obstacles.is_valid(Point(1.5, 1.5)));  // the cell's centre
+  CHECK_FALSE(obstacles.is_valid(Point(1.0, 1.2)));  // between its centre and a neighbour's
+  CHECK(obstacles.is_valid(Point(0.5, 0.5)));        // a neighbour's centre: zero weight on the NaN
+  CHECK(obstacles.is_valid(Point(2.7, 0.2)));
+}
+
+TEST_CASE("GridObstacles answers as the field's cost does, on random grids and points") {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int grid = 0; grid < 20; ++grid) {
+    GridValues v(7, 9);
+    for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = u(rng) < 0.15 ? std::nan("") : u(rng);
+    if (grid == 0) v.setOnes();  // no obstacle at all
+    const GridCostField field(v, 0.5, Point(-1.0, 2.0));
+    const GridObstacles obstacles(field);
+    for (int k = 0; k < 2000; ++k) {
+      // Random points, and points on the centre lines and cell edges (zero weights, borders).
+      Point p(-1.5 + 5.5 * u(rng), 1.5 + 4.5 * u(rng));
+      if (k % 4 == 1) p.x() = -1.0 + 0.25 * std::floor(20.0 * u(rng));
+      if (k % 4 == 2) p.y() = 2.0 + 0.25 * std::floor(16.0 * u(rng));
+      REQUIRE(obstacles.is_valid(p) == std::isfinite(field.cost(p)));
+    }
+  }
 }
