@@ -2,13 +2,13 @@
 // R-learning and checked against the exact optimum of its MDP.
 //
 //   access_control [--steps N] [--seed S] [--epsilon E] [--alpha A] [--beta B] [--differential]
-//
+// (--help explains them)
 // Defaults: 2,000,000 steps, seed 1, epsilon 0.1, alpha 0.01, beta 0.01, gated rho.
 // Prints the learned greedy policy (1 = accept, 0 = reject, for 0 … 10 free servers), the learned
 // ρ, the optimal average reward by relative value iteration, and the exact average reward of the
 // learned greedy policy (ties broken towards reject).
 #include "common/access_control_mdp.hpp"
-#include "common/number.hpp"
+#include "common/cli.hpp"
 
 #include <proxemics/learning.hpp>
 
@@ -22,6 +22,8 @@
 #include <vector>
 
 namespace {
+
+namespace cli = proxemics::examples::cli;
 
 // Sutton & Barto's step size for this task. With the library's default alpha = 0.1 the Q noise
 // (alpha times the variance of the next state's value) is larger than the gaps between accept and
@@ -40,80 +42,66 @@ struct Options {
   proxemics::learning::RLearningParameters<double> learning = defaults();
 };
 
-double parse_double(const std::string& flag, const char* text) {
-  if (const auto v = proxemics::examples::whole_number(text)) return *v;
-  throw std::invalid_argument(flag + ": not a finite number: " + text);
-}
-
-unsigned long long parse_unsigned(const std::string& flag, const char* text) {
-  if (const auto v = proxemics::examples::whole_count(text)) return *v;
-  throw std::invalid_argument(flag + ": not a non-negative integer: " + text);
-}
+const cli::Program program{
+    "access_control",
+    "usage: access_control [--steps N] [--seed S] [--epsilon E] [--alpha A] [--beta B] [--differential]\n",
+    "  --steps N       learning steps (default 2000000, at most 10^10)\n"
+    "  --seed S        random seed, 0 to 2^64 - 1 (default 1)\n"
+    "  --epsilon E     exploration rate, in [0, 1] (default 0.1)\n"
+    "  --alpha A       Q step size, in (0, 1] (default 0.01)\n"
+    "  --beta B        average-reward step size, in (0, 1] (default 0.01)\n"
+    "  --differential  update rho on every step (default: only after greedy actions)\n"
+    "  --help, -h      this text\n"};
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--differential") {
-      o.learning.rho_update = proxemics::learning::RhoUpdate::differential;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      throw std::invalid_argument("unknown option or missing value: " + flag);
-    }
-    const char* value = argv[++i];
-    if (flag == "--steps") {
-      o.steps = parse_unsigned(flag, value);
-    } else if (flag == "--seed") {
-      o.seed = parse_unsigned(flag, value);
-    } else if (flag == "--epsilon") {
-      o.epsilon = parse_double(flag, value);
-    } else if (flag == "--alpha") {
-      o.learning.alpha = parse_double(flag, value);
-    } else if (flag == "--beta") {
-      o.learning.beta = parse_double(flag, value);
-    } else {
-      throw std::invalid_argument("unknown option: " + flag);
-    }
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--differential")) o.learning.rho_update = proxemics::learning::RhoUpdate::differential;
+    else if (args.is("--steps")) o.steps = args.count(0, 10000000000ULL);
+    else if (args.is("--seed")) o.seed = args.count(0, ~0ULL);
+    else if (args.is("--epsilon")) o.epsilon = args.number(0.0, 1.0);
+    else if (args.is("--alpha")) o.learning.alpha = args.number_above(0.0, 1.0);
+    else if (args.is("--beta")) o.learning.beta = args.number_above(0.0, 1.0);
+    else args.unknown();
   }
   return o;
+}
+
+int learn(int argc, char** argv) {
+  namespace pl = proxemics::learning;
+  const Options opt = parse(argc, argv);
+  const access_control::Task task{};
+  access_control::Simulator env(task, opt.seed);
+  pl::RLearner<double> learner(pl::action_counts(env, task.num_states()), opt.learning);
+  pl::EpsilonGreedyPolicy policy(opt.epsilon);
+  // The policy's generator is separate from the simulator's, both derived from the seed.
+  std::mt19937_64 rng(opt.seed ^ 0x9e3779b97f4a7c15ULL);
+  pl::run(env, learner, policy, opt.steps, rng);
+
+  std::vector<std::size_t> greedy(task.num_states());
+  for (std::size_t s = 0; s < greedy.size(); ++s) {
+    greedy[s] = learner.q().first_greedy_action(s);
+  }
+  for (std::size_t p = 0; p < access_control::priorities.size(); ++p) {
+    std::cout << "policy priority=" << access_control::priorities[p] << ":";
+    for (std::size_t free = 0; free <= task.servers; ++free) {
+      std::cout << ' ' << greedy[task.state(free, p)];
+    }
+    std::cout << '\n';
+  }
+  const pl::TabularMdp mdp = access_control::make_mdp(task);
+  const auto optimum = pl::relative_value_iteration(mdp);
+  if (!optimum.converged) {
+    throw std::runtime_error("relative value iteration did not converge");
+  }
+  std::printf("rho=%.6f\noptimal_rho=%.6f\npolicy_rho=%.6f\n", learner.rho(), optimum.rho,
+              pl::average_reward(mdp, greedy));
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  namespace pl = proxemics::learning;
-  try {
-    const Options opt = parse(argc, argv);
-    const access_control::Task task{};
-    access_control::Simulator env(task, opt.seed);
-    pl::RLearner<double> learner(pl::action_counts(env, task.num_states()), opt.learning);
-    pl::EpsilonGreedyPolicy policy(opt.epsilon);
-    // The policy's generator is separate from the simulator's, both derived from the seed.
-    std::mt19937_64 rng(opt.seed ^ 0x9e3779b97f4a7c15ULL);
-    pl::run(env, learner, policy, opt.steps, rng);
-
-    std::vector<std::size_t> greedy(task.num_states());
-    for (std::size_t s = 0; s < greedy.size(); ++s) {
-      greedy[s] = learner.q().first_greedy_action(s);
-    }
-    for (std::size_t p = 0; p < access_control::priorities.size(); ++p) {
-      std::cout << "policy priority=" << access_control::priorities[p] << ":";
-      for (std::size_t free = 0; free <= task.servers; ++free) {
-        std::cout << ' ' << greedy[task.state(free, p)];
-      }
-      std::cout << '\n';
-    }
-    const pl::TabularMdp mdp = access_control::make_mdp(task);
-    const auto optimum = pl::relative_value_iteration(mdp);
-    if (!optimum.converged) {
-      throw std::runtime_error("relative value iteration did not converge");
-    }
-    std::printf("rho=%.6f\noptimal_rho=%.6f\npolicy_rho=%.6f\n", learner.rho(), optimum.rho,
-                pl::average_reward(mdp, greedy));
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "access_control: " << e.what() << '\n';
-    return 2;
-  }
+  return cli::run(program, [&] { return learn(argc, argv); });
 }

@@ -7,7 +7,7 @@
 //       rasterizes F on a grid of RES-metre cells (the scenario's "map", or the people and the
 //       robot with a 2 m margin) and writes a PNG heat map with each person's boundaries B_p
 //       (white) and B_i (cyan), and/or the ROS map_server pair out.pgm + out.yaml.
-#include "common/number.hpp"
+#include "common/cli.hpp"
 #include "common/scenario_json.hpp"
 
 #include <proxemics/social.hpp>
@@ -32,10 +32,7 @@ namespace {
 using proxemics::examples::Scenario;
 namespace social = proxemics::social;
 
-// A wrong command line (the usage is printed with it).
-struct UsageError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
+namespace cli = proxemics::examples::cli;
 
 struct Options {
   std::string scenario;
@@ -45,44 +42,40 @@ struct Options {
   std::optional<double> cutoff;
 };
 
-const char* const kUsage =
+const cli::Program program{
+    "field_eval",
     "usage: field_eval SCENARIO.json < points.txt\n"
-    "       field_eval SCENARIO.json --grid RES [--png out.png] [--pgm out] [--cutoff EPS]\n";
+    "       field_eval SCENARIO.json --grid RES [--png out.png] [--pgm out] [--cutoff EPS]\n",
+    "  SCENARIO.json  field, robot and people (examples/common/scenario_json.hpp)\n"
+    "  stdin          lines \"x y\" (metres): prints F(x, y) and each f_i(x, y)\n"
+    "  --grid RES     rasterize F on cells of RES metres, in (0, 1000]; at most 25000000 cells\n"
+    "  --png FILE     write a heat map with each person's B_p (white) and B_i (cyan)\n"
+    "  --pgm BASE     write the map_server pair BASE.pgm + BASE.yaml\n"
+    "  --cutoff EPS   skip a person's term where it is below EPS, in [0, 1)\n"
+    "  --help, -h     this text\n"};
 
-double parse_number(const std::string& flag, const std::string& text) {
-  if (const auto value = proxemics::examples::whole_number(text)) return *value;
-  throw UsageError(flag + " expects a number (got '" + text + "')");
-}
+// At most this many raster cells (8 bytes each, plus 3 per PNG pixel).
+constexpr double max_cells = 25e6;
 
 Options parse_args(int argc, char** argv) {
   Options o;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    const auto value = [&]() -> const std::string& {
-      if (k + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++k];
-    };
-    if (a == "--grid")
-      o.grid = parse_number(a, value());
-    else if (a == "--png")
-      o.png = value();
-    else if (a == "--pgm")
-      o.pgm = value();
-    else if (a == "--cutoff")
-      o.cutoff = parse_number(a, value());
-    else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (o.scenario.empty())
-      o.scenario = a;
-    else
-      throw UsageError("more than one scenario file ('" + a + "')");
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--grid")) o.grid = args.number_above(0.0, 1000.0);
+    else if (args.is("--png")) o.png = args.text();
+    else if (args.is("--pgm")) o.pgm = args.text();
+    else if (args.is("--cutoff")) {
+      o.cutoff = args.number(0.0, 1.0);
+      if (*o.cutoff >= 1.0) throw cli::UsageError("--cutoff", "must be below 1");
+    } else if (args.positional() && o.scenario.empty()) o.scenario = args.current();
+    else if (args.positional()) throw cli::UsageError("", "more than one scenario file ('" + args.current() + "')");
+    else args.unknown();
   }
-  if (o.scenario.empty()) throw UsageError("no scenario file given");
+  if (o.scenario.empty()) throw cli::UsageError("", "no scenario file given");
   if (!o.grid && (!o.png.empty() || !o.pgm.empty() || o.cutoff))
-    throw UsageError("--png, --pgm and --cutoff need --grid RES");
+    throw cli::UsageError("", "--png, --pgm and --cutoff need --grid RES");
   if (o.grid && o.png.empty() && o.pgm.empty())
-    throw UsageError("--grid needs --png FILE and/or --pgm BASENAME");
+    throw cli::UsageError("--grid", "needs --png FILE and/or --pgm BASENAME");
   return o;
 }
 
@@ -97,33 +90,54 @@ int evaluate_points(const social::SocialField<double>& field) {
     double y = 0;
     std::string rest;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (!(in >> x >> y) || (in >> rest))
-      throw std::invalid_argument("input line " + std::to_string(line_number) +
-                                  ": expected two numbers 'x y' (got '" + line + "')");
+    if (!(in >> x >> y) || (in >> rest) || !std::isfinite(x) || !std::isfinite(y))
+      throw std::invalid_argument("stdin:" + std::to_string(line_number) +
+                                  ": expected two finite numbers 'x y' (got '" + line + "')");
     const Eigen::Vector2d p(x, y);
-    std::snprintf(buffer, sizeof buffer, "%.17g", field.cost(p));
-    std::string out = buffer;
-    for (std::size_t i = 0; i < field.size(); ++i) {
-      std::snprintf(buffer, sizeof buffer, "%.17g", field.person_cost(i, p));
-      out += ' ';
+    std::string out;
+    const auto put = [&](double v, const char* what) {
+      if (!std::isfinite(v))
+        throw std::runtime_error("stdin:" + std::to_string(line_number) + ": " + what +
+                                 " is not finite at this point (the scenario's values are too large)");
+      std::snprintf(buffer, sizeof buffer, "%.17g", v);
       out += buffer;
+    };
+    put(field.cost(p), "F");
+    for (std::size_t i = 0; i < field.size(); ++i) {
+      out += ' ';
+      put(field.person_cost(i, p), "f_i");
     }
     std::cout << out << '\n';
   }
   return 0;
 }
 
+// The box the raster covers: the scenario's "map", or the people and the robot with a 2 m margin;
+// refused before anything is allocated if it would take more than max_cells cells of `resolution`.
 social::Grid<double> scenario_grid(const Scenario& s, double resolution) {
-  if (s.map) return social::Grid<double>::covering(s.map->origin, s.map->origin + s.map->size,
-                                                   resolution);
   Eigen::Vector2d lo = s.robot;
   Eigen::Vector2d hi = s.robot;
-  for (const auto& p : s.people) {
-    lo = lo.cwiseMin(p.position);
-    hi = hi.cwiseMax(p.position);
+  if (s.map) {
+    lo = s.map->origin;
+    hi = s.map->origin + s.map->size;
+  } else {
+    for (const auto& p : s.people) {
+      lo = lo.cwiseMin(p.position);
+      hi = hi.cwiseMax(p.position);
+    }
+    lo -= Eigen::Vector2d(2.0, 2.0);
+    hi += Eigen::Vector2d(2.0, 2.0);
   }
-  const Eigen::Vector2d margin(2.0, 2.0);
-  return social::Grid<double>::covering(lo - margin, hi + margin, resolution);
+  const Eigen::Vector2d size = hi - lo;
+  if (!size.allFinite()) throw std::invalid_argument(s.source + ": the map's extent is not finite");
+  const double cells = std::ceil(size.x() / resolution) * std::ceil(size.y() / resolution);
+  if (!(cells <= max_cells)) {
+    char what[200];
+    std::snprintf(what, sizeof what, "'%g' gives %.3g cells over %g m x %g m, more than the limit of %.0f", resolution,
+                  cells, size.x(), size.y(), max_cells);
+    throw cli::UsageError("--grid", what);
+  }
+  return social::Grid<double>::covering(lo, hi, resolution);
 }
 
 #ifdef PROXEMICS_HAVE_STB
@@ -169,8 +183,15 @@ void write_png(const std::string& path, const social::SocialField<double>& field
     draw(social::private_area_boundary(field, i, 180), {255, 255, 255});
     draw(social::interaction_boundary(field, i, 180), {0, 220, 255});
   }
-  if (stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3) == 0)
-    throw std::runtime_error("cannot write '" + path + "'");
+  // Encoded in memory, then written with every step checked (stbi_write_png ignores fwrite errors).
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  };
+  if (stbi_write_png_to_func(append, &png, w, h, 3, rgb.data(), w * 3) == 0)
+    throw std::runtime_error("cannot encode the PNG image for " + path);
+  cli::write_file(path, [&](std::ostream& out) { out.write(png.data(), static_cast<std::streamsize>(png.size())); },
+                  std::ios::binary);
 }
 #endif
 
@@ -183,6 +204,8 @@ int rasterize(const Options& o, const Scenario& s, const social::SocialField<dou
     options.cutoff_epsilon = *o.cutoff;
   }
   const social::GridArray<double> map = social::rasterize(field, grid, options);
+  if (!map.allFinite())
+    throw std::runtime_error(s.source + ": F is not finite on the grid (the scenario's values are too large)");
   if (!o.pgm.empty()) social::write_ros_map(o.pgm, map, grid);
   if (!o.png.empty()) {
 #ifdef PROXEMICS_HAVE_STB
@@ -197,19 +220,15 @@ int rasterize(const Options& o, const Scenario& s, const social::SocialField<dou
   return 0;
 }
 
+int evaluate(int argc, char** argv) {
+  const Options o = parse_args(argc, argv);
+  const Scenario s = proxemics::examples::load_scenario(o.scenario);
+  const social::SocialField<double> field = proxemics::examples::make_field(s);
+  return o.grid ? rasterize(o, s, field) : evaluate_points(field);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    const Options o = parse_args(argc, argv);
-    const Scenario s = proxemics::examples::load_scenario(o.scenario);
-    const social::SocialField<double> field = proxemics::examples::make_field(s);
-    return o.grid ? rasterize(o, s, field) : evaluate_points(field);
-  } catch (const UsageError& e) {
-    std::cerr << "field_eval: " << e.what() << '\n' << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "field_eval: " << e.what() << '\n';
-    return 1;
-  }
+  return cli::run(program, [&] { return evaluate(argc, argv); });
 }

@@ -1,4 +1,4 @@
-// reward_landscape: the band reward of every ordered means state of a scenario (SPEC §8), as the
+// reward_landscape: the band reward of every ordered means state of a scenario (Eq. 11), as the
 // robot would receive it. Prints the best states, where the ground truth ranks, and the local
 // maxima under one-mean moves, the traps of a learner that moves one grid step at a time.
 //
@@ -21,35 +21,29 @@ struct StateReward {
   proxemics::experiment::MeansIndex state;
 };
 
-int bad_usage(const char* prog, const std::string& why) {
-  std::cerr << prog << ": " << why << "\nusage: " << prog << " SCENARIO.json [--top N] [--strict]\n";
-  return 2;
-}
-}  // namespace
+const proxemics::examples::cli::Program program{
+    "reward_landscape", "usage: reward_landscape SCENARIO.json [--top N] [--strict]\n",
+    "  SCENARIO.json  an experiment scenario (docs/reproduction.md)\n"
+    "  --top N        print the N best states, 1 to 1000000 (default 10)\n"
+    "  --strict       keep to mu_Fam < mu_Acq < mu_Str (default: <=)\n"
+    "  --help, -h     this text\n"};
 
-int main(int argc, char** argv) {
+int landscape(int argc, char** argv) {
   using namespace proxemics_examples;
   std::string file;
   std::size_t top = 10;
   bool strict = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--top" && i + 1 < argc) {
-      const auto v = proxemics::examples::whole_count(argv[++i], std::numeric_limits<std::size_t>::max());
-      if (!v || *v < 1) return bad_usage(argv[0], "--top must be an integer >= 1");
-      top = static_cast<std::size_t>(*v);
-    } else if (a == "--strict") {
-      strict = true;
-    } else if (!a.empty() && a[0] != '-' && file.empty()) {
-      file = a;
-    } else {
-      return bad_usage(argv[0], "unknown argument '" + a + "'");
-    }
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--top")) top = static_cast<std::size_t>(args.count(1, 1000000));
+    else if (args.is("--strict")) strict = true;
+    else if (args.positional() && file.empty()) file = args.current();
+    else args.unknown();
   }
-  if (file.empty()) return bad_usage(argv[0], "no scenario file");
-  try {
+  if (file.empty()) throw cli::UsageError("", "no scenario file given");
+  {
     const ex::Scenario s = load_experiment_scenario(file);
-    const PaperExperiment e(s, Model{}, LegPlanner(s.protocol.room, s.protocol.planner), ex::ga_visit_plan_for(s));
+    const PaperExperiment e(s, relationship_model_for(s), LegPlanner(s.protocol.room, s.protocol.planner), ex::ga_visit_plan_for(s));
     const auto n = static_cast<std::size_t>(s.protocol.means.grid_size());
     // The learner's own order predicates (proxemics/learning/grid_space.hpp).
     const auto ordered = [&](std::size_t a, std::size_t b, std::size_t c) {
@@ -102,9 +96,11 @@ int main(int argc, char** argv) {
       if (is_max) ++maxima;
     }
     std::printf("local maxima under one-mean moves: %zu\n", maxima);
-  } catch (const std::exception& ex_) {
-    std::cerr << argv[0] << ": " << ex_.what() << "\n";
-    return 1;
   }
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return proxemics::examples::cli::run(program, [&] { return landscape(argc, argv); });
 }

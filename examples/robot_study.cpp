@@ -4,20 +4,19 @@
 // robot's first estimate leaves it beyond B_i for four subjects and inside B_p for one. The robot starts from the paper's initial
 // means and learns from the answers alone. Prints, per subject, the interaction distance per trial
 // and the trial from which it stays inside the band; --data FILE writes a CSV for the plot.
-#include "common/number.hpp"
+#include "common/cli.hpp"
 
 #include <proxemics/experiment/robot_study.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace ex = proxemics::experiment;
+namespace cli = proxemics::examples::cli;
 using Model = proxemics::social::RelationshipModel<double>;
 using proxemics::social::Gender;
 
@@ -30,41 +29,36 @@ struct SubjectSpec {
   double b_p, b_i;    // the hidden boundaries, metres
 };
 
-[[noreturn]] void usage(const char* prog, const std::string& why) {
-  std::cerr << prog << ": " << why << "\nusage: " << prog << " [--trials N] [--seed S] [--alpha A] [--epsilon-decay D] [--epsilon-min E] [--data FILE]\n";
-  std::exit(2);
-}
-}  // namespace
+constexpr double epsilon_start = 0.3;  // a short study: explore early, then settle
 
-int main(int argc, char** argv) {
+const cli::Program program{
+    "robot_study",
+    "usage: robot_study [--trials N] [--seed S] [--alpha A] [--epsilon-decay D] [--epsilon-min E] [--data FILE]\n",
+    "  --trials N         approaches per subject (default 150, at most 1000000)\n"
+    "  --seed S           random seed, 0 to 2^64 - 1 (default 1)\n"
+    "  --alpha A          the learners' step size, in (0, 1] (default 0.5)\n"
+    "  --epsilon-decay D  exploration decay per trial, in (0, 1] (default 0.97)\n"
+    "  --epsilon-min E    the exploration floor, in [0, 0.3] (0.3 is the starting epsilon; default 0)\n"
+    "  --data FILE        write subject,trial,distance,answer,b_p,b_i as CSV\n"
+    "  --help, -h         this text\n"};
+
+int study(int argc, char** argv) {
   ex::StudyParameters params;
   params.trials = 150;
-  params.learning.epsilon_start = 0.3;  // a short study: explore early, then settle
+  params.learning.epsilon_start = epsilon_start;
   params.learning.epsilon_decay = 0.97;
   params.learning.epsilon_min = 0.0;
   std::uint64_t seed = 1;
   std::string data;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) usage(argv[0], a == "--help" ? "help" : a + " needs a value");
-    const std::string v = argv[++i];
-    if (a == "--trials") {
-      const auto n = proxemics::examples::whole_count(v, std::numeric_limits<std::size_t>::max());
-      if (!n || *n < 1) usage(argv[0], "--trials needs an integer >= 1");
-      params.trials = static_cast<std::size_t>(*n);
-    } else if (a == "--seed") {
-      const auto n = proxemics::examples::whole_count(v);
-      if (!n) usage(argv[0], "--seed needs an integer >= 0");
-      seed = *n;
-    } else if (a == "--epsilon-min" || a == "--epsilon-decay" || a == "--alpha") {
-      const auto x = proxemics::examples::whole_number(v);
-      if (!x) usage(argv[0], a + " needs a number");
-      (a == "--alpha" ? params.learning.alpha : a == "--epsilon-min" ? params.learning.epsilon_min : params.learning.epsilon_decay) = *x;
-    } else if (a == "--data") {
-      data = v;
-    } else {
-      usage(argv[0], "unknown argument '" + a + "'");
-    }
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--trials")) params.trials = static_cast<std::size_t>(args.count(1, 1000000));
+    else if (args.is("--seed")) seed = args.count(0, ~0ULL);
+    else if (args.is("--alpha")) params.learning.alpha = args.number_above(0.0, 1.0);
+    else if (args.is("--epsilon-decay")) params.learning.epsilon_decay = args.number_above(0.0, 1.0);
+    else if (args.is("--epsilon-min")) params.learning.epsilon_min = args.number(0.0, epsilon_start);
+    else if (args.is("--data")) data = args.text();
+    else args.unknown();
   }
 
   // Five subjects (Figs. 13-17). Their bands lie inside the distances the robot's model can
@@ -77,15 +71,8 @@ int main(int argc, char** argv) {
 
   const ex::MeansGrid grid;  // the robot starts from the paper's initial means (0, 0.5, 1)
   const proxemics::social::FieldParameters<double> field;
-  std::ofstream csv;
-  if (!data.empty()) {
-    csv.open(data);
-    if (!csv) {
-      std::cerr << argv[0] << ": cannot write " << data << "\n";
-      return 1;
-    }
-    csv << "subject,trial,distance,answer,b_p,b_i\n";
-  }
+  std::ostringstream csv;  // written to --data at the end
+  csv << "subject,trial,distance,answer,b_p,b_i\n";
   std::printf("Robot study in simulation (Sec. 4.2): %zu trials per subject, seed %llu\n", params.trials,
               static_cast<unsigned long long>(seed));
   int inside_all = 0;
@@ -110,7 +97,7 @@ int main(int argc, char** argv) {
     for (std::size_t t = 0; t < rec.distance.size(); ++t) {
       if (t % 15 == 0) std::printf("\n   %4zu:", t + 1);
       std::printf(" %.3f%s", rec.distance[t], rec.answer[t] > 0 ? "+" : "-");
-      if (csv) csv << k + 1 << ',' << t + 1 << ',' << rec.distance[t] << ',' << rec.answer[t] << ','
+      csv << k + 1 << ',' << t + 1 << ',' << rec.distance[t] << ',' << rec.answer[t] << ','
                    << b.private_distance << ',' << b.interaction_distance << '\n';
     }
     std::printf("\n  initially %s; ", rec.answer.front() > 0 ? "inside the band"
@@ -125,5 +112,11 @@ int main(int argc, char** argv) {
   }
   std::printf("\n%d of %zu subjects: the interaction distance converges into [B_p, B_i]\n", inside_all,
               subjects.size());
+  if (!data.empty()) cli::write_file(data, [&](std::ostream& out) { out << csv.str(); });
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cli::run(program, [&] { return study(argc, argv); });
 }

@@ -8,7 +8,7 @@
 // is replaced by a note on stderr.
 #include <proxemics/planning/visit_order.hpp>
 
-#include "common/number.hpp"
+#include "common/cli.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -22,11 +22,19 @@
 
 namespace {
 
-std::size_t parse_count(const std::string& flag, const char* text) {
-  if (const auto v = proxemics::examples::whole_count(text, std::numeric_limits<std::size_t>::max()))
-    return static_cast<std::size_t>(*v);
-  throw std::invalid_argument(flag + ": not a non-negative integer: " + text);
-}
+namespace cli = proxemics::examples::cli;
+
+const cli::Program program{
+    "visit_order",
+    "usage: visit_order [--closed] [--seed S] [--population N] [--generations N] < points.txt\n",
+    "  stdin           lines \"x y\" (metres): the robot's start, then the people (at most 1000)\n"
+    "  --closed        the tour returns to the start\n"
+    "  --seed S        the genetic algorithm's seed, 0 to 2^64 - 1\n"
+    "  --population N  individuals per generation, 2 to 10000 (default 200)\n"
+    "  --generations N generations, 1 to 1000000 (default 200)\n"
+    "  --help, -h      this text\n"};
+
+constexpr std::size_t max_points = 1001;  // the start and 1000 people (an n x n cost matrix)
 
 Eigen::MatrixX2d read_points(std::istream& in) {
   std::vector<double> xy;
@@ -41,8 +49,12 @@ Eigen::MatrixX2d read_points(std::istream& in) {
     double y = 0.0;
     std::string rest;
     if (!(fields >> x >> y) || (fields >> rest) || !std::isfinite(x) || !std::isfinite(y)) {
-      throw std::invalid_argument("line " + std::to_string(number) + ": expected \"x y\", got \"" +
+      throw std::invalid_argument("stdin:" + std::to_string(number) + ": expected \"x y\" (two finite numbers), got \"" +
                                   line + "\"");
+    }
+    if (xy.size() / 2 >= max_points) {
+      throw std::invalid_argument("stdin:" + std::to_string(number) + ": more than " + std::to_string(max_points) +
+                                  " points");
     }
     xy.push_back(x);
     xy.push_back(y);
@@ -68,39 +80,32 @@ void print(const char* name, const proxemics::planning::VisitOrderResult& r) {
   std::cout << " cost=" << cost << '\n';
 }
 
+int plan(int argc, char** argv) {
+  namespace pp = proxemics::planning;
+  pp::VisitOrderParameters params;
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--closed")) params.closed = true;
+    else if (args.is("--seed")) params.seed = args.count(0, ~0ULL);
+    else if (args.is("--population")) params.population = static_cast<std::size_t>(args.count(2, 10000));
+    else if (args.is("--generations")) params.generations = static_cast<std::size_t>(args.count(1, 1000000));
+    else args.unknown();
+  }
+  params.validate();
+  const Eigen::MatrixXd cost = pp::euclidean_cost_matrix(read_points(std::cin));
+  print("ga", pp::visit_order_genetic(cost, params));
+  const auto people = static_cast<std::size_t>(cost.rows()) - 1;
+  if (people <= pp::held_karp_max_people) {
+    print("exact", pp::visit_order_held_karp(cost, params.closed));
+  } else {
+    std::cerr << "visit_order: no exact order for " << people << " people (at most "
+              << pp::held_karp_max_people << ")\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  namespace pp = proxemics::planning;
-  try {
-    pp::VisitOrderParameters params;
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "--closed") {
-        params.closed = true;
-      } else if (i + 1 < argc && flag == "--seed") {
-        params.seed = parse_count(flag, argv[++i]);
-      } else if (i + 1 < argc && flag == "--population") {
-        params.population = parse_count(flag, argv[++i]);
-      } else if (i + 1 < argc && flag == "--generations") {
-        params.generations = parse_count(flag, argv[++i]);
-      } else {
-        throw std::invalid_argument("unknown option or missing value: " + flag);
-      }
-    }
-    params.validate();
-    const Eigen::MatrixXd cost = pp::euclidean_cost_matrix(read_points(std::cin));
-    print("ga", pp::visit_order_genetic(cost, params));
-    const auto people = static_cast<std::size_t>(cost.rows()) - 1;
-    if (people <= pp::held_karp_max_people) {
-      print("exact", pp::visit_order_held_karp(cost, params.closed));
-    } else {
-      std::cerr << "visit_order: no exact order for " << people << " people (at most "
-                << pp::held_karp_max_people << ")\n";
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "visit_order: " << e.what() << '\n';
-    return 2;
-  }
+  return cli::run(program, [&] { return plan(argc, argv); });
 }

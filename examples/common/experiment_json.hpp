@@ -1,16 +1,28 @@
 #pragma once
 // The experiment's scenario files: field_eval's scenario format (field, robot, people; parsed by
 // scenario_json.hpp) plus one key "experiment" holding the protocol, the means and the ground
-// truth. Every key of "experiment" is optional (SPEC §8 defaults); an unknown key, a wrong type or
-// an out-of-range value is a std::invalid_argument naming the key. See docs/reproduction.md.
+// truth. Every key of "experiment" is optional (the defaults of docs/reproduction.md); an unknown
+// key, a duplicate key, a wrong type or an out-of-range value is a std::invalid_argument
+// "<file>: key '<path>' <reason>". See docs/reproduction.md.
+//
+// Besides the protocol's own checks, the reader bounds the values whose products could overflow
+// or exhaust memory later (what the checks of protocol.hpp alone let through):
+//   feedback.k1, feedback.c_per_person in [1e-6, 1e6], feedback.k2 in [0, 1e6] (the reward
+//     R = k1 ID / (k2 UD + c n) of Eq. 11 stays finite and non-zero for ID, UD below 1e9);
+//   feedback.spacing in [1e-4, 1] m, feedback.literal_spacing in [1e-3, 1] m (samples per path);
+//   room.width, room.height at most 1000 m, and at most 25,000,000 map cells;
+//   means.grid_step at least 0.01 (at most 101^3 means states);
+//   learning.iterations, planner.max_iterations at most 10,000,000; planner.shortcut_attempts at
+//     most 1,000,000.
 
 #include <proxemics/experiment/protocol.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
-#include <fstream>
+#include <cstdio>
 #include <initializer_list>
 #include <set>
 #include <stdexcept>
@@ -24,7 +36,7 @@ namespace experiment_json_detail {
 using nlohmann::json;
 
 inline std::invalid_argument error(const std::string& key, const std::string& what) {
-  return std::invalid_argument("scenario: key '" + key + "' " + what);
+  return std::invalid_argument("key '" + key + "' " + what);
 }
 
 // An object whose keys must all be among `allowed`.
@@ -39,15 +51,31 @@ inline const json& object(const json& j, const std::string& key, std::initialize
 inline void number(const json& j, const std::string& parent, const char* key, double& out) {
   if (!j.contains(key)) return;
   const json& v = j.at(key);
-  if (!v.is_number()) throw error(parent + "." + key, "must be a number");
+  if (!v.is_number() || !std::isfinite(v.get<double>())) throw error(parent + "." + key, "must be a finite number");
   out = v.get<double>();
 }
 
-inline void count(const json& j, const std::string& parent, const char* key, std::size_t& out) {
+// A number that must also lie in [lo, hi] (bounds of the reader, see the top of this file).
+inline void bounded(const json& j, const std::string& parent, const char* key, double lo, double hi, double& out) {
+  if (!j.contains(key)) return;
+  double v = 0.0;
+  number(j, parent, key, v);
+  if (!(v >= lo && v <= hi)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+    throw error(parent + "." + key, std::string("must be in ") + range + " (the reader's bound)");
+  }
+  out = v;
+}
+
+inline void count(const json& j, const std::string& parent, const char* key, std::size_t& out,
+                  long long least = 1, long long most = 10000000) {
   if (!j.contains(key)) return;
   const json& v = j.at(key);
-  if (!v.is_number_integer() || v.get<long long>() < 1)
-    throw error(parent + "." + key, "must be an integer >= 1");
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<unsigned long long>() > 1ULL << 62) ||
+      v.get<long long>() < least || v.get<long long>() > most)
+    throw error(parent + "." + key,
+                "must be an integer in [" + std::to_string(least) + ", " + std::to_string(most) + "]");
   out = static_cast<std::size_t>(v.get<long long>());
 }
 
@@ -76,7 +104,8 @@ inline void triple(const json& j, const std::string& parent, const char* key, st
   if (!v.is_array() || v.size() != 3)
     throw error(parent + "." + key, "must be an array of three numbers [mu_Fam, mu_Acq, mu_Str]");
   for (std::size_t k = 0; k < 3; ++k) {
-    if (!v[k].is_number()) throw error(parent + "." + key, "must be an array of three numbers");
+    if (!v[k].is_number() || !std::isfinite(v[k].get<double>()))
+      throw error(parent + "." + key, "must be an array of three finite numbers");
     out[k] = v[k].get<double>();
   }
 }
@@ -92,7 +121,7 @@ void validated(F&& f) {
     const std::string prefix = "proxemics::experiment: ";
     if (m.compare(0, prefix.size(), prefix) == 0) m = m.substr(prefix.size());
     const auto space = m.find(' ');
-    if (space == std::string::npos) throw std::invalid_argument("scenario: " + m);
+    if (space == std::string::npos) throw std::invalid_argument(m);
     throw error("experiment." + m.substr(0, space), m.substr(space + 1));
   }
 }
@@ -119,9 +148,11 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
   }
   if (j.contains("room")) {
     const auto& r = d::object(j.at("room"), "experiment.room", {"width", "height", "cell"});
-    d::number(r, "experiment.room", "width", p.room.width);
-    d::number(r, "experiment.room", "height", p.room.height);
+    d::bounded(r, "experiment.room", "width", 0.0, 1000.0, p.room.width);
+    d::bounded(r, "experiment.room", "height", 0.0, 1000.0, p.room.height);
     d::number(r, "experiment.room", "cell", p.room.cell);
+    if (p.room.cell > 0.0 && (p.room.width / p.room.cell) * (p.room.height / p.room.cell) > 25e6)
+      throw d::error("experiment.room.cell", "gives more than 25000000 map cells (the reader's bound)");
   }
   if (j.contains("means")) {
     const auto& m =
@@ -129,7 +160,7 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::triple(m, "experiment.means", "ground_truth", out.truth.means);
     d::triple(m, "experiment.means", "initial", p.means.initial);
     d::number(m, "experiment.means", "spread", p.means.spread);
-    d::number(m, "experiment.means", "grid_step", p.means.grid_step);
+    d::bounded(m, "experiment.means", "grid_step", 0.01, 0.5, p.means.grid_step);
   }
   if (j.contains("visit")) {
     const auto& v = d::object(j.at("visit"), "experiment.visit", {"side_angle_deg", "pre_approach_distance"});
@@ -143,13 +174,13 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     const std::string k = "experiment.feedback";
     d::number(f, k, "private_exponent", p.feedback.private_exponent);
     d::number(f, k, "interaction_exponent", p.feedback.interaction_exponent);
-    d::number(f, k, "spacing", p.feedback.spacing);
-    d::number(f, k, "k1", p.feedback.k1);
-    d::number(f, k, "k2", p.feedback.k2);
-    d::number(f, k, "c_per_person", p.feedback.c_per_person);
+    d::bounded(f, k, "spacing", 1e-4, 1.0, p.feedback.spacing);
+    d::bounded(f, k, "k1", 1e-6, 1e6, p.feedback.k1);
+    d::bounded(f, k, "k2", 0.0, 1e6, p.feedback.k2);
+    d::bounded(f, k, "c_per_person", 1e-6, 1e6, p.feedback.c_per_person);
     d::number(f, k, "boundary_tolerance", p.feedback.boundary_tolerance);
     d::number(f, k, "literal_distance_limit", p.feedback.literal_distance_limit);
-    d::number(f, k, "literal_spacing", p.feedback.literal_spacing);
+    d::bounded(f, k, "literal_spacing", 1e-3, 1.0, p.feedback.literal_spacing);
     using Q = proxemics::experiment::BandQuadrature;
     d::choice(f, k, "band_quadrature", {"integral", Q::integral}, {"points", Q::points}, p.feedback.band_quadrature);
   }
@@ -174,6 +205,7 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
       } else if (r.is_number()) {
         p.learning.rho0_from_initial_reward = false;
         p.learning.rho0_value = r.get<double>();
+        if (!std::isfinite(p.learning.rho0_value)) throw d::error(k + ".rho0", "must be a finite number");
       } else {
         throw d::error(k + ".rho0", "must be a number or \"initial_reward\"");
       }
@@ -197,10 +229,8 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
     d::number(l, k, "goal_tolerance", p.planner.goal_tolerance);
     using T = proxemics::experiment::PlannerParameters::Transition;
     d::choice(l, k, "transition", {"devaurs", T::devaurs}, {"jaillet", T::jaillet}, p.planner.transition);
-    if (l.contains("shortcut_attempts")) {
-      const auto& v = l.at("shortcut_attempts");
-      if (!v.is_number_integer() || v.get<long long>() < 0) throw d::error(k + ".shortcut_attempts", "must be an integer >= 0");
-      p.planner.shortcut_attempts = static_cast<std::size_t>(v.get<long long>());
+    {
+      d::count(l, k, "shortcut_attempts", p.planner.shortcut_attempts, 0, 1000000);
     }
     if (l.contains("seed")) {
       const auto& v = l.at("seed");
@@ -215,17 +245,6 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
   return out;
 }
 
-/// Reads a JSON file; a missing file or a syntax error is a std::invalid_argument naming the file.
-inline nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("scenario: cannot open '" + path + "'");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument("scenario: '" + path + "' is not valid JSON: " + e.what());
-  }
-}
-
 }  // namespace proxemics_examples
 
 // ---- The field_eval part of the file (field, robot, people): scenario_json.hpp's reader, with
@@ -234,33 +253,46 @@ inline nlohmann::json read_json_file(const std::string& path) {
 #include "scenario_json.hpp"
 
 #include <proxemics/experiment/scenario.hpp>
+#include <proxemics/social/relationship_model.hpp>
 
 namespace proxemics_examples {
 
-/// Reads a scenario file of the experiment. @throws std::invalid_argument (experiment keys, a
-/// missing file, bad JSON) or proxemics::examples::ScenarioError (field, robot, people), each
-/// naming the key.
+/// Reads a scenario file of the experiment. @throws std::invalid_argument (experiment keys) or
+/// proxemics::examples::ScenarioError (a missing file, bad or duplicate-key JSON, field, robot,
+/// people), each starting with the file name and naming the key.
 inline proxemics::experiment::Scenario load_experiment_scenario(const std::string& path) {
   namespace d = experiment_json_detail;
-  const nlohmann::json j = read_json_file(path);
+  const nlohmann::json j = proxemics::examples::read_json_document(path);
   proxemics::examples::ScenarioSchema schema;
   schema.top_level.insert("experiment");
   schema.top_level.erase("map");
-  const proxemics::examples::Scenario base = proxemics::examples::parse_scenario(j, "scenario '" + path + "'", schema);
+  const proxemics::examples::Scenario base = proxemics::examples::parse_scenario(j, path, schema);
   proxemics::experiment::Scenario s;
   s.field = base.field;
   s.frontal_law = base.frontal_law == "growing" ? proxemics::experiment::FrontalLaw::growing
                                                 : proxemics::experiment::FrontalLaw::paper;
   s.robot_start = base.robot;
   s.people = base.people;
-  if (j.contains("experiment")) {
-    ExperimentSection e = parse_experiment_section(j.at("experiment"));
-    s.name = e.name;
-    s.protocol = e.protocol;
-    s.truth = e.truth;
+  try {
+    if (j.contains("experiment")) {
+      ExperimentSection e = parse_experiment_section(j.at("experiment"));
+      s.name = e.name;
+      s.protocol = e.protocol;
+      s.truth = e.truth;
+    }
+    d::validated([&] { s.validate(); });
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
   }
-  d::validated([&] { s.validate(); });
   return s;
+}
+
+/// The relationship model of a scenario: the paper's (Eq. 5–8) with the Gaussians' spread s of
+/// Eq. 7 set to the scenario's means.spread (the robot's and the simulated people's alike).
+inline proxemics::social::RelationshipModel<double> relationship_model_for(const proxemics::experiment::Scenario& s) {
+  proxemics::social::RelationshipModelParameters<double> p;
+  p.relationship_sd = s.protocol.means.spread;
+  return proxemics::social::RelationshipModel<double>(p);
 }
 
 }  // namespace proxemics_examples

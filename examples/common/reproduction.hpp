@@ -4,6 +4,7 @@
 // from (--data DIR).
 
 #include "experiment_json.hpp"
+#include "cli.hpp"
 #include "number.hpp"
 
 #include <proxemics/experiment/experiment.hpp>
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +34,7 @@
 namespace proxemics_examples {
 
 namespace ex = proxemics::experiment;
+namespace cli = proxemics::examples::cli;
 using Model = proxemics::social::RelationshipModel<double>;
 using LegPlanner = ex::TrrtLegs;
 using PaperExperiment = ex::Experiment<Model, LegPlanner>;
@@ -62,39 +65,69 @@ struct Options {
   unsigned threads = 0;  // 0: hardware threads
 };
 
-[[noreturn]] inline void usage(const char* prog, const std::string& why) {
-  std::cerr << prog << ": " << why << "\n"
-            << "usage: " << prog
-            << " [--seeds N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR] [--threads N]\n";
-  std::exit(2);
-}
+/// The command line's limits: a run keeps every iteration's record, so --seeds × iterations is
+/// capped by the memory the records take (checked per scenario, before any run starts).
+inline constexpr unsigned long long max_seeds = 100000;
+inline constexpr unsigned long long max_iterations = 10000000;
+inline constexpr unsigned long long max_threads = 256;
+inline constexpr unsigned long long max_record_megabytes = 2048;
 
-inline std::size_t positive(const char* prog, const std::string& flag, const char* v) {
-  const auto n = proxemics::examples::whole_count(v, std::numeric_limits<std::size_t>::max());
-  if (!n || *n < 1) usage(prog, flag + " needs an integer >= 1, got '" + v + "'");
-  return static_cast<std::size_t>(*n);
+inline cli::Program table_program(const char* name) {
+  return {name,
+          name == std::string("table2")
+              ? "usage: table2 [--seeds N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR] [--threads N]\n"
+              : "usage: table3 [--seeds N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR] [--threads N]\n",
+          "  --seeds N        learning seeds per scenario (default 20, at most 100000)\n"
+          "  --iterations N   learning iterations per run (default: the scenario's experiment.learning.iterations;\n"
+          "                   at most 10000000; seeds x iterations is limited by the records' memory, 2048 MB)\n"
+          "  --scenario FILE  a scenario file (repeatable; default: the paper's scenarios)\n"
+          "  --json FILE      write the summary as JSON\n"
+          "  --data DIR       write curves_<name>.csv and maps_<name>.json for the figures (DIR must exist)\n"
+          "  --threads N      seeds run at once (default: the hardware threads, at most 256)\n"
+          "  --help, -h       this text\n"};
 }
 
 inline Options parse_options(int argc, char** argv, std::vector<std::string> default_scenarios) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> const char* {
-      if (i + 1 >= argc) usage(argv[0], a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--seeds") o.seeds = positive(argv[0], a, value());
-    else if (a == "--iterations") o.iterations = positive(argv[0], a, value());
-    else if (a == "--scenario") o.scenarios.push_back(value());
-    else if (a == "--json") o.json_path = value();
-    else if (a == "--data") o.data_dir = value();
-    else if (a == "--threads") o.threads = static_cast<unsigned>(positive(argv[0], a, value()));
-    else if (a == "--help" || a == "-h") usage(argv[0], "help");
-    else usage(argv[0], "unknown argument '" + a + "'");
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--seeds")) o.seeds = static_cast<std::size_t>(args.count(1, max_seeds));
+    else if (args.is("--iterations")) o.iterations = static_cast<std::size_t>(args.count(1, max_iterations));
+    else if (args.is("--scenario")) o.scenarios.push_back(args.text());
+    else if (args.is("--json")) o.json_path = args.text();
+    else if (args.is("--data")) o.data_dir = args.text();
+    else if (args.is("--threads")) o.threads = static_cast<unsigned>(args.count(1, max_threads));
+    else args.unknown();
   }
   if (o.scenarios.empty())
     for (auto& s : default_scenarios) o.scenarios.push_back(std::string(PROXEMICS_SOURCE_DIR) + "/" + s);
   return o;
+}
+
+/// Refuses a run whose iteration records would not fit the memory limit (before allocating).
+inline void check_record_memory(const Options& o, std::size_t iterations, const std::string& scenario) {
+  const double megabytes = 3.0 * static_cast<double>(o.seeds) * static_cast<double>(iterations) *
+                           static_cast<double>(sizeof(ex::IterationRecord)) / (1024.0 * 1024.0);
+  if (megabytes > static_cast<double>(max_record_megabytes))
+    throw cli::UsageError("--seeds", std::to_string(o.seeds) + " seeds x " + std::to_string(iterations) +
+                                         " iterations (" + scenario + ") need " +
+                                         std::to_string(static_cast<unsigned long long>(megabytes)) +
+                                         " MB of run records, more than the limit of " +
+                                         std::to_string(max_record_megabytes) + " MB");
+}
+
+/// Output files are checked before the (long) runs: --data must be a directory, --json writable.
+inline void check_outputs(const Options& o) {
+  if (!o.data_dir.empty()) {
+    const std::string probe = o.data_dir + "/.proxemics_write_test";
+    cli::write_file(probe, [](std::ostream&) {});
+    std::remove(probe.c_str());
+  }
+  if (!o.json_path.empty()) {
+    errno = 0;
+    std::ofstream out(o.json_path, std::ios::app);
+    if (!out) throw cli::OutputError(o.json_path, errno);
+  }
 }
 
 /// All runs of one scenario.
@@ -258,8 +291,7 @@ inline ex::MeansIndex modal_final(const std::vector<ex::RunRecord>& runs) {
 }
 
 inline void write_curves(const std::string& path, const ScenarioResult& r) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  cli::write_file(path, [&](std::ostream& out) {
   const std::size_t stride = 20;
   const auto l = ex::mean_curves(r.learned, ex::Reading::band, r.people, stride);
   const auto f = ex::mean_curves(r.fixed, ex::Reading::band, r.people, stride);
@@ -271,6 +303,7 @@ inline void write_curves(const std::string& path, const ScenarioResult& r) {
     out << l.iteration[k] << ',' << l.map_error[k] << ',' << l.id[k] << ',' << l.ud[k] << ',' << l.reward[k] << ','
         << f.map_error[k] << ',' << f.id[k] << ',' << f.ud[k] << ',' << q.map_error[k] << ',' << q.id[k] << ','
         << q.ud[k] << '\n';
+  });
 }
 
 /// Maps (ground truth, initial, learned), the max-combined per-person maps for the boundaries,
@@ -328,21 +361,23 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
                                 {"initial", grid_json(max_map(est0))},
                                 {"learned", grid_json(max_map(est1))}}},
                    {"tour", {{"initial", tour_json(e.tour(e.initial_state()))}, {"learned", tour_json(e.tour(learned))}}}};
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << j.dump() << "\n";
+  cli::write_file(path, [&](std::ostream& out) { out << j.dump() << "\n"; });
 }
 
 /// The whole program: table2 and table3 differ only in their default scenarios.
-inline int main_for(int argc, char** argv, const std::vector<std::string>& default_scenarios, const char* title) {
-  try {
+inline int main_for(int argc, char** argv, const char* name, const std::vector<std::string>& default_scenarios,
+                    const char* title) {
+  const cli::Program program = table_program(name);
+  return cli::run(program, [&] {
     const Options o = parse_options(argc, argv, default_scenarios);
+    check_outputs(o);
     std::cout << title << "\n";
     nlohmann::json all{{"scenarios", nlohmann::json::array()}};
     for (const auto& file : o.scenarios) {
       const ex::Scenario s = load_experiment_scenario(file);
+      check_record_memory(o, o.iterations.value_or(s.protocol.learning.iterations), file);
       const ex::VisitPlan ga = ex::ga_visit_plan_for(s), exact = ex::exact_visit_plan_for(s);
-      const PaperExperiment e(s, Model{}, LegPlanner(s.protocol.room, s.protocol.planner), ga);
+      const PaperExperiment e(s, relationship_model_for(s), LegPlanner(s.protocol.room, s.protocol.planner), ga);
       ScenarioResult r = run_scenario(e, s.name.empty() ? stem_of(file) : s.name, s.people.size(), o);
       r.stem = stem_of(file);
       r.visit_cost_ga = ga.cost;
@@ -353,16 +388,9 @@ inline int main_for(int argc, char** argv, const std::vector<std::string>& defau
         write_maps(o.data_dir + "/maps_" + r.stem + ".json", e, s, r);
       }
     }
-    if (!o.json_path.empty()) {
-      std::ofstream out(o.json_path);
-      if (!out) throw std::runtime_error("cannot write " + o.json_path);
-      out << all.dump(2) << "\n";
-    }
+    if (!o.json_path.empty()) cli::write_file(o.json_path, [&](std::ostream& out) { out << all.dump(2) << "\n"; });
     return 0;
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace proxemics_examples

@@ -20,7 +20,12 @@
 
 #include <Eigen/Core>
 
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -100,7 +105,9 @@ inline const json& require(const std::string& source, const json& object, const 
 
 inline double number(const std::string& source, const json& value, const std::string& path) {
   if (!value.is_number()) fail(source, "'" + path + "' must be a number");
-  return value.get<double>();
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) fail(source, "'" + path + "' must be a finite number");
+  return x;
 }
 
 inline double number(const std::string& source, const json& object, const std::string& path,
@@ -191,17 +198,114 @@ inline Scenario parse_scenario(const nlohmann::json& doc, const std::string& sou
   return s;
 }
 
+namespace scenario_json {
+
+/// "line L, column C" of byte offset `byte` (1-based, as nlohmann counts) in `text`.
+inline std::string position_of(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t k = 0; k + 1 < byte && k < text.size(); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+// Tracks the key path while nlohmann parses, to refuse a key that occurs twice in one object
+// (nlohmann keeps the last silently).
+class DuplicateKeys {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start: frames_.push_back({false, 0, {}, {}}); break;
+      case E::array_start: frames_.push_back({true, 0, {}, {}}); break;
+      case E::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.seen.insert(f.key).second) throw ScenarioError("duplicate key '" + path() + "'");
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        element_done();
+        break;
+      case E::value: element_done(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+    std::set<std::string> seen;
+  };
+  void element_done() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::string path() const {
+    std::string out;
+    for (const Frame& f : frames_) {
+      if (f.array) out += "[" + std::to_string(f.index) + "]";
+      else out += (out.empty() ? "" : ".") + f.key;
+    }
+    return out;
+  }
+  std::vector<Frame> frames_;
+};
+
+}  // namespace scenario_json
+
+/// Parses JSON text; malformed JSON and duplicate keys are ScenarioErrors starting with `source`
+/// (and, for syntax errors, the line and column).
+inline nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text, scenario_json::DuplicateKeys{});
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
+    const auto colon = what.find(": ");
+    if (what.rfind("[json.exception.", 0) == 0 && colon != std::string::npos) what = what.substr(colon + 2);
+    throw ScenarioError(source + ":" + scenario_json::position_of(text, e.byte) + ": not valid JSON: " + what);
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(source + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. invalid UTF-8 in a string
+    throw ScenarioError(source + ": not valid JSON: " + e.what());
+  }
+}
+
+/// Reads a JSON file (at most 64 MB); a missing or unreadable file is a ScenarioError naming it.
+inline nlohmann::json read_json_document(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ScenarioError(path + ": is a directory, not a file");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open the file: " + std::strerror(errno));
+  std::string text;
+  constexpr std::size_t limit = std::size_t(64) << 20;
+  try {
+    char buffer[1 << 14];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+      text.append(buffer, static_cast<std::size_t>(in.gcount()));
+      if (text.size() > limit) throw ScenarioError(path + ": larger than 64 MB, not a scenario");
+      if (!in) break;
+    }
+  } catch (const std::ios_base::failure&) {  // libstdc++ throws on read errors
+    in.setstate(std::ios::badbit);
+  }
+  if (in.bad()) throw ScenarioError(path + ": cannot read the file: " + std::strerror(errno));
+  return parse_json_text(text, path);
+}
+
 /// Reads and parses a scenario file. @throws ScenarioError naming the file and the key.
 inline Scenario load_scenario(const std::string& path, const ScenarioSchema& schema = {}) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ScenarioError(path + ": not valid JSON: " + e.what());
-  }
-  return parse_scenario(doc, path, schema);
+  return parse_scenario(read_json_document(path), path, schema);
 }
 
 /// The scenario's social field with the given lateral-spread callable (used for people without

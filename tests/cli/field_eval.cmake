@@ -1,5 +1,5 @@
 # field_eval: hand-computed values (SPEC §2), errors naming the key, and the raster outputs.
-set(_fe_check "${CMAKE_CURRENT_LIST_DIR}/scripts/field_eval_check.cmake")
+set(_fe_check "${CMAKE_CURRENT_LIST_DIR}/scripts/check.cmake")
 set(_fe_data "${PROJECT_SOURCE_DIR}/tests/data/social")
 set(_fe_out "${PROJECT_BINARY_DIR}/tests/field_eval_out")
 file(MAKE_DIRECTORY "${_fe_out}")
@@ -32,11 +32,11 @@ proxemics_field_eval_error("reports a bad value naming the person" field_eval_ba
 proxemics_field_eval_error("reports malformed JSON" field_eval_malformed.json
   field_eval_points.txt "not valid JSON")
 proxemics_field_eval_error("reports a bad input line" field_eval_two.json field_eval_two.json
-  "input line 1: expected two numbers")
+  "stdin:1: expected two finite numbers")
 add_test(NAME "cli: field_eval usage errors"
   COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:field_eval>"
     "-DARGS=${_fe_data}/field_eval_two.json|--grid|0.05" -DEXPECT_RC=2
-    "-DEXPECT_STDERR=--grid needs --png FILE and/or --pgm BASENAME.*usage:" -P "${_fe_check}")
+    "-DEXPECT_STDERR=--grid: needs --png FILE and/or --pgm BASENAME.*usage:" -P "${_fe_check}")
 
 # The raster: map_server PGM + YAML (and the PNG when stb is available).
 set(_fe_files "${_fe_out}/two.pgm|${_fe_out}/two.yaml")

@@ -24,11 +24,11 @@ function(_fis_eval_error name fll rows regex)
 endfunction()
 set(_fis_paper "${PROJECT_SOURCE_DIR}/examples/data/paper_social_relationship.fll")
 _fis_eval_error("rejects a malformed FLL file" "${_fis_data}/errors/unknown_term_type.fll"
-                "${_fis_data}/hedges.rows" "FLL line 6: .*unknown term type 'Wiggle'")
+                "${_fis_data}/hedges.rows" "unknown_term_type.fll:6: .*unknown term type 'Wiggle'")
 _fis_eval_error("rejects a row with too few values" "${_fis_paper}" "${_fis_data}/errors/two_values.rows"
-                "line 2: expected 3 values")
+                "stdin:2: expected 3 values")
 _fis_eval_error("rejects a non-numeric row" "${_fis_paper}" "${_fis_data}/errors/not_numbers.rows"
-                "line 3: expected numbers")
+                "stdin:3: expected numbers")
 _fis_eval_error("rejects a missing file" "${_fis_data}/no_such_engine.fll" "${_fis_data}/hedges.rows"
                 "cannot open FLL file")
 _fis_eval_error("prints its usage without an engine" "" "${_fis_data}/hedges.rows" "usage: fis_eval ENGINE.fll")

@@ -38,7 +38,7 @@ add_test(NAME "cli: visit_order GA equals the exact order in a room of eight"
 add_test(NAME "cli: visit_order rejects a malformed line"
   COMMAND "${CMAKE_COMMAND}" -E env sh -c "printf '0 0\\n1 x\\n' | \"$<TARGET_FILE:visit_order>\"")
 set_tests_properties("cli: visit_order rejects a malformed line" PROPERTIES
-  PASS_REGULAR_EXPRESSION "line 2: expected")
+  PASS_REGULAR_EXPRESSION "stdin:2: expected")
 add_test(NAME "cli: visit_order rejects empty input"
   COMMAND "${CMAKE_COMMAND}" -E env sh -c "\"$<TARGET_FILE:visit_order>\" < /dev/null")
 set_tests_properties("cli: visit_order rejects empty input" PROPERTIES

@@ -10,10 +10,12 @@
 #include <proxemics/fuzzy/detail/fll_syntax.hpp>
 #include <proxemics/fuzzy/runtime_engine.hpp>
 
+#include <cerrno>
 #include <charconv>
 #include <cstddef>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -178,19 +180,38 @@ template <class T = double>
   return make_engine<T>(read_fll_description(text));
 }
 
+/// @brief The largest FLL file read_fll_file() reads (a rule base, not a data set).
+inline constexpr std::size_t fll_file_max_bytes = std::size_t(16) << 20;
+
 /// @brief Reads an FLL file into a run-time engine.
-/// @throws std::runtime_error when the file cannot be read; FllError for its contents.
+/// @throws std::runtime_error naming the file when it cannot be read (missing, a directory,
+/// larger than fll_file_max_bytes); FllError "FILE:LINE: message" for its contents.
 template <class T = double>
 [[nodiscard]] RuntimeEngine<T> read_fll_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error("cannot open FLL file '" + path + "': it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open FLL file '" + path + "'");
-  std::ostringstream os;
-  os << in.rdbuf();
+  if (!in) throw std::runtime_error("cannot open FLL file '" + path + "': " + std::strerror(errno));
+  std::string text;
   try {
-    return read_fll<T>(os.str());
+    char buffer[1 << 14];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+      text.append(buffer, static_cast<std::size_t>(in.gcount()));
+      if (text.size() > fll_file_max_bytes)
+        throw std::runtime_error("FLL file '" + path + "' is larger than " +
+                                 std::to_string(fll_file_max_bytes >> 20) + " MB");
+      if (!in) break;
+    }
+  } catch (const std::ios_base::failure&) {  // libstdc++ throws on read errors
+    in.setstate(std::ios::badbit);
+  }
+  if (in.bad()) throw std::runtime_error("cannot read FLL file '" + path + "': " + std::strerror(errno));
+  try {
+    return read_fll<T>(text);
   } catch (const FllError& e) {
-    throw FllError(e.line(), std::string(path) + ": " +
-                                 std::string(e.what()).substr(std::string(e.what()).find(": ") + 2));
+    throw FllError(path, e.line(), e.message());
   }
 }
 

@@ -13,8 +13,10 @@
 
 #include <Eigen/Core>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -131,9 +133,13 @@ void write_ros_map(const std::string& basename, const GridArray<T>& values, cons
   const std::string::size_type slash = pgm_path.find_last_of('/');
   const std::string image_name = slash == std::string::npos ? pgm_path : pgm_path.substr(slash + 1);
   const auto write = [](const std::string& path, const std::string& bytes) {
+    errno = 0;
     std::ofstream file(path, std::ios::binary);
     file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!file) throw std::runtime_error("write_ros_map: cannot write '" + path + "'");
+    file.close();  // a full disk shows only here, when the buffer is written out
+    if (!file)
+      throw std::runtime_error("write_ros_map: cannot write " + path + ": " +
+                               (errno ? std::strerror(errno) : "write error"));
   };
   write(pgm_path, image);
   write(basename + ".yaml", map_yaml(image_name, grid, options));

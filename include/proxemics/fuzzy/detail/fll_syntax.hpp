@@ -23,12 +23,19 @@ public:
   FllError(std::size_t line, const std::string& message)
       : std::invalid_argument(line == 0 ? "FLL: " + message
                                         : "FLL line " + std::to_string(line) + ": " + message),
-        line_(line) {}
+        line_(line), message_(message) {}
+  /// @brief The same error in a named file: `what()` is "FILE:N: message" ("FILE: message" for line 0).
+  FllError(const std::string& file, std::size_t line, const std::string& message)
+      : std::invalid_argument(file + (line == 0 ? std::string() : ":" + std::to_string(line)) + ": " + message),
+        line_(line), message_(message) {}
   /// @brief 1-based line number of the error (0: the whole file).
   [[nodiscard]] std::size_t line() const noexcept { return line_; }
+  /// @brief What was expected, without the file and line.
+  [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
 private:
   std::size_t line_;
+  std::string message_;
 };
 
 /// @brief `term: NAME TYPE PARAMETERS...` as written.

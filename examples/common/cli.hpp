@@ -1,0 +1,212 @@
+#pragma once
+// The example programs' command line and output: one checked option parser, checked writes and
+// one top-level handler, so that every program fails the same clear way.
+//
+//   int main(int argc, char** argv) {
+//     return cli::run(program, [&] {
+//       cli::Args args(argc, argv);
+//       while (args.next()) {
+//         if (args.is("--seeds")) seeds = args.count(1, 10000);
+//         else if (args.is("--json")) json = args.text();
+//         else args.unknown();
+//       }
+//       ...
+//       return 0;
+//     });
+//   }
+//
+// Exit status: 0 success (and --help / -h, which print the usage to stdout); 2 a bad command line
+// ("<program>: <option>: <reason>" and the usage on stderr); 1 anything else, with
+// "<program>: <what>" on stderr: a bad input file, an output that could not be written in full
+// (standard output included: it is flushed and checked before exiting), any exception.
+
+#include "number.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace proxemics::examples::cli {
+
+/// A program's name (for messages) and its usage: the synopsis lines, then what --help adds.
+struct Program {
+  const char* name;
+  const char* synopsis;  ///< "usage: NAME ..." lines, each ending in '\n'
+  const char* details;   ///< the options explained, printed by --help after the synopsis
+};
+
+/// A bad command line: `what()` is "<option>: <reason>" (exit status 2).
+class UsageError : public std::invalid_argument {
+ public:
+  UsageError(const std::string& option, const std::string& reason)
+      : std::invalid_argument(option.empty() ? reason : option + ": " + reason) {}
+};
+
+/// An output that could not be written: "cannot write <file>: <strerror>" (exit status 1).
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& file, int error)
+      : std::runtime_error("cannot write " + file + ": " +
+                           (error ? std::strerror(error) : "write error")) {}
+};
+
+namespace detail {
+struct HelpRequested {};
+}  // namespace detail
+
+/// The arguments of one program, read left to right. `next()` moves to the next argument (and
+/// answers --help / -h); then `is(option)` tests it and `text()`, `number()`, `count()` take the
+/// option's value, each checked.
+class Args {
+ public:
+  Args(int argc, char** argv) : argc_(argc), argv_(argv) {}
+
+  /// Moves to the next argument; false when there is none.
+  bool next() {
+    if (++i_ >= argc_) return false;
+    current_ = argv_[i_];
+    if (current_ == "--help" || current_ == "-h") throw detail::HelpRequested{};
+    return true;
+  }
+
+  /// The current argument.
+  const std::string& current() const { return current_; }
+  /// Whether the current argument is `option`.
+  bool is(const char* option) const { return current_ == option; }
+  /// Whether the current argument is not an option (a file name, say; "-" counts as one).
+  bool positional() const { return current_.empty() || current_[0] != '-' || current_ == "-"; }
+
+  /// The value of the current option (the next argument, whatever it is).
+  std::string text() {
+    if (i_ + 1 >= argc_) throw UsageError(current_, "needs a value");
+    return argv_[++i_];
+  }
+
+  /// The value as a finite number in [lo, hi].
+  double number(double lo, double hi) {
+    const std::string option = current_;
+    const std::string v = text();
+    const auto x = whole_number(v);
+    if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
+    if (!(*x >= lo && *x <= hi))
+      throw UsageError(option, "'" + v + "' is out of range [" + format(lo) + ", " + format(hi) + "]");
+    return *x;
+  }
+
+  /// The value as a finite number in (lo, hi].
+  double number_above(double lo, double hi) {
+    const std::string option = current_;
+    const std::string v = text();
+    const auto x = whole_number(v);
+    if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
+    if (!(*x > lo && *x <= hi))
+      throw UsageError(option, "'" + v + "' is out of range (" + format(lo) + ", " + format(hi) + "]");
+    return *x;
+  }
+
+  /// The value as a whole number in [lo, hi] (decimal digits only: no sign, fraction or exponent).
+  unsigned long long count(unsigned long long lo, unsigned long long hi) {
+    const std::string option = current_;
+    const std::string v = text();
+    const auto n = whole_count(v);
+    if (!n) {
+      const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+      throw UsageError(option, "'" + v + "' is not " +
+                                   (digits ? "an integer below 2^64" : "a non-negative integer"));
+    }
+    if (*n < lo || *n > hi)
+      throw UsageError(option, "'" + v + "' is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return *n;
+  }
+
+  /// Refuses the current argument.
+  [[noreturn]] void unknown() const {
+    if (positional()) throw UsageError("", "unexpected argument '" + current_ + "'");
+    throw UsageError(current_, "unknown option");
+  }
+
+ private:
+  static std::string format(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+  }
+
+  int argc_;
+  char** argv_;
+  int i_ = 0;
+  std::string current_;
+};
+
+/// Writes a whole file: opens it, lets `write(std::ostream&)` fill it, flushes and closes it,
+/// and throws OutputError naming the file if any step fails.
+template <class Write>
+void write_file(const std::string& path, Write&& write, std::ios::openmode mode = std::ios::out) {
+  errno = 0;
+  std::ofstream out(path, mode | std::ios::out | std::ios::trunc);
+  if (!out) throw OutputError(path, errno);
+  std::forward<Write>(write)(out);
+  out.flush();
+  if (!out) throw OutputError(path, errno);
+  out.close();
+  if (out.fail()) throw OutputError(path, errno);
+}
+
+/// Flushes standard output and checks that everything written to it arrived; throws
+/// OutputError("standard output", ...) if not.
+inline void finish_stdout() {
+  int error = 0;
+  if (!std::cout || std::ferror(stdout)) {
+    error = errno;  // an earlier write failed; errno is most likely still its reason
+  } else {
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) error = errno;
+    else return;
+  }
+  throw OutputError("standard output", error);
+}
+
+/// Runs a program's body under the common handler: no exception leaves it, standard output is
+/// checked before returning, and the exit status follows the convention above.
+template <class Body>
+int run(const Program& program, Body&& body) noexcept {
+  const auto say = [&](const std::string& what) {
+    std::cerr << program.name << ": " << what << '\n';
+  };
+  int status = 1;
+  // Reading stdin would flush stdout first, and a failure there would lose its errno.
+  std::cin.tie(nullptr);
+  try {
+    try {
+      status = std::forward<Body>(body)();
+    } catch (const detail::HelpRequested&) {
+      std::cout << program.synopsis << program.details;
+      status = 0;
+    }
+    finish_stdout();
+    return status;
+  } catch (const UsageError& e) {
+    say(e.what());
+    std::cerr << program.synopsis << "('" << program.name << " --help' explains the options)\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    say("out of memory");
+  } catch (const std::exception& e) {
+    say(e.what());
+  } catch (...) {
+    say("unknown error");
+  }
+  // A failed run's partial standard output is still flushed; its errors were reported above.
+  std::cout.flush();
+  std::fflush(stdout);
+  return 1;
+}
+
+}  // namespace proxemics::examples::cli

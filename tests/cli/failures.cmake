@@ -1,0 +1,142 @@
+# Every program fails clearly (issue 15): a bad command line is exit status 2 with
+# "<program>: <option>: <reason>"; lost output, a bad file or any error is exit status 1 with a
+# message naming the file or key; --help is exit status 0 with the usage on stdout. One test per
+# class of failure; tests/cli/<program>.cmake hold the programs' own cases.
+set(_check "${CMAKE_CURRENT_LIST_DIR}/scripts/check.cmake")
+set(_out "${PROJECT_BINARY_DIR}/tests/cli_failures")
+file(MAKE_DIRECTORY "${_out}")
+set(_people3 "${PROJECT_SOURCE_DIR}/examples/scenarios/people3.json")
+set(_two "${PROJECT_SOURCE_DIR}/tests/data/social/field_eval_two.json")
+set(_fll "${PROJECT_SOURCE_DIR}/examples/data/paper_social_relationship.fll")
+set(_tiny "--seeds|1|--iterations|20|--threads|1")  # table2 in well under a second
+
+# proxemics_cli_check(NAME <test> PROGRAM <target> RC <status> [ARGS a|b|c] [INPUT file]
+#   [STDOUT_FILE file] [STDOUT regex] [STDERR regex] [VARIANT_FROM text VARIANT_TO text]
+#   [LINK file LINK_TO target])
+# With VARIANT_FROM, the test first writes a copy of people3.json with one substitution, and the
+# string @VARIANT@ in ARGS names it.
+function(proxemics_cli_check)
+  cmake_parse_arguments(C "" "NAME;PROGRAM;RC;ARGS;INPUT;STDOUT_FILE;STDOUT;STDERR;VARIANT_FROM;VARIANT_TO;LINK;LINK_TO" "" ${ARGN})
+  set(_defs "-DPROGRAM=$<TARGET_FILE:${C_PROGRAM}>" "-DEXPECT_RC=${C_RC}")
+  if(DEFINED C_VARIANT_FROM)
+    string(MAKE_C_IDENTIFIER "${C_NAME}" _id)
+    set(_variant "${_out}/${_id}.json")
+    string(REPLACE "@VARIANT@" "${_variant}" C_ARGS "${C_ARGS}")
+    list(APPEND _defs "-DVARIANT=${_variant}" "-DVARIANT_OF=${_people3}" "-DVARIANT_FROM=${C_VARIANT_FROM}"
+         "-DVARIANT_TO=${C_VARIANT_TO}")
+  endif()
+  foreach(_k ARGS INPUT STDOUT_FILE LINK LINK_TO)
+    if(DEFINED C_${_k})
+      list(APPEND _defs "-D${_k}=${C_${_k}}")
+    endif()
+  endforeach()
+  if(DEFINED C_STDOUT)
+    list(APPEND _defs "-DEXPECT_STDOUT=${C_STDOUT}")
+  endif()
+  if(DEFINED C_STDERR)
+    list(APPEND _defs "-DEXPECT_STDERR=${C_STDERR}")
+  endif()
+  add_test(NAME "cli: ${C_NAME}" COMMAND "${CMAKE_COMMAND}" ${_defs} -P "${_check}")
+endfunction()
+
+set(_programs table2 table3 robot_study access_control visit_order fis_eval field_eval reward_landscape)
+
+# --help: the usage on stdout, exit status 0; lost (stdout on /dev/full): exit status 1.
+foreach(_p IN LISTS _programs)
+  proxemics_cli_check(NAME "${_p} --help prints the usage" PROGRAM ${_p} RC 0 ARGS "--help"
+                      STDOUT "^usage: ${_p} .*--help")
+  proxemics_cli_check(NAME "${_p} -h on a full disk fails" PROGRAM ${_p} RC 1 ARGS "-h" STDOUT_FILE /dev/full
+                      STDERR "^${_p}: cannot write standard output: No space left on device")
+  proxemics_cli_check(NAME "${_p} refuses an unknown option" PROGRAM ${_p} RC 2 ARGS "--frobnicate"
+                      STDERR "^${_p}: --frobnicate: unknown option\nusage: ${_p} ")
+endforeach()
+
+# ---- Crashes: out-of-range learning parameters and huge counts are refused before any work.
+proxemics_cli_check(NAME "robot_study refuses --alpha 0" PROGRAM robot_study RC 2 ARGS "--alpha|0"
+                    STDERR [=[^robot_study: --alpha: '0' is out of range \(0, 1\]]=])
+proxemics_cli_check(NAME "robot_study refuses --epsilon-decay 0" PROGRAM robot_study RC 2 ARGS "--epsilon-decay|0"
+                    STDERR [=[--epsilon-decay: '0' is out of range \(0, 1\]]=])
+proxemics_cli_check(NAME "robot_study refuses --epsilon-min 2" PROGRAM robot_study RC 2 ARGS "--epsilon-min|2"
+                    STDERR [=[--epsilon-min: '2' is out of range \[0, 0.3\]]=])
+proxemics_cli_check(NAME "robot_study caps --trials" PROGRAM robot_study RC 2 ARGS "--trials|1000000000"
+                    STDERR [=[--trials: '1000000000' is out of range \[1, 1000000\]]=])
+proxemics_cli_check(NAME "table2 caps --seeds" PROGRAM table2 RC 2 ARGS "--seeds|18446744073709551615"
+                    STDERR [=[^table2: --seeds: '18446744073709551615' is out of range \[1, 100000\]]=])
+proxemics_cli_check(NAME "table2 caps seeds x iterations by memory" PROGRAM table2 RC 2
+                    ARGS "--seeds|100000|--iterations|10000000|--scenario|${_people3}"
+                    STDERR "--seeds: 100000 seeds x 10000000 iterations .* MB of run records, more than the limit of 2048 MB")
+proxemics_cli_check(NAME "visit_order caps --population" PROGRAM visit_order RC 2 ARGS "--population|18446744073709551615"
+                    STDERR [=[--population: '18446744073709551615' is out of range \[2, 10000\]]=])
+proxemics_cli_check(NAME "field_eval caps the grid's cells" PROGRAM field_eval RC 2 ARGS "${_two}|--grid|1e-9|--pgm|${_out}/tiny"
+                    STDERR "--grid: '1e-09' gives .* cells .* more than the limit of 25000000")
+
+# ---- Lost output reported as success.
+proxemics_cli_check(NAME "table2 run with stdout on a full disk fails" PROGRAM table2 RC 1
+                    ARGS "${_tiny}|--scenario|${_people3}" STDOUT_FILE /dev/full
+                    STDERR "^table2: cannot write standard output: No space left on device")
+proxemics_cli_check(NAME "table2 --json on a full disk fails" PROGRAM table2 RC 1
+                    ARGS "${_tiny}|--scenario|${_people3}|--json|/dev/full"
+                    STDERR "table2: cannot write /dev/full: No space left on device")
+proxemics_cli_check(NAME "table2 --data into a missing directory fails before the runs" PROGRAM table2 RC 1
+                    ARGS "--data|${_out}/no/such/dir|--scenario|${_people3}"
+                    STDERR "table2: cannot write ${_out}/no/such/dir/")
+proxemics_cli_check(NAME "robot_study --data on a full disk fails" PROGRAM robot_study RC 1
+                    ARGS "--trials|5|--data|/dev/full" STDERR "robot_study: cannot write /dev/full: No space left on device")
+proxemics_cli_check(NAME "field_eval points with stdout on a full disk fail" PROGRAM field_eval RC 1
+                    ARGS "${_two}" INPUT "${PROJECT_SOURCE_DIR}/tests/data/social/field_eval_points.txt"
+                    STDOUT_FILE /dev/full STDERR "field_eval: cannot write standard output: No space left on device")
+proxemics_cli_check(NAME "field_eval --pgm on a full disk fails" PROGRAM field_eval RC 1
+                    ARGS "${_two}|--grid|0.05|--pgm|${_out}/full" LINK "${_out}/full.pgm" LINK_TO /dev/full
+                    STDERR "cannot write ${_out}/full.pgm: No space left on device")
+proxemics_cli_check(NAME "fis_eval with stdout on a full disk fails" PROGRAM fis_eval RC 1
+                    ARGS "${_fll}" INPUT "${PROJECT_SOURCE_DIR}/tests/data/fuzzy/paper_social_relationship.rows"
+                    STDOUT_FILE /dev/full STDERR "fis_eval: cannot write standard output: No space left on device")
+proxemics_cli_check(NAME "access_control with stdout on a full disk fails" PROGRAM access_control RC 1
+                    ARGS "--steps|1000" STDOUT_FILE /dev/full STDERR "access_control: cannot write standard output")
+
+# ---- Silent wrong answers.
+proxemics_cli_check(NAME "field_eval refuses --grid 1e308" PROGRAM field_eval RC 2 ARGS "${_two}|--grid|1e308|--pgm|${_out}/huge"
+                    STDERR [=[--grid: '1e308' is out of range \(0, 1000\]]=])
+proxemics_cli_check(NAME "fis_eval refuses an overflowing first row" PROGRAM fis_eval RC 1 ARGS "${_fll}"
+                    INPUT "${CMAKE_CURRENT_LIST_DIR}/data/overflow.rows"
+                    STDERR "^fis_eval: stdin:1: expected numbers, got '1e400' \\(not a number, or out of the range of double\\)")
+proxemics_cli_check(NAME "a scenario's feedback.k1 is bounded" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
+                    VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1e308]=]
+                    STDERR [=[\.json: key 'experiment\.feedback\.k1' must be in \[1e-06, 1e\+06\]]=])
+proxemics_cli_check(NAME "a scenario's feedback.c_per_person is bounded" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
+                    VARIANT_FROM [=["c_per_person": 3.0]=] VARIANT_TO [=["c_per_person": 1e308]=]
+                    STDERR [=[key 'experiment\.feedback\.c_per_person' must be in \[1e-06, 1e\+06\]]=])
+proxemics_cli_check(NAME "a scenario's means.grid_step is bounded" PROGRAM reward_landscape RC 1 ARGS "@VARIANT@"
+                    VARIANT_FROM [=["grid_step": 0.1]=] VARIANT_TO [=["grid_step": 0.0001]=]
+                    STDERR [=[key 'experiment\.means\.grid_step' must be in \[0\.01, 0\.5\]]=])
+# means.spread is used: table2's numbers change with it.
+add_test(NAME "cli: table2 output changes with means.spread"
+  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:table2>" "-DARGS=${_tiny}|--scenario"
+          "-DSCENARIO=${_people3}" "-DVARIANT=${_out}/spread_0.3.json" [=[-DFROM="spread": 0.15]=]
+          [=[-DTO="spread": 0.3]=] -P "${CMAKE_CURRENT_LIST_DIR}/scripts/differs.cmake")
+
+# ---- Unreproducible: a 64-bit seed is used whole, one past it is refused.
+proxemics_cli_check(NAME "robot_study takes a 64-bit seed whole" PROGRAM robot_study RC 0 ARGS "--trials|3|--seed|4294967296"
+                    STDOUT "seed 4294967296\n")
+proxemics_cli_check(NAME "access_control refuses a seed above 2^64 - 1" PROGRAM access_control RC 2
+                    ARGS "--seed|18446744073709551616" STDERR "--seed: '18446744073709551616' is not an integer below 2\\^64")
+
+# ---- Weak messages: the file, the line or the key in every message.
+proxemics_cli_check(NAME "a scenario that is a directory is named" PROGRAM table2 RC 1 ARGS "--scenario|${_out}"
+                    STDERR "^table2: ${_out}: is a directory, not a file")
+proxemics_cli_check(NAME "an FLL file that is a directory is named" PROGRAM fis_eval RC 1 ARGS "${_out}"
+                    STDERR "^fis_eval: cannot open FLL file '${_out}': it is a directory")
+proxemics_cli_check(NAME "a duplicate scenario key is refused" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
+                    VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1.0, "k1": 2.0]=]
+                    STDERR [=[\.json: duplicate key 'experiment\.feedback\.k1']=])
+proxemics_cli_check(NAME "a duplicate key in a person is refused with its index" PROGRAM field_eval RC 1 ARGS "@VARIANT@"
+                    INPUT "${PROJECT_SOURCE_DIR}/tests/data/social/field_eval_points.txt"
+                    VARIANT_FROM [=["gender": "Fe"]=] VARIANT_TO [=["gender": "Fe", "gender": "M"]=]
+                    STDERR [=[\.json: duplicate key 'people\[[0-9]\]\.gender']=])
+proxemics_cli_check(NAME "malformed JSON is placed by line and column" PROGRAM reward_landscape RC 1 ARGS "@VARIANT@"
+                    VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1.0,,]=]
+                    STDERR [=[\.json:[0-9]+:[0-9]+: not valid JSON: ]=])
+proxemics_cli_check(NAME "a missing option value is named" PROGRAM field_eval RC 2 ARGS "${_two}|--grid"
+                    STDERR "^field_eval: --grid: needs a value")
+proxemics_cli_check(NAME "a malformed count is named" PROGRAM reward_landscape RC 2 ARGS "${_people3}|--top|3x"
+                    STDERR "^reward_landscape: --top: '3x' is not a non-negative integer")
