@@ -400,7 +400,14 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
       return argv[++i];
     };
-    if (arg == "--seeds") {
+    if (arg == "--help" || arg == "-h") {
+      std::printf("usage: trrt_vs_ompl [--seeds N] [--first-seed N] [--time-budget S] [--growth MAX_ITERATIONS]\n"
+                  "                    [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up] [--no-settle]\n"
+                  "                    [--classic-first]   (docs/benchmarks.md explains them)\n");
+      if (std::fflush(stdout) == 0 && !std::ferror(stdout)) std::exit(0);
+      std::perror("trrt_vs_ompl: cannot write standard output");
+      std::exit(1);
+    } else if (arg == "--seeds") {
       o.seeds = integer(arg, value(), 1);
     } else if (arg == "--time-budget") {
       o.time_budget = number(arg, value());

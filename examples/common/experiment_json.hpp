@@ -257,16 +257,15 @@ inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
 
 namespace proxemics_examples {
 
-/// Reads a scenario file of the experiment. @throws std::invalid_argument (experiment keys) or
-/// proxemics::examples::ScenarioError (a missing file, bad or duplicate-key JSON, field, robot,
-/// people), each starting with the file name and naming the key.
-inline proxemics::experiment::Scenario load_experiment_scenario(const std::string& path) {
+/// Parses an experiment scenario document; `source` (the file name) starts every message.
+/// @throws std::invalid_argument (experiment keys) or proxemics::examples::ScenarioError (field,
+/// robot, people), each naming the key.
+inline proxemics::experiment::Scenario parse_experiment_scenario(const nlohmann::json& j, const std::string& source) {
   namespace d = experiment_json_detail;
-  const nlohmann::json j = proxemics::examples::read_json_document(path);
   proxemics::examples::ScenarioSchema schema;
   schema.top_level.insert("experiment");
   schema.top_level.erase("map");
-  const proxemics::examples::Scenario base = proxemics::examples::parse_scenario(j, path, schema);
+  const proxemics::examples::Scenario base = proxemics::examples::parse_scenario(j, source, schema);
   proxemics::experiment::Scenario s;
   s.field = base.field;
   s.frontal_law = base.frontal_law == "growing" ? proxemics::experiment::FrontalLaw::growing
@@ -282,9 +281,16 @@ inline proxemics::experiment::Scenario load_experiment_scenario(const std::strin
     }
     d::validated([&] { s.validate(); });
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
+    throw std::invalid_argument(source + ": " + e.what());
   }
   return s;
+}
+
+/// Reads a scenario file of the experiment. @throws std::invalid_argument or
+/// proxemics::examples::ScenarioError (a missing file, bad or duplicate-key JSON, any key), each
+/// starting with the file name.
+inline proxemics::experiment::Scenario load_experiment_scenario(const std::string& path) {
+  return parse_experiment_scenario(proxemics::examples::read_json_document(path), path);
 }
 
 /// The relationship model of a scenario: the paper's (Eq. 5–8) with the Gaussians' spread s of

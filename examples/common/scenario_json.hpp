@@ -275,8 +275,11 @@ inline nlohmann::json parse_json_text(const std::string& text, const std::string
     throw ScenarioError(source + ":" + scenario_json::position_of(text, e.byte) + ": not valid JSON: " + what);
   } catch (const ScenarioError& e) {
     throw ScenarioError(source + ": " + e.what());
-  } catch (const nlohmann::json::exception& e) {  // e.g. invalid UTF-8 in a string
-    throw ScenarioError(source + ": not valid JSON: " + e.what());
+  } catch (const nlohmann::json::exception& e) {  // a number that overflows a double (out_of_range.406)
+    std::string what = e.what();
+    if (what.rfind("[json.exception.", 0) == 0 && what.find("] ") != std::string::npos)
+      what = what.substr(what.find("] ") + 2);
+    throw ScenarioError(source + ": not valid JSON: " + what);
   }
 }
 

@@ -140,3 +140,9 @@ proxemics_cli_check(NAME "a missing option value is named" PROGRAM field_eval RC
                     STDERR "^field_eval: --grid: needs a value")
 proxemics_cli_check(NAME "a malformed count is named" PROGRAM reward_landscape RC 2 ARGS "${_people3}|--top|3x"
                     STDERR "^reward_landscape: --top: '3x' is not a non-negative integer")
+proxemics_cli_check(NAME "a duplicate FLL key is refused with both lines" PROGRAM fis_eval RC 1
+                    ARGS "${CMAKE_CURRENT_LIST_DIR}/data/duplicate_range.fll" INPUT "${CMAKE_CURRENT_LIST_DIR}/data/overflow.rows"
+                    STDERR [=[^fis_eval: [^:]*duplicate_range\.fll:6: duplicate key 'range:' in this section \(first given on line 5\)]=])
+proxemics_cli_check(NAME "a number overflowing a double names the file" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
+                    VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1e400]=]
+                    STDERR [=[^table2: [^ ]*\.json: not valid JSON: number overflow parsing '1e400']=])

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -185,6 +186,8 @@ private:
     const std::string_view key = fll_trim(line.substr(0, colon));
     const std::string_view value = fll_trim(line.substr(colon + 1));
 
+    if (key == "Engine" || key == "InputVariable" || key == "OutputVariable" || key == "RuleBlock")
+      section_keys_.clear();
     if (key == "Engine") {
       if (seen_engine_) fail("duplicate 'Engine:' section");
       seen_engine_ = true;
@@ -229,9 +232,24 @@ private:
     }
   }
 
+  // A property given twice in one section would silently replace the first: refused (terms and
+  // rules repeat by design). `property` is the canonical name of an aliased key.
+  void once(std::string_view property, std::string_view key) {
+    const std::string name(property);
+    const auto [it, fresh] = section_keys_.emplace(name, line_);
+    if (!fresh)
+      fail("duplicate key '" + std::string(key) + ":' in this section (first given on line " +
+           std::to_string(it->second) + ")");
+  }
+
   void handle_variable(std::string_view key, std::string_view value) {
     FllVariableDescription& v = variable();
     const bool output = section_ == Section::Output;
+    if (key != "term") {
+      if (key == "accumulation") once("aggregation", key);
+      else if (key == "lock-valid") once("lock-previous", key);
+      else once(key, key);
+    }
     if (key == "enabled") { v.enabled = parse_bool(key, value); return; }
     if (key == "lock-range") { v.lock_range = parse_bool(key, value); return; }
     if (key == "range") {
@@ -292,6 +310,7 @@ private:
 
   void handle_rule_block(std::string_view key, std::string_view value) {
     FllRuleBlockDescription& b = fll_.rule_blocks.back();
+    if (key != "rule") once(key, key);
     if (key == "enabled") { b.enabled = parse_bool(key, value); return; }
     if (key == "conjunction") { b.conjunction = parse_operator(key, value); b.conjunction_line = line_; return; }
     if (key == "disjunction") { b.disjunction = parse_operator(key, value); b.disjunction_line = line_; return; }
@@ -310,6 +329,7 @@ private:
   std::size_t line_ = 0;
   Section section_ = Section::None;
   bool seen_engine_ = false;
+  std::map<std::string, std::size_t> section_keys_;  // single-valued keys of the section -> line
   FllDescription fll_;
 };
 
