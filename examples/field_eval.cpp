@@ -109,6 +109,7 @@ int evaluate_points(const social::SocialField<double>& field) {
     }
     std::cout << out << '\n';
   }
+  cli::check_stdin();
   return 0;
 }
 

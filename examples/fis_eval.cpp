@@ -106,7 +106,7 @@ int evaluate(int argc, char** argv) {
     }
     std::fputc('\n', stdout);
   }
-  if (std::cin.bad()) throw std::runtime_error("cannot read stdin");
+  cli::check_stdin();
   return 0;
 }
 

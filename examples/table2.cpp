@@ -1,4 +1,4 @@
-// Table 2 of the paper: learning the social model with 3, 4 and 5 people (SPEC §7, §8).
+// Table 2 of the paper: learning the social model with 3, 4 and 5 people (docs/reproduction.md).
 // Prints the paper's numbers beside ours; --json writes them, --data DIR the figures' data.
 #include "common/reproduction.hpp"
 

@@ -1,4 +1,4 @@
-// Table 3 of the paper: 4 people facing into vs out of the group's centre (SPEC §7, §8).
+// Table 3 of the paper: 4 people facing into vs out of the group's centre (docs/reproduction.md).
 // Prints the paper's numbers beside ours; --json writes them, --data DIR the figures' data.
 #include "common/reproduction.hpp"
 

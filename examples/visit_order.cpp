@@ -59,6 +59,7 @@ Eigen::MatrixX2d read_points(std::istream& in) {
     xy.push_back(x);
     xy.push_back(y);
   }
+  cli::check_stdin();
   if (xy.empty()) {
     throw std::invalid_argument("no input: expected the robot's start \"x y\" on the first line");
   }

@@ -173,6 +173,12 @@ inline void finish_stdout() {
   throw OutputError("standard output", error);
 }
 
+/// Throws if reading standard input failed (rather than reached its end): a directory, an I/O error.
+inline void check_stdin() {
+  if (std::cin.bad() || std::ferror(stdin))
+    throw std::runtime_error(std::string("cannot read stdin: ") + (errno ? std::strerror(errno) : "read error"));
+}
+
 /// Runs a program's body under the common handler: no exception leaves it, standard output is
 /// checked before returning, and the exit status follows the convention above.
 template <class Body>

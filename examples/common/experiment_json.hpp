@@ -135,7 +135,7 @@ struct ExperimentSection {
   proxemics::experiment::GroundTruth truth;
 };
 
-/// Parses the value of the "experiment" key (all members optional, defaults of SPEC §8).
+/// Parses the value of the "experiment" key (all members optional, the defaults of docs/reproduction.md).
 inline ExperimentSection parse_experiment_section(const nlohmann::json& j) {
   namespace d = experiment_json_detail;
   ExperimentSection out;

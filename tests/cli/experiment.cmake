@@ -9,7 +9,7 @@ add_test(NAME "cli: table2 rejects a missing scenario" COMMAND $<TARGET_FILE:tab
 set_tests_properties("cli: table2 rejects a missing scenario" PROPERTIES WILL_FAIL ON)
 add_test(NAME "cli: robot_study converges for the five subjects" COMMAND $<TARGET_FILE:robot_study>)
 set_tests_properties("cli: robot_study converges for the five subjects" PROPERTIES PASS_REGULAR_EXPRESSION "5 of 5 subjects")
-# The band reward peaks at the ground truth of the paper's scenario (SPEC §8), among all 165
+# The band reward peaks at the ground truth of the paper's scenario (Eq. 11, docs/reproduction.md), among all 165
 # strictly ordered means states.
 add_test(NAME "cli: reward_landscape ranks the ground truth first"
   COMMAND $<TARGET_FILE:reward_landscape> "${PROJECT_SOURCE_DIR}/examples/scenarios/people3.json" --strict --top 2)

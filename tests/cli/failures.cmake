@@ -146,3 +146,11 @@ proxemics_cli_check(NAME "a duplicate FLL key is refused with both lines" PROGRA
 proxemics_cli_check(NAME "a number overflowing a double names the file" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
                     VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1e400]=]
                     STDERR [=[^table2: [^ ]*\.json: not valid JSON: number overflow parsing '1e400']=])
+proxemics_cli_check(NAME "fis_eval with stdin a directory fails" PROGRAM fis_eval RC 1 ARGS "${_fll}" INPUT "${_out}"
+                    STDERR "^fis_eval: cannot read stdin: Is a directory")
+proxemics_cli_check(NAME "field_eval with stdin a directory fails" PROGRAM field_eval RC 1 ARGS "${_two}" INPUT "${_out}"
+                    STDERR "^field_eval: cannot read stdin: Is a directory")
+if(PROXEMICS_STB_INCLUDE_DIR)
+  proxemics_cli_check(NAME "field_eval --png on a full disk fails" PROGRAM field_eval RC 1
+                      ARGS "${_two}|--grid|0.05|--png|/dev/full" STDERR "cannot write /dev/full: No space left on device")
+endif()

@@ -1,4 +1,4 @@
-# field_eval: hand-computed values (SPEC §2), errors naming the key, and the raster outputs.
+# field_eval: hand-computed values (Eq. 1-4, docs/model.md), errors naming the key, and the raster outputs.
 set(_fe_check "${CMAKE_CURRENT_LIST_DIR}/scripts/check.cmake")
 set(_fe_data "${PROJECT_SOURCE_DIR}/tests/data/social")
 set(_fe_out "${PROJECT_BINARY_DIR}/tests/field_eval_out")
