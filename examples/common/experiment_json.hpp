@@ -13,7 +13,9 @@
 //   room.width, room.height at most 1000 m, and at most 25,000,000 map cells;
 //   means.grid_step at least 0.01 (at most 101^3 means states);
 //   learning.iterations, planner.max_iterations at most 10,000,000; planner.shortcut_attempts at
-//     most 1,000,000.
+//     most 1,000,000;
+//   field.amplitude above exp(-feedback.interaction_exponent) (else no person has a B_i) and at
+//     most 1e6.
 
 #include <proxemics/experiment/protocol.hpp>
 
@@ -280,6 +282,17 @@ inline proxemics::experiment::Scenario parse_experiment_scenario(const nlohmann:
       s.truth = e.truth;
     }
     d::validated([&] { s.validate(); });
+    // Eq. 1's amplitude A against the feedback's levels: with A at or below the level of B_i no
+    // person has an interaction area (every ID would be 0); above 1e6 the sum over people
+    // may overflow.
+    const double level = s.protocol.feedback.interaction_level();
+    if (!(s.field.amplitude > level && s.field.amplitude <= 1e6)) {
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "must be in (%.6g, 1e6]: above exp(-experiment.feedback.interaction_exponent), the level of B_i",
+                    level);
+      throw d::error("field.amplitude", what);
+    }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(source + ": " + e.what());
   }

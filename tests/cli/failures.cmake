@@ -154,3 +154,6 @@ if(PROXEMICS_STB_INCLUDE_DIR)
   proxemics_cli_check(NAME "field_eval --png on a full disk fails" PROGRAM field_eval RC 1
                       ARGS "${_two}|--grid|0.05|--png|/dev/full" STDERR "cannot write /dev/full: No space left on device")
 endif()
+proxemics_cli_check(NAME "an amplitude below the level of B_i is refused" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
+                    VARIANT_FROM [=["amplitude": 1.0]=] VARIANT_TO [=["amplitude": 1e-300]=]
+                    STDERR [=[\.json: key 'field\.amplitude' must be in \(0\.0497871, 1e6\]]=])
