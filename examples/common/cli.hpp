@@ -158,8 +158,8 @@ void write_file(const std::string& path, Write&& write, std::ios::openmode mode 
   if (out.fail()) throw OutputError(path, errno);
 }
 
-/// Flushes standard output and checks that everything written to it arrived; throws
-/// OutputError("standard output", ...) if not.
+/// Flushes and closes standard output (nothing may be written to it afterwards) and checks that
+/// everything written to it arrived; throws OutputError("standard output", ...) if not.
 inline void finish_stdout() {
   int error = 0;
   if (!std::cout || std::ferror(stdout)) {
@@ -167,7 +167,7 @@ inline void finish_stdout() {
   } else {
     errno = 0;
     std::cout.flush();
-    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) error = errno;
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) || std::fclose(stdout) != 0) error = errno;
     else return;
   }
   throw OutputError("standard output", error);
@@ -187,6 +187,7 @@ int run(const Program& program, Body&& body) noexcept {
     std::cerr << program.name << ": " << what << '\n';
   };
   int status = 1;
+  bool closing = false;  // finish_stdout() may have closed stdout
   // Reading stdin would flush stdout first, and a failure there would lose its errno.
   std::cin.tie(nullptr);
   try {
@@ -196,6 +197,7 @@ int run(const Program& program, Body&& body) noexcept {
       std::cout << program.synopsis << program.details;
       status = 0;
     }
+    closing = true;
     finish_stdout();
     return status;
   } catch (const UsageError& e) {
@@ -210,8 +212,10 @@ int run(const Program& program, Body&& body) noexcept {
     say("unknown error");
   }
   // A failed run's partial standard output is still flushed; its errors were reported above.
-  std::cout.flush();
-  std::fflush(stdout);
+  if (!closing) {
+    std::cout.flush();
+    std::fflush(stdout);
+  }
   return 1;
 }
 
