@@ -89,10 +89,10 @@ inline Scenario random_cast(std::uint64_t seed, const CastOptions& o = {}) {
   return s;
 }
 
-/// @brief The memory parameters that match a scenario's robot: its relationship model, field,
-/// B_p level, approach ray (visit.side_angle_deg), means grid and initial means.
-inline personal::MemoryParameters memory_parameters_for(const Scenario& s,
-                                                        const social::RelationshipModel<double>& model = {}) {
+/// @brief The memory parameters that match a scenario's robot: its relationship model (default:
+/// relationship_model_for(s)), field, B_p level, approach ray (visit.side_angle_deg), means grid
+/// and initial means.
+inline personal::MemoryParameters memory_parameters_for(const Scenario& s, const social::RelationshipModel<double>& model) {
   for (const auto& q : s.people)
     if (s.frontal_law != FrontalLaw::paper && q.velocity.norm() > 0.0)
       throw std::invalid_argument(
@@ -107,6 +107,11 @@ inline personal::MemoryParameters memory_parameters_for(const Scenario& s,
   p.initial = {s.protocol.means.initial[0], s.protocol.means.initial[1], s.protocol.means.initial[2]};
   p.validate();
   return p;
+}
+
+/// @brief memory_parameters_for with the scenario's own relationship model.
+inline personal::MemoryParameters memory_parameters_for(const Scenario& s) {
+  return memory_parameters_for(s, relationship_model_for(s));
 }
 
 /// @brief What the simulated people say about an approach.

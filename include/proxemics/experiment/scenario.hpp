@@ -8,6 +8,7 @@
 #include <proxemics/experiment/tour.hpp>
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/person.hpp>
+#include <proxemics/social/relationship_model.hpp>
 
 #include <cmath>
 #include <string>
@@ -52,5 +53,13 @@ struct Scenario {
     }
   }
 };
+
+/// @brief The relationship model of a scenario: the paper's (Eq. 5–8) with the Gaussians' spread s
+/// of Eq. 7 set to the scenario's means.spread (the robot's and the simulated people's alike).
+inline social::RelationshipModel<double> relationship_model_for(const Scenario& s) {
+  social::RelationshipModelParameters<double> p;
+  p.relationship_sd = s.protocol.means.spread;
+  return social::RelationshipModel<double>(p);
+}
 
 }  // namespace proxemics::experiment

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -23,12 +24,19 @@ public:
   FllError(std::size_t line, const std::string& message)
       : std::invalid_argument(line == 0 ? "FLL: " + message
                                         : "FLL line " + std::to_string(line) + ": " + message),
-        line_(line) {}
+        line_(line), message_(message) {}
+  /// @brief The same error in a named file: `what()` is "FILE:N: message" ("FILE: message" for line 0).
+  FllError(const std::string& file, std::size_t line, const std::string& message)
+      : std::invalid_argument(file + (line == 0 ? std::string() : ":" + std::to_string(line)) + ": " + message),
+        line_(line), message_(message) {}
   /// @brief 1-based line number of the error (0: the whole file).
   [[nodiscard]] std::size_t line() const noexcept { return line_; }
+  /// @brief What was expected, without the file and line.
+  [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
 private:
   std::size_t line_;
+  std::string message_;
 };
 
 /// @brief `term: NAME TYPE PARAMETERS...` as written.
@@ -178,6 +186,8 @@ private:
     const std::string_view key = fll_trim(line.substr(0, colon));
     const std::string_view value = fll_trim(line.substr(colon + 1));
 
+    if (key == "Engine" || key == "InputVariable" || key == "OutputVariable" || key == "RuleBlock")
+      section_keys_.clear();
     if (key == "Engine") {
       if (seen_engine_) fail("duplicate 'Engine:' section");
       seen_engine_ = true;
@@ -222,9 +232,24 @@ private:
     }
   }
 
+  // A property given twice in one section would silently replace the first: refused (terms and
+  // rules repeat by design). `property` is the canonical name of an aliased key.
+  void once(std::string_view property, std::string_view key) {
+    const std::string name(property);
+    const auto [it, fresh] = section_keys_.emplace(name, line_);
+    if (!fresh)
+      fail("duplicate key '" + std::string(key) + ":' in this section (first given on line " +
+           std::to_string(it->second) + ")");
+  }
+
   void handle_variable(std::string_view key, std::string_view value) {
     FllVariableDescription& v = variable();
     const bool output = section_ == Section::Output;
+    if (key != "term") {
+      if (key == "accumulation") once("aggregation", key);
+      else if (key == "lock-valid") once("lock-previous", key);
+      else once(key, key);
+    }
     if (key == "enabled") { v.enabled = parse_bool(key, value); return; }
     if (key == "lock-range") { v.lock_range = parse_bool(key, value); return; }
     if (key == "range") {
@@ -285,6 +310,7 @@ private:
 
   void handle_rule_block(std::string_view key, std::string_view value) {
     FllRuleBlockDescription& b = fll_.rule_blocks.back();
+    if (key != "rule") once(key, key);
     if (key == "enabled") { b.enabled = parse_bool(key, value); return; }
     if (key == "conjunction") { b.conjunction = parse_operator(key, value); b.conjunction_line = line_; return; }
     if (key == "disjunction") { b.disjunction = parse_operator(key, value); b.disjunction_line = line_; return; }
@@ -303,6 +329,7 @@ private:
   std::size_t line_ = 0;
   Section section_ = Section::None;
   bool seen_engine_ = false;
+  std::map<std::string, std::size_t> section_keys_;  // single-valued keys of the section -> line
   FllDescription fll_;
 };
 
