@@ -141,7 +141,8 @@ struct ApproachGeometry {
     p.gender = o.gender;
     p.relationship = o.relationship;
     p.sigma_si = sigma_si;
-    const social::SocialField<double> f({p}, field);
+    // σ_si is given: a fixed lateral spread, so that building the field builds no fuzzy model.
+    const social::SocialField<double> f({p}, field, Eigen::Vector2d::Zero(), social::FixedLateralSpread<double>{sigma_si});
     return social::level_set_distance(f, 0, approach_angle, private_level);
   }
 
@@ -181,11 +182,15 @@ class ApproachChain {
     std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
       return x.sigma < y.sigma || (x.sigma == y.sigma && x.state < y.state);
     });
+    sigma_of_.assign(space.num_states(), 0.0);
+    distance_of_.assign(space.num_states(), 0.0);
     for (const Entry& e : entries) {
       // Equal up to rounding: the same person experience (the fuzzy engine ignores strengths
       // below 1e-6, so moving a mean far from r_i often changes nothing at all).
+      sigma_of_[e.state] = e.sigma;
+      distance_of_[e.state] = g.approach_distance(e.sigma, o);
       if (nodes_.empty() || e.sigma - nodes_.back().sigma_si > 1e-12 * e.sigma) {
-        nodes_.push_back({e.sigma, g.approach_distance(e.sigma, o), {}});
+        nodes_.push_back({e.sigma, distance_of_[e.state], {}});
       }
       nodes_.back().states.push_back(e.state);
       node_of_[e.state] = nodes_.size() - 1;
@@ -202,6 +207,11 @@ class ApproachChain {
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
 
   const std::vector<Node>& nodes() const { return nodes_; }
+  /// σ_si [m] and the approach distance [m] a flat state gives this observation (0 for a state
+  /// that is not strictly increasing).
+  double sigma_si(std::size_t state) const { return sigma_of_.at(state); }
+  double approach_distance(std::size_t state) const { return distance_of_.at(state); }
+
   /// The node of a flat state, npos for a state that is not strictly increasing.
   std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
 
@@ -258,6 +268,7 @@ class ApproachChain {
   learning::GridSpace space_ = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
   std::vector<Node> nodes_;
   std::vector<std::size_t> node_of_;
+  std::vector<double> sigma_of_, distance_of_;
 };
 
 /// @brief The values of the approach chain given a person's answers: average-reward relative

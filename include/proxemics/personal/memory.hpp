@@ -111,14 +111,14 @@ class PersonalMemory {
     r.last_robot = robot;
     const ApproachChain& chain = chain_of(r);
     if (r.pending) {
-      *r.pending = evaluate(r.pending->state, r.pending->trial, person, robot);
+      *r.pending = evaluate(chain, r.pending->state, r.pending->trial);
       return *r.pending;
     }
     std::size_t a = static_cast<std::size_t>(ApproachMove::stay);
     if (r.trials > 0) a = choose(r, chain);
     const std::size_t next = chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
     r.pending_action = a;
-    r.pending = evaluate(next, r.trials, person, robot);
+    r.pending = evaluate(chain, next, r.trials);
     return *r.pending;
   }
 
@@ -223,8 +223,10 @@ class PersonalMemory {
   void restore(const std::string& id, PersonRecord r) {
     const std::size_t states = parameters_.geometry.space().num_states();
     if (id.empty()) throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
-    if (r.mean.size() != states || r.answers.size() != states || r.state >= states || !finite_record(r) ||
-        (r.pending && (r.pending->state >= states || r.pending_action >= approach_moves)))
+    const learning::GridSpace space = parameters_.geometry.space();
+    const auto proposable = [&](std::size_t s) { return s < states && learning::increasing(space.decode(s)); };
+    if (r.mean.size() != states || r.answers.size() != states || !proposable(r.state) || !finite_record(r) ||
+        (r.pending && (!proposable(r.pending->state) || r.pending_action >= approach_moves)))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the record of '" + id +
                                   "' does not fit the memory's grid");
     r.chain.reset();
@@ -271,12 +273,14 @@ class PersonalMemory {
     return *r.chain;
   }
 
-  Proposal evaluate(std::size_t state, std::uint64_t trial, const Observation& o, const Eigen::Vector2d& robot) const {
+  // The proposal of a state, read off the observation's chain (σ_si and the approach distance are
+  // computed there once per observation).
+  Proposal evaluate(const ApproachChain& chain, std::size_t state, std::uint64_t trial) const {
     Proposal p;
     p.state = state;
     p.means = means_of(state);
-    p.sigma_si = parameters_.geometry.sigma_si(p.means, o, robot);
-    p.approach_distance = parameters_.geometry.approach_distance(p.sigma_si, o);
+    p.sigma_si = chain.sigma_si(state);
+    p.approach_distance = chain.approach_distance(state);
     p.trial = trial;
     return p;
   }
