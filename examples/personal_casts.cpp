@@ -3,10 +3,9 @@
 // prints per scenario the fraction of seeds whose final models are all best ones and the median
 // number of tours until every person's proposal first was (docs/reproduction.md).
 //
-//   personal_casts [--casts N] [--cast-seed S] [--scenario FILE]... [--seeds N] [--tours N]
-//                  [--answer reward|yes-no|reaction] [--noise X] [--flip P] [--tolerance M]
+//   personal_casts --help   (the options)
 #include "common/experiment_json.hpp"
-#include "common/number.hpp"
+#include "common/cli.hpp"
 
 #include <proxemics/experiment/personal_study.hpp>
 
@@ -18,16 +17,24 @@
 #include <vector>
 
 namespace ex = proxemics::experiment;
+namespace cli = proxemics::examples::cli;
 
 namespace {
-[[noreturn]] void usage(const char* prog, const std::string& why, int code = 2) {
-  (code == 0 ? std::cout : std::cerr)
-      << (why.empty() ? std::string() : std::string(prog) + ": " + why + "\n") << "usage: " << prog
-      << " [--casts N] [--cast-seed S] [--scenario FILE]... [--seeds N] [--tours N]\n"
-         "       [--answer reward|yes-no|reaction] [--noise X] [--flip P] [--tolerance M]\n"
-         "       [--optimism K] [--alpha-min A] [--epsilon-start E] [--epsilon-decay D] [--epsilon-min E] [--jump M]\n";
-  std::exit(code);
-}
+const cli::Program program{
+    "personal_casts",
+    "usage: personal_casts [--casts N] [--cast-seed S] [--scenario FILE]... [--seeds N] [--tours N]\n"
+    "       [--answer reward|yes-no|reaction] [--noise X] [--flip P] [--tolerance M]\n"
+    "       [--optimism K] [--alpha-min A] [--epsilon-start E] [--epsilon-decay D] [--epsilon-min E] [--jump M]\n",
+    "  --casts N          random casts (default 20, at most 10000), from --cast-seed S (default 1) on\n"
+    "  --scenario FILE    a scenario file instead of random casts (repeatable)\n"
+    "  --seeds N          learning seeds per scenario (default 20, at most 100000)\n"
+    "  --tours N          tours per seed, each visiting everyone once (default 300, at most 1000000)\n"
+    "  --answer KIND      what the simulated people say: reward (default), yes-no, reaction\n"
+    "  --noise X          Gaussian noise on the reward, sd = X times the person's reward range, [0, 10]\n"
+    "  --flip P           probability that a yes/no answer is flipped, [0, 0.5]\n"
+    "  --tolerance M      a best state: reward tie or approach within M metres of a best one (default 0.005)\n"
+    "  --optimism ... --jump  the learner's parameters (personal::LearnerParameters)\n"
+    "  --help, -h         this text\n"};
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -35,55 +42,39 @@ double median(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
-}  // namespace
 
-int main(int argc, char** argv) {
+int casts_main(int argc, char** argv) {
   std::size_t casts = 20, seeds = 20, tours = 300;
   std::uint64_t cast_seed = 1;
   std::vector<std::string> files;
   ex::PersonalJudge judge;
   ex::AnswerNoise noise;
   proxemics::personal::MemoryParameters mp;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") usage(argv[0], "", 0);
-    if (i + 1 >= argc) usage(argv[0], a + " needs a value");
-    const std::string v = argv[++i];
-    const auto count = [&](std::size_t cap) {
-      const auto n = proxemics::examples::whole_count(v, cap);
-      if (!n || *n < 1) usage(argv[0], a + " needs an integer in [1, " + std::to_string(cap) + "], got '" + v + "'");
-      return static_cast<std::size_t>(*n);
-    };
-    const auto fraction = [&](double hi) {
-      const auto x = proxemics::examples::whole_number(v);
-      if (!x || !(*x >= 0.0 && *x <= hi)) usage(argv[0], a + " needs a number in [0, " + std::to_string(hi) + "]");
-      return *x;
-    };
-    if (a == "--casts") casts = count(10000);
-    else if (a == "--seeds") seeds = count(100000);
-    else if (a == "--tours") tours = count(1000000);
-    else if (a == "--cast-seed") {
-      const auto n = proxemics::examples::whole_count(v);
-      if (!n) usage(argv[0], "--cast-seed needs an integer >= 0");
-      cast_seed = *n;
-    } else if (a == "--scenario") files.push_back(v);
-    else if (a == "--answer") {
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--casts")) casts = static_cast<std::size_t>(args.count(1, 10000));
+    else if (args.is("--seeds")) seeds = static_cast<std::size_t>(args.count(1, 100000));
+    else if (args.is("--tours")) tours = static_cast<std::size_t>(args.count(1, 1000000));
+    else if (args.is("--cast-seed")) cast_seed = args.count(0, ~0ULL);
+    else if (args.is("--scenario")) files.push_back(args.text());
+    else if (args.is("--answer")) {
+      const std::string v = args.text();
       if (v == "reward") judge.kind = ex::Answer::reward;
       else if (v == "yes-no") judge.kind = ex::Answer::yes_no;
       else if (v == "reaction") judge.kind = ex::Answer::reaction;
-      else usage(argv[0], "--answer must be reward, yes-no or reaction");
-    } else if (a == "--noise") noise.reward_sd = fraction(10.0);
-    else if (a == "--flip") noise.flip = fraction(0.5);
-    else if (a == "--tolerance") judge.tolerance = fraction(1.0);
-    else if (a == "--optimism") mp.learner.optimism = fraction(100.0);
-    else if (a == "--alpha-min") mp.learner.alpha_min = fraction(1.0);
-    else if (a == "--epsilon-start") mp.learner.epsilon_start = fraction(1.0);
-    else if (a == "--epsilon-decay") mp.learner.epsilon_decay = fraction(1.0);
-    else if (a == "--epsilon-min") mp.learner.epsilon_min = fraction(1.0);
-    else if (a == "--jump") mp.learner.jump = fraction(1.0);
-    else usage(argv[0], "unknown argument '" + a + "'");
+      else throw cli::UsageError("--answer", "'" + v + "' is not reward, yes-no or reaction");
+    } else if (args.is("--noise")) noise.reward_sd = args.number(0.0, 10.0);
+    else if (args.is("--flip")) noise.flip = args.number(0.0, 0.5);
+    else if (args.is("--tolerance")) judge.tolerance = args.number(0.0, 1.0);
+    else if (args.is("--optimism")) mp.learner.optimism = args.number(0.0, 100.0);
+    else if (args.is("--alpha-min")) mp.learner.alpha_min = args.number(0.0, 1.0);
+    else if (args.is("--epsilon-start")) mp.learner.epsilon_start = args.number(0.0, 1.0);
+    else if (args.is("--epsilon-decay")) mp.learner.epsilon_decay = args.number_above(0.0, 1.0);
+    else if (args.is("--epsilon-min")) mp.learner.epsilon_min = args.number(0.0, 1.0);
+    else if (args.is("--jump")) mp.learner.jump = args.number_above(0.0, 1.0);
+    else args.unknown();
   }
-  try {
+  {
     std::vector<ex::Scenario> scenarios;
     for (const auto& f : files) scenarios.push_back(proxemics_examples::load_experiment_scenario(f));
     if (files.empty())
@@ -126,9 +117,11 @@ int main(int argc, char** argv) {
     }
     std::printf("mean all-best fraction %.3f, worst %.2f, median of the medians %.0f tours\n",
                 sum / static_cast<double>(scenarios.size()), worst, median(medians));
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": " << e.what() << "\n";
-    return 1;
   }
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cli::run(program, [&] { return casts_main(argc, argv); });
 }
