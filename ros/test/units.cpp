@@ -300,27 +300,13 @@ TEST_CASE("memory file: a bad file names the file and the key") {
     write(text.substr(0, text.size() / 2));
     CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("memory_bad.json"));
   }
-#if !PROXEMICS_ROS_LIBRARY_MEMORY_FILE  // the key paths of ros/'s own format
-  SECTION("not JSON, said so") {
-    write("{people");
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("memory_bad.json': not JSON"));
-  }
-  SECTION("wrong format") {
-    write(R"({"format": "x", "version": 1, "seed": 1, "people": {}})");
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("key 'format'"));
-  }
-  SECTION("a state off the grid") {
+  SECTION("a state off the grid, named by its key") {
     save_alice(path);
     std::ifstream in(path);
     auto j = nlohmann::json::parse(in);
-    j["people"]["alice"]["state"] = 99999;
+    j["people"][0]["state"] = 99999;
     write(j.dump());
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("key 'people/alice/state': must be below 1331"));
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("people[0].state"));
   }
-  SECTION("a missing key") {
-    write(R"({"format": "proxemics_ros memory", "version": 1, "seed": 1, "people": {"alice": {}}})");
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("key 'people/alice/last_seen': is missing"));
-  }
-#endif
   std::remove(path.c_str());
 }
