@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the normal build (tests, examples, benchmarks compiled with
-# warnings as errors; build-system and fail tests), the AddressSanitizer + UBSan build, a
-# bounded libFuzzer run and the ThreadSanitizer build of the concurrent paths (scripts/tsan.sh).
-# Installs missing Debian packages first.
+# warnings as errors; build-system and fail tests; the ROS node against a real rosmaster), the
+# AddressSanitizer + UBSan build and a bounded libFuzzer run, in under 15 minutes on 2 cores
+# (978 s with the ThreadSanitizer step and the ROS node and OMPL adapter in the sanitizer build:
+# those now run elsewhere, see below). Installs missing Debian packages first.
+# The ThreadSanitizer build of the concurrent paths is scripts/tsan.sh (about 45 s), run by CI
+# after this script (.ci/run).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -13,22 +16,24 @@ jobs="${PROXEMICS_JOBS:-$(nproc)}"
 fuzz_seconds="${PROXEMICS_FUZZ_SECONDS:-30}"  # a smoke run; PROXEMICS_FUZZ_SECONDS=600 for a real one
 start=$(date +%s)
 
-echo "== [1/4] release build and tests"
+echo "== [1/3] release build and tests"
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release -j "$jobs" --output-on-failure --timeout 600
 
-echo "== [2/4] AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+echo "== [2/3] AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 # -Og -g1: line numbers in reports; with the sanitizers -Og compiles in half the time of -O1
 # (18 s against 36 s for tests/experiment/experiment_loop.cpp), and the tests run slower but
 # still in about a minute (-O0 compiles a little faster still, but its tests take 2.5 minutes).
+# The ROS node and the OMPL adapter are tested in the Release build only: with them this script
+# took 978 s, over its 15-minute budget.
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \
-  -DPROXEMICS_SANITIZE=ON -DPROXEMICS_BUILD_BENCHMARKS=OFF
+  -DPROXEMICS_SANITIZE=ON -DPROXEMICS_BUILD_BENCHMARKS=OFF -DPROXEMICS_WITH_ROS=OFF -DPROXEMICS_WITH_OMPL=OFF
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900
 
-echo "== [3/4] fuzzers (${fuzz_seconds} s in all)"
+echo "== [3/3] fuzzers (${fuzz_seconds} s in all)"
 fuzz_sources=(tests/fuzz/*.cpp)
 if [ -e "${fuzz_sources[0]}" ]; then
   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -54,7 +59,5 @@ if [ -e "${fuzz_sources[0]}" ]; then
     tail -n 8 "$log"
   done
 fi
-echo "== [4/4] ThreadSanitizer: table2 --threads 2, one field shared by two planners"
-scripts/tsan.sh
 
 echo "== all tests passed in $(( $(date +%s) - start )) s"
