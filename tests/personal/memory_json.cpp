@@ -161,6 +161,7 @@ TEST_CASE("memory file: a corrupt, truncated or newer file is refused naming the
   SECTION("missing file and directory") {
     CHECK_THROWS_WITH(load_memory(path + ".missing"), Contains("cannot open"));
     CHECK_THROWS_AS(load_memory(std::string(PROXEMICS_BINARY_DIR)), Error);
+    CHECK_THROWS_WITH(load_memory(std::string(PROXEMICS_BINARY_DIR)), Contains("is a directory"));
   }
   std::remove(path.c_str());
 }

@@ -13,7 +13,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <initializer_list>
 #include <limits>
 #include <set>
@@ -34,6 +36,8 @@ using nlohmann::json;
 
 /// The whole file as text; refuses a missing file, a directory and a file above `cap` bytes.
 inline std::string read_text(const std::string& path, std::size_t cap) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path, "", "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "", std::string("cannot open: ") + std::strerror(errno));
   in.seekg(0, std::ios::end);
