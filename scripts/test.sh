@@ -2,8 +2,8 @@
 # Builds and runs every test: the normal build (tests, examples, benchmarks compiled with
 # warnings as errors; build-system and fail tests; the ROS node against a real rosmaster), the
 # AddressSanitizer + UBSan build and a bounded libFuzzer run, in under 15 minutes on 2 cores
-# (978 s with the ThreadSanitizer step and the ROS node and OMPL adapter in the sanitizer build:
-# those now run elsewhere, see below). Installs missing Debian packages first.
+# (978 s with the ThreadSanitizer step, the examples, the ROS node and the OMPL adapter in the
+# sanitizer build: those now run elsewhere, see below). Installs missing Debian packages first.
 # The ThreadSanitizer build of the concurrent paths is scripts/tsan.sh (about 45 s), run by CI
 # after this script (.ci/run).
 set -euo pipefail
@@ -25,10 +25,12 @@ echo "== [2/3] AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 # -Og -g1: line numbers in reports; with the sanitizers -Og compiles in half the time of -O1
 # (18 s against 36 s for tests/experiment/experiment_loop.cpp), and the tests run slower but
 # still in about a minute (-O0 compiles a little faster still, but its tests take 2.5 minutes).
-# The ROS node and the OMPL adapter are tested in the Release build only: with them this script
-# took 978 s, over its 15-minute budget.
+# The sanitizer build runs the unit, concurrency and personal-memory tests of the library; the
+# example programs (and their CLI tests), the ROS node and the OMPL adapter are tested in the
+# Release build only: with them this script took 966-978 s, over its 15-minute budget.
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \
-  -DPROXEMICS_SANITIZE=ON -DPROXEMICS_BUILD_BENCHMARKS=OFF -DPROXEMICS_WITH_ROS=OFF -DPROXEMICS_WITH_OMPL=OFF
+  -DPROXEMICS_SANITIZE=ON -DPROXEMICS_BUILD_BENCHMARKS=OFF -DPROXEMICS_BUILD_EXAMPLES=OFF \
+  -DPROXEMICS_WITH_ROS=OFF -DPROXEMICS_WITH_OMPL=OFF
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900
