@@ -170,16 +170,7 @@ class PersonReferee {
   }
 
   /// What the robot observes of the person.
-  personal::Observation observation() const {
-    personal::Observation o;
-    o.id = person_.id;
-    o.gender = person_.gender;
-    o.relationship = person_.relationship;
-    o.position = person_.position;
-    o.facing = person_.facing;
-    o.velocity = person_.velocity;
-    return o;
-  }
+  personal::Observation observation() const { return personal::observation_of(person_); }
   const Point& robot() const { return robot_; }
 
   /// ID and UD of a straight approach from the pre-approach point to `distance` (Eq. 12, 13; the

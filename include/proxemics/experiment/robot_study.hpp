@@ -67,13 +67,8 @@ inline StudyRecord run_study(const social::Person<double>& person, const Point& 
                              const StudyParameters& p, std::uint64_t seed) {
   detail::require(p.trials >= 1, "study.trials must be >= 1");
   personal::PersonalMemory memory(p.memory, seed);
-  personal::Observation o;
-  o.id = person.id.empty() ? std::string("subject") : person.id;
-  o.gender = person.gender;
-  o.relationship = person.relationship;
-  o.position = person.position;
-  o.facing = person.facing;
-  o.velocity = person.velocity;
+  personal::Observation o = personal::observation_of(person);
+  if (o.id.empty()) o.id = "subject";
   StudyRecord rec;
   for (std::size_t t = 0; t < p.trials; ++t) {
     const personal::Proposal& q = memory.propose(o, robot);

@@ -3,6 +3,7 @@
 /// @brief What a robot observes of a person and the feedback it can get from them
 /// (docs/model.md, "Personal proxemics").
 
+#include <proxemics/social/person.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
 #include <Eigen/Core>
@@ -22,6 +23,19 @@ struct Observation {
   double facing = 0.0;                                    ///< θ_i
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();     ///< (ẋ_i, ẏ_i), Eq. 3
 };
+
+/// @brief What the memory observes of a person of the social field (the id, pose, velocity and
+/// social factors; a σ_si override is not an observation and is ignored).
+inline Observation observation_of(const social::Person<double>& p) {
+  Observation o;
+  o.id = p.id;
+  o.gender = p.gender;
+  o.relationship = p.relationship;
+  o.position = p.position;
+  o.facing = p.facing;
+  o.velocity = p.velocity;
+  return o;
+}
 
 /// @brief The paper's reward R of Eq. 11 for the last approach (any finite value).
 struct Reward {

@@ -30,17 +30,7 @@ class MemoryFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// @brief What the memory observes of a tracked person.
-inline personal::Observation observation_of(const proxemics::social::Person<double>& p) {
-  personal::Observation o;
-  o.id = p.id;
-  o.gender = p.gender;
-  o.relationship = p.relationship;
-  o.position = p.position;
-  o.facing = p.facing;
-  o.velocity = p.velocity;
-  return o;
-}
+using proxemics::personal::observation_of;  // what the memory observes of a tracked person
 
 /// @brief Writes `memory` to `path` (through a temporary file and a rename).
 /// @throws MemoryFileError naming the file if it cannot be written.
