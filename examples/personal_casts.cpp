@@ -7,6 +7,7 @@
 #include "common/experiment_json.hpp"
 #include "common/cli.hpp"
 
+#include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/personal_study.hpp>
 
 #include <algorithm>
@@ -88,16 +89,15 @@ int casts_main(int argc, char** argv) {
     double sum = 0.0, worst = 1.0;
     std::vector<double> medians;
     for (const auto& s : scenarios) {
-      std::vector<ex::PersonReferee> people;
-      for (std::size_t i = 0; i < s.people.size(); ++i) {
-        ex::Scenario c = s;
-        if (c.people[i].id.empty()) c.people[i].id = "p" + std::to_string(i + 1);
-        people.emplace_back(c, i, mp);
-      }
+      // The scenario's robot (model with its means.spread, field, B_p level, approach ray, grid),
+      // with the learner of the command line.
+      proxemics::personal::MemoryParameters smp = ex::memory_parameters_for(s);
+      smp.learner = mp.learner;
+      const std::vector<ex::PersonReferee> people = ex::referees_for(s, smp);
       std::size_t all_best = 0, person_best = 0;
       std::vector<double> first;
       for (std::size_t k = 0; k < seeds; ++k) {
-        const ex::PersonalRun r = ex::run_personal(people, mp, tours, judge, noise, k + 1);
+        const ex::PersonalRun r = ex::run_personal(people, smp, tours, judge, noise, k + 1);
         bool all = true;
         for (std::size_t i = 0; i < people.size(); ++i) {
           const bool b = judge.best(people[i], r.final_state[i]);
