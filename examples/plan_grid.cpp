@@ -1,12 +1,12 @@
 // plan_grid: T-RRT (or BiT-RRT) over a cost grid given as CSV, or over a ROS map_server map.
 //
-//   plan_grid --cost GRID.csv --resolution R --origin X0 Y0 (--start XS YS --goal XG YG | --queries -)
-//   plan_grid --map MAP.yaml (--start XS YS --goal XG YG | --queries -)
+//   plan_grid --cost GRID.csv --resolution R --origin X0 Y0 (--start XS YS --goal XG YG | --queries FILE)
+//   plan_grid --map MAP.yaml (--start XS YS --goal XG YG | --queries FILE)
 //             [--goal-tolerance T] [--step D] [--seed S] [--max-time SEC] [--max-iterations N]
 //             [--planner trrt|bitrrt] [--no-path] [--out FILE]
 //
-// The map is read once; with --queries - every line of stdin "XS YS XG YG" is one query, planned
-// on the same field (blank lines and lines starting with '#' are skipped).
+// The map is read once; with --queries FILE every line of FILE ('-': stdin) "XS YS XG YG" is one
+// query, planned on the same field (blank lines and lines starting with '#' are skipped).
 // CSV: row k holds the cells centred at y = Y0 + (k + 0.5) R, column j those at x = X0 + (j + 0.5) R;
 // the cost is bilinear between centres, clamped at the border; the grid's extent bounds the space;
 // "nan" cells are obstacles. Map: read by proxemics::io::read_occupancy_map (occupancy p of a pixel;
@@ -22,6 +22,7 @@
 #include <proxemics/io/occupancy_map.hpp>
 #include <proxemics/planning.hpp>
 
+#include "common/cli.hpp"
 #include "common/number.hpp"
 
 #include <Eigen/Core>
@@ -42,6 +43,7 @@
 
 namespace {
 
+namespace cli = proxemics::examples::cli;
 using proxemics::planning::GridCostField;
 using Point = Eigen::Vector2d;
 
@@ -50,18 +52,20 @@ constexpr unsigned long long max_iterations_limit = 100000000;  // the tree rese
                                                                  // but each iteration may add one
 constexpr std::size_t max_query_line = 4096;
 
-const char* const usage_text =
+const cli::Program program{
+    "plan_grid",
     "usage: plan_grid (--cost GRID.csv --resolution R --origin X0 Y0 | --map MAP.yaml)\n"
-    "                 (--start XS YS --goal XG YG | --queries -)\n"
+    "                 (--start XS YS --goal XG YG | --queries FILE)\n"
     "                 [--goal-tolerance T] [--step D] [--seed S] [--max-time SEC]\n"
-    "                 [--max-iterations N] [--planner trrt|bitrrt] [--no-path] [--out FILE]\n"
+    "                 [--max-iterations N] [--planner trrt|bitrrt] [--no-path] [--out FILE]\n",
     "  --cost FILE          cost grid as CSV (one grid row per line; nan cells are obstacles)\n"
     "  --resolution R       cell size of the CSV grid [m], > 0\n"
     "  --origin X0 Y0       lower-left corner of the CSV grid [m]\n"
     "  --map FILE           ROS map_server YAML file (and its PGM image)\n"
     "  --start XS YS        start [m]\n"
     "  --goal XG YG         goal [m]\n"
-    "  --queries -          read queries 'XS YS XG YG' from stdin, one per line (the map is read once)\n"
+    "  --queries FILE       read queries 'XS YS XG YG' from FILE, one per line, '-' for stdin\n"
+    "                       (the map is read once)\n"
     "  --goal-tolerance T   goal reached within T [m], >= 0 (default 0.5, TrrtSettings)\n"
     "  --step D             steering step [m], > 0 (default 0.5, TrrtSettings)\n"
     "  --seed S             random seed, integer >= 0 (default 0; query k of --queries uses S + k)\n"
@@ -70,12 +74,10 @@ const char* const usage_text =
     "  --planner P          trrt (default) or bitrrt\n"
     "  --no-path            print only the summary lines\n"
     "  --out FILE           write the output to FILE instead of stdout\n"
-    "  --help               this text\n";
-
-// A command-line error: the message names the option.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+    "  --help, -h           this text\n"
+    "Exit status: 0 every query solved, 1 one was not, 2 a bad command line, a bad input or a\n"
+    "failed write.\n",
+    2};
 
 struct Options {
   std::string cost_file;
@@ -84,116 +86,51 @@ struct Options {
   std::optional<Point> origin;
   std::optional<Point> start;
   std::optional<Point> goal;
-  bool queries_from_stdin = false;
+  std::string queries_file;  // "-": stdin
   std::optional<double> tolerance;
   std::optional<double> step;
   std::uint64_t seed = 0;
   double max_time = 10.0;
   std::size_t max_iterations = 1000000;
-  std::string planner = "trrt";
+  bool bitrrt = false;
   bool print_path = true;
   std::string out_file;
-  bool help = false;
 };
 
-// The one parser of option values: the whole text, checked, or an error naming the option.
-class Arguments {
- public:
-  Arguments(int argc, char** argv) : argc_(argc), argv_(argv) {}
-  bool done() const { return i_ >= argc_; }
-  std::string option() { return argv_[i_++]; }
-  std::string text(const std::string& option) {
-    if (i_ >= argc_) throw UsageError(option + ": a value is missing");
-    return argv_[i_++];
-  }
-  double number(const std::string& option, double min, bool min_inclusive) {
-    const std::string t = text(option);
-    const auto v = proxemics::examples::whole_number(t);
-    if (!v || (min_inclusive ? !(*v >= min) : !(*v > min)))
-      throw UsageError(option + ": '" + t + "' is not a finite number " + (min_inclusive ? ">= " : "> ") + format(min));
-    return *v;
-  }
-  double coordinate(const std::string& option) {
-    const std::string t = text(option);
-    if (const auto v = proxemics::examples::whole_number(t)) return *v;
-    throw UsageError(option + ": '" + t + "' is not a finite number");
-  }
-  Point point(const std::string& option) {
-    const double x = coordinate(option);
-    return Point(x, coordinate(option));
-  }
-  unsigned long long count(const std::string& option, unsigned long long min, unsigned long long max) {
-    const std::string t = text(option);
-    const auto v = proxemics::examples::whole_count(t, max);
-    if (!v || *v < min)
-      throw UsageError(option + ": '" + t + "' is not an integer from " + std::to_string(min) + " to " +
-                       std::to_string(max));
-    return *v;
-  }
-
- private:
-  static std::string format(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
-  int argc_;
-  char** argv_;
-  int i_ = 1;
-};
+Point point(cli::Args& args) {
+  const auto v = args.numbers<2>();
+  return Point(v[0], v[1]);
+}
 
 Options parse(int argc, char** argv) {
   Options o;
-  Arguments args(argc, argv);
-  while (!args.done()) {
-    const std::string a = args.option();
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-      return o;
-    } else if (a == "--cost") {
-      o.cost_file = args.text(a);
-    } else if (a == "--map") {
-      o.map_file = args.text(a);
-    } else if (a == "--resolution") {
-      o.resolution = args.number(a, 0.0, false);
-    } else if (a == "--origin") {
-      o.origin = args.point(a);
-    } else if (a == "--start") {
-      o.start = args.point(a);
-    } else if (a == "--goal") {
-      o.goal = args.point(a);
-    } else if (a == "--queries") {
-      if (args.text(a) != "-") throw UsageError("--queries: only '-' (stdin) is supported");
-      o.queries_from_stdin = true;
-    } else if (a == "--goal-tolerance") {
-      o.tolerance = args.number(a, 0.0, true);
-    } else if (a == "--step") {
-      o.step = args.number(a, 0.0, false);
-    } else if (a == "--seed") {
-      o.seed = args.count(a, 0, ~0ULL);
-    } else if (a == "--max-time") {
-      o.max_time = args.number(a, 0.0, false);
-    } else if (a == "--max-iterations") {
-      o.max_iterations = static_cast<std::size_t>(args.count(a, 1, max_iterations_limit));
-    } else if (a == "--planner") {
-      o.planner = args.text(a);
-      if (o.planner != "trrt" && o.planner != "bitrrt")
-        throw UsageError("--planner: must be trrt or bitrrt, got '" + o.planner + "'");
-    } else if (a == "--no-path") {
-      o.print_path = false;
-    } else if (a == "--out") {
-      o.out_file = args.text(a);
-    } else {
-      throw UsageError("unknown argument '" + a + "'");
-    }
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--cost")) o.cost_file = args.path();
+    else if (args.is("--map")) o.map_file = args.path();
+    else if (args.is("--resolution")) o.resolution = args.number_above(0.0);
+    else if (args.is("--origin")) o.origin = point(args);
+    else if (args.is("--start")) o.start = point(args);
+    else if (args.is("--goal")) o.goal = point(args);
+    else if (args.is("--queries")) o.queries_file = args.path();
+    else if (args.is("--goal-tolerance")) o.tolerance = args.number(0.0);
+    else if (args.is("--step")) o.step = args.number_above(0.0);
+    else if (args.is("--seed")) o.seed = args.count(0, ~0ULL);
+    else if (args.is("--max-time")) o.max_time = args.number_above(0.0);
+    else if (args.is("--max-iterations")) o.max_iterations = static_cast<std::size_t>(args.count(1, max_iterations_limit));
+    else if (args.is("--planner")) o.bitrrt = args.choice({"trrt", "bitrrt"}) == 1;
+    else if (args.is("--no-path")) o.print_path = false;
+    else if (args.is("--out")) o.out_file = args.path();
+    else args.unknown();
   }
-  if (o.cost_file.empty() == o.map_file.empty()) throw UsageError("give exactly one of --cost and --map");
-  if (!o.cost_file.empty() && (!o.resolution || !o.origin)) throw UsageError("--cost needs --resolution and --origin");
+  if (o.cost_file.empty() == o.map_file.empty()) throw cli::UsageError("", "give exactly one of --cost and --map");
+  if (!o.cost_file.empty() && (!o.resolution || !o.origin))
+    throw cli::UsageError("--cost", "needs --resolution and --origin");
   if (!o.map_file.empty() && (o.resolution || o.origin))
-    throw UsageError("--resolution and --origin apply to --cost only (the map's YAML file gives them)");
-  if (o.queries_from_stdin == (o.start || o.goal))
-    throw UsageError("give either --start and --goal, or --queries -");
-  if (!o.queries_from_stdin && (!o.start || !o.goal)) throw UsageError("--start and --goal are both required");
+    throw cli::UsageError("", "--resolution and --origin apply to --cost only (the map's YAML file gives them)");
+  if (!o.queries_file.empty() == (o.start || o.goal))
+    throw cli::UsageError("", "give either --start and --goal, or --queries FILE");
+  if (o.queries_file.empty() && (!o.start || !o.goal)) throw cli::UsageError("", "--start and --goal are both required");
   return o;
 }
 
@@ -211,24 +148,22 @@ struct Query {
   Point start, goal;
 };
 
-// "XS YS XG YG" or an error naming the line.
-std::optional<Query> parse_query(const std::string& line, std::size_t number) {
+// "XS YS XG YG", nothing for a blank or comment line, or an error naming the file and line.
+std::optional<Query> parse_query(const std::string& line, const std::string& where) {
   const auto hash = line.find_first_not_of(" \t\r");
   if (hash == std::string::npos || line[hash] == '#') return std::nullopt;
   std::istringstream in(line);
   std::string t;
   double v[4];
   int n = 0;
-  while (in >> t) {
+  while (n >= 0 && in >> t) {
     const auto value = proxemics::examples::whole_number(t);
-    if (n == 4 || !value)
-      throw std::runtime_error("stdin:" + std::to_string(number) + ": a query is 'XS YS XG YG' (four finite numbers), got '" +
-                               line.substr(0, 80) + "'");
-    v[n++] = *value;
+    if (n < 4 && value) v[n++] = *value;
+    else n = -1;  // a fifth value or not a number
   }
   if (n != 4)
-    throw std::runtime_error("stdin:" + std::to_string(number) + ": a query is 'XS YS XG YG' (four finite numbers), got '" +
-                             line.substr(0, 80) + "'");
+    throw std::runtime_error(where + ": a query is 'XS YS XG YG' (four finite numbers), got '" + line.substr(0, 80) +
+                             "'");
   return Query{Point(v[0], v[1]), Point(v[2], v[3])};
 }
 
@@ -250,7 +185,7 @@ class Planner {
     using namespace proxemics::planning;
     s_.seed = seed;
     PlanResult<2> result;
-    if (o_.planner == "bitrrt")
+    if (o_.bitrrt)
       result = BiTrrt(field_, field_.bounds(), s_, obstacles_).solve(q.start, q.goal);
     else
       result = Trrt(field_, field_.bounds(), s_, obstacles_).solve(q.start, q.goal);
@@ -275,71 +210,54 @@ class Planner {
 
 // Throws unless everything written so far reached the stream's target.
 void check_written(std::ostream& out, const std::string& target) {
+  errno = 0;
   out.flush();
-  if (!out) throw std::runtime_error("cannot write to " + target + ": " + std::strerror(errno));
+  if (!out) throw cli::OutputError(target, errno);
 }
 
-int run(const Options& o) {
-  const GridCostField field = load_field(o);
-  std::ofstream file;
-  if (!o.out_file.empty()) {
-    file.open(o.out_file);
-    if (!file) throw std::runtime_error("--out: cannot open " + o.out_file + ": " + std::strerror(errno));
-  }
-  std::ostream& out = o.out_file.empty() ? std::cout : file;
-  const std::string target = o.out_file.empty() ? "stdout" : o.out_file;
+// Plans the query of the command line, or each query of the queries file; 0 if all are solved.
+int plan(const Options& o, const GridCostField& field, std::ostream& out, const std::string& target) {
   Planner planner(o, field);
+  if (o.queries_file.empty()) return planner.run(Query{*o.start, *o.goal}, o.seed, out) ? 0 : 1;
+  const bool from_stdin = o.queries_file == "-";
+  const std::string name = from_stdin ? "stdin" : o.queries_file;
+  std::ifstream file;
+  if (!from_stdin) {
+    errno = 0;
+    file.open(o.queries_file);
+    if (!file) throw std::runtime_error(name + ": cannot open the file: " + std::strerror(errno));
+  }
+  std::istream& in = from_stdin ? std::cin : file;
   bool all_solved = true;
-  if (!o.queries_from_stdin) {
-    all_solved = planner.run(Query{*o.start, *o.goal}, o.seed, out);
-  } else {
-    std::string line;
-    std::size_t number = 0;
-    std::uint64_t k = 0;
-    while (std::getline(std::cin, line)) {
-      ++number;
-      if (line.size() > max_query_line)
-        throw std::runtime_error("stdin:" + std::to_string(number) + ": a query line is longer than " +
-                                 std::to_string(max_query_line) + " characters");
-      if (const auto q = parse_query(line, number)) {
-        all_solved = planner.run(*q, o.seed + k++, out) && all_solved;
-        check_written(out, target);  // each answer reaches a reader waiting for it
-      }
+  std::string line;
+  std::size_t number = 0;
+  std::uint64_t k = 0;
+  while (std::getline(in, line)) {
+    const std::string where = name + ":" + std::to_string(++number);
+    if (line.size() > max_query_line)
+      throw std::runtime_error(where + ": a query line is longer than " + std::to_string(max_query_line) +
+                               " characters");
+    if (const auto q = parse_query(line, where)) {
+      all_solved = planner.run(*q, o.seed + k++, out) && all_solved;
+      check_written(out, target);  // each answer reaches a reader waiting for it
     }
-    if (std::cin.bad()) throw std::runtime_error("stdin: read error");
   }
-  check_written(out, target);
-  if (file.is_open()) {
-    file.close();
-    if (!file) throw std::runtime_error("cannot close " + target + ": " + std::strerror(errno));
-  }
+  if (from_stdin) cli::check_stdin();
+  else if (in.bad()) throw std::runtime_error(name + ": read error");
   return all_solved ? 0 : 1;
+}
+
+int plan_grid(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  const GridCostField field = load_field(o);
+  if (o.out_file.empty()) return plan(o, field, std::cout, "standard output");  // cli::run checks stdout
+  int status = 1;
+  cli::write_file(o.out_file, [&](std::ostream& out) { status = plan(o, field, out, o.out_file); });
+  return status;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    const Options o = parse(argc, argv);
-    if (o.help) {
-      std::cout << usage_text;
-      check_written(std::cout, "stdout");
-      return 0;
-    }
-    const int status = run(o);
-    // std::cout is flushed at exit unchecked: flush (and check) it here, and close stdout so that
-    // a failure reported only on close (e.g. NFS) is seen too.
-    if (o.out_file.empty() && std::fclose(stdout) != 0)
-      throw std::runtime_error(std::string("cannot close stdout: ") + std::strerror(errno));
-    return status;
-  } catch (const UsageError& e) {
-    std::cerr << "plan_grid: " << e.what() << '\n' << usage_text;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "plan_grid: " << e.what() << '\n';
-    return 2;
-  } catch (...) {
-    std::cerr << "plan_grid: unknown error\n";
-    return 2;
-  }
+  return cli::run(program, [&] { return plan_grid(argc, argv); });
 }

@@ -16,18 +16,24 @@
 //   }
 //
 // Exit status: 0 success (and --help / -h, which print the usage to stdout); 2 a bad command line
-// ("<program>: <option>: <reason>" and the usage on stderr); 1 anything else, with
-// "<program>: <what>" on stderr: a bad input file, an output that could not be written in full
-// (standard output included: it is flushed and checked before exiting), any exception.
+// ("<program>: <option>: <reason>" and the usage on stderr); Program::failure (1 unless the
+// program says otherwise) anything else, with "<program>: <what>" on stderr: a bad input file, an
+// output that could not be written in full (standard output included: it is flushed and checked
+// before exiting), any exception. The planners (plan_grid, ompl_social_planning) keep 1 for "a
+// query was not solved", a planning outcome, and give 2 for every error.
 
 #include "number.hpp"
 
+#include <array>
 #include <cerrno>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -39,6 +45,7 @@ struct Program {
   const char* name;
   const char* synopsis;  ///< "usage: NAME ..." lines, each ending in '\n'
   const char* details;   ///< the options explained, printed by --help after the synopsis
+  int failure = 1;       ///< the exit status of a failed run (not of a bad command line: 2)
 };
 
 /// A bad command line: `what()` is "<option>: <reason>" (exit status 2).
@@ -88,26 +95,40 @@ class Args {
     return argv_[++i_];
   }
 
-  /// The value as a finite number in [lo, hi].
-  double number(double lo, double hi) {
-    const std::string option = current_;
-    const std::string v = text();
-    const auto x = whole_number(v);
-    if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
-    if (!(*x >= lo && *x <= hi))
-      throw UsageError(option, "'" + v + "' is out of range [" + format(lo) + ", " + format(hi) + "]");
-    return *x;
-  }
+  /// The value as a finite number in [lo, hi] (either bound may be infinite).
+  double number(double lo = -infinity, double hi = infinity) { return checked_number(lo, hi, false); }
 
   /// The value as a finite number in (lo, hi].
-  double number_above(double lo, double hi) {
+  double number_above(double lo, double hi = infinity) { return checked_number(lo, hi, true); }
+
+  /// The next N arguments as finite numbers (a point "X Y", say); an error names the option.
+  template <std::size_t N>
+  std::array<double, N> numbers() {
+    std::array<double, N> values{};
+    for (double& v : values) v = number();
+    return values;
+  }
+
+  /// The value as a file name: not empty ("-" is left to the program: stdin or stdout).
+  std::string path() {
+    const std::string option = current_;
+    std::string v = text();
+    if (v.empty()) throw UsageError(option, "needs a file name, got ''");
+    return v;
+  }
+
+  /// The value as one of `names`: its index in them.
+  std::size_t choice(std::initializer_list<const char*> names) {
     const std::string option = current_;
     const std::string v = text();
-    const auto x = whole_number(v);
-    if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
-    if (!(*x > lo && *x <= hi))
-      throw UsageError(option, "'" + v + "' is out of range (" + format(lo) + ", " + format(hi) + "]");
-    return *x;
+    std::size_t k = 0;
+    std::string list;
+    for (const char* name : names) {
+      if (v == name) return k;
+      list += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + std::string(name);
+      ++k;
+    }
+    throw UsageError(option, "must be " + list + ", got '" + v + "'");
   }
 
   /// The value as a whole number in [lo, hi] (decimal digits only: no sign, fraction or exponent).
@@ -132,10 +153,28 @@ class Args {
   }
 
  private:
+  static constexpr double infinity = std::numeric_limits<double>::infinity();
+
   static std::string format(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%g", v);
     return buffer;
+  }
+
+  // A finite number in [lo, hi], or (lo, hi] when `above`; the message names the range.
+  double checked_number(double lo, double hi, bool above) {
+    const std::string option = current_;
+    const std::string v = text();
+    const auto x = whole_number(v);
+    if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
+    if (above ? !(*x > lo && *x <= hi) : !(*x >= lo && *x <= hi)) {
+      // "is not > 0" rather than "is out of range (0, inf]": the one bound there is.
+      if (hi == infinity) throw UsageError(option, "'" + v + "' is not " + (above ? "> " : ">= ") + format(lo));
+      if (lo == -infinity) throw UsageError(option, "'" + v + "' is not <= " + format(hi));
+      throw UsageError(option, "'" + v + "' is out of range " + (above ? "(" : "[") + format(lo) + ", " +
+                                   format(hi) + "]");
+    }
+    return *x;
   }
 
   int argc_;
@@ -186,7 +225,7 @@ int run(const Program& program, Body&& body) noexcept {
   const auto say = [&](const std::string& what) {
     std::cerr << program.name << ": " << what << '\n';
   };
-  int status = 1;
+  int status = program.failure;
   bool closing = false;  // finish_stdout() may have closed stdout
   // Reading stdin would flush stdout first, and a failure there would lose its errno.
   std::cin.tie(nullptr);
@@ -216,7 +255,7 @@ int run(const Program& program, Body&& body) noexcept {
     std::cout.flush();
     std::fflush(stdout);
   }
-  return 1;
+  return program.failure;
 }
 
 }  // namespace proxemics::examples::cli

@@ -25,22 +25,22 @@ proxemics_plan_grid_test("--planner bitrrt plans over a ROS map" "${_summary}"
   --map ${_map} --start 2 2 --goal 8 2 --planner bitrrt)
 proxemics_plan_grid_test("reports a start in an obstacle" "summary solved=0 .*start_invalid: start is in an obstacle"
   --map ${_map} --start 5 1 --goal 8 2)
-proxemics_plan_grid_test("rejects bad arguments" "--cost needs --resolution and --origin.*usage: plan_grid"
+proxemics_plan_grid_test("rejects bad arguments" "--cost: needs --resolution and --origin\nusage: plan_grid"
   --cost examples/data/planning_hill.csv --start 1 5 --goal 9 5)
 add_test(NAME "cli: plan_grid exits 1 when unsolved"
   COMMAND $<TARGET_FILE:plan_grid> --map ${_map} --start 2 2 --goal 8 2 --max-iterations 1
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties("cli: plan_grid exits 1 when unsolved" PROPERTIES WILL_FAIL ON)
-proxemics_plan_grid_test("--help prints the options" "^usage: plan_grid .*--queries -.*--help"
+proxemics_plan_grid_test("--help prints the options" "^usage: plan_grid .*--queries FILE.*--help"
   --help)
 proxemics_plan_grid_test("names a malformed map key"
   "bad_resolution_map.yaml:2: resolution: must be a finite number > 0, got '0.25m'"
   --map ${_data}/bad_resolution_map.yaml --start 2 2 --goal 8 2)
-proxemics_plan_grid_test("refuses a negative seed" "--seed: '-1' is not an integer from 0 to"
+proxemics_plan_grid_test("refuses a negative seed" "--seed: '-1' is not a non-negative integer"
   --map ${_map} --start 2 2 --goal 8 2 --seed -1)
-proxemics_plan_grid_test("caps the iteration budget" "--max-iterations: '100000001' is not an integer from 1 to 100000000"
+proxemics_plan_grid_test("caps the iteration budget" "--max-iterations: '100000001' is out of range \\[1, 100000000\\]"
   --map ${_map} --start 2 2 --goal 8 2 --max-iterations 100000001)
-proxemics_plan_grid_test("names a non-positive step" "--step: '0' is not a finite number > 0"
+proxemics_plan_grid_test("names a non-positive step" "--step: '0' is not > 0"
   --map ${_map} --start 2 2 --goal 8 2 --step 0)
 
 # The goal tolerance is in metres whatever the resolution: on a 1 m grid a closed wall is not
@@ -65,14 +65,30 @@ proxemics_plan_grid_test("refuses a rotated map" "plan_grid_yaw.yaml: origin: a 
 proxemics_plan_grid_test("names the CSV file and line" "plan_grid_ragged.csv:2: has 2 values, the first row 3"
   --cost ${_data}/plan_grid_ragged.csv --resolution 1 --origin 0 0 --start 0.5 0.5 --goal 1.5 0.5)
 
-# Many queries on one map from stdin; a malformed line names its line.
+# The option kinds of examples/common/cli.hpp: a point (two numbers, each checked, both needed), a
+# choice, a file name (not empty).
+proxemics_plan_grid_test("names the bad half of a point" "--start: 'x' is not a finite number\nusage: plan_grid"
+  --map ${_map} --start 2 x --goal 8 2)
+proxemics_plan_grid_test("needs both numbers of a point" "--goal: needs a value\nusage: plan_grid"
+  --map ${_map} --start 2 2 --goal 8)
+proxemics_plan_grid_test("names a bad choice" "--planner: must be trrt or bitrrt, got 'rrt'"
+  --map ${_map} --start 2 2 --goal 8 2 --planner rrt)
+proxemics_plan_grid_shell_test("refuses an empty file name" "--out: needs a file name, got ''\n.*exit=2"
+  "\"$1\" --map ${_map} --start 2 2 --goal 8 2 --out ''")
+
+# Many queries on one map from stdin or a file; a malformed line names its file and line.
 proxemics_plan_grid_shell_test("answers queries from stdin" "^${_summary}\n${_summary}\nexit=0\n$"
   "\"$1\" --map ${_map} --queries - --no-path < ${_data}/plan_grid_queries.txt")
+proxemics_plan_grid_test("answers queries from a file" "^${_summary}\n${_summary}\n$"
+  --map ${_map} --queries ${_data}/plan_grid_queries.txt --no-path)
+proxemics_plan_grid_test("names a malformed line of a queries file"
+  "plan_grid_bad_query.txt:2: a query is 'XS YS XG YG' \\(four finite numbers\\), got '2 2 8'"
+  --map ${_map} --queries ${_data}/plan_grid_bad_query.txt --no-path)
 proxemics_plan_grid_shell_test("names a malformed query line"
   "stdin:2: a query is 'XS YS XG YG' \\(four finite numbers\\), got '2 2 8'\nexit=2"
   "\"$1\" --map ${_map} --queries - --no-path < ${_data}/plan_grid_bad_query.txt")
 # Every write is checked: a full device fails the run with a message.
-proxemics_plan_grid_shell_test("fails on a full stdout" "cannot write to stdout: No space left on device\nexit=2"
+proxemics_plan_grid_shell_test("fails on a full stdout" "plan_grid: cannot write standard output: No space left on device\nexit=2"
   "\"$1\" --map ${_map} --start 2 2 --goal 8 2 > /dev/full")
-proxemics_plan_grid_shell_test("fails on a full --out file" "cannot write to /dev/full: No space left on device\nexit=2"
+proxemics_plan_grid_shell_test("fails on a full --out file" "plan_grid: cannot write /dev/full: No space left on device\nexit=2"
   "\"$1\" --map ${_map} --start 2 2 --goal 8 2 --out /dev/full")
