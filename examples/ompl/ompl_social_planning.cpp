@@ -8,6 +8,9 @@
 //
 // Prints the path as lines `x y`, then
 // `summary solved=0|1 planner=… time_ms=… length=… mechanical_work=… integral_cost=… max_cost=…`.
+// Exit status 0 if solved, 1 if not, 2 on a bad command line or an error (examples/common/cli.hpp).
+
+#include "../common/cli.hpp"
 
 #include <proxemics/ompl.hpp>
 #include <proxemics/planning/path_cost.hpp>
@@ -20,6 +23,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -28,6 +33,7 @@
 
 namespace {
 
+namespace cli = proxemics::examples::cli;
 using P2 = Eigen::Vector2d;
 
 constexpr double pi = 3.14159265358979323846;
@@ -53,36 +59,32 @@ struct Table {
   }
 };
 
-}  // namespace
+const cli::Program program{
+    "ompl_social_planning",
+    "usage: ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]\n",
+    "  --planner P   OMPL's TRRT (default), BiTRRT or RRT*\n"
+    "  --seed S      OMPL's seed, 0 to 4294967295 (default 1; 0: OMPL picks one)\n"
+    "  --time SEC    time budget [s], in (0, 86400] (default 2)\n"
+    "  --help, -h    this text\n"
+    "Exit status: 0 solved, 1 not solved, 2 a bad command line or an error.\n",
+    2};
 
-int main(int argc, char** argv) try {
-  std::string planner_name = "trrt";
-  unsigned seed = 1;
+int plan(int argc, char** argv) {
+  const proxemics::ompl::PlannerKind kinds[] = {proxemics::ompl::PlannerKind::trrt,
+                                                proxemics::ompl::PlannerKind::bitrrt,
+                                                proxemics::ompl::PlannerKind::rrt_star};
+  const char* const names[] = {"trrt", "bitrrt", "rrtstar"};
+  std::size_t planner = 0;
+  std::uint_fast32_t seed = 1;
   double time_s = 2.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-    const std::string value = argv[++i];
-    if (arg == "--planner") {
-      planner_name = value;
-    } else if (arg == "--seed") {
-      seed = static_cast<unsigned>(std::stoul(value));
-    } else if (arg == "--time") {
-      time_s = std::stod(value);
-    } else {
-      throw std::invalid_argument("unknown option " + arg);
-    }
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--planner")) planner = args.choice({names[0], names[1], names[2]});
+    else if (args.is("--seed")) seed = static_cast<std::uint_fast32_t>(args.count(0, 0xFFFFFFFFu));
+    else if (args.is("--time")) time_s = args.number_above(0.0, 86400.0);
+    else args.unknown();
   }
-  proxemics::ompl::PlannerKind kind;
-  if (planner_name == "trrt") {
-    kind = proxemics::ompl::PlannerKind::trrt;
-  } else if (planner_name == "bitrrt") {
-    kind = proxemics::ompl::PlannerKind::bitrrt;
-  } else if (planner_name == "rrtstar") {
-    kind = proxemics::ompl::PlannerKind::rrt_star;
-  } else {
-    throw std::invalid_argument("--planner must be trrt, bitrrt or rrtstar, got " + planner_name);
-  }
+  const char* const planner_name = names[planner];
 
   proxemics::ompl::BoxProblem<2> problem;
   problem.bounds = proxemics::planning::Box<2>{P2(0.0, 0.0), P2(6.0, 5.0)};
@@ -95,7 +97,7 @@ int main(int argc, char** argv) try {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
   if (seed > 0) ::ompl::RNG::setSeed(seed);  // before any OMPL object is made
   auto setup = proxemics::ompl::make_simple_setup(problem, field, Table{});
-  setup->setPlanner(proxemics::ompl::make_planner(kind, setup->getSpaceInformation(), 0.25));
+  setup->setPlanner(proxemics::ompl::make_planner(kinds[planner], setup->getSpaceInformation(), 0.25));
   const auto solution = proxemics::ompl::solve_points(
       *setup, ::ompl::base::timedPlannerTerminationCondition(time_s));
 
@@ -104,10 +106,13 @@ int main(int argc, char** argv) try {
   std::printf(
       "summary solved=%d planner=%s time_ms=%.3f length=%.4f mechanical_work=%.6f "
       "integral_cost=%.6f max_cost=%.6f\n",
-      solution.exact ? 1 : 0, planner_name.c_str(), 1e3 * solution.time_s, costs.length,
+      solution.exact ? 1 : 0, planner_name, 1e3 * solution.time_s, costs.length,
       costs.mechanical_work, costs.integral_cost, costs.max_cost);
-  return solution.exact ? 0 : 2;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "ompl_social_planning: %s\n", e.what());
-  return 1;
+  return solution.exact ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cli::run(program, [&] { return plan(argc, argv); });
 }
