@@ -19,7 +19,7 @@
 //
 // Needs OMPL (PROXEMICS_HAVE_OMPL); without it the program says so and exits 1.
 
-#include "../examples/common/number.hpp"
+#include "../examples/common/cli.hpp"
 #include "planner_common.hpp"
 
 #include <proxemics/io/occupancy_map.hpp>
@@ -53,21 +53,16 @@ namespace {
 
 using proxemics::benchmarks::median;
 using proxemics::benchmarks::settle_heap;
+using Common = proxemics::benchmarks::CommonSettings;
+namespace cli = proxemics::examples::cli;
 using P2 = Eigen::Vector2d;
 using proxemics::planning::GridCostField;
 
-struct Common {
-  double step = 0.25;            // δ = OMPL range [m]
-  double goal_tolerance = 0.25;  // [m]
-  double goal_bias = 0.05;       // OMPL TRRT's default
-  double time_budget = 5.0;      // [s]
-  double path_length_weight = 1e-5;
-  // Minimum-expansion control's frontier threshold [m], set for both: OMPL's default, 1 % of the
-  // space's extent, is above the step on maps with a diagonal over 25 m (0.283 m on the 20 m
-  // warehouse), and OMPL's TRRT compares it with the steered motion (at most the step), so that
-  // every extension counts as refinement and TRRT never grows (docs/benchmarks.md).
-  double frontier_threshold = 0.1;
-};
+// The minimum-expansion control's frontier threshold [m] is set for both planners (--frontier,
+// default 0.1): OMPL's default, 1 % of the space's extent, is above the step on maps with a
+// diagonal over 25 m (0.283 m on the 20 m warehouse), and OMPL's TRRT compares it with the steered
+// motion (at most the step), so that every extension counts as refinement and TRRT never grows
+// (docs/benchmarks.md).
 
 struct MapEntry {
   std::string name, kind, file;
@@ -138,18 +133,9 @@ double work_of(const GridCostField& field, const std::vector<P2>& path, const Co
 }
 
 Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, const Common& c) {
-  proxemics::planning::TrrtSettings s;
-  s.step = c.step;
-  s.goal_tolerance = c.goal_tolerance;
-  s.goal_bias = c.goal_bias;
-  s.max_time = c.time_budget;
-  s.max_iterations = std::size_t(1) << 40;  // the time budget decides
-  s.seed = seed;
-  s.path_length_weight = c.path_length_weight;
-  s.collision_resolution = field.resolution() / 4.0;
-  s.append_goal = false;  // end at the node within the tolerance, as OMPL does
-  s.frontier_threshold = c.frontier_threshold;
-  const proxemics::planning::Trrt planner(field, field.bounds(), s, proxemics::planning::GridObstacles{field});
+  const proxemics::planning::Trrt planner(field, field.bounds(),
+                                          proxemics::benchmarks::our_settings(c, seed, field.resolution() / 4.0),
+                                          proxemics::planning::GridObstacles{field});
   const long faults = minor_faults();
   const auto result = planner.solve(q.start, q.goal);
   Run r;
@@ -162,22 +148,9 @@ Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, con
 
 #ifdef PROXEMICS_HAVE_OMPL
 Run run_ompl(const GridCostField& field, const Query& q, std::uint32_t seed, const Common& c) {
-  ::ompl::RNG::setSeed(seed + 1);  // OMPL treats 0 as "no seed"
-  proxemics::ompl::BoxProblem<2> problem;
-  problem.bounds = field.bounds();
-  problem.start = q.start;
-  problem.goal = q.goal;
-  problem.goal_tolerance = c.goal_tolerance;
-  problem.motion_check_step = field.resolution() / 4.0;
-  problem.path_length_weight = c.path_length_weight;
-  auto setup = proxemics::ompl::make_simple_setup(problem, field, proxemics::planning::GridObstacles{field});
-  auto planner = proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt, setup->getSpaceInformation(), c.step);
-  planner->params().setParam("goal_bias", std::to_string(c.goal_bias));
-  planner->params().setParam("frontier_threshold", std::to_string(c.frontier_threshold));
-  setup->setPlanner(planner);
-  setup->setup();  // untimed, like constructing our planner
-  const auto solution =
-      proxemics::ompl::solve_points(*setup, ::ompl::base::timedPlannerTerminationCondition(c.time_budget));
+  const auto solution = proxemics::benchmarks::solve_ompl(
+      proxemics::benchmarks::ompl_problem(field.bounds(), q.start, q.goal, c, field.resolution() / 4.0), field,
+      proxemics::ompl::PlannerKind::trrt, seed, c, proxemics::planning::GridObstacles{field});
   Run r;
   r.solved = solution.exact;
   r.time_s = solution.time_s;
@@ -236,6 +209,20 @@ void print_table(const std::string& title, const std::vector<Row>& rows, const C
   std::fflush(stdout);
 }
 
+const cli::Program program{
+    "trrt_grid",
+    "usage: trrt_grid --maps DIR [--seeds N] [--process-seeds N] [--time-budget S] [--frontier T]\n"
+    "                 [--mode many|process|both|first]\n",
+    "  --maps DIR           the maps and queries (made by scripts/make_grid_maps.py DIR)\n"
+    "  --seeds N            seeds per query in the many-queries mode, 1 to 100000 (default 10)\n"
+    "  --process-seeds N    seeds per query in the process modes, 0 to 100000 (default 2)\n"
+    "  --time-budget S      time budget per solve [s], > 0 (default 5)\n"
+    "  --frontier T         frontier threshold of both planners [m], >= 0 (default 0.1)\n"
+    "  --mode M             many, process, both (default) or first (docs/benchmarks.md)\n"
+    "  --single MAP QUERY SEED ours|ompl, --repeat N\n"
+    "                       one solve (N times) in this process: the process mode's child\n"
+    "  --help, -h           this text\n"};
+
 struct Options {
   std::string maps;
   int seeds = 10;
@@ -245,7 +232,8 @@ struct Options {
   std::string mode = "both";
   // --single MAP QUERY SEED PLANNER: one solve in this process (used by the process mode).
   bool single = false;
-  std::string single_map, single_planner;
+  std::string single_map;
+  bool single_ours = true;
   std::size_t single_query = 0;
   std::uint32_t single_seed = 0;
   int single_repeat = 1;
@@ -253,56 +241,26 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + ": a value is missing");
-      return argv[++i];
-    };
-    const auto integer = [&](unsigned long long least, unsigned long long most) {
-      const std::string t = value();
-      const auto v = proxemics::examples::whole_count(t, most);
-      if (!v || *v < least)
-        throw std::invalid_argument(arg + ": '" + t + "' is not an integer from " + std::to_string(least) + " to " +
-                                    std::to_string(most));
-      return *v;
-    };
-    if (arg == "--maps") {
-      o.maps = value();
-    } else if (arg == "--seeds") {
-      o.seeds = static_cast<int>(integer(1, 100000));
-    } else if (arg == "--process-seeds") {
-      o.process_seeds = static_cast<int>(integer(0, 100000));
-    } else if (arg == "--time-budget") {
-      const std::string t = value();
-      const auto v = proxemics::examples::whole_number(t);
-      if (!v || !(*v > 0.0)) throw std::invalid_argument("--time-budget: '" + t + "' is not a finite number > 0");
-      o.time_budget = *v;
-    } else if (arg == "--frontier") {
-      const std::string t = value();
-      const auto v = proxemics::examples::whole_number(t);
-      if (!v || !(*v >= 0.0)) throw std::invalid_argument("--frontier: '" + t + "' is not a finite number >= 0");
-      o.frontier = *v;
-    } else if (arg == "--mode") {
-      o.mode = value();
-      if (o.mode != "many" && o.mode != "process" && o.mode != "both" && o.mode != "first")
-        throw std::invalid_argument("--mode: must be many, process, both or first, got '" + o.mode + "'");
-    } else if (arg == "--single") {
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--maps")) o.maps = args.path();
+    else if (args.is("--seeds")) o.seeds = static_cast<int>(args.count(1, 100000));
+    else if (args.is("--process-seeds")) o.process_seeds = static_cast<int>(args.count(0, 100000));
+    else if (args.is("--time-budget")) o.time_budget = args.number_above(0.0);
+    else if (args.is("--frontier")) o.frontier = args.number(0.0);
+    else if (args.is("--mode")) {
+      const char* const modes[] = {"many", "process", "both", "first"};
+      o.mode = modes[args.choice({modes[0], modes[1], modes[2], modes[3]})];
+    } else if (args.is("--single")) {
       o.single = true;
-      o.single_map = value();
-      o.single_query = static_cast<std::size_t>(integer(0, 1000000));
-      o.single_seed = static_cast<std::uint32_t>(integer(0, 1u << 31));
-      o.single_planner = value();
-      if (o.single_planner != "ours" && o.single_planner != "ompl")
-        throw std::invalid_argument("--single: the planner must be ours or ompl, got '" + o.single_planner + "'");
-    } else if (arg == "--repeat") {
-      o.single_repeat = static_cast<int>(integer(1, 100));
-    } else {
-      throw std::invalid_argument("unknown option " + arg +
-                                  " (use --maps DIR --seeds N --process-seeds N --time-budget S --frontier T --mode many|process|both|first)");
-    }
+      o.single_map = args.text();
+      o.single_query = static_cast<std::size_t>(args.count(0, 1000000));
+      o.single_seed = static_cast<std::uint32_t>(args.count(0, 1u << 31));
+      o.single_ours = args.choice({"ours", "ompl"}) == 0;
+    } else if (args.is("--repeat")) o.single_repeat = static_cast<int>(args.count(1, 100));
+    else args.unknown();
   }
-  if (o.maps.empty()) throw std::invalid_argument("--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
+  if (o.maps.empty()) throw cli::UsageError("", "--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
   return o;
 }
 
@@ -312,16 +270,17 @@ int single(const Options& o, const Common& c) {
   for (const MapEntry& m : read_manifest(o.maps)) {
     if (m.name != o.single_map) continue;
     const std::vector<Query> queries = read_queries(o.maps, m.name);
-    if (o.single_query >= queries.size()) throw std::invalid_argument("--single: no such query");
+    if (o.single_query >= queries.size())
+      throw cli::UsageError("--single", "no query " + std::to_string(o.single_query) + " in " + m.name + ".queries");
     const GridCostField field = load(m);
     for (int k = 0; k < o.single_repeat; ++k) {  // the same solve again: the first against a warm process
-      const Run r = o.single_planner == "ours" ? run_ours(field, queries[o.single_query], o.single_seed, c)
+      const Run r = o.single_ours ? run_ours(field, queries[o.single_query], o.single_seed, c)
                                                : run_ompl(field, queries[o.single_query], o.single_seed, c);
       std::printf("%d %.9g %.9g %ld\n", r.solved ? 1 : 0, r.time_s, r.work, r.page_faults);
     }
     return 0;
   }
-  throw std::invalid_argument("--single: no map named " + o.single_map);
+  throw cli::UsageError("--single", "no map named '" + o.single_map + "' in " + o.maps + "/maps.txt");
 }
 
 std::string self_path() {
@@ -374,24 +333,21 @@ void first_query_table(const std::string& self, const Options& o, const std::vec
 }
 #endif
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+int compare(int argc, char** argv) {
   const Options o = parse(argc, argv);
   Common c;
   c.time_budget = o.time_budget;
   c.frontier_threshold = o.frontier;
 #ifndef PROXEMICS_HAVE_OMPL
   (void)c;
-  std::fprintf(stderr, "trrt_grid: built without OMPL; nothing to compare against\n");
-  return 1;
+  throw std::runtime_error("built without OMPL; nothing to compare against");
 #else
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);
   if (o.single) return single(o, c);
   const std::vector<MapEntry> maps = read_manifest(o.maps);
   std::printf("trrt_grid: maps from %s, step (range) %g m, goal tolerance %g m, goal bias %g, motion checks every "
               "resolution/4, frontier threshold %g m, time budget %g s; our time: PlanStatistics::time_seconds, OMPL's: solve()\n",
-              o.maps.c_str(), c.step, c.goal_tolerance, c.goal_bias, c.frontier_threshold, c.time_budget);
+              o.maps.c_str(), c.step, c.goal_tolerance, c.goal_bias, o.frontier, c.time_budget);
   if (o.mode == "first") {
     first_query_table(self_path(), o, maps);
     return 0;
@@ -439,7 +395,10 @@ int main(int argc, char** argv) try {
   }
   return 0;
 #endif
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "trrt_grid: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cli::run(program, [&] { return compare(argc, argv); });
 }

@@ -23,7 +23,7 @@
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
-#include "../examples/common/number.hpp"
+#include "../examples/common/cli.hpp"
 #include "planner_common.hpp"
 
 #include <proxemics/planning/bitrrt.hpp>
@@ -60,6 +60,8 @@ namespace {
 
 using proxemics::benchmarks::median;
 using proxemics::benchmarks::settle_heap;
+using Common = proxemics::benchmarks::CommonSettings;
+namespace cli = proxemics::examples::cli;
 using P2 = Eigen::Vector2d;
 constexpr double pi = 3.14159265358979323846;
 
@@ -153,18 +155,9 @@ Scene random_bumps(std::uint64_t seed) {
   return s;
 }
 
-// ---- The common settings ------------------------------------------------------------------------
+// ---- The common settings: benchmarks/planner_common.hpp; motions checked every step / 10 -------
 
-struct Common {
-  double step = 0.25;            // δ = OMPL range [m]
-  double goal_tolerance = 0.25;  // [m]
-  double goal_bias = 0.05;       // OMPL TRRT's default
-  double time_budget = 5.0;      // [s]
-  double path_length_weight = 1e-5;
-  // Our planners' parent choice (TrrtSettings defaults unless --ancestors / --reach).
-  std::size_t ancestor_parents = proxemics::planning::TrrtSettings{}.ancestor_parents;
-  double ancestor_reach = proxemics::planning::TrrtSettings{}.ancestor_reach;
-};
+double motion_check_step(const Common& c) { return c.step / 10.0; }
 
 struct Run {
   bool solved = false;
@@ -177,19 +170,7 @@ struct Run {
 using Planner = std::function<Run(const Scene&, const Common&, std::uint32_t seed)>;
 
 proxemics::planning::TrrtSettings our_settings(const Common& c, std::uint32_t seed) {
-  proxemics::planning::TrrtSettings s;
-  s.step = c.step;
-  s.goal_tolerance = c.goal_tolerance;
-  s.goal_bias = c.goal_bias;
-  s.max_time = c.time_budget;
-  s.max_iterations = std::size_t(1) << 40;  // the time budget decides
-  s.seed = seed;
-  s.path_length_weight = c.path_length_weight;
-  s.collision_resolution = c.step / 10.0;
-  s.append_goal = false;  // end at the node within the tolerance, as OMPL does
-  s.ancestor_parents = c.ancestor_parents;
-  s.ancestor_reach = c.ancestor_reach;
-  return s;
+  return proxemics::benchmarks::our_settings(c, seed, motion_check_step(c));
 }
 
 template <template <class, int, class, class> class Algorithm>
@@ -213,34 +194,12 @@ Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
 
 #ifdef PROXEMICS_HAVE_OMPL
 proxemics::ompl::BoxProblem<2> ompl_problem(const Scene& scene, const Common& c) {
-  proxemics::ompl::BoxProblem<2> q;
-  q.bounds = proxemics::planning::Box<2>{scene.lower, scene.upper};
-  q.start = scene.start;
-  q.goal = scene.goal;
-  q.goal_tolerance = c.goal_tolerance;
-  q.motion_check_step = c.step / 10.0;
-  q.path_length_weight = c.path_length_weight;
-  return q;
+  return proxemics::benchmarks::ompl_problem(proxemics::planning::Box<2>{scene.lower, scene.upper}, scene.start,
+                                             scene.goal, c, motion_check_step(c));
 }
 
-::ompl::base::PlannerPtr make_ompl(proxemics::ompl::PlannerKind kind,
-                                   const ::ompl::base::SpaceInformationPtr& si, const Common& c) {
-  auto planner = proxemics::ompl::make_planner(kind, si, c.step);
-  planner->params().setParam("goal_bias", std::to_string(c.goal_bias));
-  return planner;
-}
-
-// OMPL's RNG seeds every generator from one global seed generator. OMPL 1.5 logs an error when
-// the seed changes after the first generator was made but reseeds anyway; every OMPL object here
-// is built after setSeed, so runs repeat (checked by `ompl_reproducible`).
-Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed,
-             proxemics::ompl::PlannerKind kind) {
-  ::ompl::RNG::setSeed(seed + 1);  // OMPL treats 0 as "no seed"
-  auto setup = proxemics::ompl::make_simple_setup(ompl_problem(scene, c), scene.field);
-  setup->setPlanner(make_ompl(kind, setup->getSpaceInformation(), c));
-  setup->setup();  // untimed, like constructing our planner
-  auto solution = proxemics::ompl::solve_points(
-      *setup, ::ompl::base::timedPlannerTerminationCondition(c.time_budget));
+Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed, proxemics::ompl::PlannerKind kind) {
+  auto solution = proxemics::benchmarks::solve_ompl(ompl_problem(scene, c), scene.field, kind, seed, c);
   Run run;
   run.solved = solution.exact;
   run.time_s = solution.time_s;
@@ -362,61 +321,39 @@ struct Options {
   int flat_queries = 100;
 };
 
-// The value of option `arg`: the whole text, a finite number, or an integer from `least` to 2^30.
-double number(const std::string& arg, const std::string& text) {
-  if (const auto v = proxemics::examples::whole_number(text)) return *v;
-  throw std::invalid_argument(arg + " needs a number, got '" + text + "'");
-}
-int integer(const std::string& arg, const std::string& text, int least) {
-  const auto v = proxemics::examples::whole_count(text, 1ULL << 30);
-  if (!v || *v < static_cast<unsigned long long>(least))
-    throw std::invalid_argument(arg + " needs an integer from " + std::to_string(least) + " to 2^30, got '" + text +
-                                "'");
-  return static_cast<int>(*v);
-}
+const cli::Program program{
+    "trrt_vs_ompl",
+    "usage: trrt_vs_ompl [--seeds N] [--first-seed N] [--time-budget S] [--growth MAX_ITERATIONS]\n"
+    "                    [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up] [--no-settle]\n"
+    "                    [--classic-first]\n",
+    "  --seeds N           seeds per field, 1 to 100000 (default 50)\n"
+    "  --first-seed N      the first seed, 0 to 2^30 (default 0; held-out runs)\n"
+    "  --time-budget S     time budget per solve [s], > 0 (default 5)\n"
+    "  --growth N          the growth table up to N iterations, 0 to 2^30 (default 100000; below 1000: none)\n"
+    "  --flat QUERIES      queries per height of the nearly flat fields, 0 to 2^30 (default 100; 0: none)\n"
+    "  --ancestors K       our planners' parent choice among K ancestors, 0 to 2^30 (default TrrtSettings')\n"
+    "  --reach R           within R steps, >= 1 (default TrrtSettings')\n"
+    "  --warm-up           every run first made untimed\n"
+    "  --no-settle         no heap settling before a timed run\n"
+    "  --classic-first     the \"classic\" row before the default one\n"
+    "  --help, -h          this text (docs/benchmarks.md explains the options)\n"};
 
 Options parse(int argc, char** argv) {
+  constexpr unsigned long long most = 1ULL << 30;
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::printf("usage: trrt_vs_ompl [--seeds N] [--first-seed N] [--time-budget S] [--growth MAX_ITERATIONS]\n"
-                  "                    [--flat QUERIES] [--ancestors K] [--reach R] [--warm-up] [--no-settle]\n"
-                  "                    [--classic-first]   (docs/benchmarks.md explains them)\n");
-      if (std::fflush(stdout) == 0 && !std::ferror(stdout)) std::exit(0);
-      std::perror("trrt_vs_ompl: cannot write standard output");
-      std::exit(1);
-    } else if (arg == "--seeds") {
-      o.seeds = integer(arg, value(), 1);
-    } else if (arg == "--time-budget") {
-      o.time_budget = number(arg, value());
-      if (!(o.time_budget > 0.0)) throw std::invalid_argument("--time-budget must be > 0");
-    } else if (arg == "--flat") {
-      o.flat_queries = integer(arg, value(), 0);
-    } else if (arg == "--growth") {
-      o.growth = static_cast<std::size_t>(integer(arg, value(), 0));
-    } else if (arg == "--warm-up") {
-      o.warm_up = true;
-    } else if (arg == "--no-settle") {
-      o.settle = false;
-    } else if (arg == "--classic-first") {
-      o.classic_first = true;
-    } else if (arg == "--first-seed") {
-      o.first_seed = integer(arg, value(), 0);
-    } else if (arg == "--ancestors") {
-      o.ancestors = integer(arg, value(), 0);
-    } else if (arg == "--reach") {
-      o.reach = number(arg, value());
-      if (!(o.reach >= 1.0)) throw std::invalid_argument("--reach must be >= 1");
-    } else {
-      throw std::invalid_argument("unknown option " + arg +
-                                  " (use --seeds N --first-seed N --time-budget S --growth MAX_ITERATIONS"
-                                  " --flat QUERIES --ancestors K --reach R --warm-up --no-settle --classic-first)");
-    }
+  cli::Args args(argc, argv);
+  while (args.next()) {
+    if (args.is("--seeds")) o.seeds = static_cast<int>(args.count(1, 100000));  // a scene per seed
+    else if (args.is("--time-budget")) o.time_budget = args.number_above(0.0);
+    else if (args.is("--flat")) o.flat_queries = static_cast<int>(args.count(0, most));
+    else if (args.is("--growth")) o.growth = static_cast<std::size_t>(args.count(0, most));
+    else if (args.is("--warm-up")) o.warm_up = true;
+    else if (args.is("--no-settle")) o.settle = false;
+    else if (args.is("--classic-first")) o.classic_first = true;
+    else if (args.is("--first-seed")) o.first_seed = static_cast<int>(args.count(0, most));
+    else if (args.is("--ancestors")) o.ancestors = static_cast<long>(args.count(0, most));
+    else if (args.is("--reach")) o.reach = args.number(1.0);
+    else args.unknown();
   }
   return o;
 }
@@ -458,10 +395,10 @@ void growth_table(std::size_t max_iterations, const Common& c, bool settle) {
     auto q = ompl_problem(scene, c);
     q.goal_tolerance = 1e-9;
     auto setup = proxemics::ompl::make_simple_setup(q, scene.field);
-    auto planner = proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt,
-                                                 setup->getSpaceInformation(), c.step);
-    planner->params().setParam("goal_bias", "0");
-    setup->setPlanner(planner);
+    Common unbiased = c;
+    unbiased.goal_bias = 0.0;
+    setup->setPlanner(proxemics::benchmarks::ompl_planner(proxemics::ompl::PlannerKind::trrt,
+                                                          setup->getSpaceInformation(), unbiased));
     std::size_t checks = 0;  // TRRT checks the condition once per iteration
     if (settle) settle_heap();
     const auto solution = proxemics::ompl::solve_points(
@@ -515,9 +452,7 @@ void flat_table(int queries) {
   std::fflush(stdout);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+int compare(int argc, char** argv) {
   const Options options = parse(argc, argv);
   Common c;
   c.time_budget = options.time_budget;
@@ -570,7 +505,7 @@ int main(int argc, char** argv) try {
               "tolerance %g m, goal bias %g, motion checks every %g m, length weight %g; ours: parent "
               "choice among %zu ancestors within %g steps\n",
               options.first_seed, options.first_seed + options.seeds - 1, c.time_budget, c.step,
-              c.goal_tolerance, c.goal_bias, c.step / 10.0, c.path_length_weight, c.ancestor_parents,
+              c.goal_tolerance, c.goal_bias, motion_check_step(c), c.path_length_weight, c.ancestor_parents,
               c.ancestor_reach);
   std::printf("time: median wall-clock time to the first solution, failures counted at the budget%s%s;"
               " costs: medians over the solved runs, by planning/path_cost.hpp\n",
@@ -630,7 +565,10 @@ int main(int argc, char** argv) try {
   growth_table(options.growth, c, options.settle);
   flat_table(options.flat_queries);
   return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "trrt_vs_ompl: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cli::run(program, [&] { return compare(argc, argv); });
 }
