@@ -272,29 +272,54 @@ void check_grid_and_markers(Listener& l, const social::SocialField<double>& fiel
                           std::to_string(worst) + ")");
 }
 
-int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
+// What both runs open to the node: its grid and markers, the people and robot pose it reads, and
+// make_plan (waited for).
+struct NodeLink {
   Listener l;
-  auto grid_sub = nh.subscribe("social_grid", 1, &Listener::on_grid, &l);
-  auto marker_sub = nh.subscribe("social_markers", 1, &Listener::on_markers, &l);
-  auto people_pub = nh.advertise<people_msgs::People>("people", 10);
-  auto robot_pub = nh.advertise<geometry_msgs::PoseStamped>("robot_pose", 1, true);
+  ros::Subscriber grid_sub, marker_sub;
+  ros::Publisher people_pub, robot_pub;
+  ros::ServiceClient plan;
+
+  NodeLink(ros::NodeHandle& nh, const std::string& which)
+      : grid_sub(nh.subscribe("social_grid", 1, &Listener::on_grid, &l)),
+        marker_sub(nh.subscribe("social_markers", 1, &Listener::on_markers, &l)),
+        people_pub(nh.advertise<people_msgs::People>("people", 10)),
+        robot_pub(nh.advertise<geometry_msgs::PoseStamped>("robot_pose", 1, true)),
+        plan(nh.serviceClient<nav_msgs::GetPlan>("make_plan")) {
+    check(plan.waitForExistence(ros::Duration(10.0)), which + " serves make_plan");
+  }
+  NodeLink(const NodeLink&) = delete;  // the subscriptions hold &l
+  NodeLink& operator=(const NodeLink&) = delete;
+
+  // Publishes the robot's pose and `people` (again every 0.3 s: the first messages may go before
+  // the connection is up) until the grid and markers are those of `field`.
+  void people_in(ros::NodeHandle& nh, const people_msgs::People& people,
+                 const social::SocialField<double>& field, const std::string& when) {
+    robot_pub.publish(pose(robot_position.x(), robot_position.y()));
+    ros::WallTimer republish =
+        nh.createWallTimer(ros::WallDuration(0.3), [&](const ros::WallTimerEvent&) { people_pub.publish(people); });
+    people_pub.publish(people);
+    check_grid_and_markers(l, field, when);
+    republish.stop();
+  }
+};
+
+int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
+  NodeLink node(nh, "the node");
+  Listener& l = node.l;
+  ros::Publisher& people_pub = node.people_pub;
+  ros::Publisher& robot_pub = node.robot_pub;
+  ros::ServiceClient& plan = node.plan;
   auto map_pub = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  ros::ServiceClient plan = nh.serviceClient<nav_msgs::GetPlan>("make_plan");
-  check(plan.waitForExistence(ros::Duration(10.0)), "the node serves make_plan");
   check(wait_for([&] { return people_pub.getNumSubscribers() > 0 && robot_pub.getNumSubscribers() > 0; }, 5.0),
         "the node subscribes to people and robot_pose");
 
   check(std::string(ros::message_traits::md5sum<people_msgs::People>()) == "18722f4b8db20cc2369740732357847b",
         "people_msgs/People has the people trackers' MD5 sum");
 
-  robot_pub.publish(pose(robot_position.x(), robot_position.y()));
   const auto good = test_people();
-  // Published until the grid matches: the first messages may go before the connection is up.
   const auto field = expected_field();
-  ros::WallTimer republish = nh.createWallTimer(ros::WallDuration(0.3), [&](const ros::WallTimerEvent&) { people_pub.publish(good); });
-  people_pub.publish(good);
-  check_grid_and_markers(l, field, "people in");
-  republish.stop();
+  node.people_in(nh, good, field, "people in");
 
   // Bad messages: each is dropped with a reason (integration.sh reads the node's log), and the
   // grid stays that of the good people.
@@ -386,23 +411,12 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
 }
 
 int run_restart(ros::NodeHandle& nh, const std::string& memory_file) {
-  Listener l;
-  auto grid_sub = nh.subscribe("social_grid", 1, &Listener::on_grid, &l);
-  auto marker_sub = nh.subscribe("social_markers", 1, &Listener::on_markers, &l);
-  auto people_pub = nh.advertise<people_msgs::People>("people", 10);
-  auto robot_pub = nh.advertise<geometry_msgs::PoseStamped>("robot_pose", 1, true);
+  NodeLink node(nh, "the restarted node");
   auto feedback_pub = nh.advertise<proxemics_msgs::Feedback>("feedback", 10);
-  ros::ServiceClient plan = nh.serviceClient<nav_msgs::GetPlan>("make_plan");
-  check(plan.waitForExistence(ros::Duration(10.0)), "the restarted node serves make_plan");
   // The memory as the first node left it (saved at its shutdown).
   const auto memory = load(memory_file);
   check(memory.size() == 3 && memory.person("alice").trials == 4, "the memory file holds the first run's people and answers");
-  robot_pub.publish(pose(robot_position.x(), robot_position.y()));
-  const auto good = test_people();
-  ros::WallTimer republish = nh.createWallTimer(ros::WallDuration(0.3), [&](const ros::WallTimerEvent&) { people_pub.publish(good); });
-  people_pub.publish(good);
-  check_grid_and_markers(l, expected_field(&memory), "restarted, memory loaded");
-  republish.stop();
+  node.people_in(nh, test_people(), expected_field(&memory), "restarted, memory loaded");
   // Learning goes on from the loaded record.
   check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0), "the restarted node subscribes to feedback");
   const std::string before = file_text(memory_file);
