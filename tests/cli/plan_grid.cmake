@@ -92,3 +92,10 @@ proxemics_plan_grid_shell_test("fails on a full stdout" "plan_grid: cannot write
   "\"$1\" --map ${_map} --start 2 2 --goal 8 2 > /dev/full")
 proxemics_plan_grid_shell_test("fails on a full --out file" "plan_grid: cannot write /dev/full: No space left on device\nexit=2"
   "\"$1\" --map ${_map} --start 2 2 --goal 8 2 --out /dev/full")
+# Every planning option changes the path or its summary (--max-time binds only on a slow run, and
+# --max-iterations is the unsolved case above).
+add_test(NAME "cli: plan_grid every planning option changes the result"
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:plan_grid> "-DBASE=--map|${_map}|--start|2|2|--goal|8|2"
+          "-DVARIANTS=--seed|5;--step|0.3;--goal-tolerance|0.2;--planner|bitrrt" "-DDROP=time_ms=[^ ]+"
+          -P "${CMAKE_CURRENT_LIST_DIR}/scripts/options_change.cmake"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
