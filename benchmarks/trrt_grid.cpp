@@ -29,7 +29,6 @@
 
 #ifdef PROXEMICS_HAVE_OMPL
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 #include <proxemics/ompl.hpp>
 #endif
 

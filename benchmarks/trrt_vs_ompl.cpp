@@ -26,6 +26,7 @@
 #include "../examples/common/cli.hpp"
 #include "planner_common.hpp"
 
+#include <proxemics/constants.hpp>
 #include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/cost_field.hpp>
 #include <proxemics/planning/path_cost.hpp>
@@ -63,7 +64,7 @@ using proxemics::benchmarks::settle_heap;
 using Common = proxemics::benchmarks::CommonSettings;
 namespace cli = proxemics::examples::cli;
 using P2 = Eigen::Vector2d;
-constexpr double pi = 3.14159265358979323846;
+using proxemics::pi;
 
 // ---- Fields ---------------------------------------------------------------------------------
 

@@ -13,6 +13,7 @@
 #include "../common/cli.hpp"
 
 #include <proxemics/ompl.hpp>
+#include <proxemics/constants.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/person.hpp>
@@ -36,7 +37,7 @@ namespace {
 namespace cli = proxemics::examples::cli;
 using P2 = Eigen::Vector2d;
 
-constexpr double pi = 3.14159265358979323846;
+using proxemics::pi;
 
 // Three people [m, rad]: two facing each other in conversation, one facing the far wall.
 // A = 1, σ_f0 = 0.5 m, standing still; lateral spread σ_si = 0.35 m for everyone.
