@@ -40,7 +40,8 @@ struct CommonSettings {
 /// Our planners' settings for one run: the common ones, motions checked every
 /// `motion_check_step`, the time budget deciding (no iteration cap), and the path ending at the
 /// node within the tolerance, as OMPL's does.
-inline planning::TrrtSettings our_settings(const CommonSettings& c, std::uint64_t seed, double motion_check_step) {
+inline planning::TrrtSettings our_settings(const CommonSettings& c, std::uint64_t seed,
+                                           double motion_check_step) {
   planning::TrrtSettings s;
   s.step = c.step;
   s.goal_tolerance = c.goal_tolerance;
@@ -60,9 +61,9 @@ inline planning::TrrtSettings our_settings(const CommonSettings& c, std::uint64_
 #ifdef PROXEMICS_HAVE_OMPL
 /// OMPL's query for the same run: the box, start and goal, the common tolerance and length
 /// weight, motions checked every `motion_check_step`.
-inline proxemics::ompl::BoxProblem<2> ompl_problem(const planning::Box<2>& bounds, const Eigen::Vector2d& start,
-                                                   const Eigen::Vector2d& goal, const CommonSettings& c,
-                                                   double motion_check_step) {
+inline proxemics::ompl::BoxProblem<2> ompl_problem(const planning::Box<2>& bounds,
+                                                   const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                                                   const CommonSettings& c, double motion_check_step) {
   proxemics::ompl::BoxProblem<2> q;
   q.bounds = bounds;
   q.start = start;
@@ -75,10 +76,12 @@ inline proxemics::ompl::BoxProblem<2> ompl_problem(const planning::Box<2>& bound
 
 /// OMPL's planner of `kind` with the common range (step), goal bias and frontier threshold.
 inline ::ompl::base::PlannerPtr ompl_planner(proxemics::ompl::PlannerKind kind,
-                                             const ::ompl::base::SpaceInformationPtr& si, const CommonSettings& c) {
+                                             const ::ompl::base::SpaceInformationPtr& si,
+                                             const CommonSettings& c) {
   auto planner = proxemics::ompl::make_planner(kind, si, c.step);
   planner->params().setParam("goal_bias", std::to_string(c.goal_bias));
-  if (c.frontier_threshold) planner->params().setParam("frontier_threshold", std::to_string(*c.frontier_threshold));
+  if (c.frontier_threshold)
+    planner->params().setParam("frontier_threshold", std::to_string(*c.frontier_threshold));
   return planner;
 }
 

@@ -132,8 +132,9 @@ double work_of(const GridCostField& field, const std::vector<P2>& path, const Co
 }
 
 Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, const Common& c) {
+  const double motion_check_step = field.resolution() / 4.0;
   const proxemics::planning::Trrt planner(field, field.bounds(),
-                                          proxemics::benchmarks::our_settings(c, seed, field.resolution() / 4.0),
+                                          proxemics::benchmarks::our_settings(c, seed, motion_check_step),
                                           proxemics::planning::GridObstacles{field});
   const long faults = minor_faults();
   const auto result = planner.solve(q.start, q.goal);
@@ -147,9 +148,10 @@ Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, con
 
 #ifdef PROXEMICS_HAVE_OMPL
 Run run_ompl(const GridCostField& field, const Query& q, std::uint32_t seed, const Common& c) {
-  const auto solution = proxemics::benchmarks::solve_ompl(
-      proxemics::benchmarks::ompl_problem(field.bounds(), q.start, q.goal, c, field.resolution() / 4.0), field,
-      proxemics::ompl::PlannerKind::trrt, seed, c, proxemics::planning::GridObstacles{field});
+  const auto problem =
+      proxemics::benchmarks::ompl_problem(field.bounds(), q.start, q.goal, c, field.resolution() / 4.0);
+  const auto solution = proxemics::benchmarks::solve_ompl(problem, field, proxemics::ompl::PlannerKind::trrt,
+                                                          seed, c, proxemics::planning::GridObstacles{field});
   Run r;
   r.solved = solution.exact;
   r.time_s = solution.time_s;
@@ -259,7 +261,8 @@ Options parse(int argc, char** argv) {
     } else if (args.is("--repeat")) o.single_repeat = static_cast<int>(args.count(1, 100));
     else args.unknown();
   }
-  if (o.maps.empty()) throw cli::UsageError("", "--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
+  if (o.maps.empty())
+    throw cli::UsageError("", "--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
   return o;
 }
 
@@ -270,7 +273,8 @@ int single(const Options& o, const Common& c) {
     if (m.name != o.single_map) continue;
     const std::vector<Query> queries = read_queries(o.maps, m.name);
     if (o.single_query >= queries.size())
-      throw cli::UsageError("--single", "no query " + std::to_string(o.single_query) + " in " + m.name + ".queries");
+      throw cli::UsageError("--single",
+                            "no query " + std::to_string(o.single_query) + " in " + m.name + ".queries");
     const GridCostField field = load(m);
     for (int k = 0; k < o.single_repeat; ++k) {  // the same solve again: the first against a warm process
       const Run r = o.single_ours ? run_ours(field, queries[o.single_query], o.single_seed, c)

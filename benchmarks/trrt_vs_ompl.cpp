@@ -195,8 +195,8 @@ Run run_ours(const Scene& scene, const Common& c, std::uint32_t seed,
 
 #ifdef PROXEMICS_HAVE_OMPL
 proxemics::ompl::BoxProblem<2> ompl_problem(const Scene& scene, const Common& c) {
-  return proxemics::benchmarks::ompl_problem(proxemics::planning::Box<2>{scene.lower, scene.upper}, scene.start,
-                                             scene.goal, c, motion_check_step(c));
+  const proxemics::planning::Box<2> box{scene.lower, scene.upper};
+  return proxemics::benchmarks::ompl_problem(box, scene.start, scene.goal, c, motion_check_step(c));
 }
 
 Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed, proxemics::ompl::PlannerKind kind) {
@@ -330,7 +330,8 @@ const cli::Program program{
     "  --seeds N           seeds per field, 1 to 100000 (default 50)\n"
     "  --first-seed N      the first seed, 0 to 2^30 (default 0; held-out runs)\n"
     "  --time-budget S     time budget per solve [s], > 0 (default 5)\n"
-    "  --growth N          the growth table up to N iterations, 0 to 2^30 (default 100000; below 1000: none)\n"
+    "  --growth N          the growth table up to N iterations, 0 to 2^30 (default 100000;\n"
+    "                      below 1000: none)\n"
     "  --flat QUERIES      queries per height of the nearly flat fields, 0 to 2^30 (default 100; 0: none)\n"
     "  --ancestors K       our planners' parent choice among K ancestors, 0 to 2^30 (default TrrtSettings')\n"
     "  --reach R           within R steps, >= 1 (default TrrtSettings')\n"

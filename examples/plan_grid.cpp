@@ -117,20 +117,24 @@ Options parse(int argc, char** argv) {
     else if (args.is("--step")) o.step = args.number_above(0.0);
     else if (args.is("--seed")) o.seed = args.count(0, ~0ULL);
     else if (args.is("--max-time")) o.max_time = args.number_above(0.0);
-    else if (args.is("--max-iterations")) o.max_iterations = static_cast<std::size_t>(args.count(1, max_iterations_limit));
+    else if (args.is("--max-iterations"))
+      o.max_iterations = static_cast<std::size_t>(args.count(1, max_iterations_limit));
     else if (args.is("--planner")) o.bitrrt = args.choice({"trrt", "bitrrt"}) == 1;
     else if (args.is("--no-path")) o.print_path = false;
     else if (args.is("--out")) o.out_file = args.path();
     else args.unknown();
   }
-  if (o.cost_file.empty() == o.map_file.empty()) throw cli::UsageError("", "give exactly one of --cost and --map");
+  if (o.cost_file.empty() == o.map_file.empty())
+    throw cli::UsageError("", "give exactly one of --cost and --map");
   if (!o.cost_file.empty() && (!o.resolution || !o.origin))
     throw cli::UsageError("--cost", "needs --resolution and --origin");
   if (!o.map_file.empty() && (o.resolution || o.origin))
-    throw cli::UsageError("", "--resolution and --origin apply to --cost only (the map's YAML file gives them)");
+    throw cli::UsageError("",
+                          "--resolution and --origin apply to --cost only (the map's YAML file gives them)");
   if (!o.queries_file.empty() == (o.start || o.goal))
     throw cli::UsageError("", "give either --start and --goal, or --queries FILE");
-  if (o.queries_file.empty() && (!o.start || !o.goal)) throw cli::UsageError("", "--start and --goal are both required");
+  if (o.queries_file.empty() && (!o.start || !o.goal))
+    throw cli::UsageError("", "--start and --goal are both required");
   return o;
 }
 
@@ -162,8 +166,8 @@ std::optional<Query> parse_query(const std::string& line, const std::string& whe
     else n = -1;  // a fifth value or not a number
   }
   if (n != 4)
-    throw std::runtime_error(where + ": a query is 'XS YS XG YG' (four finite numbers), got '" + line.substr(0, 80) +
-                             "'");
+    throw std::runtime_error(where + ": a query is 'XS YS XG YG' (four finite numbers), got '" +
+                             line.substr(0, 80) + "'");
   return Query{Point(v[0], v[1]), Point(v[2], v[3])};
 }
 

@@ -169,7 +169,8 @@ class Args {
     if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
     if (above ? !(*x > lo && *x <= hi) : !(*x >= lo && *x <= hi)) {
       // "is not > 0" rather than "is out of range (0, inf]": the one bound there is.
-      if (hi == infinity) throw UsageError(option, "'" + v + "' is not " + (above ? "> " : ">= ") + format(lo));
+      if (hi == infinity)
+        throw UsageError(option, "'" + v + "' is not " + (above ? "> " : ">= ") + format(lo));
       if (lo == -infinity) throw UsageError(option, "'" + v + "' is not <= " + format(hi));
       throw UsageError(option, "'" + v + "' is out of range " + (above ? "(" : "[") + format(lo) + ", " +
                                    format(hi) + "]");

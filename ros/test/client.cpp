@@ -296,8 +296,8 @@ struct NodeLink {
   void people_in(ros::NodeHandle& nh, const people_msgs::People& people,
                  const social::SocialField<double>& field, const std::string& when) {
     robot_pub.publish(pose(robot_position.x(), robot_position.y()));
-    ros::WallTimer republish =
-        nh.createWallTimer(ros::WallDuration(0.3), [&](const ros::WallTimerEvent&) { people_pub.publish(people); });
+    const auto again = [&](const ros::WallTimerEvent&) { people_pub.publish(people); };
+    ros::WallTimer republish = nh.createWallTimer(ros::WallDuration(0.3), again);
     people_pub.publish(people);
     check_grid_and_markers(l, field, when);
     republish.stop();
