@@ -65,8 +65,8 @@ int landscape(int argc, char** argv) {
     const auto& g = s.protocol.means;
     const auto show = [&](const ex::MeansIndex& m) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", g.value_of(static_cast<int>(m[0])),
-                    g.value_of(static_cast<int>(m[1])), g.value_of(static_cast<int>(m[2])));
+      const auto v = g.means_of(m);
+      std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", v.familiar, v.acquaintance, v.stranger);
       return std::string(buf);
     };
     std::cout << s.name << ": " << all.size() << " ordered states (" << (strict ? "<" : "<=") << ")\n";

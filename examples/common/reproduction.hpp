@@ -389,8 +389,8 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
     return nlohmann::json{{"path", p}, {"goals", goals}};
   };
   const auto means = [&](const ex::MeansIndex& m) {
-    return nlohmann::json{s.protocol.means.value_of(static_cast<int>(m[0])), s.protocol.means.value_of(static_cast<int>(m[1])),
-                          s.protocol.means.value_of(static_cast<int>(m[2]))};
+    const auto v = s.protocol.means.means_of(m);
+    return nlohmann::json{v.familiar, v.acquaintance, v.stranger};
   };
   const auto est0 = e.robot().estimate(e.initial_state());
   const auto est1 = ex::personal_estimate(e, r.personal.at(0).final_personal, mp);

@@ -4,9 +4,12 @@
 /// fuzzy model, the social field, the T-RRT, the R-learner and the visit order.
 
 #include <proxemics/experiment/approach.hpp>
+#include <proxemics/experiment/concepts.hpp>
 #include <proxemics/experiment/experiment.hpp>
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/learners.hpp>
+#include <proxemics/experiment/personal_run.hpp>
+#include <proxemics/experiment/personal_study.hpp>
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/robot_study.hpp>
 #include <proxemics/experiment/run.hpp>

@@ -2,6 +2,7 @@
 // determinism of a state's outcome, the referee's map error, tours and visit plans.
 #include <proxemics/constants.hpp>
 #include <proxemics/experiment/experiment.hpp>
+#include <proxemics/experiment/trrt_legs.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -12,15 +13,12 @@ using proxemics::social::Gender;
 using proxemics::social::Person;
 
 namespace {
-struct Means3 {
-  double familiar, acquaintance, stranger;
-};
-// σ_si grows as the person's relationship degree nears μ_Str (a stand-in with the relationship
-// model's interface: with_means, means, sigma_si in metres).
+using Means3 = proxemics::social::RelationshipMeans<double>;
+// σ_si grows as the person's relationship degree nears μ_Str (a stand-in MeansModel: with_means,
+// sigma_si in metres; docs/concepts.md).
 struct StandInModel {
   Means3 m{0.0, 0.5, 1.0};
   StandInModel with_means(const Means3& n) const { return StandInModel{n}; }
-  const Means3& means() const { return m; }
   double sigma_si(Gender g, double /*distance_cm*/, double r) const {
     const double d = r - (g == Gender::male ? m.stranger : m.acquaintance);
     return 0.28 + 0.17 * std::exp(-d * d / (2 * 0.15 * 0.15));
@@ -45,7 +43,35 @@ Scenario ring(int n, bool facing_in) {
   }
   return s;
 }
+// Near misses of MeansModel and LegPlanner (docs/concepts.md).
+struct ArrayMeansModel {  // with_means takes an array, not RelationshipMeans
+  ArrayMeansModel with_means(const std::array<double, 3>&) const { return *this; }
+  double sigma_si(Gender, double, double) const { return 0.4; }
+};
+struct NoSigmaModel {
+  NoSigmaModel with_means(const Means3&) const { return *this; }
+};
+struct SpreadOnlyModel {  // a LateralSpread is not a model
+  SpreadOnlyModel with_means(const Means3&) const { return *this; }
+  double operator()(const Person<double>&, const Eigen::Vector2d&) const { return 0.4; }
+};
+struct MutableLegs {  // not const-callable
+  LegResult operator()(const proxemics::social::SocialField<double>&, const Point& a, const Point& b, std::uint64_t) {
+    return LegResult{{a, b}, true};
+  }
+};
 }  // namespace
+
+// The library's own pluggable types model the experiment's concepts; near misses do not.
+static_assert(is_means_model_v<proxemics::social::RelationshipModel<double>>, "RelationshipModel is a MeansModel");
+static_assert(is_means_model_v<StandInModel>, "a stand-in with with_means and sigma_si is a MeansModel");
+static_assert(!is_means_model_v<ArrayMeansModel> && !is_means_model_v<NoSigmaModel> &&
+                  !is_means_model_v<SpreadOnlyModel>,
+              "near misses are not MeansModels");
+static_assert(is_leg_planner_v<StraightLegs> && is_leg_planner_v<TrrtLegs>, "the shipped leg planners");
+static_assert(!is_leg_planner_v<MutableLegs> && !is_leg_planner_v<proxemics::social::SocialField<double>>,
+              "near misses are not LegPlanners");
+static_assert(is_person_field_v<PersonTerm>, "PersonTerm is a PersonField");
 
 TEST_CASE("a state's outcome is a pure function of (run seed, means)", "[experiment][determinism]") {
   const Scenario s = ring(3, false);
@@ -106,7 +132,7 @@ TEST_CASE("the sides chosen for an order are the best of all 2^n choices", "[exp
     double len = 0.0;
     Point at = s.robot_start;
     for (std::size_t k = 0; k < 4; ++k) {
-      const Point q = c[order[k]][(mask >> k) & 1u];
+      const Point q = c[order[k]][(mask >> k) & 1u];  // bit k: the side slot of visit k
       len += (q - at).norm();
       at = q;
     }

@@ -178,14 +178,16 @@ TEST_CASE("the goal lies where the estimated field falls to the private level", 
   person.sigma_si = 0.5;
   const proxemics::social::SocialField<double> f({person, person});
   VisitParameters v;
-  const Approach a = make_approach(f, 1, -1, v, std::exp(-2.0));
+  const Approach a = make_approach(f, 1, ApproachSide::right, v, std::exp(-2.0));
   CHECK(a.person == 1);
-  CHECK(a.side == -1);
+  CHECK(a.side == ApproachSide::right);
   CHECK_THAT(a.pre_approach.x(), WithinAbs(1 + 1.45 * std::sqrt(0.5), 1e-12));
   CHECK_THAT(a.pre_approach.y(), WithinAbs(2 - 1.45 * std::sqrt(0.5), 1e-12));
   CHECK_THAT((a.goal - Point(1, 2)).norm(), WithinAbs(1.0, 1e-12));
   CHECK_THAT(f.person_cost(1, a.goal), WithinAbs(std::exp(-2.0), 1e-12));
+  // Left is counter-clockwise from the facing (θ_i + side angle): above a person facing +x.
+  CHECK(make_approach(f, 1, ApproachSide::left, v, std::exp(-2.0)).pre_approach.y() > 2.0);
   // A private area reaching past the pre-approach point: the goal stops there.
   v.pre_approach_distance = 0.5;
-  CHECK((make_approach(f, 0, +1, v, std::exp(-2.0)).goal - Point(1, 2)).norm() == Approx(0.5));
+  CHECK((make_approach(f, 0, ApproachSide::left, v, std::exp(-2.0)).goal - Point(1, 2)).norm() == Approx(0.5));
 }

@@ -51,6 +51,17 @@ static_assert(!std::is_constructible_v<JointMeansLearner, GroundTruth, LiteralLe
               "a learner cannot be given the ground truth");
 static_assert(!std::is_constructible_v<FactoredMeansLearner, SimulatedHuman<Field>, LearningParameters, double>,
               "a learner cannot be given the simulated people");
+// The shipped learners model MeansLearner; what run evaluates models MeansEvaluator (docs/concepts.md).
+static_assert(is_means_learner_v<FactoredMeansLearner> && is_means_learner_v<JointMeansLearner>,
+              "the shipped learners are MeansLearners");
+static_assert(!is_means_learner_v<const FactoredMeansLearner> && !is_means_learner_v<Outcome>,
+              "a const learner cannot learn; an Outcome is no learner");
+static_assert(is_means_evaluator_v<Outcome (*)(const MeansIndex&)> &&
+                  is_means_evaluator_v<std::function<Outcome(const MeansIndex&)>>,
+              "evaluators of a state");
+static_assert(!is_means_evaluator_v<double (*)(const MeansIndex&)> && !is_means_evaluator_v<Outcome (*)(double)>,
+              "near misses are not MeansEvaluators");
+static_assert(is_person_field_v<Field> && !is_person_field_v<double (*)(double)>, "PersonField");
 // What the robot side is configured with holds no ground truth at all.
 static_assert(!has_ground_truth_member<Protocol>::value && !has_ground_truth_member<MeansGrid>::value,
               "the protocol (robot side) must not carry the ground truth");

@@ -15,26 +15,31 @@
 
 namespace proxemics::experiment {
 
-/// @brief Unit direction of the approach ray of a person facing `facing` (radians), `side` = ±1.
-inline Point approach_direction(double facing, int side, const VisitParameters& v) {
-  const double a = facing + side * v.side_angle_deg * pi / 180.0;
+/// @brief The angle of the approach ray from `side` relative to the person's facing, radians:
+/// ± visit.side_angle_deg (the one place the side's sign and the degrees become an angle).
+inline double approach_angle(ApproachSide side, const VisitParameters& v) {
+  return side_sign(side) * v.side_angle_deg * pi / 180.0;
+}
+
+/// @brief Unit direction of the approach ray from `side` of a person facing `facing` (radians).
+inline Point approach_direction(double facing, ApproachSide side, const VisitParameters& v) {
+  const double a = facing + approach_angle(side, v);
   return Point(std::cos(a), std::sin(a));
 }
 
-/// @brief The approach to person `person` of the estimated field `f_est` from side `side` (±1):
-/// the pre-approach point on the ray θ_i ± side angle at the visit distance, and the goal where the
+/// @brief The approach to person `person` of the estimated field `f_est` from `side`: the
+/// pre-approach point on the ray θ_i ± side angle at the visit distance, and the goal where the
 /// estimated f_i falls to `private_level` on that ray (closed form, social::level_set_distance),
 /// never beyond the pre-approach point.
-inline Approach make_approach(const social::SocialField<double>& f_est, std::size_t person, int side,
+inline Approach make_approach(const social::SocialField<double>& f_est, std::size_t person, ApproachSide side,
                               const VisitParameters& v, double private_level) {
   const social::Person<double>& p = f_est.people().at(person);
   const Point u = approach_direction(p.facing, side, v);
-  const double relative = side * v.side_angle_deg * pi / 180.0;
   Approach a;
   a.person = person;
   a.side = side;
   a.pre_approach = p.position + u * v.pre_approach_distance;
-  const double d = social::level_set_distance(f_est, person, relative, private_level);
+  const double d = social::level_set_distance(f_est, person, approach_angle(side, v), private_level);
   a.goal = p.position + u * std::min(d, v.pre_approach_distance);
   return a;
 }

@@ -11,6 +11,7 @@
 /// for the report only.
 
 #include <proxemics/experiment/approach.hpp>
+#include <proxemics/experiment/concepts.hpp>
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/learners.hpp>
 #include <proxemics/experiment/protocol.hpp>
@@ -33,28 +34,11 @@
 
 namespace proxemics::experiment {
 
-/// @brief σ_si of a person from a relationship model (Eq. 5–8): the relative distance r_r to the
-/// robot in cm, the person's gender and relationship degree. Models social's LateralSpread.
-/// @tparam Model has `sigma_si(Gender, distance_cm, relationship) const` returning metres.
-template <class Model>
-struct RelationshipSpread {
-  Model model;
-  double operator()(const social::Person<double>& p, const Eigen::Vector2d& robot) const {
-    return static_cast<double>(model.sigma_si(p.gender, 100.0 * (p.position - robot).norm(), p.relationship));
-  }
-};
-
 /// @brief One person's term f_i of a shared field, as a callable `double(const Point&)`.
 struct PersonTerm {
   std::shared_ptr<const social::SocialField<double>> field;
   std::size_t index = 0;
   double operator()(const Point& p) const { return field->person_cost(index, p); }
-};
-
-/// @brief A leg planned between two pre-approach points.
-struct LegResult {
-  Polyline path;        ///< from → … → to (or as far as the planner came)
-  bool reached = true;  ///< the path ends at `to`
 };
 
 /// @brief Legs as straight segments (ignores the map): a baseline and a test double.
@@ -86,13 +70,22 @@ social::SocialField<double> make_field(const std::vector<social::Person<double>>
 
 /// @brief The robot: what it observes (people's poses and social factors), its protocol and its
 /// base relationship model. It is never given the ground truth.
-/// @tparam Model the relationship model: `with_means(RelationshipMeans<double>)` and `sigma_si(...)`
-/// @tparam LegPlanner callable `LegResult(const SocialField<double>&, const Point& from, const Point& to, uint64_t seed) const`
-template <class Model, class LegPlanner>
+/// @tparam Model a MeansModel (is_means_model_v, docs/concepts.md)
+/// @tparam Legs a LegPlanner (is_leg_planner_v, docs/concepts.md)
+template <class Model, class Legs>
 class Robot {
+  static_assert(is_means_model_v<Model>,
+                "the relationship model must be copyable and have `Model with_means(const "
+                "social::RelationshipMeans<double>&) const` and `double sigma_si(social::Gender, "
+                "double distance_cm, double relationship) const` (see docs/concepts.md, MeansModel)");
+  static_assert(is_leg_planner_v<Legs>,
+                "the leg planner must be callable as `LegResult legs(const "
+                "social::SocialField<double>& estimated, const Point& from, const Point& to, "
+                "std::uint64_t seed) const` (see docs/concepts.md, LegPlanner)");
+
  public:
   Robot(std::vector<social::Person<double>> people, social::FieldParameters<double> field, FrontalLaw law,
-        Point start, Protocol protocol, Model base_model, LegPlanner legs, VisitPlan plan)
+        Point start, Protocol protocol, Model base_model, Legs legs, VisitPlan plan)
       : people_(std::move(people)),
         field_(field),
         law_(law),
@@ -105,11 +98,8 @@ class Robot {
   /// @brief The estimated social map for the means at grid indices `s` (Eq. 1–9 with the model's
   /// membership means replaced).
   social::SocialField<double> estimate(const MeansIndex& s) const {
-    const auto& g = protocol_.means;
-    using Means = std::decay_t<decltype(model_.means())>;
-    Means m{g.value_of(static_cast<int>(s.at(0))), g.value_of(static_cast<int>(s.at(1))),
-            g.value_of(static_cast<int>(s.at(2)))};
-    return detail::make_field(people_, field_, law_, start_, RelationshipSpread<Model>{model_.with_means(m)});
+    return detail::make_field(people_, field_, law_, start_,
+                              social::PaperLateralSpread<double, Model>(model_.with_means(protocol_.means.means_of(s))));
   }
 
   /// @brief The tour over an estimated map: start → (leg) → pre-approach → straight approach to
@@ -147,40 +137,33 @@ class Robot {
   Point start_;
   Protocol protocol_;
   Model model_;
-  LegPlanner legs_;
+  Legs legs_;
   VisitPlan plan_;
 };
 
 /// @brief The paper's experiment on one scenario: evaluates means states and runs learners.
 /// `evaluate` and `run` are const and may be called from several threads at once.
-template <class Model, class LegPlanner = StraightLegs>
+/// @tparam Model a MeansModel, @tparam Legs a LegPlanner (checked by Robot; docs/concepts.md)
+template <class Model, class Legs = StraightLegs>
 class Experiment {
  public:
-  using RobotType = Robot<Model, LegPlanner>;
+  using RobotType = Robot<Model, Legs>;
 
   /// @param s the scenario (validated)
   /// @param base_model the relationship model with its initial parameters (its means are replaced
   ///   by the learner's; the ground-truth model is `base_model.with_means(s.truth.means)`)
   /// @param legs the leg planner
   /// @param plan the visit order and sides (see `visit_plan_for`)
-  Experiment(const Scenario& s, const Model& base_model, LegPlanner legs, VisitPlan plan)
+  Experiment(const Scenario& s, const Model& base_model, Legs legs, VisitPlan plan)
       : scenario_(validated(s)),
         robot_(s.people, s.field, s.frontal_law, s.robot_start, s.protocol, base_model, std::move(legs), plan),
         human_(make_human(s, base_model)),
         grid_(social::Grid<double>::covering(Eigen::Vector2d(0, 0), Eigen::Vector2d(s.protocol.room.width, s.protocol.room.height),
                                              s.protocol.room.cell)),
         gt_map_(social::rasterize(*gt_field_, grid_, raster_options())),
-        store_(std::make_shared<OutcomeStore>(means_space_.num_states())) {
-    const auto& g = s.protocol.means;
-    initial_ = detail::means_space(g).point_of({g.initial[0], g.initial[1], g.initial[2]});
-    bool on = true;
-    MeansIndex t(3);
-    for (std::size_t k = 0; k < 3; ++k) {
-      on = on && g.on_grid(s.truth.means[k]);
-      t[k] = static_cast<std::size_t>(g.index_of(s.truth.means[k]));
-    }
-    if (on) target_ = t;
-  }
+        store_(std::make_shared<OutcomeStore>(means_space_.num_states())),
+        initial_(s.protocol.means.initial_index()),
+        target_(s.protocol.means.index_of(s.truth.relationship_means())) {}
 
   /// @brief The outcome of one tour with the means `s`, its legs seeded from (plan_seed, s): a pure
   /// function of its arguments.
@@ -278,10 +261,9 @@ class Experiment {
   }
 
   SimulatedHuman<PersonTerm> make_human(const Scenario& s, const Model& base) {
-    using Means = std::decay_t<decltype(base.means())>;
-    const Means m{s.truth.means[0], s.truth.means[1], s.truth.means[2]};
     gt_field_ = std::make_shared<const social::SocialField<double>>(
-        detail::make_field(s.people, s.field, s.frontal_law, s.robot_start, RelationshipSpread<Model>{base.with_means(m)}));
+        detail::make_field(s.people, s.field, s.frontal_law, s.robot_start,
+                           social::PaperLateralSpread<double, Model>(base.with_means(s.truth.relationship_means()))));
     std::vector<PersonTerm> terms;
     std::vector<Point> positions;
     for (std::size_t i = 0; i < s.people.size(); ++i) {
@@ -292,7 +274,7 @@ class Experiment {
   }
 
   Scenario scenario_;
-  learning::GridSpace means_space_ = detail::means_space(scenario_.protocol.means);
+  learning::GridSpace means_space_ = scenario_.protocol.means.space();
   RobotType robot_;
   std::shared_ptr<const social::SocialField<double>> gt_field_;  // set by make_human
   SimulatedHuman<PersonTerm> human_;

@@ -7,6 +7,7 @@
 /// ground-truth field f_i^gt. Only `SimulatedHuman` holds those callables, and it hands out
 /// nothing but the feedback on an executed tour.
 
+#include <proxemics/experiment/concepts.hpp>
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/tour.hpp>
 #include <proxemics/planning/path_cost.hpp>
@@ -64,8 +65,8 @@ inline Degrees band_point(double f, const FeedbackParameters& p) {
 
 namespace detail {
 /// Σ band_point over `from` → `to` cut into equal pieces of at most p.spacing, both ends included.
-template <class PersonField>
-Degrees band_points(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+template <class Field>
+Degrees band_points(const Field& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
   const double len = (to - from).norm();
   const auto steps = static_cast<std::size_t>(std::ceil(len / p.spacing));
   Degrees total;
@@ -78,8 +79,8 @@ Degrees band_points(const PersonField& f_gt, const Point& from, const Point& to,
 
 /// ∫ band_point ds over [a, b] (arclength along from + u·s), one region throughout: 4-point
 /// Gauss–Legendre (a Gaussian field over at most one spacing is a low-degree polynomial to 1e-12).
-template <class PersonField>
-Degrees band_gauss(const PersonField& f_gt, const Point& from, const Point& u, double a, double b,
+template <class Field>
+Degrees band_gauss(const Field& f_gt, const Point& from, const Point& u, double a, double b,
                    const FeedbackParameters& p) {
   static constexpr double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
   static constexpr double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
@@ -94,16 +95,16 @@ Degrees band_gauss(const PersonField& f_gt, const Point& from, const Point& u, d
 }
 
 /// The band region at arclength s along from + u·s.
-template <class PersonField>
-BandRegion region_at(const PersonField& f_gt, const Point& from, const Point& u, double s, const FeedbackParameters& p) {
+template <class Field>
+BandRegion region_at(const Field& f_gt, const Point& from, const Point& u, double s, const FeedbackParameters& p) {
   return band_region(static_cast<double>(f_gt(Point(from + u * s))), p);
 }
 
 /// ∫ band_point ds over one cell [a, b] whose ends lie in regions `ra` and `rb`: split where the
 /// region changes (bisection to 1e-13 m, at most 4 changes per cell — a cell is one spacing, far
 /// below the width of the band), then Gauss–Legendre on each piece.
-template <class PersonField>
-Degrees band_cell(const PersonField& f_gt, const Point& from, const Point& u, double a, double b, BandRegion ra,
+template <class Field>
+Degrees band_cell(const Field& f_gt, const Point& from, const Point& u, double a, double b, BandRegion ra,
                   BandRegion rb, const FeedbackParameters& p) {
   Degrees d;
   for (int change = 0; change < 4 && ra != rb; ++change) {
@@ -121,8 +122,8 @@ Degrees band_cell(const PersonField& f_gt, const Point& from, const Point& u, do
 }
 
 /// (1 / p.spacing) ∫ band_point ds from `from` to `to`, over cells of at most p.spacing.
-template <class PersonField>
-Degrees band_integral(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+template <class Field>
+Degrees band_integral(const Field& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
   const double len = (to - from).norm();
   Degrees total;
   if (len == 0.0) return total;
@@ -150,17 +151,17 @@ Degrees band_integral(const PersonField& f_gt, const Point& from, const Point& t
 ///   not jump between means states whose goals lie within one spacing of each other.
 /// - `points`: the sum over the approach resampled every `spacing` (both ends included). The
 ///   samples move with the goal, so the reward jitters by about one sample.
-/// @tparam PersonField callable `double(const Point&)`: f_i^gt.
-template <class PersonField>
-Degrees band_degrees(const PersonField& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+/// @tparam Field a PersonField (docs/concepts.md): f_i^gt.
+template <class Field>
+Degrees band_degrees(const Field& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
   if (p.band_quadrature == BandQuadrature::points) return detail::band_points(f_gt, from, to, p);
   return detail::band_integral(f_gt, from, to, p);
 }
 
 /// @brief Paper-literal Eq. 12/13 for one person: ID = Σ (1 − f_i(p)), UD = Σ f_i(p) over the
 /// points p of `points` (an already resampled path) within `p.literal_distance_limit` of the person.
-template <class PersonField>
-Degrees literal_degrees(const PersonField& f_gt, const Point& person_position, const Polyline& points,
+template <class Field>
+Degrees literal_degrees(const Field& f_gt, const Point& person_position, const Polyline& points,
                         const FeedbackParameters& p) {
   Degrees total;
   const double limit2 = p.literal_distance_limit * p.literal_distance_limit;
@@ -186,14 +187,19 @@ struct Feedback {
 /// The ground truth enters through the constructor and stays private: the only query is
 /// `feedback(tour)`. The robot-side types (the estimator, the learners) are never given this
 /// object's internals, so learning from rewards alone is a property of the types, not a promise.
-/// @tparam PersonField callable `double(const Point&)`, copyable, const-callable from several threads.
-template <class PersonField>
+/// @tparam Field a PersonField: callable `double(const Point&) const` (docs/concepts.md), copyable,
+///   const-callable from several threads.
+template <class Field>
 class SimulatedHuman {
+  static_assert(is_person_field_v<Field>,
+                "the person's field must be callable as `double f(const Point&) const` (see "
+                "docs/concepts.md, PersonField)");
+
  public:
   /// @param fields one ground-truth field f_i^gt per person (in the scenario's order)
   /// @param positions the people's positions (metres), same order
   /// @param parameters the feedback parameters (validated here)
-  SimulatedHuman(std::vector<PersonField> fields, std::vector<Point> positions, FeedbackParameters parameters)
+  SimulatedHuman(std::vector<Field> fields, std::vector<Point> positions, FeedbackParameters parameters)
       : fields_(std::move(fields)), positions_(std::move(positions)), parameters_(parameters) {
     parameters_.validate();
     if (fields_.empty()) throw std::invalid_argument("proxemics::experiment::SimulatedHuman: no people");
@@ -225,7 +231,7 @@ class SimulatedHuman {
   }
 
  private:
-  std::vector<PersonField> fields_;
+  std::vector<Field> fields_;
   std::vector<Point> positions_;
   FeedbackParameters parameters_;
 };

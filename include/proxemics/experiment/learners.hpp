@@ -24,20 +24,11 @@
 
 namespace proxemics::experiment {
 
-/// Grid indices of (μ_Fam, μ_Acq, μ_Str).
-using MeansIndex = learning::GridPoint;
-
 namespace detail {
-inline learning::GridSpace means_space(const MeansGrid& m) {
-  return learning::GridSpace::uniform(3, learning::GridAxis{0.0, m.grid_step, static_cast<std::size_t>(m.grid_size())});
-}
 inline learning::GridConstraint means_constraint(bool order, bool strict) {
   if (!order) return {};
   if (strict) return [](const learning::GridPoint& p) { return learning::increasing(p); };
   return [](const learning::GridPoint& p) { return learning::non_decreasing(p); };
-}
-inline MeansIndex initial_index(const MeansGrid& m) {
-  return means_space(m).point_of({m.initial[0], m.initial[1], m.initial[2]});
 }
 }  // namespace detail
 
@@ -51,9 +42,9 @@ class FactoredMeansLearner {
   /// @param p learning parameters (validated)
   /// @param rho0 the initial average-reward estimate (the reward of the initial means)
   FactoredMeansLearner(const MeansGrid& means, const LearningParameters& p, double rho0)
-      : moves_(detail::means_space(means), detail::means_constraint(p.order_constraint, p.strict_order),
+      : moves_(means.space(), detail::means_constraint(p.order_constraint, p.strict_order),
                learning::ConstraintMode::per_parameter),
-        state_(detail::initial_index(means)),
+        state_(means.initial_index()),
         schedule_(learning::EpsilonSchedule::exponential(p.epsilon_start, p.epsilon_decay, p.epsilon_min)),
         ties_stay_(p.ties_stay) {
     p.validate();
@@ -153,9 +144,9 @@ class FactoredMeansLearner {
 class JointMeansLearner {
  public:
   JointMeansLearner(const MeansGrid& means, const LiteralLearningParameters& p, double rho0 = 0.0)
-      : moves_(detail::means_space(means)),
+      : moves_(means.space()),
         learner_(moves_.space().num_states(), moves_.num_actions(), parameters(p, rho0)),
-        state_(moves_.space().encode(detail::initial_index(means))),
+        state_(moves_.space().encode(means.initial_index())),
         policy_(p.epsilon) {}
 
   MeansIndex state() const { return moves_.space().decode(state_); }

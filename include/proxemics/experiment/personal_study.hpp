@@ -10,6 +10,7 @@
 /// whether a final model is a best one; it is never handed to the memory.
 
 #include <proxemics/constants.hpp>
+#include <proxemics/experiment/approach.hpp>
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/protocol.hpp>
 #include <proxemics/experiment/scenario.hpp>
@@ -102,9 +103,9 @@ inline personal::MemoryParameters memory_parameters_for(const Scenario& s, const
   p.geometry.model = model;
   p.geometry.field = s.field;
   p.geometry.private_level = s.protocol.feedback.private_level();
-  p.geometry.approach_angle = s.protocol.visit.side_angle_deg * pi / 180.0;
+  p.geometry.approach_angle = approach_angle(ApproachSide::left, s.protocol.visit);
   p.geometry.grid_step = s.protocol.means.grid_step;
-  p.initial = {s.protocol.means.initial[0], s.protocol.means.initial[1], s.protocol.means.initial[2]};
+  p.initial = s.protocol.means.initial_means();
   p.validate();
   return p;
 }
@@ -138,8 +139,7 @@ class PersonReferee {
   PersonReferee(const Scenario& s, std::size_t i, const personal::MemoryParameters& memory)
       : person_(s.people.at(i)), robot_(s.robot_start), feedback_(s.protocol.feedback),
         pre_approach_(s.protocol.visit.pre_approach_distance), angle_(memory.geometry.approach_angle) {
-    const social::RelationshipModel<double> truth =
-        memory.geometry.model.with_means({s.truth.means[0], s.truth.means[1], s.truth.means[2]});
+    const social::RelationshipModel<double> truth = memory.geometry.model.with_means(s.truth.relationship_means());
     social::Person<double> p = person_;
     p.sigma_si = truth.sigma_si(p.gender, 100.0 * (p.position - robot_).norm(), p.relationship);
     truth_ = social::SocialField<double>({p}, memory.geometry.field);

@@ -5,13 +5,17 @@
 /// Every number the paper leaves open is a named member here, with the default we use and a
 /// check that names the parameter when it is out of range. Lengths are in metres.
 
+#include <proxemics/learning/grid_space.hpp>
 #include <proxemics/planning/trrt_settings.hpp>
+#include <proxemics/social/boundary.hpp>
+#include <proxemics/social/relationship_model.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +26,12 @@ inline void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("proxemics::experiment: " + what);
 }
 inline bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+inline social::RelationshipMeans<double> as_means(const std::array<double, 3>& m) { return {m[0], m[1], m[2]}; }
 }  // namespace detail
+
+/// Grid indices of (μ_Fam, μ_Acq, μ_Str) on the learner's grid (MeansGrid); their values are a
+/// social::RelationshipMeans<double>, converted by MeansGrid::means_of and MeansGrid::index_of.
+using MeansIndex = learning::GridPoint;
 
 /// @brief Which reading of Eq. 11–13 (and which learner) a run uses.
 enum class Reading {
@@ -73,9 +82,9 @@ enum class BandQuadrature {
 /// @brief The simulated human feedback (Eq. 11–13) in both readings.
 struct FeedbackParameters {
   /// Private-area boundary B_p: the level set f_i = exp(−private_exponent) (default e⁻²).
-  double private_exponent = 2.0;
+  double private_exponent = social::private_area_exponent;
   /// Quality-interaction boundary B_i: f_i = exp(−interaction_exponent) (default e⁻³); > private_exponent.
-  double interaction_exponent = 3.0;
+  double interaction_exponent = social::interaction_exponent;
   /// Band reading: the length of one sample, metres (ID and UD count one unit per `spacing` metres).
   double spacing = 0.005;
   /// Band reading: exact integral (default) or the resampled points.
@@ -92,8 +101,8 @@ struct FeedbackParameters {
   /// Literal reading: spacing of the path points p (one map cell), metres.
   double literal_spacing = 0.05;
 
-  double private_level() const { return std::exp(-private_exponent); }
-  double interaction_level() const { return std::exp(-interaction_exponent); }
+  double private_level() const { return social::boundary_level(private_exponent); }
+  double interaction_level() const { return social::boundary_level(interaction_exponent); }
 
   void validate() const {
     detail::require(detail::finite_positive(private_exponent), "feedback.private_exponent must be > 0");
@@ -173,10 +182,40 @@ struct MeansGrid {
 
   /// Number of grid values per mean (11 for a step of 0.1).
   int grid_size() const { return static_cast<int>(std::lround(1.0 / grid_step)) + 1; }
-  /// Nearest grid index of a value.
-  int index_of(double v) const { return static_cast<int>(std::lround(v / grid_step)); }
-  double value_of(int index) const { return grid_step * index; }
-  bool on_grid(double v) const { return std::abs(v - value_of(index_of(v))) < 1e-9; }
+  /// The learner's state space: three axes of grid_size() values from 0 by grid_step.
+  learning::GridSpace space() const {
+    return learning::GridSpace::uniform(3, learning::GridAxis{0.0, grid_step, static_cast<std::size_t>(grid_size())});
+  }
+  /// The value of grid index i: grid_step · i.
+  double value_of(std::size_t index) const { return grid_step * static_cast<double>(index); }
+  /// A value of the grid (within 1e-9) in [0, 1].
+  bool on_grid(double v) const {
+    const double k = std::round(v / grid_step);
+    return k >= 0.0 && k < grid_size() && std::abs(v - grid_step * k) < 1e-9;
+  }
+
+  /// @brief The means at grid indices `s`: the one conversion from indices to values.
+  social::RelationshipMeans<double> means_of(const MeansIndex& s) const {
+    return {value_of(s.at(0)), value_of(s.at(1)), value_of(s.at(2))};
+  }
+  /// @brief The grid indices of `m`, if all three means lie on the grid: the one conversion from
+  /// values to indices.
+  std::optional<MeansIndex> index_of(const social::RelationshipMeans<double>& m) const {
+    MeansIndex s;
+    for (double v : {m.familiar, m.acquaintance, m.stranger}) {
+      if (!on_grid(v)) return std::nullopt;
+      s.push_back(static_cast<std::size_t>(std::round(v / grid_step)));
+    }
+    return s;
+  }
+  /// The initial means as values.
+  social::RelationshipMeans<double> initial_means() const { return detail::as_means(initial); }
+  /// The initial means as grid indices. @throws std::invalid_argument when they are off the grid.
+  MeansIndex initial_index() const {
+    const std::optional<MeansIndex> s = index_of(initial_means());
+    detail::require(s.has_value(), "means.initial values must lie on the learner's grid (means.grid_step)");
+    return *s;
+  }
 
   void validate() const {
     detail::require(detail::finite_positive(spread), "means.spread must be > 0");
@@ -195,13 +234,18 @@ struct MeansGrid {
 struct GroundTruth {
   std::array<double, 3> means{{0.2, 0.5, 0.8}};  ///< μ_Fam, μ_Acq, μ_Str
 
+  /// The means as a relationship model takes them.
+  social::RelationshipMeans<double> relationship_means() const { return detail::as_means(means); }
+
   void validate() const {
     for (double v : means)
       detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0, "means.ground_truth values must be in [0, 1]");
   }
 };
 
-/// @brief The T-RRT legs between pre-approach points (over the estimated map).
+/// @brief The T-RRT legs between pre-approach points (over the estimated map): the members the
+/// experiment sets, with its own defaults for a 7.5 m room (docs/model.md, Experiment protocol);
+/// every other T-RRT setting is planning::TrrtSettings' default (see settings()).
 struct PlannerParameters {
   std::size_t max_iterations = 4000;  ///< T-RRT iterations per leg, ≥ 1
   double step = 0.15;                 ///< extension step, metres, > 0
@@ -213,6 +257,18 @@ struct PlannerParameters {
   /// The legs of the tour with means s are planned with seeds derived from (seed, s): a state's
   /// outcome is a pure function of the state, shared by every learning run of the scenario.
   std::uint64_t seed = 1;
+
+  /// @brief The T-RRT settings of one leg: planning::TrrtSettings with the members above (the seed
+  /// is the leg's, see TrrtLegs).
+  planning::TrrtSettings settings() const {
+    planning::TrrtSettings s;
+    s.step = step;
+    s.goal_bias = goal_bias;
+    s.goal_tolerance = goal_tolerance;
+    s.max_iterations = max_iterations;
+    s.transition = transition;
+    return s;
+  }
 
   void validate() const {
     detail::require(max_iterations >= 1, "planner.max_iterations must be >= 1");

@@ -4,6 +4,7 @@
 /// the people's feedback, learn from the reward alone. Per iteration it records what the paper
 /// plots (map error, ID, UD in both readings, reward, means).
 
+#include <proxemics/experiment/concepts.hpp>
 #include <proxemics/experiment/feedback.hpp>
 #include <proxemics/experiment/learners.hpp>
 #include <proxemics/experiment/protocol.hpp>
@@ -14,6 +15,7 @@
 #include <functional>
 #include <optional>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,6 +27,25 @@ struct Outcome {
   double map_error = 0.0;   ///< mean |F_est − F_gt| over the room grid: reported, never learned from
   bool legs_reached = true; ///< every planned leg reached its pre-approach point
 };
+
+namespace detail {
+template <class E, class = void>
+struct is_means_evaluator : std::false_type {};
+template <class E>
+struct is_means_evaluator<E, std::void_t<decltype(std::declval<E&>()(std::declval<const MeansIndex&>()))>>
+    : std::is_convertible<decltype(std::declval<E&>()(std::declval<const MeansIndex&>())), Outcome> {};
+}  // namespace detail
+
+/// @brief True if an `E&` is callable as `evaluate(s)` with a `const MeansIndex&`, returning
+/// something convertible to Outcome (MeansEvaluator, docs/concepts.md).
+template <class E>
+inline constexpr bool is_means_evaluator_v = detail::is_means_evaluator<E>::value;
+
+#if defined(__cpp_concepts) && __cpp_concepts >= 201907L
+/// @brief C++20 spelling of is_means_evaluator_v.
+template <class E>
+concept MeansEvaluator = is_means_evaluator_v<E>;
+#endif
 
 /// @brief One iteration as recorded.
 struct IterationRecord {
@@ -86,11 +107,19 @@ class OutcomeCache {
 ///
 /// `evaluate` must be a pure function of the means (the planner seeded from the run seed and the
 /// means, docs/reproduction.md), so outcomes are cached per state and each state is planned once per run.
-/// @tparam Learner FactoredMeansLearner or JointMeansLearner (constructed by the caller)
-/// @tparam Evaluate callable `Outcome(const MeansIndex&)`
+/// @tparam Learner a MeansLearner, e.g. FactoredMeansLearner or JointMeansLearner (constructed by
+///   the caller; docs/concepts.md)
+/// @tparam Evaluate a MeansEvaluator: callable `Outcome(const MeansIndex&)` (docs/concepts.md)
 /// @tparam Rng UniformRandomBitGenerator, the learner's exploration
 template <class Learner, class Evaluate, class Rng>
 RunRecord run(Learner& learner, Evaluate evaluate, const RunOptions& opts, std::size_t states_per_axis, Rng& rng) {
+  static_assert(is_means_learner_v<Learner, Rng>,
+                "the learner must have `MeansIndex state() const`, `MeansIndex propose(Rng&)`, "
+                "`learn(double reward)`, `MeansIndex greedy_state() const` and `set_rho(double)` "
+                "(see docs/concepts.md, MeansLearner)");
+  static_assert(is_means_evaluator_v<Evaluate>,
+                "the evaluator must be callable as `Outcome evaluate(const MeansIndex&)` (see "
+                "docs/concepts.md, MeansEvaluator)");
   OutcomeCache cache(states_per_axis);
   RunRecord rec;
   rec.initial = cache.get(learner.state(), evaluate);

@@ -19,16 +19,11 @@ class TrrtLegs {
  public:
   /// @param room the sampling box [0, width] × [0, height]
   /// @param p the planner parameters (validated)
-  TrrtLegs(const Room& room, const PlannerParameters& p) : shortcut_attempts_(p.shortcut_attempts) {
+  TrrtLegs(const Room& room, const PlannerParameters& p) : settings_(p.settings()), shortcut_attempts_(p.shortcut_attempts) {
     room.validate();
     p.validate();
     box_.lower = Eigen::Vector2d(0.0, 0.0);
     box_.upper = Eigen::Vector2d(room.width, room.height);
-    settings_.step = p.step;
-    settings_.goal_bias = p.goal_bias;
-    settings_.goal_tolerance = p.goal_tolerance;
-    settings_.max_iterations = p.max_iterations;
-    settings_.transition = p.transition;
   }
 
   LegResult operator()(const social::SocialField<double>& estimated, const Point& from, const Point& to,
@@ -49,8 +44,8 @@ class TrrtLegs {
   }
 
  private:
-  planning::Box<2> box_;
   planning::TrrtSettings settings_;
+  planning::Box<2> box_;
   std::size_t shortcut_attempts_;
 };
 

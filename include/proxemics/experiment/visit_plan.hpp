@@ -21,14 +21,13 @@
 
 namespace proxemics::experiment {
 
-/// @brief The two candidate pre-approach points of every person: points[i][0] for side +1,
-/// points[i][1] for side −1.
+/// @brief The two candidate pre-approach points of every person: points[i][side_index(side)].
 using SideCandidates = std::vector<std::array<Point, 2>>;
 
 /// @brief An order of visits with the side of each.
 struct VisitPlan {
   std::vector<std::size_t> order;  ///< person indices in visiting order
-  std::vector<int> sides;          ///< side (+1 / −1) per visit, same order
+  std::vector<ApproachSide> sides;  ///< the side of each visit, same order
   double cost = 0.0;               ///< open-tour length from the start through the chosen points, metres
 };
 
@@ -40,8 +39,8 @@ inline VisitPlan best_sides(const Point& start, const SideCandidates& c, const s
   if (order.empty()) return plan;
   const std::size_t n = order.size();
   std::vector<std::array<double, 2>> cost(n);
-  std::vector<std::array<int, 2>> from(n);
-  for (int s = 0; s < 2; ++s) cost[0][static_cast<std::size_t>(s)] = (c.at(order[0])[static_cast<std::size_t>(s)] - start).norm();
+  std::vector<std::array<std::size_t, 2>> from(n);
+  for (std::size_t s = 0; s < 2; ++s) cost[0][s] = (c.at(order[0])[s] - start).norm();
   for (std::size_t k = 1; k < n; ++k) {
     for (std::size_t s = 0; s < 2; ++s) {
       cost[k][s] = std::numeric_limits<double>::infinity();
@@ -49,17 +48,18 @@ inline VisitPlan best_sides(const Point& start, const SideCandidates& c, const s
         const double v = cost[k - 1][r] + (c.at(order[k])[s] - c.at(order[k - 1])[r]).norm();
         if (v < cost[k][s]) {
           cost[k][s] = v;
-          from[k][s] = static_cast<int>(r);
+          from[k][s] = r;
         }
       }
     }
   }
+  // Slot s is the side with side_index s; equal lengths choose left.
   std::size_t s = cost[n - 1][0] <= cost[n - 1][1] ? 0 : 1;
   plan.cost = cost[n - 1][s];
-  plan.sides.assign(n, 0);
+  plan.sides.assign(n, ApproachSide::left);
   for (std::size_t k = n; k-- > 0;) {
-    plan.sides[k] = s == 0 ? +1 : -1;
-    if (k > 0) s = static_cast<std::size_t>(from[k][s]);
+    plan.sides[k] = s == side_index(ApproachSide::left) ? ApproachSide::left : ApproachSide::right;
+    if (k > 0) s = from[k][s];
   }
   return plan;
 }
@@ -96,8 +96,8 @@ inline SideCandidates side_candidates(const std::vector<Point>& positions, const
                                       const VisitParameters& v) {
   SideCandidates c(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    c[i][0] = positions[i] + approach_direction(facings.at(i), +1, v) * v.pre_approach_distance;
-    c[i][1] = positions[i] + approach_direction(facings.at(i), -1, v) * v.pre_approach_distance;
+    for (const ApproachSide side : {ApproachSide::left, ApproachSide::right})
+      c[i][side_index(side)] = positions[i] + approach_direction(facings.at(i), side, v) * v.pre_approach_distance;
   }
   return c;
 }

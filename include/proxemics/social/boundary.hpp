@@ -20,14 +20,25 @@
 
 namespace proxemics::social {
 
-/// @brief The thresholds of f_i that define the boundaries (absolute values of f_i).
-///
-/// Defaults (docs/model.md): B_p at f_i = e⁻² (ρ = 2σ along each axis when A = 1) and B_i at
-/// f_i = e⁻³ (ρ = √6 σ): the private area inside B_p, the quality-interaction band between them.
+/// @brief The default exponents of the boundaries (docs/model.md): B_p at f_i = e⁻² (ρ = 2σ along
+/// each axis when A = 1), B_i at f_i = e⁻³ (ρ = √6 σ).
+inline constexpr double private_area_exponent = 2.0;
+inline constexpr double interaction_exponent = 3.0;
+
+/// @brief The level f_i = exp(−exponent) of a boundary given by its exponent: the one definition
+/// of the boundary levels (BoundaryThresholds, experiment::FeedbackParameters).
+template <class T>
+T boundary_level(T exponent) {
+  using std::exp;
+  return exp(-exponent);
+}
+
+/// @brief The thresholds of f_i that define the boundaries (absolute values of f_i): the private
+/// area inside B_p, the quality-interaction band between B_p and B_i.
 template <class T = double>
 struct BoundaryThresholds {
-  T private_area = T(0.1353352832366127023665);  ///< e⁻²; must lie in (0, A).
-  T interaction = T(0.0497870683678639429793);   ///< e⁻³; must lie in (0, A).
+  T private_area = boundary_level(T(private_area_exponent));  ///< e⁻²; must lie in (0, A).
+  T interaction = boundary_level(T(interaction_exponent));    ///< e⁻³; must lie in (0, A).
 };
 
 /// @brief A side of a person, relative to their facing (left = counter-clockwise).

@@ -48,31 +48,55 @@ struct FixedLateralSpread {
   }
 };
 
+namespace detail {
+template <class M, class T, class = void>
+struct is_sigma_si_model : std::false_type {};
+template <class M, class T>
+struct is_sigma_si_model<M, T,
+                         std::void_t<decltype(std::declval<const M&>().sigma_si(
+                             std::declval<Gender>(), std::declval<T>(), std::declval<T>()))>>
+    : std::is_convertible<decltype(std::declval<const M&>().sigma_si(
+                              std::declval<Gender>(), std::declval<T>(), std::declval<T>())),
+                          T> {};
+}  // namespace detail
+
+/// @brief True if a const `M` has `sigma_si(Gender, distance_cm, relationship)` with two `T`,
+/// returning something convertible to `T` (metres): what PaperLateralSpread adapts
+/// (docs/concepts.md, LateralSpread).
+template <class M, class T>
+inline constexpr bool is_sigma_si_model_v = detail::is_sigma_si_model<M, T>::value;
+
 /// @brief The paper's lateral spread: the fuzzy social-relationship model (Sec. 3.2.1, Eq. 5–8)
 /// of the person's gender, relative distance to the robot and relationship degree.
 ///
 /// σ_si [m] = model.sigma_si(gender, 100 · ‖position − robot‖ [cm], relationship), i.e. 10 × the
 /// fuzzy output over [0, 0.06] with the default model parameters (docs/model.md, "Units").
 /// @tparam T the scalar type.
-template <class T = double>
+/// @tparam Model any model with `sigma_si(Gender, T distance_cm, T relationship) const`
+///   (is_sigma_si_model_v), e.g. a RelationshipModel with learned means.
+template <class T = double, class Model = RelationshipModel<T>>
 class PaperLateralSpread {
+  static_assert(is_sigma_si_model_v<Model, T>,
+                "the model must have `T sigma_si(Gender, T distance_cm, T relationship) const` "
+                "(see docs/concepts.md, LateralSpread)");
+
  public:
-  /// @brief The paper's model with its initial means (0, 0.5, 1).
+  /// @brief The model default-constructed (RelationshipModel: the paper's initial means (0, 0.5, 1)).
   PaperLateralSpread() = default;
   /// @brief A given model, e.g. `RelationshipModel<T>().with_means(learned)`.
-  explicit PaperLateralSpread(RelationshipModel<T> model) : model_(std::move(model)) {}
+  explicit PaperLateralSpread(Model model) : model_(std::move(model)) {}
 
   /// @return σ_si in metres.
   T operator()(const Person<T>& person, const Eigen::Matrix<T, 2, 1>& robot_position) const {
     const T distance_cm = T(100) * (person.position - robot_position).norm();
-    return model_.sigma_si(person.gender, distance_cm, person.relationship);
+    return static_cast<T>(model_.sigma_si(person.gender, distance_cm, person.relationship));
   }
 
   /// @brief The relationship model.
-  const RelationshipModel<T>& model() const { return model_; }
+  const Model& model() const { return model_; }
 
  private:
-  RelationshipModel<T> model_;
+  Model model_;
 };
 
 namespace detail {
