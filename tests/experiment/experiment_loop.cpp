@@ -68,6 +68,9 @@ static_assert(is_means_model_v<StandInModel>, "a stand-in with with_means and si
 static_assert(!is_means_model_v<ArrayMeansModel> && !is_means_model_v<NoSigmaModel> &&
                   !is_means_model_v<SpreadOnlyModel>,
               "near misses are not MeansModels");
+static_assert(proxemics::social::is_sigma_si_model_v<StandInModel, double> &&
+                  !proxemics::social::is_sigma_si_model_v<SpreadOnlyModel, double>,
+              "PaperLateralSpread<double, M> takes a model with sigma_si, not a LateralSpread");
 static_assert(is_leg_planner_v<StraightLegs> && is_leg_planner_v<TrrtLegs>, "the shipped leg planners");
 static_assert(!is_leg_planner_v<MutableLegs> && !is_leg_planner_v<proxemics::social::SocialField<double>>,
               "near misses are not LegPlanners");

@@ -199,3 +199,16 @@ TEST_CASE("learners: learn or follow before propose is a clear error, not undefi
   j.follow();
   CHECK_THROWS_AS(j.follow(), std::logic_error);
 }
+
+TEST_CASE("the means grid: one conversion from indices to values and one back", "[experiment][means]") {
+  const MeansGrid g;  // step 0.1
+  const proxemics::social::RelationshipMeans<double> m = g.means_of({2, 5, 8});
+  CHECK(m.familiar == Approx(0.2));
+  CHECK(m.acquaintance == Approx(0.5));
+  CHECK(m.stranger == Approx(0.8));
+  CHECK(g.index_of(m) == MeansIndex{2, 5, 8});
+  CHECK(g.index_of(g.initial_means()) == g.initial_index());
+  CHECK_FALSE(g.index_of({0.15, 0.5, 0.8}));  // the paper's literal μ_Fam lies between two values
+  CHECK_FALSE(g.index_of({0.2, 0.5, 1.1}));   // beyond the grid
+  CHECK_FALSE(g.index_of({-0.1, 0.5, 0.8}));
+}

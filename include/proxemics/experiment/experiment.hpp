@@ -151,7 +151,7 @@ class Experiment {
 
   /// @param s the scenario (validated)
   /// @param base_model the relationship model with its initial parameters (its means are replaced
-  ///   by the learner's; the ground-truth model is `base_model.with_means(s.truth.means)`)
+  ///   by the learner's; the ground-truth model is `base_model.with_means(s.truth.relationship_means())`)
   /// @param legs the leg planner
   /// @param plan the visit order and sides (see `visit_plan_for`)
   Experiment(const Scenario& s, const Model& base_model, Legs legs, VisitPlan plan)
