@@ -51,6 +51,17 @@ static_assert(!std::is_constructible_v<JointMeansLearner, GroundTruth, LiteralLe
               "a learner cannot be given the ground truth");
 static_assert(!std::is_constructible_v<FactoredMeansLearner, SimulatedHuman<Field>, LearningParameters, double>,
               "a learner cannot be given the simulated people");
+// The shipped learners model MeansLearner; what run evaluates models MeansEvaluator (docs/concepts.md).
+static_assert(is_means_learner_v<FactoredMeansLearner> && is_means_learner_v<JointMeansLearner>,
+              "the shipped learners are MeansLearners");
+static_assert(!is_means_learner_v<const FactoredMeansLearner> && !is_means_learner_v<Outcome>,
+              "a const learner cannot learn; an Outcome is no learner");
+static_assert(is_means_evaluator_v<Outcome (*)(const MeansIndex&)> &&
+                  is_means_evaluator_v<std::function<Outcome(const MeansIndex&)>>,
+              "evaluators of a state");
+static_assert(!is_means_evaluator_v<double (*)(const MeansIndex&)> && !is_means_evaluator_v<Outcome (*)(double)>,
+              "near misses are not MeansEvaluators");
+static_assert(is_person_field_v<Field> && !is_person_field_v<double (*)(double)>, "PersonField");
 // What the robot side is configured with holds no ground truth at all.
 static_assert(!has_ground_truth_member<Protocol>::value && !has_ground_truth_member<MeansGrid>::value,
               "the protocol (robot side) must not carry the ground truth");
@@ -187,4 +198,17 @@ TEST_CASE("learners: learn or follow before propose is a clear error, not undefi
   j.propose(rng);
   j.follow();
   CHECK_THROWS_AS(j.follow(), std::logic_error);
+}
+
+TEST_CASE("the means grid: one conversion from indices to values and one back", "[experiment][means]") {
+  const MeansGrid g;  // step 0.1
+  const proxemics::social::RelationshipMeans<double> m = g.means_of({2, 5, 8});
+  CHECK(m.familiar == Approx(0.2));
+  CHECK(m.acquaintance == Approx(0.5));
+  CHECK(m.stranger == Approx(0.8));
+  CHECK(g.index_of(m) == MeansIndex{2, 5, 8});
+  CHECK(g.index_of(g.initial_means()) == g.initial_index());
+  CHECK_FALSE(g.index_of({0.15, 0.5, 0.8}));  // the paper's literal μ_Fam lies between two values
+  CHECK_FALSE(g.index_of({0.2, 0.5, 1.1}));   // beyond the grid
+  CHECK_FALSE(g.index_of({-0.1, 0.5, 0.8}));
 }
