@@ -59,7 +59,8 @@ if(NOT PROXEMICS_WITH_OMPL STREQUAL "OFF")
     message(FATAL_ERROR "PROXEMICS_WITH_OMPL=ON but OMPL >= 1.5 was not found")
   endif()
 endif()
-# ---- The optional I/O component (JSON files: the personal memory). Needs nlohmann-json.
+# ---- The optional I/O component (scenario JSON, the personal memory, CSV grids, map_server maps;
+# docs/formats.md). Needs nlohmann-json.
 set(PROXEMICS_HAVE_IO OFF)
 find_package(nlohmann_json 3.10 QUIET)
 if(nlohmann_json_FOUND)

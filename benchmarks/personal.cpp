@@ -6,11 +6,11 @@
 // (stdout is Google Benchmark's, so --benchmark_format=json stays JSON).
 //
 //   build/release/benchmarks/personal --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include "../examples/common/experiment_json.hpp"
 
 #include <proxemics/experiment/personal_study.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
 #include <proxemics/io/memory_json.hpp>
+#include <proxemics/io/scenario_json.hpp>
 #include <proxemics/social/boundary.hpp>
 
 #include <benchmark/benchmark.h>
@@ -225,7 +225,7 @@ void BM_load_1000(benchmark::State& state) {
 // (each person at their proposed means): the legs of a tour, start → the pre-approach points on
 // the approach rays, one leg per iteration, the seed changing every iteration.
 void BM_trrt_leg(benchmark::State& state) {
-  ex::Scenario s = proxemics_examples::load_experiment_scenario(std::string(PROXEMICS_SOURCE_DIR) +
+  ex::Scenario s = proxemics::io::read_scenario(std::string(PROXEMICS_SOURCE_DIR) +
                                                                 "/examples/scenarios/people5.json");
   pe::PersonalMemory memory;
   std::vector<ex::Point> stops{s.robot_start};

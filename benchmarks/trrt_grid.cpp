@@ -22,7 +22,7 @@
 #include "../examples/common/number.hpp"
 #include "planner_common.hpp"
 
-#include <proxemics/io/occupancy_map.hpp>
+#include <proxemics/io/cost_grid.hpp>
 #include <proxemics/planning/grid_cost_field.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/planning/trrt.hpp>
@@ -103,8 +103,8 @@ std::vector<MapEntry> read_manifest(const std::string& dir) {
 }
 
 GridCostField load(const MapEntry& m) {
-  if (m.kind == "csv") return GridCostField(proxemics::planning::read_csv_grid_file(m.file), m.resolution, m.origin);
-  return proxemics::planning::occupancy_cost_field(proxemics::io::read_occupancy_map(m.file));
+  if (m.kind == "csv") return GridCostField(proxemics::io::read_csv_grid_file(m.file), m.resolution, m.origin);
+  return proxemics::io::occupancy_cost_field(proxemics::io::read_occupancy_map(m.file));
 }
 
 std::vector<Query> read_queries(const std::string& dir, const std::string& name) {

@@ -1,5 +1,5 @@
 # Example programs: every examples/<name>.cpp becomes the program <name>, built against the
-# package the way a user builds (proxemics::proxemics, plus nlohmann_json and stb for I/O).
+# package the way a user builds (proxemics::proxemics and proxemics::io, plus stb for PNG output).
 # examples/ompl/<name>.cpp are built only when the OMPL component is available.
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(PROXEMICS_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
@@ -8,7 +8,7 @@ find_package(Threads REQUIRED)
 function(proxemics_add_example src)
   get_filename_component(_name "${src}" NAME_WE)
   add_executable(${_name} "${src}")
-  target_link_libraries(${_name} PRIVATE proxemics::proxemics nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(${_name} PRIVATE proxemics::proxemics proxemics::io Threads::Threads)
   if(PROXEMICS_STB_INCLUDE_DIR)
     target_include_directories(${_name} SYSTEM PRIVATE "${PROXEMICS_STB_INCLUDE_DIR}")
     target_compile_definitions(${_name} PRIVATE PROXEMICS_HAVE_STB=1)

@@ -8,7 +8,8 @@
 //       robot with a 2 m margin) and writes a PNG heat map with each person's boundaries B_p
 //       (white) and B_i (cyan), and/or the ROS map_server pair out.pgm + out.yaml.
 #include "common/cli.hpp"
-#include "common/scenario_json.hpp"
+
+#include <proxemics/io/scenario_json.hpp>
 
 #include <proxemics/social.hpp>
 
@@ -29,7 +30,7 @@
 
 namespace {
 
-using proxemics::examples::Scenario;
+using Scenario = proxemics::io::Scene;
 namespace social = proxemics::social;
 
 namespace cli = proxemics::examples::cli;
@@ -46,7 +47,7 @@ const cli::Program program{
     "field_eval",
     "usage: field_eval SCENARIO.json < points.txt\n"
     "       field_eval SCENARIO.json --grid RES [--png out.png] [--pgm out] [--cutoff EPS]\n",
-    "  SCENARIO.json  field, robot and people (examples/common/scenario_json.hpp)\n"
+    "  SCENARIO.json  field, robot and people (docs/formats.md)\n"
     "  stdin          lines \"x y\" (metres): prints F(x, y) and each f_i(x, y)\n"
     "  --grid RES     rasterize F on cells of RES metres, in (0, 1000]; at most 25000000 cells\n"
     "  --png FILE     write a heat map with each person's B_p (white) and B_i (cyan)\n"
@@ -130,7 +131,7 @@ social::Grid<double> scenario_grid(const Scenario& s, double resolution) {
     hi += Eigen::Vector2d(2.0, 2.0);
   }
   const Eigen::Vector2d size = hi - lo;
-  if (!size.allFinite()) throw std::invalid_argument(s.source + ": the map's extent is not finite");
+  if (!size.allFinite()) throw std::invalid_argument(s.file + ": the map's extent is not finite");
   const double cells = std::ceil(size.x() / resolution) * std::ceil(size.y() / resolution);
   if (!(cells <= max_cells)) {
     char what[200];
@@ -206,7 +207,7 @@ int rasterize(const Options& o, const Scenario& s, const social::SocialField<dou
   }
   const social::GridArray<double> map = social::rasterize(field, grid, options);
   if (!map.allFinite())
-    throw std::runtime_error(s.source + ": F is not finite on the grid (the scenario's values are too large)");
+    throw std::runtime_error(s.file + ": F is not finite on the grid (the scenario's values are too large)");
   if (!o.pgm.empty()) social::write_ros_map(o.pgm, map, grid);
   if (!o.png.empty()) {
 #ifdef PROXEMICS_HAVE_STB
@@ -223,8 +224,8 @@ int rasterize(const Options& o, const Scenario& s, const social::SocialField<dou
 
 int evaluate(int argc, char** argv) {
   const Options o = parse_args(argc, argv);
-  const Scenario s = proxemics::examples::load_scenario(o.scenario);
-  const social::SocialField<double> field = proxemics::examples::make_field(s);
+  const Scenario s = proxemics::io::read_scene(o.scenario);
+  const social::SocialField<double> field = proxemics::io::social_field(s);
   return o.grid ? rasterize(o, s, field) : evaluate_points(field);
 }
 

@@ -4,8 +4,9 @@
 // number of tours until every person's proposal first was (docs/reproduction.md).
 //
 //   personal_casts --help   (the options)
-#include "common/experiment_json.hpp"
 #include "common/cli.hpp"
+
+#include <proxemics/io/scenario_json.hpp>
 
 #include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/personal_study.hpp>
@@ -77,7 +78,7 @@ int casts_main(int argc, char** argv) {
   }
   {
     std::vector<ex::Scenario> scenarios;
-    for (const auto& f : files) scenarios.push_back(proxemics_examples::load_experiment_scenario(f));
+    for (const auto& f : files) scenarios.push_back(proxemics::io::read_scenario(f));
     if (files.empty())
       for (std::size_t k = 0; k < casts; ++k) scenarios.push_back(ex::random_cast(cast_seed + k));
     mp.validate();

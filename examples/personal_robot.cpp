@@ -7,12 +7,12 @@
 //
 //   personal_robot --memory FILE [--scenario FILE] [--trials N] [--answer yes-no|reward|reaction]
 //                  [--flip P] [--noise X] [--seed S]
-#include "common/experiment_json.hpp"
 #include "common/number.hpp"
 
 #include <proxemics/experiment/personal_study.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
 #include <proxemics/io/memory_json.hpp>
+#include <proxemics/io/scenario_json.hpp>
 #include <proxemics/social/boundary.hpp>
 
 #include <algorithm>
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   if (memory_file.empty()) usage(argv[0], "--memory FILE is required");
 
   try {
-    ex::Scenario s = proxemics_examples::load_experiment_scenario(scenario_file);
+    ex::Scenario s = proxemics::io::read_scenario(scenario_file);
     for (std::size_t i = 0; i < s.people.size(); ++i)
       if (s.people[i].id.empty()) s.people[i].id = "p" + std::to_string(i + 1);
 

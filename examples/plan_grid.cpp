@@ -19,7 +19,7 @@
 // resolution. Exit status 0 if every query is solved, 1 if one is not, 2 on bad input or a
 // failed write.
 
-#include <proxemics/io/occupancy_map.hpp>
+#include <proxemics/io/cost_grid.hpp>
 #include <proxemics/planning.hpp>
 
 #include "common/number.hpp"
@@ -199,12 +199,12 @@ Options parse(int argc, char** argv) {
 
 GridCostField load_field(const Options& o) {
   if (!o.cost_file.empty())
-    return GridCostField(proxemics::planning::read_csv_grid_file(o.cost_file), *o.resolution, *o.origin);
+    return GridCostField(proxemics::io::read_csv_grid_file(o.cost_file), *o.resolution, *o.origin);
   const proxemics::io::OccupancyMap map = proxemics::io::read_occupancy_map(o.map_file);
   if (map.metadata.origin_yaw != 0.0)
     throw std::runtime_error(o.map_file + ": origin: a yaw of " + std::to_string(map.metadata.origin_yaw) +
                              " rad is not supported (the grid would be rotated); give 0");
-  return proxemics::planning::occupancy_cost_field(map);
+  return proxemics::io::occupancy_cost_field(map);
 }
 
 struct Query {

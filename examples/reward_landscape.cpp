@@ -42,7 +42,7 @@ int landscape(int argc, char** argv) {
   }
   if (file.empty()) throw cli::UsageError("", "no scenario file given");
   {
-    const ex::Scenario s = load_experiment_scenario(file);
+    const ex::Scenario s = proxemics::io::read_scenario(file);
     const PaperExperiment e(s, relationship_model_for(s), LegPlanner(s.protocol.room, s.protocol.planner), ex::ga_visit_plan_for(s));
     const auto n = static_cast<std::size_t>(s.protocol.means.grid_size());
     // The learner's own order predicates (proxemics/learning/grid_space.hpp).

@@ -3,7 +3,6 @@
 // paper's numbers beside ours, write the --json summary and the data files the figures are drawn
 // from (--data DIR).
 
-#include "experiment_json.hpp"
 #include "cli.hpp"
 #include "number.hpp"
 
@@ -11,6 +10,7 @@
 #include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/summary.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
+#include <proxemics/io/scenario_json.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
 #include <nlohmann/json.hpp>
@@ -435,7 +435,7 @@ inline int main_for(int argc, char** argv, const char* name, const std::vector<s
     std::cout << title << "\n";
     nlohmann::json all{{"scenarios", nlohmann::json::array()}};
     for (const auto& file : o.scenarios) {
-      const ex::Scenario s = load_experiment_scenario(file);
+      const ex::Scenario s = proxemics::io::read_scenario(file);
       check_record_memory(o, o.iterations.value_or(s.protocol.learning.iterations), file);
       const ex::VisitPlan ga = ex::ga_visit_plan_for(s), exact = ex::exact_visit_plan_for(s);
       const PaperExperiment e(s, relationship_model_for(s), LegPlanner(s.protocol.room, s.protocol.planner), ga);

@@ -8,7 +8,7 @@
 #include <proxemics_ros/planner.hpp>
 #include <proxemics_ros/social_layer.hpp>
 
-#include <scenario_json.hpp>  // examples/common
+#include <proxemics/io/scenario_json.hpp>
 
 #include <proxemics/personal/memory.hpp>
 
@@ -108,9 +108,7 @@ void BM_PeopleToGridAndMarkers(benchmark::State& state) { people_to_grid(state, 
 // make_plan in the 5-person room (examples/scenarios/people5.json): 7.5 m x 7.5 m, walls of one
 // cell round it as the static map, from the robot's position to the far side of the group.
 void BM_GetPlan_People5(benchmark::State& state) {
-  proxemics::examples::ScenarioSchema schema;  // the file's experiment section is not read here
-  schema.top_level.insert("experiment");
-  const auto scenario = proxemics::examples::load_scenario(PROXEMICS_SOURCE_DIR "/examples/scenarios/people5.json", schema);
+  const auto scenario = proxemics::io::read_scenario(PROXEMICS_SOURCE_DIR "/examples/scenarios/people5.json");
   proxemics_ros::LayerParameters lp;
   lp.grid = social::Grid<double>::covering(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(7.5, 7.5), 0.05);
   lp.field = scenario.field;
@@ -127,7 +125,7 @@ void BM_GetPlan_People5(benchmark::State& state) {
     p.tags = {s.gender == social::Gender::male ? "male" : "female", std::to_string(s.relationship), std::to_string(s.facing)};
     m.people.push_back(p);
   }
-  layer.set_robot(scenario.robot);
+  layer.set_robot(scenario.robot_start);
   if (!layer.set_people(m).empty()) fail("the 5-person room's people are valid");
   nav_msgs::OccupancyGrid map;
   map.header.frame_id = "map";
@@ -148,8 +146,8 @@ void BM_GetPlan_People5(benchmark::State& state) {
   s.seed = 1;
   geometry_msgs::PoseStamped start;
   start.header.frame_id = "map";
-  start.pose.position.x = scenario.robot.x();
-  start.pose.position.y = scenario.robot.y();
+  start.pose.position.x = scenario.robot_start.x();
+  start.pose.position.y = scenario.robot_start.y();
   start.pose.orientation.w = 1.0;
   geometry_msgs::PoseStamped goal = start;
   goal.pose.position.x = 3.75;

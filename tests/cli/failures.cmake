@@ -98,13 +98,13 @@ proxemics_cli_check(NAME "fis_eval refuses an overflowing first row" PROGRAM fis
                     STDERR "^fis_eval: stdin:1: expected numbers, got '1e400' \\(not a number, or out of the range of double\\)")
 proxemics_cli_check(NAME "a scenario's feedback.k1 is bounded" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
                     VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1e308]=]
-                    STDERR [=[\.json: key 'experiment\.feedback\.k1' must be in \[1e-06, 1e\+06\]]=])
+                    STDERR [=[\.json: experiment\.feedback\.k1: must be in \[1e-06, 1e\+06\]]=])
 proxemics_cli_check(NAME "a scenario's feedback.c_per_person is bounded" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
                     VARIANT_FROM [=["c_per_person": 3.0]=] VARIANT_TO [=["c_per_person": 1e308]=]
-                    STDERR [=[key 'experiment\.feedback\.c_per_person' must be in \[1e-06, 1e\+06\]]=])
+                    STDERR [=[\.json: experiment\.feedback\.c_per_person: must be in \[1e-06, 1e\+06\]]=])
 proxemics_cli_check(NAME "a scenario's means.grid_step is bounded" PROGRAM reward_landscape RC 1 ARGS "@VARIANT@"
                     VARIANT_FROM [=["grid_step": 0.1]=] VARIANT_TO [=["grid_step": 0.0001]=]
-                    STDERR [=[key 'experiment\.means\.grid_step' must be in \[0\.01, 0\.5\]]=])
+                    STDERR [=[\.json: experiment\.means\.grid_step: must be in \[0\.01, 0\.5\]]=])
 # means.spread is used: table2's numbers change with it.
 add_test(NAME "cli: table2 output changes with means.spread"
   COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:table2>" "-DARGS=${_tiny}|--scenario"
@@ -124,14 +124,14 @@ proxemics_cli_check(NAME "an FLL file that is a directory is named" PROGRAM fis_
                     STDERR "^fis_eval: cannot open FLL file '${_out}': it is a directory")
 proxemics_cli_check(NAME "a duplicate scenario key is refused" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
                     VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1.0, "k1": 2.0]=]
-                    STDERR [=[\.json: duplicate key 'experiment\.feedback\.k1']=])
+                    STDERR [=[\.json: experiment\.feedback\.k1: key given twice in one object]=])
 proxemics_cli_check(NAME "a duplicate key in a person is refused with its index" PROGRAM field_eval RC 1 ARGS "@VARIANT@"
                     INPUT "${PROJECT_SOURCE_DIR}/tests/data/social/field_eval_points.txt"
                     VARIANT_FROM [=["gender": "Fe"]=] VARIANT_TO [=["gender": "Fe", "gender": "M"]=]
-                    STDERR [=[\.json: duplicate key 'people\[[0-9]\]\.gender']=])
+                    STDERR [=[\.json: people\[[0-9]\]\.gender: key given twice in one object]=])
 proxemics_cli_check(NAME "malformed JSON is placed by line and column" PROGRAM reward_landscape RC 1 ARGS "@VARIANT@"
                     VARIANT_FROM [=["k1": 1.0]=] VARIANT_TO [=["k1": 1.0,,]=]
-                    STDERR [=[\.json:[0-9]+:[0-9]+: not valid JSON: ]=])
+                    STDERR [=[\.json: line [0-9]+, column [0-9]+: not valid JSON: syntax error]=])
 proxemics_cli_check(NAME "a missing option value is named" PROGRAM field_eval RC 2 ARGS "${_two}|--grid"
                     STDERR "^field_eval: --grid: needs a value")
 proxemics_cli_check(NAME "a malformed count is named" PROGRAM reward_landscape RC 2 ARGS "${_people3}|--top|3x"
@@ -152,4 +152,4 @@ if(PROXEMICS_STB_INCLUDE_DIR)
 endif()
 proxemics_cli_check(NAME "an amplitude below the level of B_i is refused" PROGRAM table2 RC 1 ARGS "${_tiny}|--scenario|@VARIANT@"
                     VARIANT_FROM [=["amplitude": 1.0]=] VARIANT_TO [=["amplitude": 1e-300]=]
-                    STDERR [=[\.json: key 'field\.amplitude' must be in \(0\.0497871, 1e6\]]=])
+                    STDERR [=[\.json: field\.amplitude: must be in \(0\.0497871, 1e6\]]=])

@@ -22,13 +22,13 @@ function(proxemics_field_eval_error name scenario input regex)
       "-DINPUT=${_fe_data}/${input}" -DEXPECT_RC=1 "-DEXPECT_STDERR=${regex}" -P "${_fe_check}")
 endfunction()
 proxemics_field_eval_error("names a missing key" field_eval_missing_facing.json
-  field_eval_points.txt [=[missing key 'people\[1\]\.facing']=])
+  field_eval_points.txt [=[field_eval_missing_facing\.json: people\[1\]\.facing: is missing]=])
 proxemics_field_eval_error("names a missing field parameter" field_eval_missing_sigma_f0.json
-  field_eval_points.txt [=[missing key 'field\.sigma_f0']=])
+  field_eval_points.txt [=[field_eval_missing_sigma_f0\.json: field\.sigma_f0: is missing]=])
 proxemics_field_eval_error("rejects an unknown key" field_eval_unknown_key.json
-  field_eval_points.txt [=[unknown key 'people\[0\]\.facng']=])
+  field_eval_points.txt [=[field_eval_unknown_key\.json: people\[0\]\.facng: is not a known key]=])
 proxemics_field_eval_error("reports a bad value naming the person" field_eval_bad_relationship.json
-  field_eval_points.txt [=[person 0 \('a'\): 'relationship']=])
+  field_eval_points.txt [=[field_eval_bad_relationship\.json: people\[0\]\.relationship: must be in \[0, 1\]]=])
 proxemics_field_eval_error("reports malformed JSON" field_eval_malformed.json
   field_eval_points.txt "not valid JSON")
 proxemics_field_eval_error("reports a bad input line" field_eval_two.json field_eval_two.json

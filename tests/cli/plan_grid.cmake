@@ -34,7 +34,7 @@ set_tests_properties("cli: plan_grid exits 1 when unsolved" PROPERTIES WILL_FAIL
 proxemics_plan_grid_test("--help prints the options" "^usage: plan_grid .*--queries -.*--help"
   --help)
 proxemics_plan_grid_test("names a malformed map key"
-  "bad_resolution_map.yaml:2: resolution: must be a finite number > 0, got '0.25m'"
+  "bad_resolution_map.yaml: line 2, resolution: must be a finite number > 0, got '0.25m'"
   --map ${_data}/bad_resolution_map.yaml --start 2 2 --goal 8 2)
 proxemics_plan_grid_test("refuses a negative seed" "--seed: '-1' is not an integer from 0 to"
   --map ${_map} --start 2 2 --goal 8 2 --seed -1)
@@ -50,19 +50,19 @@ proxemics_plan_grid_test("does not reach across a wall on a 1 m grid" "summary s
 
 # Map readers: sizes before allocation, pixels against maxval, duplicate keys, thresholds, yaw.
 proxemics_plan_grid_test("refuses a huge PGM before allocating"
-  "plan_grid_huge.pgm:2: size: 100000 x 100000 pixels exceeds the limit of 25000000 cells"
+  "plan_grid_huge.pgm: line 2, size: 100000 x 100000 pixels exceeds the limit of 25000000 cells"
   --map ${_data}/plan_grid_huge.yaml --start 1 1 --goal 2 2)
 proxemics_plan_grid_test("checks pixels against maxval"
-  "plan_grid_above_maxval.pgm:5: pixel \\(row 1, column 1\\): must be an integer from 0 to maxval 200, got '255'"
+  "plan_grid_above_maxval.pgm: line 5, pixel \\(row 1, column 1\\): must be an integer from 0 to maxval 200, got '255'"
   --map ${_data}/plan_grid_above_maxval.yaml --start 0.1 0.1 --goal 0.6 0.4)
-proxemics_plan_grid_test("rejects a duplicate map key" "plan_grid_duplicate_key.yaml:3: resolution: given twice"
+proxemics_plan_grid_test("rejects a duplicate map key" "plan_grid_duplicate_key.yaml: line 3, resolution: given twice"
   --map ${_data}/plan_grid_duplicate_key.yaml --start 2 2 --goal 8 2)
 proxemics_plan_grid_test("checks the map thresholds"
-  "plan_grid_thresholds.yaml:5: free_thresh: must be below occupied_thresh, got free_thresh 0.500000 and occupied_thresh 0.300000"
+  "plan_grid_thresholds.yaml: line 5, free_thresh: must be below occupied_thresh, got free_thresh 0.500000 and occupied_thresh 0.300000"
   --map ${_data}/plan_grid_thresholds.yaml --start 2 2 --goal 8 2)
 proxemics_plan_grid_test("refuses a rotated map" "plan_grid_yaw.yaml: origin: a yaw of 0.500000 rad is not supported"
   --map ${_data}/plan_grid_yaw.yaml --start 2 2 --goal 8 2)
-proxemics_plan_grid_test("names the CSV file and line" "plan_grid_ragged.csv:2: has 2 values, the first row 3"
+proxemics_plan_grid_test("names the CSV file and line" "plan_grid_ragged.csv: line 2: has 2 values, the first row 3"
   --cost ${_data}/plan_grid_ragged.csv --resolution 1 --origin 0 0 --start 0.5 0.5 --goal 1.5 0.5)
 
 # Many queries on one map from stdin; a malformed line names its line.

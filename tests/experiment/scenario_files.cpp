@@ -1,6 +1,6 @@
 // The experiment's scenario files: the five shipped scenarios load, and every malformed file is a
 // clear error naming the key.
-#include "../../examples/common/experiment_json.hpp"
+#include <proxemics/io/scenario_json.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-using proxemics_examples::load_experiment_scenario;
+using proxemics::io::read_scenario;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -27,7 +27,7 @@ proxemics::experiment::Scenario load_text(const std::string& text) {
     std::string path;
     ~Remove() { std::remove(path.c_str()); }
   } remove_after{path};
-  return load_experiment_scenario(path);
+  return read_scenario(path);
 }
 
 // people4.json with one substitution applied (the file must contain `from`).
@@ -41,23 +41,23 @@ std::string people4_with(const std::string& from, const std::string& to) {
 }  // namespace
 
 TEST_CASE("the five paper scenarios load with the geometry of docs/reproduction.md", "[experiment][scenario]") {
-  const auto s3 = load_experiment_scenario(kScenarios + "people3.json");
+  const auto s3 = read_scenario(kScenarios + "people3.json");
   CHECK(s3.people.size() == 3);
   CHECK(s3.name == "3 people");
   CHECK_THAT(s3.people[0].position.y(), Catch::Matchers::WithinAbs(3.9 - 1.6, 1e-6));  // at -90°
   CHECK(s3.truth.means[0] == 0.2);
   CHECK(s3.protocol.means.initial[2] == 1.0);
   CHECK(s3.protocol.learning.iterations == 20000);
-  CHECK(load_experiment_scenario(kScenarios + "people5.json").people.size() == 5);
-  const auto in = load_experiment_scenario(kScenarios + "people4_facing_in.json");
-  const auto out = load_experiment_scenario(kScenarios + "people4_facing_out.json");
+  CHECK(read_scenario(kScenarios + "people5.json").people.size() == 5);
+  const auto in = read_scenario(kScenarios + "people4_facing_in.json");
+  const auto out = read_scenario(kScenarios + "people4_facing_out.json");
   for (std::size_t i = 0; i < 4; ++i) {
     const double d = std::remainder(in.people[i].facing - out.people[i].facing, 2 * proxemics::pi);
     CHECK_THAT(std::abs(d), Catch::Matchers::WithinAbs(proxemics::pi, 1e-6));
   }
 }
 
-TEST_CASE("the field, robot and people are read by field_eval's reader", "[experiment][scenario]") {
+TEST_CASE("the field, robot and people are read by the scene reader", "[experiment][scenario]") {
   SECTION("a standing person needs no velocity") {
     const auto s = load_text(people4_with("\"velocity\": [\n        0.0,\n        0.0\n      ],", ""));
     CHECK(s.people[0].velocity.norm() == 0.0);
@@ -68,7 +68,7 @@ TEST_CASE("the field, robot and people are read by field_eval's reader", "[exper
   }
   SECTION("field_eval's optional map extent is not an experiment key (the experiment has its room)") {
     CHECK_THROWS_WITH(load_text(people4_with("\"experiment\": {", "\"map\": {\"origin\": [0, 0], \"size\": [1, 1]}, \"experiment\": {")),
-                      Contains("unknown key 'map'"));
+                      Contains("map: is not a known key"));
   }
   SECTION("the field's combination is read") {
     const auto s = load_text(people4_with("\"frontal_law\": \"paper\"", "\"frontal_law\": \"paper\", \"combination\": \"max\""));
@@ -78,7 +78,7 @@ TEST_CASE("the field, robot and people are read by field_eval's reader", "[exper
 
 TEST_CASE("malformed scenario files are errors naming the key", "[experiment][scenario]") {
   SECTION("a missing file, invalid JSON") {
-    CHECK_THROWS_WITH(load_experiment_scenario(kScenarios + "no_such_file.json"), Contains("cannot open"));
+    CHECK_THROWS_WITH(read_scenario(kScenarios + "no_such_file.json"), Contains("cannot open"));
     CHECK_THROWS_WITH(load_text("{\"people\": ["), Contains("not valid JSON"));
   }
   SECTION("a missing key") {

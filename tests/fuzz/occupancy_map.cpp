@@ -1,9 +1,9 @@
-// libFuzzer target: map_server YAML text and PGM images -> std::runtime_error or a map, whose
+// libFuzzer target: map_server YAML text and PGM images -> io::Error or a map, whose
 // cost grid is then built and probed. The input's first byte picks the reader (even: PGM, odd:
 // YAML); the rest is the file. Any crash, leak, hang, std::bad_alloc or sanitizer report is a bug;
-// std::runtime_error (naming the file, line and key) is the expected outcome of malformed input.
+// io::Error (naming the file, line and key) is the expected outcome of malformed input.
+#include <proxemics/io/cost_grid.hpp>
 #include <proxemics/io/occupancy_map.hpp>
-#include <proxemics/planning/grid_cost_field.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (map.image.pixels.size() != map.image.width * map.image.height) __builtin_trap();
       for (const auto pixel : map.image.pixels)
         if (pixel > map.image.maxval) __builtin_trap();
-      const auto field = proxemics::planning::occupancy_cost_field(map);
+      const auto field = proxemics::io::occupancy_cost_field(map);
       const auto b = field.bounds();
       (void)field.cost(b.lower);
       (void)field.cost(0.5 * (b.lower + b.upper));
@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto m = proxemics::io::parse_map_yaml(text, "fuzz.yaml");
       if (!(m.resolution > 0.0) || !(m.free_thresh < m.occupied_thresh)) __builtin_trap();
     }
-  } catch (const std::runtime_error&) {
+  } catch (const proxemics::io::Error&) {
   }
   return 0;
 }

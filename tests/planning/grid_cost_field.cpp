@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <random>
-#include <sstream>
 
 using namespace proxemics::planning;
 using Catch::Matchers::WithinAbs;
@@ -30,16 +29,7 @@ TEST_CASE("the grid field interpolates between cell centres and clamps at the bo
   STATIC_REQUIRE(is_cost_field_v<GridCostField, Point>);
 }
 
-TEST_CASE("CSV grids: reading, errors, and NaN cells as obstacles") {
-  std::istringstream ok("# comment\n0,1,2\n3, 4 ,5\n\n");
-  const Eigen::MatrixXd m = read_csv_grid(ok);
-  REQUIRE(m.rows() == 2);
-  REQUIRE(m.cols() == 3);
-  CHECK(m(1, 2) == 5.0);
-  std::istringstream ragged("0,1\n2\n");
-  CHECK_THROWS_WITH(read_csv_grid(ragged), Catch::Matchers::Contains("<csv>:2: has 1 values, the first row 2"));
-  std::istringstream bad("0,x\n");
-  CHECK_THROWS_WITH(read_csv_grid(bad), Catch::Matchers::Contains("<csv>:1: 'x' is not a number"));
+TEST_CASE("grid fields: bad grids, and NaN cells as obstacles") {
   CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd(0, 0), 1.0), std::invalid_argument);
   CHECK_THROWS_AS(GridCostField(Eigen::MatrixXd::Zero(2, 2), 0.0), std::invalid_argument);
 
@@ -70,16 +60,6 @@ TEST_CASE("the grid field stores rows as social::rasterize does, and moves them 
                     "proxemics::planning::GridCostField: the grid must have at least one cell, got 0 x 0");
   CHECK_THROWS_WITH(GridCostField(GridValues::Zero(1, 1), -1.0),
                     Catch::Matchers::Contains("resolution must be finite and > 0, got -1"));
-}
-
-TEST_CASE("CSV grids: limits and file names") {
-  std::istringstream wide("0,1,2,3\n");
-  proxemics::io::MapLimits limits;
-  limits.max_side = 3;
-  CHECK_THROWS_WITH(read_csv_grid(wide, "w.csv", limits), Catch::Matchers::Contains("w.csv:1: more than 3 values in a row"));
-  std::istringstream empty("# nothing\n");
-  CHECK_THROWS_WITH(read_csv_grid(empty, "e.csv"), "e.csv: no values");
-  CHECK_THROWS_WITH(read_csv_grid_file("/nonexistent.csv"), "/nonexistent.csv: cannot open the file");
 }
 
 TEST_CASE("GridObstacles: NaN cells are obstacles, with the half cell the interpolation spreads them") {

@@ -1,16 +1,17 @@
 #pragma once
 /// @file
 /// @brief Readers for ROS map_server occupancy maps: the YAML metadata file and its PGM image
-/// (P2 text or P5 binary). Standard library only. Every error names the file and the line (or the
-/// pixel) and the key: "<file>:<line>: <key>: <reason>".
+/// (P2 text or P5 binary). Standard library only. Every error is an io::Error naming the file,
+/// the place (key "line 3, resolution", or the pixel) and the reason.
+
+#include <proxemics/io/detail/text_file.hpp>
+#include <proxemics/io/error.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -51,19 +52,10 @@ struct MapMetadata {
 
 namespace detail {
 
-/// @brief "<file>:<line>: <key>: <reason>" (line 0 and an empty key are left out).
-inline std::string map_message(const std::string& file, std::size_t line, const std::string& key,
-                               const std::string& reason) {
-  std::string m = file;
-  if (line > 0) m += ":" + std::to_string(line);
-  m += ": ";
-  if (!key.empty()) m += key + ": ";
-  return m + reason;
-}
-
+/// @brief Throws the Error of `file` at `line` (0: none) for `key` (may be empty).
 [[noreturn]] inline void map_fail(const std::string& file, std::size_t line, const std::string& key,
                                   const std::string& reason) {
-  throw std::runtime_error(map_message(file, line, key, reason));
+  throw Error(file, place(line, 0, key), reason);
 }
 
 /// @brief The whole text as a finite number (std::strtod in the "C" locale's format).
@@ -87,13 +79,8 @@ inline bool parse_count(std::string_view text, unsigned long long max, unsigned 
   return true;
 }
 
-inline std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) map_fail(path, 0, "", "cannot open the file");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) map_fail(path, 0, "", "read error");
-  return data;
-}
+/// The largest map file read: a P2 image of limits.max_cells pixels of "65535 ", and a header.
+inline std::size_t map_file_cap(const MapLimits& limits) { return 6 * limits.max_cells + (std::size_t(1) << 20); }
 
 inline std::string quoted(std::string_view s) {
   constexpr std::size_t shown = 40;
@@ -157,7 +144,7 @@ inline std::string trim(std::string_view s) {
 /// @brief Parses a PGM image (P2 or P5; a 16-bit P5 is big-endian, as the format says).
 /// @param data the file's bytes.
 /// @param name the file name, for messages.
-/// @throws std::runtime_error "<name>:<line>: <key>: <reason>" for a malformed header, a size
+/// @throws io::Error (key "line L, <key>") for a malformed header, a size
 /// above `limits` (checked before allocating), truncated data or a pixel above maxval.
 inline PgmImage parse_pgm(std::string_view data, const std::string& name, const MapLimits& limits = {}) {
   detail::PgmTokens tokens(data, name);
@@ -210,7 +197,7 @@ inline PgmImage parse_pgm(std::string_view data, const std::string& name, const 
 
 /// @brief Reads a PGM file (see parse_pgm()).
 inline PgmImage read_pgm(const std::string& path, const MapLimits& limits = {}) {
-  return parse_pgm(detail::read_whole_file(path), path, limits);
+  return parse_pgm(detail::read_text(path, detail::map_file_cap(limits)), path, limits);
 }
 
 /// @brief Parses a map_server YAML file: one "key: value" per line, '#' comments.
@@ -218,7 +205,7 @@ inline PgmImage read_pgm(const std::string& path, const MapLimits& limits = {}) 
 /// Keys: image and resolution (required), origin ([x, y, yaw], required), negate (0 or 1),
 /// occupied_thresh and free_thresh (in [0, 1], free < occupied), mode (trinary or scale: the
 /// cost is the occupancy either way). Duplicate and unknown keys are errors.
-/// @throws std::runtime_error "<name>:<line>: <key>: <reason>".
+/// @throws io::Error (key "line L, <key>").
 inline MapMetadata parse_map_yaml(std::string_view text, const std::string& name) {
   MapMetadata m;
   std::set<std::string> seen;
@@ -308,7 +295,7 @@ inline MapMetadata parse_map_yaml(std::string_view text, const std::string& name
 
 /// @brief Reads a map_server YAML file (see parse_map_yaml()).
 inline MapMetadata read_map_yaml(const std::string& path) {
-  return parse_map_yaml(detail::read_whole_file(path), path);
+  return parse_map_yaml(detail::read_text(path, std::size_t(1) << 20), path);
 }
 
 /// @brief A map_server map: its metadata and image.
@@ -342,7 +329,7 @@ struct OccupancyMap {
 
 /// @brief Reads a map_server map: the YAML file, then its image (a relative image path is taken
 /// from the YAML file's folder).
-/// @throws std::runtime_error naming the file, the line and the key.
+/// @throws io::Error naming the file, the line and the key.
 inline OccupancyMap read_occupancy_map(const std::string& yaml_path, const MapLimits& limits = {}) {
   OccupancyMap map;
   map.metadata = read_map_yaml(yaml_path);

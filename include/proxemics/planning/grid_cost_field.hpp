@@ -1,9 +1,8 @@
 #pragma once
 /// @file
-/// @brief A cost field sampled on a regular grid, bilinear between cell centres, and CSV and
-/// occupancy-map readers.
+/// @brief A cost field sampled on a regular grid, bilinear between cell centres (the readers of
+/// CSV grids and occupancy maps are in proxemics/io/cost_grid.hpp).
 
-#include <proxemics/io/occupancy_map.hpp>
 #include <proxemics/planning/trrt_settings.hpp>
 
 #include <Eigen/Core>
@@ -11,11 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
-#include <istream>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -166,77 +162,5 @@ class GridObstacles {
   bool any_ = false;  // some cell is not finite
   std::shared_ptr<const std::vector<unsigned char>> blocked_;  // per square, row-major
 };
-
-/// @brief Reads a grid of numbers separated by commas (or blanks), one grid row per line; row k
-/// of the text is row k of the grid (y grows with k). Empty lines and lines starting with '#'
-/// are skipped; "nan" and "inf" are accepted.
-/// @param in the text.
-/// @param name the file name, for messages.
-/// @param limits the largest grid accepted (checked as rows are read).
-/// @throws std::invalid_argument "<name>:<line>: <reason>" on a malformed number, rows of unequal
-/// length, a grid above the limits, or no values.
-inline GridValues read_csv_grid(std::istream& in, const std::string& name = "<csv>",
-                                const io::MapLimits& limits = {}) {
-  const auto fail = [&](std::size_t line, const std::string& reason) {
-    throw std::invalid_argument(io::detail::map_message(name, line, "", reason));
-  };
-  std::vector<double> cells;
-  std::size_t cols = 0;
-  std::size_t rows = 0;
-  std::string line;
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    std::size_t count = 0;
-    std::string token;
-    while (fields >> token) {
-      if (count == 0 && token[0] == '#') break;
-      std::size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(token, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != token.size()) fail(line_number, "'" + token + "' is not a number");
-      if (rows == 0 && count >= limits.max_side)
-        fail(line_number, "more than " + std::to_string(limits.max_side) + " values in a row (the limit)");
-      cells.push_back(value);
-      ++count;
-    }
-    if (count == 0) continue;
-    if (rows == 0) cols = count;
-    if (count != cols)
-      fail(line_number, "has " + std::to_string(count) + " values, the first row " + std::to_string(cols));
-    ++rows;
-    if (rows > limits.max_side || rows * cols > limits.max_cells)
-      fail(line_number, "the grid exceeds the limit of " + std::to_string(limits.max_side) + " rows and " +
-                            std::to_string(limits.max_cells) + " cells");
-  }
-  if (in.bad()) fail(line_number, "read error");
-  if (rows == 0) fail(0, "no values");
-  GridValues out(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-  std::copy(cells.begin(), cells.end(), out.data());
-  return out;
-}
-
-/// @brief Reads a CSV grid file (see read_csv_grid()).
-/// @throws std::invalid_argument naming the file (and the line).
-inline GridValues read_csv_grid_file(const std::string& path, const io::MapLimits& limits = {}) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the file");
-  return read_csv_grid(in, path, limits);
-}
-
-/// @brief The cost field of an occupancy map: each cell costs its occupancy p, obstacles
-/// (p > occupied_thresh) are NaN; the grid's origin is the map's (its yaw is not applied).
-inline GridCostField occupancy_cost_field(const io::OccupancyMap& map) {
-  GridValues values(static_cast<Eigen::Index>(map.rows()), static_cast<Eigen::Index>(map.cols()));
-  map.write_costs(values.data());
-  return GridCostField(std::move(values), map.metadata.resolution,
-                       Eigen::Vector2d(map.metadata.origin_x, map.metadata.origin_y));
-}
 
 }  // namespace proxemics::planning

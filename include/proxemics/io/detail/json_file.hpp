@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// @brief What the JSON readers and writers of proxemics::io share: reading a whole file with a
-/// size cap, parsing with duplicate keys refused, typed access with key paths in every error,
-/// and writing a file atomically (temporary file, flush, sync, rename).
+/// @brief What the JSON readers and writers of proxemics::io share: parsing with duplicate keys
+/// refused, typed access with key paths in every error, and writing a file atomically
+/// (temporary file, flush, sync, rename).
 
+#include <proxemics/io/detail/text_file.hpp>
 #include <proxemics/io/error.hpp>
 
 #include <nlohmann/json.hpp>
@@ -34,52 +35,86 @@ namespace proxemics::io::detail {
 
 using nlohmann::json;
 
-/// The whole file as text; refuses a missing file, a directory and a file above `cap` bytes.
-inline std::string read_text(const std::string& path, std::size_t cap) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error(path, "", "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "", std::string("cannot open: ") + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw Error(path, "", "cannot read (is it a directory?)");
-  if (static_cast<unsigned long long>(size) > cap)
-    throw Error(path, "", "larger than the limit of " + std::to_string(cap) + " bytes");
-  in.seekg(0, std::ios::beg);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  if (size > 0 && !in.read(&text[0], size)) throw Error(path, "", "cannot read (is it a directory?)");
-  return text;
+/// "line L, column C" of the 1-based byte offset `byte` (as nlohmann counts) in `text`.
+inline std::string position_of(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t k = 0; k + 1 < byte && k < text.size(); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return place(line, column);
 }
 
-/// Parses JSON text; a syntax error names the line, a key given twice in one object names the key.
-inline json parse(const std::string& text, const std::string& file) {
-  std::vector<std::set<std::string>> keys;
-  std::vector<std::string> path;
-  std::string duplicate;
-  const json::parser_callback_t cb = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
+/// nlohmann's message without its "[json.exception.…] " tag and "parse error at …: " position.
+inline std::string json_reason(const json::exception& e) {
+  std::string what = e.what();
+  const auto tag = what.find("] ");
+  if (what.rfind("[json.exception.", 0) == 0 && tag != std::string::npos) what = what.substr(tag + 2);
+  const auto syntax = what.find("syntax error");
+  return syntax == std::string::npos ? what : what.substr(syntax);
+}
+
+/// Tracks the key path while nlohmann parses, to refuse a key given twice in one object
+/// (nlohmann keeps the last silently) naming its whole path, e.g. "people[1].gender".
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(std::string& duplicate) : duplicate_(&duplicate) {}
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
     switch (event) {
-      case json::parse_event_t::object_start: keys.emplace_back(); break;
-      case json::parse_event_t::object_end:
-        if (!keys.empty()) keys.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        const std::string k = parsed.get<std::string>();
-        if (!keys.empty() && !keys.back().insert(k).second && duplicate.empty()) duplicate = k;
+      case E::object_start: frames_.push_back({false, 0, {}, {}}); break;
+      case E::array_start: frames_.push_back({true, 0, {}, {}}); break;
+      case E::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.seen.insert(f.key).second && duplicate_->empty()) *duplicate_ = path();
         break;
       }
-      default: break;
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        element_done();
+        break;
+      case E::value: element_done(); break;
     }
     return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+    std::set<std::string> seen;
   };
+  void element_done() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::string path() const {
+    std::string out;
+    for (const Frame& f : frames_) out += f.array ? "[" + std::to_string(f.index) + "]" : (out.empty() ? "" : ".") + f.key;
+    return out;
+  }
+  std::vector<Frame> frames_;
+  std::string* duplicate_;
+};
+
+/// Parses JSON text. A syntax error is keyed "line L, column C"; a key given twice in one object
+/// is keyed by its path; a number beyond a double is refused (all with reason "not valid JSON: …"
+/// or "key given twice in one object").
+inline json parse(const std::string& text, const std::string& file) {
+  std::string duplicate;
   json j;
   try {
-    j = json::parse(text, cb);
+    j = json::parse(text, DuplicateKeys(duplicate));
   } catch (const json::parse_error& e) {
-    std::size_t line = 1;
-    for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
-    std::string what = e.what();
-    const auto colon = what.find("syntax error");
-    throw Error(file, "line " + std::to_string(line), colon == std::string::npos ? what : what.substr(colon));
+    throw Error(file, position_of(text, e.byte), "not valid JSON: " + json_reason(e));
+  } catch (const json::exception& e) {  // a number that overflows a double (out_of_range.406)
+    throw Error(file, "", "not valid JSON: " + json_reason(e));
   }
   if (!duplicate.empty()) throw Error(file, duplicate, "key given twice in one object");
   return j;
@@ -99,12 +134,22 @@ class Reader {
     if (it == object.end()) fail(join(parent, key), "is missing");
     return *it;
   }
-  /// Every key of `object` must be among `allowed`.
+  /// The member `key` of `object`, or nullptr if it has none (an optional key).
+  const json* find(const json& object, const std::string& parent, const char* key) const {
+    if (!object.is_object()) fail(parent, "must be an object");
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+  /// Every key of `object` must be among `allowed` (unknown keys are usually typos).
   void only(const json& object, const std::string& parent, std::initializer_list<const char*> allowed) const {
     if (!object.is_object()) fail(parent, "must be an object");
     const std::set<std::string> ok(allowed.begin(), allowed.end());
-    for (auto it = object.begin(); it != object.end(); ++it)
-      if (!ok.count(it.key())) fail(join(parent, it.key()), "is not a known key");
+    for (auto it = object.begin(); it != object.end(); ++it) {
+      if (ok.count(it.key())) continue;
+      std::string names;
+      for (const char* name : allowed) names += (names.empty() ? "" : ", ") + std::string(name);
+      fail(join(parent, it.key()), "is not a known key (allowed: " + names + ")");
+    }
   }
   double number(const json& object, const std::string& parent, const char* key) const {
     const json& v = member(object, parent, key);
