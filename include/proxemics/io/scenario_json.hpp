@@ -71,12 +71,6 @@ class ScenarioReader : public Reader {
  public:
   using Reader::Reader;
 
-  double finite(const json& v, const std::string& key) const {
-    if (!v.is_number()) fail(key, "must be a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(key, "must be finite");
-    return x;
-  }
   void number(const json& object, const std::string& parent, const char* key, double& out) const {
     if (const json* v = find(object, parent, key)) out = finite(*v, join(parent, key));
   }

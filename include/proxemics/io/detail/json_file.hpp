@@ -151,12 +151,15 @@ class Reader {
       fail(join(parent, it.key()), "is not a known key (allowed: " + names + ")");
     }
   }
-  double number(const json& object, const std::string& parent, const char* key) const {
-    const json& v = member(object, parent, key);
-    if (!v.is_number()) fail(join(parent, key), "must be a number");
+  /// The value `v` (at `key`) as a finite number.
+  double finite(const json& v, const std::string& key) const {
+    if (!v.is_number()) fail(key, "must be a number");
     const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(join(parent, key), "must be finite");
+    if (!std::isfinite(x)) fail(key, "must be finite");
     return x;
+  }
+  double number(const json& object, const std::string& parent, const char* key) const {
+    return finite(member(object, parent, key), join(parent, key));
   }
   std::uint64_t unsigned_integer(const json& object, const std::string& parent, const char* key,
                                  std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) const {
