@@ -7,12 +7,12 @@
 //
 //   personal_robot --memory FILE [--scenario FILE] [--trials N] [--answer yes-no|reward|reaction]
 //                  [--flip P] [--noise X] [--seed S]
-#include "common/experiment_json.hpp"
 #include "common/cli.hpp"
 
 #include <proxemics/experiment/personal_study.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
 #include <proxemics/io/memory_json.hpp>
+#include <proxemics/io/scenario_json.hpp>
 #include <proxemics/social/boundary.hpp>
 
 #include <algorithm>
@@ -83,7 +83,7 @@ int tour(int argc, char** argv) {
   }
   if (memory_file.empty()) throw cli::UsageError("", "--memory FILE is required");
 
-  ex::Scenario s = proxemics_examples::load_experiment_scenario(scenario_file);
+  ex::Scenario s = proxemics::io::read_scenario(scenario_file);
   for (std::size_t i = 0; i < s.people.size(); ++i)
     if (s.people[i].id.empty()) s.people[i].id = "p" + std::to_string(i + 1);
 
