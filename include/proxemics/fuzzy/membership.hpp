@@ -22,6 +22,7 @@
 #include <proxemics/constants.hpp>
 #include <proxemics/fuzzy/detail/scalar.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -35,46 +36,29 @@ namespace proxemics::fuzzy {
 
 namespace detail {
 
-/// Shared part of the terms with a fixed number of FLL parameters: height storage and
-/// `from_parameters` (arity check, optional trailing height).
-template <class Derived, class T, std::size_t N>
-class FixedArityTerm {
- public:
-  using scalar_type = T;
-  static constexpr std::size_t parameter_count = N;
-
-  /// @brief Builds the term from its FLL parameters (`N` values, optionally followed by the height).
-  /// @param p FLL parameters in FLL order.
-  /// @param term_name when not empty, prefixes error messages with "term '<name>': ".
-  static Derived from_parameters(const std::vector<T>& p, std::string_view term_name = {}) {
-    return with_term_name(term_name, [&] { return make(p, std::make_index_sequence<N>{}); });
-  }
-
-  /// @brief Degree at the top of the term, in [0, 1].
-  T height() const { return height_; }
-
- protected:
-  explicit FixedArityTerm(T height) : height_(height) { require_height(Derived::fll_name, height); }
-
-  /// FLL parameter list of `values` with the height appended when it is not 1.
-  std::vector<T> with_height(std::vector<T> values) const {
-    if (height_ != T(1)) values.push_back(height_);
-    return values;
-  }
-
-  T height_;
-
- private:
-  template <std::size_t... I>
-  static Derived make(const std::vector<T>& p, std::index_sequence<I...>) {
-    if (p.size() != N && p.size() != N + 1) {
-      fail_message(Derived::fll_name, "expected " + std::to_string(N) + " parameters (+ optional height), got " +
-                                          std::to_string(p.size()));
-    }
-    const T h = p.size() > N ? p[N] : T(1);
-    return Derived(p[I]..., h);
-  }
+/// What a term's constructor requires of one parameter; the names are those of the messages.
+struct ParameterRule {
+  enum class Kind { number, finite, positive };
+  const char* name;
+  Kind kind;
 };
+/// Not NaN (infinities allowed: they make a side of the term flat).
+constexpr ParameterRule number(const char* name) { return {name, ParameterRule::Kind::number}; }
+constexpr ParameterRule finite(const char* name) { return {name, ParameterRule::Kind::finite}; }
+/// Finite and > 0.
+constexpr ParameterRule positive(const char* name) { return {name, ParameterRule::Kind::positive}; }
+
+/// Whether the parameters, in FLL order, must not decrease (vertices, spline ends).
+enum class Order { any, ascending };
+
+template <class T>
+void require(std::string_view type, const ParameterRule& rule, const T& value) {
+  switch (rule.kind) {
+    case ParameterRule::Kind::number: require_not_nan(type, rule.name, value); break;
+    case ParameterRule::Kind::finite: require_finite(type, rule.name, value); break;
+    case ParameterRule::Kind::positive: require_positive(type, rule.name, value); break;
+  }
+}
 
 /// 2 * u^2, the quadratic pieces of the S-, Z- and Pi-shapes.
 template <class T>
@@ -108,410 +92,389 @@ T logistic(T x, T inflection, T slope) {
 
 }  // namespace detail
 
+/// @brief What every built-in term with a fixed number of FLL parameters shares (CRTP base):
+/// the parameters and the height, their validation, `from_parameters` and `parameters()`.
+///
+/// `Derived` names `fll_name`, and passes its parameters in FLL order with one rule each; its
+/// constructor keeps the signature of the FLL list. A user-defined term need not derive from it
+/// (see docs/concepts.md, "Membership function").
+/// @tparam Derived the term type.
+/// @tparam T scalar type.
+/// @tparam N the number of FLL parameters, height excluded.
+template <class Derived, class T, std::size_t N>
+class FixedArityTerm {
+ public:
+  using scalar_type = T;
+  static constexpr std::size_t parameter_count = N;
+
+  /// @brief Builds the term from its FLL parameters (`N` values, optionally followed by the height).
+  /// @param p FLL parameters in FLL order.
+  /// @param term_name when not empty, prefixes error messages with "term '<name>': ".
+  static Derived from_parameters(const std::vector<T>& p, std::string_view term_name = {}) {
+    return detail::with_term_name(term_name, [&] { return make(p, std::make_index_sequence<N>{}); });
+  }
+
+  /// @brief Degree at the top of the term, in [0, 1].
+  T height() const { return height_; }
+
+  /// @brief The FLL parameter list, in FLL order, with the height appended when it is not 1.
+  std::vector<T> parameters() const {
+    std::vector<T> p(values_.begin(), values_.end());
+    if (height_ != T(1)) p.push_back(height_);
+    return p;
+  }
+
+ protected:
+  /// Checks the height, then each parameter against its rule in order, then (Order::ascending)
+  /// each consecutive pair: the first failure throws std::invalid_argument naming the parameter.
+  FixedArityTerm(const std::array<T, N>& values, T height, const std::array<detail::ParameterRule, N>& rules,
+                 detail::Order order = detail::Order::any)
+      : values_(values), height_(height) {
+    detail::require_height(Derived::fll_name, height_);
+    for (std::size_t i = 0; i < N; ++i) detail::require(Derived::fll_name, rules[i], values_[i]);
+    if (order == detail::Order::ascending) {
+      for (std::size_t i = 1; i < N; ++i)
+        detail::require_ordered(Derived::fll_name, rules[i - 1].name, values_[i - 1], rules[i].name, values_[i]);
+    }
+  }
+
+  std::array<T, N> values_;  // FLL order
+  T height_;
+
+ private:
+  template <std::size_t... I>
+  static Derived make(const std::vector<T>& p, std::index_sequence<I...>) {
+    if (p.size() != N && p.size() != N + 1) {
+      detail::fail_message(Derived::fll_name, "expected " + std::to_string(N) +
+                                                  " parameters (+ optional height), got " + std::to_string(p.size()));
+    }
+    const T h = p.size() > N ? p[N] : T(1);
+    return Derived(p[I]..., h);
+  }
+};
+
 /// @brief Triangle with vertices a ≤ b ≤ c: 0 outside [a, c], 1 at b, linear in between.
 /// @tparam T scalar type.
 ///
 /// fuzzylite edges: at x == b the degree is the height even when a == b or b == c; a = -inf (c = +inf)
 /// makes the left (right) side flat at the height.
 template <class T = double>
-class Triangle : public detail::FixedArityTerm<Triangle<T>, T, 3> {
-  using Base = detail::FixedArityTerm<Triangle<T>, T, 3>;
+class Triangle : public FixedArityTerm<Triangle<T>, T, 3> {
+  using Base = FixedArityTerm<Triangle<T>, T, 3>;
 
  public:
   static constexpr const char* fll_name = "Triangle";
   /// @pre a ≤ b ≤ c, none NaN.
-  Triangle(T vertex_a, T vertex_b, T vertex_c, T height = T(1)) : Base(height), a_(vertex_a), b_(vertex_b), c_(vertex_c) {
-    detail::require_not_nan(fll_name, "vertex a", a_);
-    detail::require_not_nan(fll_name, "vertex b", b_);
-    detail::require_not_nan(fll_name, "vertex c", c_);
-    detail::require_ordered(fll_name, "vertex a", a_, "vertex b", b_);
-    detail::require_ordered(fll_name, "vertex b", b_, "vertex c", c_);
-  }
+  Triangle(T vertex_a, T vertex_b, T vertex_c, T height = T(1))
+      : Base({vertex_a, vertex_b, vertex_c}, height,
+             {detail::number("vertex a"), detail::number("vertex b"), detail::number("vertex c")},
+             detail::Order::ascending) {}
   T operator()(T x) const {
+    const T a = vertex_a(), b = vertex_b(), c = vertex_c(), h = this->height_;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    if (x < a_ || x > c_) return T(0);
-    if (x == b_) return this->height_;
-    if (x < b_) return a_ == -detail::infinity<T>() ? this->height_ : this->height_ * (x - a_) / (b_ - a_);
-    return c_ == detail::infinity<T>() ? this->height_ : this->height_ * (c_ - x) / (c_ - b_);
+    if (x < a || x > c) return T(0);
+    if (x == b) return h;
+    if (x < b) return a == -detail::infinity<T>() ? h : h * (x - a) / (b - a);
+    return c == detail::infinity<T>() ? h : h * (c - x) / (c - b);
   }
-  T vertex_a() const { return a_; }
-  T vertex_b() const { return b_; }
-  T vertex_c() const { return c_; }
-  std::vector<T> parameters() const { return this->with_height({a_, b_, c_}); }
-
- private:
-  T a_, b_, c_;
+  T vertex_a() const { return this->values_[0]; }
+  T vertex_b() const { return this->values_[1]; }
+  T vertex_c() const { return this->values_[2]; }
 };
 
 /// @brief Trapezoid a ≤ b ≤ c ≤ d: rises on [a, b], flat on [b, c], falls on [c, d].
 ///
 /// fuzzylite edges: 0 at x == d (finite d) and at x == a (finite a < b); infinite a or d make that side flat.
 template <class T = double>
-class Trapezoid : public detail::FixedArityTerm<Trapezoid<T>, T, 4> {
-  using Base = detail::FixedArityTerm<Trapezoid<T>, T, 4>;
+class Trapezoid : public FixedArityTerm<Trapezoid<T>, T, 4> {
+  using Base = FixedArityTerm<Trapezoid<T>, T, 4>;
 
  public:
   static constexpr const char* fll_name = "Trapezoid";
   /// @pre a ≤ b ≤ c ≤ d, none NaN.
   Trapezoid(T vertex_a, T vertex_b, T vertex_c, T vertex_d, T height = T(1))
-      : Base(height), a_(vertex_a), b_(vertex_b), c_(vertex_c), d_(vertex_d) {
-    detail::require_not_nan(fll_name, "vertex a", a_);
-    detail::require_not_nan(fll_name, "vertex b", b_);
-    detail::require_not_nan(fll_name, "vertex c", c_);
-    detail::require_not_nan(fll_name, "vertex d", d_);
-    detail::require_ordered(fll_name, "vertex a", a_, "vertex b", b_);
-    detail::require_ordered(fll_name, "vertex b", b_, "vertex c", c_);
-    detail::require_ordered(fll_name, "vertex c", c_, "vertex d", d_);
-  }
+      : Base({vertex_a, vertex_b, vertex_c, vertex_d}, height,
+             {detail::number("vertex a"), detail::number("vertex b"), detail::number("vertex c"),
+              detail::number("vertex d")},
+             detail::Order::ascending) {}
   T operator()(T x) const {
     using std::min;
     const T inf = detail::infinity<T>();
+    const T a = vertex_a(), b = vertex_b(), c = vertex_c(), d = vertex_d(), h = this->height_;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    if (x < a_ || x > d_) return T(0);
-    if (x < b_) return a_ == -inf ? this->height_ : this->height_ * min(T(1), (x - a_) / (b_ - a_));
-    if (x <= c_) return this->height_;
-    if (x < d_) return d_ == inf ? this->height_ : this->height_ * (d_ - x) / (d_ - c_);
-    return d_ == inf ? this->height_ : T(0);
+    if (x < a || x > d) return T(0);
+    if (x < b) return a == -inf ? h : h * min(T(1), (x - a) / (b - a));
+    if (x <= c) return h;
+    if (x < d) return d == inf ? h : h * (d - x) / (d - c);
+    return d == inf ? h : T(0);
   }
-  T vertex_a() const { return a_; }
-  T vertex_b() const { return b_; }
-  T vertex_c() const { return c_; }
-  T vertex_d() const { return d_; }
-  std::vector<T> parameters() const { return this->with_height({a_, b_, c_, d_}); }
-
- private:
-  T a_, b_, c_, d_;
+  T vertex_a() const { return this->values_[0]; }
+  T vertex_b() const { return this->values_[1]; }
+  T vertex_c() const { return this->values_[2]; }
+  T vertex_d() const { return this->values_[3]; }
 };
 
 /// @brief Rectangle: the height on [start, end] (both ends included), 0 elsewhere.
 template <class T = double>
-class Rectangle : public detail::FixedArityTerm<Rectangle<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Rectangle<T>, T, 2>;
+class Rectangle : public FixedArityTerm<Rectangle<T>, T, 2> {
+  using Base = FixedArityTerm<Rectangle<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Rectangle";
   /// @pre start ≤ end, none NaN.
-  Rectangle(T start, T end, T height = T(1)) : Base(height), start_(start), end_(end) {
-    detail::require_not_nan(fll_name, "start", start_);
-    detail::require_not_nan(fll_name, "end", end_);
-    detail::require_ordered(fll_name, "start", start_, "end", end_);
-  }
+  Rectangle(T start, T end, T height = T(1))
+      : Base({start, end}, height, {detail::number("start"), detail::number("end")}, detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return (x < start_ || x > end_) ? T(0) : this->height_;
+    return (x < start() || x > end()) ? T(0) : this->height_;
   }
-  T start() const { return start_; }
-  T end() const { return end_; }
-  std::vector<T> parameters() const { return this->with_height({start_, end_}); }
-
- private:
-  T start_, end_;
+  T start() const { return this->values_[0]; }
+  T end() const { return this->values_[1]; }
 };
 
 /// @brief Gaussian h·exp(−(x − μ)² / (2 s²)) (the paper's Eq. 7 and Eq. 8 terms).
 template <class T = double>
-class Gaussian : public detail::FixedArityTerm<Gaussian<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Gaussian<T>, T, 2>;
+class Gaussian : public FixedArityTerm<Gaussian<T>, T, 2> {
+  using Base = FixedArityTerm<Gaussian<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Gaussian";
   /// @pre mean finite, standard_deviation > 0 and finite.
-  Gaussian(T mean, T standard_deviation, T height = T(1)) : Base(height), mean_(mean), sd_(standard_deviation) {
-    detail::require_finite(fll_name, "mean", mean_);
-    detail::require_positive(fll_name, "standard deviation", sd_);
-  }
+  Gaussian(T mean, T standard_deviation, T height = T(1))
+      : Base({mean, standard_deviation}, height, {detail::finite("mean"), detail::positive("standard deviation")}) {}
   T operator()(T x) const {
     using std::exp;
+    const T mu = mean(), sd = standard_deviation();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * exp(-(x - mean_) * (x - mean_) / (T(2) * sd_ * sd_));
+    return this->height_ * exp(-(x - mu) * (x - mu) / (T(2) * sd * sd));
   }
-  T mean() const { return mean_; }
-  T standard_deviation() const { return sd_; }
-  std::vector<T> parameters() const { return this->with_height({mean_, sd_}); }
-
- private:
-  T mean_, sd_;
+  T mean() const { return this->values_[0]; }
+  T standard_deviation() const { return this->values_[1]; }
 };
 
 /// @brief Product of a left Gaussian flank (for x < mean a) and a right one (for x > mean b); 1 between.
 template <class T = double>
-class GaussianProduct : public detail::FixedArityTerm<GaussianProduct<T>, T, 4> {
-  using Base = detail::FixedArityTerm<GaussianProduct<T>, T, 4>;
+class GaussianProduct : public FixedArityTerm<GaussianProduct<T>, T, 4> {
+  using Base = FixedArityTerm<GaussianProduct<T>, T, 4>;
 
  public:
   static constexpr const char* fll_name = "GaussianProduct";
   /// @pre means finite, standard deviations > 0 and finite.
   GaussianProduct(T mean_a, T standard_deviation_a, T mean_b, T standard_deviation_b, T height = T(1))
-      : Base(height), mean_a_(mean_a), sd_a_(standard_deviation_a), mean_b_(mean_b), sd_b_(standard_deviation_b) {
-    detail::require_finite(fll_name, "mean a", mean_a_);
-    detail::require_positive(fll_name, "standard deviation a", sd_a_);
-    detail::require_finite(fll_name, "mean b", mean_b_);
-    detail::require_positive(fll_name, "standard deviation b", sd_b_);
-  }
+      : Base({mean_a, standard_deviation_a, mean_b, standard_deviation_b}, height,
+             {detail::finite("mean a"), detail::positive("standard deviation a"), detail::finite("mean b"),
+              detail::positive("standard deviation b")}) {}
   T operator()(T x) const {
     using std::exp;
+    const T mu_a = mean_a(), sd_a = standard_deviation_a(), mu_b = mean_b(), sd_b = standard_deviation_b();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     T a = T(1);
-    if (x < mean_a_) a = exp(-(x - mean_a_) * (x - mean_a_) / (T(2) * sd_a_ * sd_a_));
+    if (x < mu_a) a = exp(-(x - mu_a) * (x - mu_a) / (T(2) * sd_a * sd_a));
     T b = T(1);
-    if (x > mean_b_) b = exp(-(x - mean_b_) * (x - mean_b_) / (T(2) * sd_b_ * sd_b_));
+    if (x > mu_b) b = exp(-(x - mu_b) * (x - mu_b) / (T(2) * sd_b * sd_b));
     return this->height_ * a * b;
   }
-  T mean_a() const { return mean_a_; }
-  T standard_deviation_a() const { return sd_a_; }
-  T mean_b() const { return mean_b_; }
-  T standard_deviation_b() const { return sd_b_; }
-  std::vector<T> parameters() const { return this->with_height({mean_a_, sd_a_, mean_b_, sd_b_}); }
-
- private:
-  T mean_a_, sd_a_, mean_b_, sd_b_;
+  T mean_a() const { return this->values_[0]; }
+  T standard_deviation_a() const { return this->values_[1]; }
+  T mean_b() const { return this->values_[2]; }
+  T standard_deviation_b() const { return this->values_[3]; }
 };
 
 /// @brief Generalised bell h / (1 + |(x − center) / width|^(2 slope)).
 template <class T = double>
-class Bell : public detail::FixedArityTerm<Bell<T>, T, 3> {
-  using Base = detail::FixedArityTerm<Bell<T>, T, 3>;
+class Bell : public FixedArityTerm<Bell<T>, T, 3> {
+  using Base = FixedArityTerm<Bell<T>, T, 3>;
 
  public:
   static constexpr const char* fll_name = "Bell";
   /// @pre center and slope finite, width > 0.
-  Bell(T center, T width, T slope, T height = T(1)) : Base(height), center_(center), width_(width), slope_(slope) {
-    detail::require_finite(fll_name, "center", center_);
-    detail::require_positive(fll_name, "width", width_);
-    detail::require_finite(fll_name, "slope", slope_);
-  }
+  Bell(T center, T width, T slope, T height = T(1))
+      : Base({center, width, slope}, height,
+             {detail::finite("center"), detail::positive("width"), detail::finite("slope")}) {}
   T operator()(T x) const {
     using std::abs;
     using std::pow;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ / (T(1) + pow(abs((x - center_) / width_), T(2) * slope_));
+    return this->height_ / (T(1) + pow(abs((x - center()) / width()), T(2) * slope()));
   }
-  T center() const { return center_; }
-  T width() const { return width_; }
-  T slope() const { return slope_; }
-  std::vector<T> parameters() const { return this->with_height({center_, width_, slope_}); }
-
- private:
-  T center_, width_, slope_;
+  T center() const { return this->values_[0]; }
+  T width() const { return this->values_[1]; }
+  T slope() const { return this->values_[2]; }
 };
 
 /// @brief Raised cosine h·(1 + cos(2π (x − center) / width)) / 2 on [center − width/2, center + width/2], 0 outside.
 template <class T = double>
-class Cosine : public detail::FixedArityTerm<Cosine<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Cosine<T>, T, 2>;
+class Cosine : public FixedArityTerm<Cosine<T>, T, 2> {
+  using Base = FixedArityTerm<Cosine<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Cosine";
   /// @pre center finite, width > 0.
-  Cosine(T center, T width, T height = T(1)) : Base(height), center_(center), width_(width) {
-    detail::require_finite(fll_name, "center", center_);
-    detail::require_positive(fll_name, "width", width_);
-  }
+  Cosine(T center, T width, T height = T(1))
+      : Base({center, width}, height, {detail::finite("center"), detail::positive("width")}) {}
   T operator()(T x) const {
     using std::cos;
+    const T c = center(), w = width();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    if (x < center_ - T(0.5) * width_ || x > center_ + T(0.5) * width_) return T(0);
-    return this->height_ * T(0.5) * (T(1) + cos(T(2) / width_ * pi_v<T> * (x - center_)));
+    if (x < c - T(0.5) * w || x > c + T(0.5) * w) return T(0);
+    return this->height_ * T(0.5) * (T(1) + cos(T(2) / w * pi_v<T> * (x - c)));
   }
-  T center() const { return center_; }
-  T width() const { return width_; }
-  std::vector<T> parameters() const { return this->with_height({center_, width_}); }
-
- private:
-  T center_, width_;
+  T center() const { return this->values_[0]; }
+  T width() const { return this->values_[1]; }
 };
 
 /// @brief Spike h·exp(−|10 (x − center) / width|).
 template <class T = double>
-class Spike : public detail::FixedArityTerm<Spike<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Spike<T>, T, 2>;
+class Spike : public FixedArityTerm<Spike<T>, T, 2> {
+  using Base = FixedArityTerm<Spike<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Spike";
   /// @pre center finite, width > 0.
-  Spike(T center, T width, T height = T(1)) : Base(height), center_(center), width_(width) {
-    detail::require_finite(fll_name, "center", center_);
-    detail::require_positive(fll_name, "width", width_);
-  }
+  Spike(T center, T width, T height = T(1))
+      : Base({center, width}, height, {detail::finite("center"), detail::positive("width")}) {}
   T operator()(T x) const {
     using std::abs;
     using std::exp;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * exp(-abs(T(10) / width_ * (x - center_)));
+    return this->height_ * exp(-abs(T(10) / width() * (x - center())));
   }
-  T center() const { return center_; }
-  T width() const { return width_; }
-  std::vector<T> parameters() const { return this->with_height({center_, width_}); }
-
- private:
-  T center_, width_;
+  T center() const { return this->values_[0]; }
+  T width() const { return this->values_[1]; }
 };
 
 /// @brief Pi-shape: an S-spline from bottom left to top left times a Z-spline from top right to bottom right.
 template <class T = double>
-class PiShape : public detail::FixedArityTerm<PiShape<T>, T, 4> {
-  using Base = detail::FixedArityTerm<PiShape<T>, T, 4>;
+class PiShape : public FixedArityTerm<PiShape<T>, T, 4> {
+  using Base = FixedArityTerm<PiShape<T>, T, 4>;
 
  public:
   static constexpr const char* fll_name = "PiShape";
   /// @pre bottom_left ≤ top_left ≤ top_right ≤ bottom_right, all finite.
   PiShape(T bottom_left, T top_left, T top_right, T bottom_right, T height = T(1))
-      : Base(height), bl_(bottom_left), tl_(top_left), tr_(top_right), br_(bottom_right) {
-    detail::require_finite(fll_name, "bottom left", bl_);
-    detail::require_finite(fll_name, "top left", tl_);
-    detail::require_finite(fll_name, "top right", tr_);
-    detail::require_finite(fll_name, "bottom right", br_);
-    detail::require_ordered(fll_name, "bottom left", bl_, "top left", tl_);
-    detail::require_ordered(fll_name, "top left", tl_, "top right", tr_);
-    detail::require_ordered(fll_name, "top right", tr_, "bottom right", br_);
-  }
+      : Base({bottom_left, top_left, top_right, bottom_right}, height,
+             {detail::finite("bottom left"), detail::finite("top left"), detail::finite("top right"),
+              detail::finite("bottom right")},
+             detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * detail::s_spline(x, bl_, tl_) * detail::z_spline(x, tr_, br_);
+    return this->height_ * detail::s_spline(x, bottom_left(), top_left()) *
+           detail::z_spline(x, top_right(), bottom_right());
   }
-  T bottom_left() const { return bl_; }
-  T top_left() const { return tl_; }
-  T top_right() const { return tr_; }
-  T bottom_right() const { return br_; }
-  std::vector<T> parameters() const { return this->with_height({bl_, tl_, tr_, br_}); }
-
- private:
-  T bl_, tl_, tr_, br_;
+  T bottom_left() const { return this->values_[0]; }
+  T top_left() const { return this->values_[1]; }
+  T top_right() const { return this->values_[2]; }
+  T bottom_right() const { return this->values_[3]; }
 };
 
 /// @brief Logistic sigmoid h / (1 + exp(−slope (x − inflection))) (the paper's Eq. 6 terms).
 ///
 /// A negative slope gives a decreasing sigmoid (the paper's Near term, slope −0.35).
 template <class T = double>
-class Sigmoid : public detail::FixedArityTerm<Sigmoid<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Sigmoid<T>, T, 2>;
+class Sigmoid : public FixedArityTerm<Sigmoid<T>, T, 2> {
+  using Base = FixedArityTerm<Sigmoid<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Sigmoid";
   /// @pre inflection and slope finite.
-  Sigmoid(T inflection, T slope, T height = T(1)) : Base(height), inflection_(inflection), slope_(slope) {
-    detail::require_finite(fll_name, "inflection", inflection_);
-    detail::require_finite(fll_name, "slope", slope_);
-  }
+  Sigmoid(T inflection, T slope, T height = T(1))
+      : Base({inflection, slope}, height, {detail::finite("inflection"), detail::finite("slope")}) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * detail::logistic(x, inflection_, slope_);
+    return this->height_ * detail::logistic(x, inflection(), slope());
   }
-  T inflection() const { return inflection_; }
-  T slope() const { return slope_; }
-  std::vector<T> parameters() const { return this->with_height({inflection_, slope_}); }
+  T inflection() const { return this->values_[0]; }
+  T slope() const { return this->values_[1]; }
+};
 
- private:
-  T inflection_, slope_;
+/// @brief The parameters that SigmoidDifference and SigmoidProduct share: two sigmoids, one at
+/// `left` with slope `rising`, one at `right` with slope `falling` (FLL order: left, rising,
+/// falling, right), all finite.
+template <class Derived, class T>
+class SigmoidPair : public FixedArityTerm<Derived, T, 4> {
+  using Base = FixedArityTerm<Derived, T, 4>;
+
+ public:
+  T left() const { return this->values_[0]; }
+  T rising() const { return this->values_[1]; }
+  T falling() const { return this->values_[2]; }
+  T right() const { return this->values_[3]; }
+
+ protected:
+  SigmoidPair(T left, T rising, T falling, T right, T height)
+      : Base({left, rising, falling, right}, height,
+             {detail::finite("left"), detail::finite("rising"), detail::finite("falling"), detail::finite("right")}) {}
+  /// The two sigmoids at `x`.
+  std::pair<T, T> sigmoids(T x) const {
+    return {detail::logistic(x, left(), rising()), detail::logistic(x, right(), falling())};
+  }
 };
 
 /// @brief |sigmoid(left, rising) − sigmoid(right, falling)| times the height.
 template <class T = double>
-class SigmoidDifference : public detail::FixedArityTerm<SigmoidDifference<T>, T, 4> {
-  using Base = detail::FixedArityTerm<SigmoidDifference<T>, T, 4>;
-
+class SigmoidDifference : public SigmoidPair<SigmoidDifference<T>, T> {
  public:
   static constexpr const char* fll_name = "SigmoidDifference";
   /// @pre all parameters finite.
   SigmoidDifference(T left, T rising, T falling, T right, T height = T(1))
-      : Base(height), left_(left), rising_(rising), falling_(falling), right_(right) {
-    detail::require_finite(fll_name, "left", left_);
-    detail::require_finite(fll_name, "rising", rising_);
-    detail::require_finite(fll_name, "falling", falling_);
-    detail::require_finite(fll_name, "right", right_);
-  }
+      : SigmoidPair<SigmoidDifference<T>, T>(left, rising, falling, right, height) {}
   T operator()(T x) const {
     using std::abs;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * abs(detail::logistic(x, left_, rising_) - detail::logistic(x, right_, falling_));
+    const auto [a, b] = this->sigmoids(x);
+    return this->height_ * abs(a - b);
   }
-  T left() const { return left_; }
-  T rising() const { return rising_; }
-  T falling() const { return falling_; }
-  T right() const { return right_; }
-  std::vector<T> parameters() const { return this->with_height({left_, rising_, falling_, right_}); }
-
- private:
-  T left_, rising_, falling_, right_;
 };
 
 /// @brief sigmoid(left, rising) · sigmoid(right, falling) times the height (falling is usually negative).
 template <class T = double>
-class SigmoidProduct : public detail::FixedArityTerm<SigmoidProduct<T>, T, 4> {
-  using Base = detail::FixedArityTerm<SigmoidProduct<T>, T, 4>;
-
+class SigmoidProduct : public SigmoidPair<SigmoidProduct<T>, T> {
  public:
   static constexpr const char* fll_name = "SigmoidProduct";
   /// @pre all parameters finite.
   SigmoidProduct(T left, T rising, T falling, T right, T height = T(1))
-      : Base(height), left_(left), rising_(rising), falling_(falling), right_(right) {
-    detail::require_finite(fll_name, "left", left_);
-    detail::require_finite(fll_name, "rising", rising_);
-    detail::require_finite(fll_name, "falling", falling_);
-    detail::require_finite(fll_name, "right", right_);
-  }
+      : SigmoidPair<SigmoidProduct<T>, T>(left, rising, falling, right, height) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * detail::logistic(x, left_, rising_) * detail::logistic(x, right_, falling_);
+    const auto [a, b] = this->sigmoids(x);
+    return this->height_ * a * b;
   }
-  T left() const { return left_; }
-  T rising() const { return rising_; }
-  T falling() const { return falling_; }
-  T right() const { return right_; }
-  std::vector<T> parameters() const { return this->with_height({left_, rising_, falling_, right_}); }
-
- private:
-  T left_, rising_, falling_, right_;
 };
 
 /// @brief S-shaped spline: 0 up to start, 1 from end, two quadratic pieces meeting at the midpoint.
 template <class T = double>
-class SShape : public detail::FixedArityTerm<SShape<T>, T, 2> {
-  using Base = detail::FixedArityTerm<SShape<T>, T, 2>;
+class SShape : public FixedArityTerm<SShape<T>, T, 2> {
+  using Base = FixedArityTerm<SShape<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "SShape";
   /// @pre start ≤ end, both finite.
-  SShape(T start, T end, T height = T(1)) : Base(height), start_(start), end_(end) {
-    detail::require_finite(fll_name, "start", start_);
-    detail::require_finite(fll_name, "end", end_);
-    detail::require_ordered(fll_name, "start", start_, "end", end_);
-  }
+  SShape(T start, T end, T height = T(1))
+      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")}, detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * detail::s_spline(x, start_, end_);
+    return this->height_ * detail::s_spline(x, start(), end());
   }
-  T start() const { return start_; }
-  T end() const { return end_; }
-  std::vector<T> parameters() const { return this->with_height({start_, end_}); }
-
- private:
-  T start_, end_;
+  T start() const { return this->values_[0]; }
+  T end() const { return this->values_[1]; }
 };
 
 /// @brief Z-shaped spline: 1 up to start, 0 from end (the mirror of SShape).
 template <class T = double>
-class ZShape : public detail::FixedArityTerm<ZShape<T>, T, 2> {
-  using Base = detail::FixedArityTerm<ZShape<T>, T, 2>;
+class ZShape : public FixedArityTerm<ZShape<T>, T, 2> {
+  using Base = FixedArityTerm<ZShape<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "ZShape";
   /// @pre start ≤ end, both finite.
-  ZShape(T start, T end, T height = T(1)) : Base(height), start_(start), end_(end) {
-    detail::require_finite(fll_name, "start", start_);
-    detail::require_finite(fll_name, "end", end_);
-    detail::require_ordered(fll_name, "start", start_, "end", end_);
-  }
+  ZShape(T start, T end, T height = T(1))
+      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")}, detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * detail::z_spline(x, start_, end_);
+    return this->height_ * detail::z_spline(x, start(), end());
   }
-  T start() const { return start_; }
-  T end() const { return end_; }
-  std::vector<T> parameters() const { return this->with_height({start_, end_}); }
-
- private:
-  T start_, end_;
+  T start() const { return this->values_[0]; }
+  T end() const { return this->values_[1]; }
 };
 
 /// @brief Ramp: 0 at start, the height at end, linear between, flat beyond.
@@ -519,34 +482,29 @@ class ZShape : public detail::FixedArityTerm<ZShape<T>, T, 2> {
 /// Direction follows the parameter order: start < end rises, start > end falls; start == end is 0
 /// everywhere (as fuzzylite).
 template <class T = double>
-class Ramp : public detail::FixedArityTerm<Ramp<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Ramp<T>, T, 2>;
+class Ramp : public FixedArityTerm<Ramp<T>, T, 2> {
+  using Base = FixedArityTerm<Ramp<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Ramp";
   /// @pre start and end finite.
-  Ramp(T start, T end, T height = T(1)) : Base(height), start_(start), end_(end) {
-    detail::require_finite(fll_name, "start", start_);
-    detail::require_finite(fll_name, "end", end_);
-  }
+  Ramp(T start, T end, T height = T(1))
+      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")}) {}
   T operator()(T x) const {
+    const T s = start(), e = end(), h = this->height_;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    if (start_ == end_) return T(0);
-    if (start_ < end_) {
-      if (x <= start_) return T(0);
-      if (x >= end_) return this->height_;
-      return this->height_ * (x - start_) / (end_ - start_);
+    if (s == e) return T(0);
+    if (s < e) {
+      if (x <= s) return T(0);
+      if (x >= e) return h;
+      return h * (x - s) / (e - s);
     }
-    if (x >= start_) return T(0);
-    if (x <= end_) return this->height_;
-    return this->height_ * (start_ - x) / (start_ - end_);
+    if (x >= s) return T(0);
+    if (x <= e) return h;
+    return h * (s - x) / (s - e);
   }
-  T start() const { return start_; }
-  T end() const { return end_; }
-  std::vector<T> parameters() const { return this->with_height({start_, end_}); }
-
- private:
-  T start_, end_;
+  T start() const { return this->values_[0]; }
+  T end() const { return this->values_[1]; }
 };
 
 /// @brief Concave: reaches the height at end and 0.5 · height at inflection; flat at the height past end.
@@ -554,31 +512,26 @@ class Ramp : public detail::FixedArityTerm<Ramp<T>, T, 2> {
 /// inflection ≤ end increases: h (e − i) / (2e − i − x) for x < end; inflection > end decreases:
 /// h (i − e) / (i − 2e + x) for x > end (fuzzylite's formulas).
 template <class T = double>
-class Concave : public detail::FixedArityTerm<Concave<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Concave<T>, T, 2>;
+class Concave : public FixedArityTerm<Concave<T>, T, 2> {
+  using Base = FixedArityTerm<Concave<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Concave";
   /// @pre inflection and end finite.
-  Concave(T inflection, T end, T height = T(1)) : Base(height), inflection_(inflection), end_(end) {
-    detail::require_finite(fll_name, "inflection", inflection_);
-    detail::require_finite(fll_name, "end", end_);
-  }
+  Concave(T inflection, T end, T height = T(1))
+      : Base({inflection, end}, height, {detail::finite("inflection"), detail::finite("end")}) {}
   T operator()(T x) const {
+    const T i = inflection(), e = end(), h = this->height_;
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    if (inflection_ <= end_) {
-      if (x < end_) return this->height_ * (end_ - inflection_) / (T(2) * end_ - inflection_ - x);
-      return this->height_;
+    if (i <= e) {
+      if (x < e) return h * (e - i) / (T(2) * e - i - x);
+      return h;
     }
-    if (x > end_) return this->height_ * (inflection_ - end_) / (inflection_ - T(2) * end_ + x);
-    return this->height_;
+    if (x > e) return h * (i - e) / (i - T(2) * e + x);
+    return h;
   }
-  T inflection() const { return inflection_; }
-  T end() const { return end_; }
-  std::vector<T> parameters() const { return this->with_height({inflection_, end_}); }
-
- private:
-  T inflection_, end_;
+  T inflection() const { return this->values_[0]; }
+  T end() const { return this->values_[1]; }
 };
 
 /// @brief Binary (crisp) term: the height on the side of start that direction points to, start included.
@@ -586,29 +539,25 @@ class Concave : public detail::FixedArityTerm<Concave<T>, T, 2> {
 /// direction > start: x ≥ start; direction < start: x ≤ start (±inf are the usual directions). The
 /// paper's gender input (Eq. 5, M → 0, Fe → 1) uses Binary terms.
 template <class T = double>
-class Binary : public detail::FixedArityTerm<Binary<T>, T, 2> {
-  using Base = detail::FixedArityTerm<Binary<T>, T, 2>;
+class Binary : public FixedArityTerm<Binary<T>, T, 2> {
+  using Base = FixedArityTerm<Binary<T>, T, 2>;
 
  public:
   static constexpr const char* fll_name = "Binary";
   /// @pre start finite; direction not NaN and ≠ start.
-  Binary(T start, T direction, T height = T(1)) : Base(height), start_(start), direction_(direction) {
-    detail::require_finite(fll_name, "start", start_);
-    detail::require_not_nan(fll_name, "direction", direction_);
-    if (direction_ == start_) detail::fail(fll_name, "direction must differ from start", direction_);
+  Binary(T start, T direction, T height = T(1))
+      : Base({start, direction}, height, {detail::finite("start"), detail::number("direction")}) {
+    if (direction == start) detail::fail(fll_name, "direction must differ from start", direction);
   }
   T operator()(T x) const {
+    const T s = start(), d = direction();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    if (direction_ > start_ && x >= start_) return this->height_;
-    if (direction_ < start_ && x <= start_) return this->height_;
+    if (d > s && x >= s) return this->height_;
+    if (d < s && x <= s) return this->height_;
     return T(0);
   }
-  T start() const { return start_; }
-  T direction() const { return direction_; }
-  std::vector<T> parameters() const { return this->with_height({start_, direction_}); }
-
- private:
-  T start_, direction_;
+  T start() const { return this->values_[0]; }
+  T direction() const { return this->values_[1]; }
 };
 
 /// @brief Constant: the value everywhere, whatever x (NaN included); no height (as fuzzylite, which
