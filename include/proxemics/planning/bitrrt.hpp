@@ -26,30 +26,21 @@ namespace proxemics::planning {
 /// @tparam Validity a ValidityChecker (AlwaysValid: no obstacles).
 /// @tparam Rng a UniformRandomBitGenerator.
 template <class Field, int Dim = 2, class Validity = AlwaysValid, class Rng = std::mt19937_64>
-class BiTrrt {
-  using Core = detail::PlannerCore<Field, Dim, Validity>;
+class BiTrrt : public TreePlanner<BiTrrt<Field, Dim, Validity, Rng>, Field, Dim, Validity, Rng> {
+  using Base = TreePlanner<BiTrrt, Field, Dim, Validity, Rng>;
+  using typename Base::Core;
   using Tree = detail::SearchTree<Dim>;
+  using Base::core_;
 
  public:
-  using Point = Eigen::Matrix<double, Dim, 1>;
-  using Result = PlanResult<Dim>;
+  using typename Base::Point;
+  using typename Base::Result;
 
-  /// @brief A planner over `field` inside `bounds` (see Trrt::Trrt).
+  /// @brief A planner over `field` inside `bounds` (see TreePlanner::TreePlanner).
   BiTrrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
-      : core_(std::move(field), bounds, settings, std::move(validity)) {}
+      : Base(std::move(field), bounds, settings, std::move(validity)) {}
 
-  const TrrtSettings& settings() const noexcept { return core_.settings(); }
-  const Box<Dim>& bounds() const noexcept { return core_.bounds(); }
-  const Field& field() const noexcept { return core_.field(); }
-  const Validity& validity() const noexcept { return core_.validity(); }
-  /// @brief Replaces the settings (validated first: std::invalid_argument names the setting).
-  void set_settings(const TrrtSettings& s) { core_.set_settings(s); }
-
-  /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
-  Result solve(const Point& start, const Point& goal) const {
-    Rng rng = core_.template seeded_rng<Rng>();
-    return solve(start, goal, rng);
-  }
+  using Base::solve;
 
   /// @brief Plans from `start` to `goal`, drawing random numbers from `rng`.
   Result solve(const Point& start, const Point& goal, Rng& rng) const {
@@ -109,9 +100,6 @@ class BiTrrt {
     }
     return finish(PlanStatus::no_solution, core_.budget_reason(t0, result.stats.iterations));
   }
-
- private:
-  Core core_;
 };
 
 /// @brief Deduction guides: the dimension comes from the box.

@@ -282,6 +282,42 @@ class PlannerCore {
 
 }  // namespace detail
 
+/// @brief What Trrt and BiTrrt share (CRTP base): the field, the box, the validity checker and
+/// the settings they hold, and solve(start, goal) with a generator seeded from settings().seed.
+/// `Derived` provides `solve(start, goal, rng)`.
+template <class Derived, class Field, int Dim, class Validity, class Rng>
+class TreePlanner {
+ public:
+  using Point = Eigen::Matrix<double, Dim, 1>;
+  using Result = PlanResult<Dim>;
+
+  const TrrtSettings& settings() const noexcept { return core_.settings(); }
+  const Box<Dim>& bounds() const noexcept { return core_.bounds(); }
+  const Field& field() const noexcept { return core_.field(); }
+  const Validity& validity() const noexcept { return core_.validity(); }
+  /// @brief Replaces the settings (validated first: std::invalid_argument names the setting).
+  void set_settings(const TrrtSettings& s) { core_.set_settings(s); }
+
+  /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
+  Result solve(const Point& start, const Point& goal) const {
+    Rng rng = core_.template seeded_rng<Rng>();
+    return static_cast<const Derived&>(*this).solve(start, goal, rng);
+  }
+
+ protected:
+  using Core = detail::PlannerCore<Field, Dim, Validity>;
+
+  /// @brief A planner over `field` inside `bounds`.
+  /// @param field the cost field (copied).
+  /// @param bounds the sampling box.
+  /// @param settings the settings (validated: std::invalid_argument names a setting out of range).
+  /// @param validity the obstacles (copied).
+  TreePlanner(Field field, const Box<Dim>& bounds, const TrrtSettings& settings, Validity validity)
+      : core_(std::move(field), bounds, settings, std::move(validity)) {}
+
+  Core core_;
+};
+
 /// @brief T-RRT: an RRT whose extensions pass a transition test on the cost field, so that the
 /// tree follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO 2010).
 ///
@@ -300,33 +336,20 @@ class PlannerCore {
 /// @tparam Validity a ValidityChecker (AlwaysValid: no obstacles).
 /// @tparam Rng a UniformRandomBitGenerator; solve(start, goal) seeds it with settings().seed.
 template <class Field, int Dim = 2, class Validity = AlwaysValid, class Rng = std::mt19937_64>
-class Trrt {
-  using Core = detail::PlannerCore<Field, Dim, Validity>;
+class Trrt : public TreePlanner<Trrt<Field, Dim, Validity, Rng>, Field, Dim, Validity, Rng> {
+  using Base = TreePlanner<Trrt, Field, Dim, Validity, Rng>;
+  using typename Base::Core;
+  using Base::core_;
 
  public:
-  using Point = Eigen::Matrix<double, Dim, 1>;
-  using Result = PlanResult<Dim>;
+  using typename Base::Point;
+  using typename Base::Result;
 
-  /// @brief A planner over `field` inside `bounds`.
-  /// @param field the cost field (copied).
-  /// @param bounds the sampling box.
-  /// @param settings the settings (validated: std::invalid_argument names a setting out of range).
-  /// @param validity the obstacles (copied).
+  /// @brief A planner over `field` inside `bounds` (see TreePlanner::TreePlanner).
   Trrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
-      : core_(std::move(field), bounds, settings, std::move(validity)) {}
+      : Base(std::move(field), bounds, settings, std::move(validity)) {}
 
-  const TrrtSettings& settings() const noexcept { return core_.settings(); }
-  const Box<Dim>& bounds() const noexcept { return core_.bounds(); }
-  const Field& field() const noexcept { return core_.field(); }
-  const Validity& validity() const noexcept { return core_.validity(); }
-  /// @brief Replaces the settings (validated first: std::invalid_argument names the setting).
-  void set_settings(const TrrtSettings& s) { core_.set_settings(s); }
-
-  /// @brief Plans from `start` to `goal` with a generator seeded with settings().seed.
-  Result solve(const Point& start, const Point& goal) const {
-    Rng rng = core_.template seeded_rng<Rng>();
-    return solve(start, goal, rng);
-  }
+  using Base::solve;
 
   /// @brief Plans from `start` to `goal`, drawing random numbers from `rng`.
   /// @pre `rng` models UniformRandomBitGenerator.
@@ -378,9 +401,6 @@ class Trrt {
     }
     return finish(PlanStatus::no_solution, core_.budget_reason(t0, result.stats.iterations));
   }
-
- private:
-  Core core_;
 };
 
 /// @brief Deduction guides: the dimension comes from the box.
