@@ -2,9 +2,9 @@
 /// @file
 /// @brief Discounted tabular Q-learning (Watkins 1989), beside R-learning for comparison.
 
-#include <proxemics/learning/detail/tabular_learner.hpp>
 #include <proxemics/learning/detail/validate.hpp>
 #include <proxemics/learning/q_table.hpp>
+#include <proxemics/learning/tabular_learner.hpp>
 
 #include <cstddef>
 #include <stdexcept>
@@ -35,22 +35,17 @@ struct QLearningParameters {
 /// @brief Tabular Q-learning: δ = r + γ max_a′ Q(s′, a′) − Q(s, a); Q(s, a) += α δ.
 /// Same pieces and calling convention as RLearner.
 template <class Scalar = double>
-class QLearner : public detail::TabularLearner<Scalar, QLearningParameters<Scalar>> {
-  using Base = detail::TabularLearner<Scalar, QLearningParameters<Scalar>>;
+class QLearner : public TabularLearner<Scalar, QLearningParameters<Scalar>> {
+  using Base = TabularLearner<Scalar, QLearningParameters<Scalar>>;
   using Base::params_;
   using Base::q_;
 
  public:
   using Parameters = QLearningParameters<Scalar>;
 
-  /// A learner over `states` × `actions`, Q filled with `params.initial_q`.
-  QLearner(std::size_t states, std::size_t actions, const Parameters& params = Parameters{})
-      : Base(states, actions, params) {}
-  /// A learner whose state s has `actions_per_state[s]` actions.
-  QLearner(std::vector<std::size_t> actions_per_state, const Parameters& params)
-      : Base(std::move(actions_per_state), params) {}
-  /// A learner starting from the table `initial` (params.initial_q is not used).
-  QLearner(QTable<Scalar> initial, const Parameters& params) : Base(std::move(initial), params) {}
+  /// The constructors of TabularLearner: (states, actions[, params]), (actions_per_state, params),
+  /// (initial table, params).
+  using Base::Base;
 
   /// Learns from one transition (s, a, r, s′); returns δ. Throws as RLearner::step.
   Scalar step(std::size_t s, std::size_t a, Scalar r, std::size_t s_next) {

@@ -3,9 +3,9 @@
 /// @brief Average-reward R-learning (Schwartz 1993), with the corrected update of the paper's
 /// Eq. 10 / Algorithm 1 (which print "R + R̄" where R − ρ is meant).
 
-#include <proxemics/learning/detail/tabular_learner.hpp>
 #include <proxemics/learning/detail/validate.hpp>
 #include <proxemics/learning/q_table.hpp>
+#include <proxemics/learning/tabular_learner.hpp>
 
 #include <cstddef>
 #include <stdexcept>
@@ -54,23 +54,17 @@ struct RLearningParameters {
 /// (On a greedy step the gated increment equals β δ: the two variants differ only in the gate.)
 /// @tparam Scalar float or double
 template <class Scalar = double>
-class RLearner : public detail::TabularLearner<Scalar, RLearningParameters<Scalar>> {
-  using Base = detail::TabularLearner<Scalar, RLearningParameters<Scalar>>;
+class RLearner : public TabularLearner<Scalar, RLearningParameters<Scalar>> {
+  using Base = TabularLearner<Scalar, RLearningParameters<Scalar>>;
   using Base::params_;
   using Base::q_;
 
  public:
   using Parameters = RLearningParameters<Scalar>;
 
-  /// A learner over `states` × `actions`, Q filled with `params.initial_q`.
-  RLearner(std::size_t states, std::size_t actions, const Parameters& params = Parameters{})
-      : Base(states, actions, params), rho_(params.rho0) {}
-  /// A learner whose state s has `actions_per_state[s]` actions.
-  RLearner(std::vector<std::size_t> actions_per_state, const Parameters& params)
-      : Base(std::move(actions_per_state), params), rho_(params.rho0) {}
-  /// A learner starting from the table `initial` (params.initial_q is not used).
-  RLearner(QTable<Scalar> initial, const Parameters& params)
-      : Base(std::move(initial), params), rho_(params.rho0) {}
+  /// The constructors of TabularLearner: (states, actions[, params]), (actions_per_state, params),
+  /// (initial table, params); ρ starts at params.rho0.
+  using Base::Base;
 
   /// @brief Learns from one transition; returns the temporal difference δ.
   /// @param s the state, @param a the action taken in it, @param r the reward,
@@ -101,7 +95,7 @@ class RLearner : public detail::TabularLearner<Scalar, RLearningParameters<Scala
   }
 
  private:
-  Scalar rho_;
+  Scalar rho_ = params_.rho0;  // after the base has validated the parameters
 };
 
 }  // namespace proxemics::learning
