@@ -73,6 +73,24 @@ struct IntegralDefuzzifierBase : IntegralTag {
     return Derived::run([mu](std::size_t i) { return mu[i]; }, resolution, minimum, maximum);
   }
 };
+
+/// The sampling point where the sampled membership `mu(i)` is largest: of maxima equal within
+/// fuzzylite's 1e-6 tolerance, the first or (`last_of_ties`) the last (SmallestOfMaximum,
+/// LargestOfMaximum).
+template <bool last_of_ties, class Mu, class T>
+T point_of_maximum(Mu&& mu, std::size_t n, T minimum, T maximum) {
+  const T dx = (maximum - minimum) / static_cast<T>(n);
+  T y_max = T(-1), x_max = last_of_ties ? maximum : minimum;
+  for (std::size_t i = 0; i < n; ++i) {
+    const T y = mu(i);
+    if (fl_gt(y, y_max) || (last_of_ties && fl_eq(y, y_max))) {
+      y_max = y;
+      x_max = minimum + (static_cast<T>(i) + T(0.5)) * dx;
+    }
+  }
+  return x_max;
+}
+
 }  // namespace detail
 
 /// @brief Centroid Σ x_i μ_i / Σ μ_i over the sampling midpoints (NaN when every μ_i is 0).
@@ -142,16 +160,7 @@ struct SmallestOfMaximum : detail::IntegralDefuzzifierBase<SmallestOfMaximum> {
   static constexpr const char* fll_name = "SmallestOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
-    const T dx = (maximum - minimum) / static_cast<T>(n);
-    T y_max = T(-1), x_smallest = minimum;
-    for (std::size_t i = 0; i < n; ++i) {
-      const T y = mu(i);
-      if (detail::fl_gt(y, y_max)) {
-        y_max = y;
-        x_smallest = minimum + (static_cast<T>(i) + T(0.5)) * dx;
-      }
-    }
-    return x_smallest;
+    return detail::point_of_maximum<false>(mu, n, minimum, maximum);
   }
 };
 
@@ -161,16 +170,7 @@ struct LargestOfMaximum : detail::IntegralDefuzzifierBase<LargestOfMaximum> {
   static constexpr const char* fll_name = "LargestOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
-    const T dx = (maximum - minimum) / static_cast<T>(n);
-    T y_max = T(-1), x_largest = maximum;
-    for (std::size_t i = 0; i < n; ++i) {
-      const T y = mu(i);
-      if (detail::fl_gt(y, y_max) || detail::fl_eq(y, y_max)) {
-        y_max = y;
-        x_largest = minimum + (static_cast<T>(i) + T(0.5)) * dx;
-      }
-    }
-    return x_largest;
+    return detail::point_of_maximum<true>(mu, n, minimum, maximum);
   }
 };
 
