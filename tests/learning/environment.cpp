@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <random>
 #include <utility>
 
@@ -82,23 +83,30 @@ TEST_CASE("the driver runs the loop and reports every step to the observer") {
   CHECK(policy.time() == 1000);
 }
 
-TEST_CASE("R-learning finds the better cycle and its average reward") {
+namespace {
+
+// A learner with default parameters after 50 000 ε-greedy steps (ε = 0.1) on Cycle.
+template <class Learner>
+Learner trained_on_cycle(std::uint64_t seed) {
   Cycle env;
-  pl::RLearner<double> learner(pl::action_counts(env, 2), pl::RLearningParameters<double>{});
+  Learner learner(pl::action_counts(env, 2), typename Learner::Parameters{});
   pl::EpsilonGreedyPolicy policy(0.1);
-  std::mt19937_64 rng(2);
+  std::mt19937_64 rng(seed);
   pl::run(env, learner, policy, 50000, rng);
+  return learner;
+}
+
+}  // namespace
+
+TEST_CASE("R-learning finds the better cycle and its average reward") {
+  const auto learner = trained_on_cycle<pl::RLearner<double>>(2);
   CHECK(learner.q().first_greedy_action(0) == 1);
   // With exploration 0.1 in state 0 the behaviour's gain is a little below 1.5.
   CHECK_THAT(learner.rho(), WithinAbs(1.5, 0.1));
 }
 
 TEST_CASE("discounted Q-learning runs with the same pieces") {
-  Cycle env;
-  pl::QLearner<double> learner(pl::action_counts(env, 2), pl::QLearningParameters<double>{});
-  pl::EpsilonGreedyPolicy policy(0.1);
-  std::mt19937_64 rng(3);
-  pl::run(env, learner, policy, 50000, rng);
+  const auto learner = trained_on_cycle<pl::QLearner<double>>(3);
   CHECK(learner.q().first_greedy_action(0) == 1);
   // Q*(1) = 3 + 0.9 Q*(0,1), Q*(0,1) = 0.9 Q*(1): Q*(0,1) = 2.7 / 0.19.
   CHECK_THAT(learner.q()(0, 1), WithinRel(2.7 / 0.19, 0.05));
