@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "random_people.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -29,17 +31,7 @@ namespace {
 template <class T>
 SocialField<T> walkers(T amplitude) {
   std::mt19937 rng(42);
-  std::uniform_real_distribution<double> pos(-2, 2), vel(-0.6, 0.6), angle(-3.2, 3.2),
-      spread(0.25, 0.5);
-  std::vector<Person<T>> people;
-  for (int i = 0; i < 4; ++i) {
-    Person<T> p;
-    p.position = {T(pos(rng)), T(pos(rng))};
-    p.velocity = {T(vel(rng)), T(vel(rng))};
-    p.facing = T(angle(rng));
-    p.sigma_si = T(spread(rng));
-    people.push_back(p);
-  }
+  const auto people = test_social::random_people<T>(rng, 4, {});
   FieldParameters<T> params;
   params.amplitude = amplitude;
   params.gamma_f = T(0.7);

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "random_people.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -14,29 +16,24 @@ using Catch::Matchers::WithinRel;
 using proxemics::social::Combination;
 using proxemics::social::FieldParameters;
 using proxemics::social::FixedLateralSpread;
-using proxemics::social::Gender;
 using proxemics::social::GrowingFrontalLaw;
 using proxemics::social::Person;
 using proxemics::social::SocialField;
 
 namespace {
 
+// People at [-3, 3]², speeds up to 0.8, any facing, any relationship, alternating genders.
 template <class T>
 std::vector<Person<T>> random_people(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> pos(-3, 3), vel(-0.8, 0.8), angle(-proxemics::pi, proxemics::pi),
-      spread(0.2, 0.6), unit(0, 1);
-  std::vector<Person<T>> people;
-  for (int i = 0; i < n; ++i) {
-    Person<T> p;
-    p.position = {T(pos(rng)), T(pos(rng))};
-    p.velocity = {T(vel(rng)), T(vel(rng))};
-    p.facing = T(angle(rng));
-    p.gender = i % 2 == 0 ? Gender::male : Gender::female;
-    p.relationship = T(unit(rng));
-    p.sigma_si = T(spread(rng));
-    people.push_back(p);
-  }
-  return people;
+  test_social::PeopleRanges ranges;
+  ranges.position_min = -3.0;
+  ranges.position_max = 3.0;
+  ranges.speed = 0.8;
+  ranges.facing = proxemics::pi;
+  ranges.spread_min = 0.2;
+  ranges.spread_max = 0.6;
+  ranges.relationship = true;
+  return test_social::random_people<T>(rng, n, ranges);
 }
 
 // Kirby (2010): exp(−(a dx² + 2b dx dy + c dy²)), the spread along the facing chosen by the side

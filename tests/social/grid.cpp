@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "random_people.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -29,17 +31,11 @@ namespace {
 template <class T>
 SocialField<T> random_field(unsigned seed, int n, Combination combination = Combination::sum) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> pos(-1, 4), vel(-0.7, 0.7), angle(-3.2, 3.2),
-      spread(0.25, 0.5);
-  std::vector<Person<T>> people;
-  for (int i = 0; i < n; ++i) {
-    Person<T> p;
-    p.position = {T(pos(rng)), T(pos(rng))};
-    p.velocity = {T(vel(rng)), T(vel(rng))};
-    p.facing = T(angle(rng));
-    p.sigma_si = T(spread(rng));
-    people.push_back(p);
-  }
+  test_social::PeopleRanges ranges;
+  ranges.position_min = -1.0;
+  ranges.position_max = 4.0;
+  ranges.speed = 0.7;
+  std::vector<Person<T>> people = test_social::random_people<T>(rng, n, ranges);
   // Axis-aligned facings hit the du = 0 / dw = 0 paths of the row kernel.
   people[0].facing = T(0);
   if (n > 1) people[1].facing = proxemics::pi_v<T> / T(2);
