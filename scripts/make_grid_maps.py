@@ -56,6 +56,18 @@ def walls(obstacle, X, Y, width, height, t=0.15):
     box(obstacle, X, Y, width - t, 0, width, height)
 
 
+def inner_wall(obstacle, X, Y, axis, across, length, doorways):
+    """A wall across [across[0], across[1]] in `axis` ("x": the wall runs along y), from 0 to
+    length, open on each (start, end) of doorways (in increasing order)."""
+    start = 0.0
+    for d0, d1 in doorways + [(length, length)]:
+        if axis == "x":
+            box(obstacle, X, Y, across[0], start, across[1], d0)
+        else:
+            box(obstacle, X, Y, start, across[0], d0, across[1])
+        start = d1
+
+
 # ---- The map kinds: (cost, obstacle) on the grid.
 
 def room(rng, n, size):
@@ -88,9 +100,7 @@ def office(rng, width=16.0, height=12.0):
     obstacle = np.zeros_like(X, dtype=bool)
     walls(obstacle, X, Y, width, height)
     # An inner wall at x = 8 with two doorways (0.9 m).
-    box(obstacle, X, Y, 7.9, 0, 8.1, 3.0)
-    box(obstacle, X, Y, 7.9, 3.9, 8.1, 8.5)
-    box(obstacle, X, Y, 7.9, 9.4, 8.1, height)
+    inner_wall(obstacle, X, Y, "x", (7.9, 8.1), height, [(3.0, 3.9), (8.5, 9.4)])
     for _ in range(10):  # desks
         x, y = rng.uniform(1, width - 2.5), rng.uniform(1, height - 2)
         if abs(x + 0.8 - 8.0) < 1.5:
@@ -104,12 +114,8 @@ def apartment(rng, width=20.0, height=15.0):
     obstacle = np.zeros_like(X, dtype=bool)
     walls(obstacle, X, Y, width, height)
     # Four rooms: walls at x = 10 and y = 7.5, a doorway in each half-wall.
-    box(obstacle, X, Y, 9.9, 0, 10.1, 3.0)
-    box(obstacle, X, Y, 9.9, 3.9, 10.1, 11.0)
-    box(obstacle, X, Y, 9.9, 11.9, 10.1, height)
-    box(obstacle, X, Y, 0, 7.4, 4.0, 7.6)
-    box(obstacle, X, Y, 4.9, 7.4, 15.0, 7.6)
-    box(obstacle, X, Y, 15.9, 7.4, width, 7.6)
+    inner_wall(obstacle, X, Y, "x", (9.9, 10.1), height, [(3.0, 3.9), (11.0, 11.9)])
+    inner_wall(obstacle, X, Y, "y", (7.4, 7.6), width, [(4.0, 4.9), (15.0, 15.9)])
     for _ in range(12):  # furniture: tables, sofas, beds
         w, h = rng.uniform(0.6, 2.0), rng.uniform(0.6, 1.6)
         x, y = rng.uniform(0.5, width - w - 0.5), rng.uniform(0.5, height - h - 0.5)

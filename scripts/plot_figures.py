@@ -27,6 +27,13 @@ TITLES = {
 }
 
 
+def save(fig, out, name):
+    """Writes the figure to out/name and closes it; returns name."""
+    fig.savefig(os.path.join(out, name), dpi=90)
+    plt.close(fig)
+    return name
+
+
 def load_maps(data, stem):
     path = os.path.join(data, "maps_%s.json" % stem)
     if not os.path.exists(path):
@@ -76,10 +83,7 @@ def fig5(data, out, stem):
     axes[0].set_ylabel("y [m]")
     fig.colorbar(im, ax=axes, shrink=0.8, label="F (Eq. 1)")
     fig.suptitle("Fig. 5 — social maps, %s (path: the tour with those means)" % TITLES.get(stem, stem))
-    name = "fig5_maps_%s.png" % stem
-    fig.savefig(os.path.join(out, name), dpi=90)
-    plt.close(fig)
-    return name
+    return save(fig, out, "fig5_maps_%s.png" % stem)
 
 
 def fig6(data, out, stem):
@@ -107,10 +111,7 @@ def fig6(data, out, stem):
     ax.set_title("Fig. 6 — private-area boundaries (f_i = e⁻²), %s" % TITLES.get(stem, stem), fontsize=9)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    name = "fig6_boundaries_%s.png" % stem
-    fig.savefig(os.path.join(out, name), dpi=90)
-    plt.close(fig)
-    return name
+    return save(fig, out, "fig6_boundaries_%s.png" % stem)
 
 
 def fig7(data, out, stem):
@@ -130,10 +131,7 @@ def fig7(data, out, stem):
     axes[-1].set_xlabel("relationship degree r_i")
     fig.suptitle("Fig. 7 — relationship membership functions (%s)" % TITLES.get(stem, stem), fontsize=10)
     fig.tight_layout()
-    name = "fig7_membership.png"
-    fig.savefig(os.path.join(out, name), dpi=90)
-    plt.close(fig)
-    return name
+    return save(fig, out, "fig7_membership.png")
 
 
 def load_csv(path):
@@ -167,9 +165,7 @@ def curves_figure(data, out, column, ylabel, fig_no, title, name):
     axes[0][0].legend(fontsize=7)
     fig.suptitle("Fig. %d — %s (mean over seeds)" % (fig_no, title), fontsize=10)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, name), dpi=90)
-    plt.close(fig)
-    return name
+    return save(fig, out, name)
 
 
 def robot_study(data, out):
@@ -192,10 +188,7 @@ def robot_study(data, out):
     axes[0][0].legend(fontsize=7)
     fig.suptitle("Figs. 13–17 in simulation — interaction distance per trial", fontsize=10)
     fig.tight_layout()
-    name = "fig13_17_robot_study.png"
-    fig.savefig(os.path.join(out, name), dpi=90)
-    plt.close(fig)
-    return name
+    return save(fig, out, "fig13_17_robot_study.png")
 
 
 def main():
