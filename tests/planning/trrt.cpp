@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -317,55 +319,36 @@ TEST_CASE("every status, with a reason") {
 }
 
 TEST_CASE("invalid settings are rejected with the setting's name") {
-  auto expect = [](TrrtSettings s, const std::string& name) {
-    CHECK_THROWS_WITH(s.validate(), Catch::Matchers::Contains(name));
-    CHECK_THROWS_AS(Trrt(Flat{}, unit_box, s), std::invalid_argument);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Each case: the setting the message must name, and a change of the defaults that breaks it.
+  const std::vector<std::pair<std::string, std::function<void(TrrtSettings&)>>> cases = {
+      {"step", [](TrrtSettings& s) { s.step = 0.0; }},
+      {"goal_tolerance", [](TrrtSettings& s) { s.goal_tolerance = -1.0; }},
+      {"goal_bias", [](TrrtSettings& s) { s.goal_bias = 1.5; }},
+      {"max_iterations", [](TrrtSettings& s) { s.max_iterations = 0; }},
+      {"max_time", [](TrrtSettings& s) { s.max_time = 0.0; }},
+      {"temperature_factor", [](TrrtSettings& s) { s.temperature_factor = 1.0; }},
+      {"initial_temperature", [](TrrtSettings& s) { s.initial_temperature = nan; }},
+      {"max_failures", [](TrrtSettings& s) { s.max_failures = 0; }},
+      {"refinement_ratio", [](TrrtSettings& s) { s.refinement_ratio = -0.1; }},
+      {"cost_max", [](TrrtSettings& s) { s.cost_max = nan; }},
+      {"collision_resolution", [](TrrtSettings& s) { s.collision_resolution = -1.0; }},
+      {"temp_change_factor", [](TrrtSettings& s) { s.temp_change_factor = 0.0; }},
+      {"ancestor_reach", [](TrrtSettings& s) { s.ancestor_reach = 0.5; }},
+      {"ancestor_reach", [](TrrtSettings& s) { s.ancestor_reach = inf; }},
   };
-  TrrtSettings s;
-  s.step = 0.0;
-  expect(s, "step");
-  s = {};
-  s.goal_tolerance = -1.0;
-  expect(s, "goal_tolerance");
-  s = {};
-  s.goal_bias = 1.5;
-  expect(s, "goal_bias");
-  s = {};
-  s.max_iterations = 0;
-  expect(s, "max_iterations");
-  s = {};
-  s.max_time = 0.0;
-  expect(s, "max_time");
-  s = {};
-  s.temperature_factor = 1.0;
-  expect(s, "temperature_factor");
-  s = {};
-  s.initial_temperature = std::numeric_limits<double>::quiet_NaN();
-  expect(s, "initial_temperature");
-  s = {};
-  s.max_failures = 0;
-  expect(s, "max_failures");
-  s = {};
-  s.refinement_ratio = -0.1;
-  expect(s, "refinement_ratio");
-  s = {};
-  s.cost_max = std::numeric_limits<double>::quiet_NaN();
-  expect(s, "cost_max");
-  s = {};
-  s.collision_resolution = -1.0;
-  expect(s, "collision_resolution");
-  s = {};
-  s.temp_change_factor = 0.0;
-  expect(s, "temp_change_factor");
-  s = {};
-  s.ancestor_reach = 0.5;
-  expect(s, "ancestor_reach");
-  s.ancestor_reach = std::numeric_limits<double>::infinity();
-  expect(s, "ancestor_reach");
+  for (const auto& [name, breaks] : cases) {
+    TrrtSettings bad;
+    breaks(bad);
+    INFO(name);
+    CHECK_THROWS_WITH(bad.validate(), Catch::Matchers::Contains(name));
+    CHECK_THROWS_AS(Trrt(Flat{}, unit_box, bad), std::invalid_argument);
+  }
   CHECK_THROWS_WITH(Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}),
                     "proxemics::planning::Box: lower and upper must be finite with upper > lower in every "
                     "dimension, got lower (0.000000, 0.000000), upper (0.000000, 1.000000)");
-  s = {};
+  TrrtSettings s;
   s.step = -1.0;
   CHECK_THROWS_WITH(s.validate(), "proxemics::planning::TrrtSettings: step must be finite and > 0, got -1");
 }
