@@ -206,24 +206,28 @@ private:
     return rule.nodes.size() - 1;
   }
 
-  std::size_t parse_disjunction(RuleSyntax& rule, std::size_t depth) {
-    std::size_t left = parse_conjunction(rule, depth);
-    while (!at_end() && peek().text == "or") {
+  /// A left-associative chain of `next`'s operands joined by `keyword` (nodes of `kind`).
+  template <class Next>
+  std::size_t parse_chain(RuleSyntax& rule, std::size_t depth, std::string_view keyword, AntecedentNode::Kind kind,
+                          Next next) {
+    std::size_t left = next(rule, depth);
+    while (!at_end() && peek().text == keyword) {
       ++pos_;
-      const std::size_t right = parse_conjunction(rule, depth);
-      left = add_node(rule, {AntecedentNode::Kind::Or, 0, left, right});
+      const std::size_t right = next(rule, depth);
+      left = add_node(rule, {kind, 0, left, right});
     }
     return left;
   }
 
+  // 'or' binds less tightly than 'and'.
+  std::size_t parse_disjunction(RuleSyntax& rule, std::size_t depth) {
+    return parse_chain(rule, depth, "or", AntecedentNode::Kind::Or,
+                       [this](RuleSyntax& r, std::size_t d) { return parse_conjunction(r, d); });
+  }
+
   std::size_t parse_conjunction(RuleSyntax& rule, std::size_t depth) {
-    std::size_t left = parse_primary(rule, depth);
-    while (!at_end() && peek().text == "and") {
-      ++pos_;
-      const std::size_t right = parse_primary(rule, depth);
-      left = add_node(rule, {AntecedentNode::Kind::And, 0, left, right});
-    }
-    return left;
+    return parse_chain(rule, depth, "and", AntecedentNode::Kind::And,
+                       [this](RuleSyntax& r, std::size_t d) { return parse_primary(r, d); });
   }
 
   std::size_t parse_primary(RuleSyntax& rule, std::size_t depth) {
