@@ -8,11 +8,7 @@
 #include <vector>
 
 using Catch::Matchers::Contains;
-using proxemics::social::FieldParameters;
-using proxemics::social::FixedLateralSpread;
-using proxemics::social::GrowingFrontalLaw;
-using proxemics::social::Person;
-using proxemics::social::SocialField;
+using namespace proxemics::social;
 
 namespace {
 

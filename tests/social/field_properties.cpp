@@ -13,12 +13,7 @@
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
-using proxemics::social::Combination;
-using proxemics::social::FieldParameters;
-using proxemics::social::FixedLateralSpread;
-using proxemics::social::GrowingFrontalLaw;
-using proxemics::social::Person;
-using proxemics::social::SocialField;
+using namespace proxemics::social;
 
 namespace {
 
