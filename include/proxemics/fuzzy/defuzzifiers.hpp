@@ -47,14 +47,11 @@ void sample_points(T minimum, T maximum, std::size_t resolution, T* out) {
   for (std::size_t i = 0; i < resolution; ++i) out[i] = sample_point(minimum, maximum, resolution, i);
 }
 
-namespace detail {
-struct IntegralTag {};
-struct WeightedTag {};
-
-/// Integral defuzzifier written once against an accessor `mu(i)`; the derived class provides
-/// `static T run(Mu&& mu, std::size_t n, T minimum, T maximum)`.
+/// @brief Base of the integral defuzzifiers (CRTP), written once against an accessor `mu(i)`: the
+/// derived class provides `static T run(Mu&& mu, std::size_t n, T minimum, T maximum)` and gets
+/// `operator()` over a membership function and `from_samples` (docs/concepts.md, "Defuzzifier").
 template <class Derived>
-struct IntegralDefuzzifierBase : IntegralTag {
+struct IntegralDefuzzifier {
   /// @brief Defuzzifies the membership `f` sampled at the `resolution` midpoints of [minimum, maximum].
   /// @pre `resolution ≥ 1`, minimum < maximum, both finite.
   template <class T, class F>
@@ -74,6 +71,7 @@ struct IntegralDefuzzifierBase : IntegralTag {
   }
 };
 
+namespace detail {
 /// The sampling point where the sampled membership `mu(i)` is largest: of maxima equal within
 /// fuzzylite's 1e-6 tolerance, the first or (`last_of_ties`) the last (SmallestOfMaximum,
 /// LargestOfMaximum).
@@ -98,7 +96,7 @@ T point_of_maximum(Mu&& mu, std::size_t n, T minimum, T maximum) {
 /// The sums run in 8 interleaved partial sums (the compiler turns them into vector adds; one serial
 /// chain of 2 × resolution dependent additions would dominate an engine evaluation). The result
 /// differs from fuzzylite's left-to-right sums by rounding only (~1e-16 relative).
-struct Centroid : detail::IntegralDefuzzifierBase<Centroid> {
+struct Centroid : IntegralDefuzzifier<Centroid> {
   static constexpr const char* fll_name = "Centroid";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -131,7 +129,7 @@ struct Centroid : detail::IntegralDefuzzifierBase<Centroid> {
 /// @brief Bisector: the x splitting the sampled area in two halves, found as fuzzylite does (samples
 /// taken alternately from the left and the right end, whichever side has the smaller area so far, then
 /// the last left and right sampling points averaged inversely weighted by their side's area).
-struct Bisector : detail::IntegralDefuzzifierBase<Bisector> {
+struct Bisector : IntegralDefuzzifier<Bisector> {
   static constexpr const char* fll_name = "Bisector";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -156,7 +154,7 @@ struct Bisector : detail::IntegralDefuzzifierBase<Bisector> {
 
 /// @brief Smallest sampling point where the sampled membership reaches its maximum (ties within
 /// fuzzylite's 1e-6 tolerance keep the first).
-struct SmallestOfMaximum : detail::IntegralDefuzzifierBase<SmallestOfMaximum> {
+struct SmallestOfMaximum : IntegralDefuzzifier<SmallestOfMaximum> {
   static constexpr const char* fll_name = "SmallestOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -166,7 +164,7 @@ struct SmallestOfMaximum : detail::IntegralDefuzzifierBase<SmallestOfMaximum> {
 
 /// @brief Largest sampling point where the sampled membership reaches its maximum (ties within
 /// fuzzylite's 1e-6 tolerance move to the later point).
-struct LargestOfMaximum : detail::IntegralDefuzzifierBase<LargestOfMaximum> {
+struct LargestOfMaximum : IntegralDefuzzifier<LargestOfMaximum> {
   static constexpr const char* fll_name = "LargestOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -176,7 +174,7 @@ struct LargestOfMaximum : detail::IntegralDefuzzifierBase<LargestOfMaximum> {
 
 /// @brief Mean of the first and last sampling points of the first plateau at the maximum (fuzzylite's
 /// MeanOfMaximum: a later, separate plateau of the same height is not included).
-struct MeanOfMaximum : detail::IntegralDefuzzifierBase<MeanOfMaximum> {
+struct MeanOfMaximum : IntegralDefuzzifier<MeanOfMaximum> {
   static constexpr const char* fll_name = "MeanOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -202,7 +200,7 @@ struct MeanOfMaximum : detail::IntegralDefuzzifierBase<MeanOfMaximum> {
 };
 
 /// @brief Takagi–Sugeno weighted average Σ w_k z_k / Σ w_k of fired rules (NaN when none fired).
-struct WeightedAverage : detail::WeightedTag {
+struct WeightedAverage {
   static constexpr const char* fll_name = "WeightedAverage";
   /// @param w fired degrees; @param z term values (Constant value, Linear value at the inputs).
   template <class T>
@@ -218,7 +216,7 @@ struct WeightedAverage : detail::WeightedTag {
 };
 
 /// @brief Takagi–Sugeno weighted sum Σ w_k z_k of fired rules (NaN when none fired).
-struct WeightedSum : detail::WeightedTag {
+struct WeightedSum {
   static constexpr const char* fll_name = "WeightedSum";
   template <class T>
   T from_weights(const T* w, const T* z, std::size_t n) const {

@@ -35,15 +35,18 @@ template <class T>
 bool fl_lt(T a, T b) {
   return !fl_eq(a, b) && a < b;
 }
-/// Tag base: lets the traits tell t-norms from s-norms.
-struct TNormTag {};
-struct SNormTag {};
 }  // namespace detail
+
+/// @brief Base of the built-in t-norms. Empty; a user t-norm needs no base (docs/concepts.md).
+struct TNormTag {};
+/// @brief Base of the built-in s-norms: what `is_snorm_v` detects, besides a user norm's
+/// `static constexpr bool is_snorm = true`.
+struct SNormTag {};
 
 // ---------------------------------------------------------------------------------------- t-norms
 
 /// @brief min(a, b) (NaN arguments are ignored, as fuzzylite).
-struct Minimum : detail::TNormTag {
+struct Minimum : TNormTag {
   static constexpr const char* fll_name = "Minimum";
   template <class T>
   T operator()(T a, T b) const {
@@ -54,7 +57,7 @@ struct Minimum : detail::TNormTag {
 };
 
 /// @brief a · b.
-struct AlgebraicProduct : detail::TNormTag {
+struct AlgebraicProduct : TNormTag {
   static constexpr const char* fll_name = "AlgebraicProduct";
   template <class T>
   T operator()(T a, T b) const {
@@ -63,7 +66,7 @@ struct AlgebraicProduct : detail::TNormTag {
 };
 
 /// @brief max(0, a + b − 1) (Łukasiewicz t-norm).
-struct BoundedDifference : detail::TNormTag {
+struct BoundedDifference : TNormTag {
   static constexpr const char* fll_name = "BoundedDifference";
   template <class T>
   T operator()(T a, T b) const {
@@ -73,7 +76,7 @@ struct BoundedDifference : detail::TNormTag {
 };
 
 /// @brief min(a, b) when max(a, b) = 1 (within the tolerance), else 0.
-struct DrasticProduct : detail::TNormTag {
+struct DrasticProduct : TNormTag {
   static constexpr const char* fll_name = "DrasticProduct";
   template <class T>
   T operator()(T a, T b) const {
@@ -88,7 +91,7 @@ struct DrasticProduct : detail::TNormTag {
 };
 
 /// @brief a b / (2 − (a + b − a b)).
-struct EinsteinProduct : detail::TNormTag {
+struct EinsteinProduct : TNormTag {
   static constexpr const char* fll_name = "EinsteinProduct";
   template <class T>
   T operator()(T a, T b) const {
@@ -97,7 +100,7 @@ struct EinsteinProduct : detail::TNormTag {
 };
 
 /// @brief a b / (a + b − a b), 0 when a + b = 0 (within the tolerance).
-struct HamacherProduct : detail::TNormTag {
+struct HamacherProduct : TNormTag {
   static constexpr const char* fll_name = "HamacherProduct";
   template <class T>
   T operator()(T a, T b) const {
@@ -107,7 +110,7 @@ struct HamacherProduct : detail::TNormTag {
 };
 
 /// @brief min(a, b) when a + b > 1 (beyond the tolerance), else 0.
-struct NilpotentMinimum : detail::TNormTag {
+struct NilpotentMinimum : TNormTag {
   static constexpr const char* fll_name = "NilpotentMinimum";
   template <class T>
   T operator()(T a, T b) const {
@@ -118,7 +121,7 @@ struct NilpotentMinimum : detail::TNormTag {
 // ---------------------------------------------------------------------------------------- s-norms
 
 /// @brief max(a, b) (NaN arguments are ignored, as fuzzylite).
-struct Maximum : detail::SNormTag {
+struct Maximum : SNormTag {
   static constexpr const char* fll_name = "Maximum";
   template <class T>
   T operator()(T a, T b) const {
@@ -129,7 +132,7 @@ struct Maximum : detail::SNormTag {
 };
 
 /// @brief a + b − a b (probabilistic OR).
-struct AlgebraicSum : detail::SNormTag {
+struct AlgebraicSum : SNormTag {
   static constexpr const char* fll_name = "AlgebraicSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -138,7 +141,7 @@ struct AlgebraicSum : detail::SNormTag {
 };
 
 /// @brief min(1, a + b).
-struct BoundedSum : detail::SNormTag {
+struct BoundedSum : SNormTag {
   static constexpr const char* fll_name = "BoundedSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -148,7 +151,7 @@ struct BoundedSum : detail::SNormTag {
 };
 
 /// @brief max(a, b) when min(a, b) = 0 (within the tolerance), else 1.
-struct DrasticSum : detail::SNormTag {
+struct DrasticSum : SNormTag {
   static constexpr const char* fll_name = "DrasticSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -157,7 +160,7 @@ struct DrasticSum : detail::SNormTag {
 };
 
 /// @brief (a + b) / (1 + a b).
-struct EinsteinSum : detail::SNormTag {
+struct EinsteinSum : SNormTag {
   static constexpr const char* fll_name = "EinsteinSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -166,7 +169,7 @@ struct EinsteinSum : detail::SNormTag {
 };
 
 /// @brief (a + b − 2 a b) / (1 − a b), 1 when a b = 1 (within the tolerance).
-struct HamacherSum : detail::SNormTag {
+struct HamacherSum : SNormTag {
   static constexpr const char* fll_name = "HamacherSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -176,7 +179,7 @@ struct HamacherSum : detail::SNormTag {
 };
 
 /// @brief max(a, b) when a + b < 1 (beyond the tolerance), else 1.
-struct NilpotentMaximum : detail::SNormTag {
+struct NilpotentMaximum : SNormTag {
   static constexpr const char* fll_name = "NilpotentMaximum";
   template <class T>
   T operator()(T a, T b) const {
@@ -185,7 +188,7 @@ struct NilpotentMaximum : detail::SNormTag {
 };
 
 /// @brief (a + b) / max(1, a + b), as fuzzylite 6.
-struct NormalizedSum : detail::SNormTag {
+struct NormalizedSum : SNormTag {
   static constexpr const char* fll_name = "NormalizedSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -195,7 +198,7 @@ struct NormalizedSum : detail::SNormTag {
 };
 
 /// @brief a + b (not bounded by 1).
-struct UnboundedSum : detail::SNormTag {
+struct UnboundedSum : SNormTag {
   static constexpr const char* fll_name = "UnboundedSum";
   template <class T>
   T operator()(T a, T b) const {
@@ -218,7 +221,7 @@ inline constexpr bool is_norm_v = is_norm<N, T>::value;
 /// @brief A t-norm: a norm that is not one of the built-in s-norms. A user type is a t-norm when it
 /// is a norm and may declare `static constexpr bool is_snorm = true` to be an s-norm instead.
 template <class N, class = void>
-struct declares_snorm : std::is_base_of<detail::SNormTag, N> {};
+struct declares_snorm : std::is_base_of<SNormTag, N> {};
 template <class N>
 struct declares_snorm<N, std::void_t<decltype(N::is_snorm)>> : std::bool_constant<N::is_snorm> {};
 

@@ -203,15 +203,17 @@ OutputVariable(std::string, T, T, D, NamedTerm<Terms>...) -> OutputVariable<T, D
 
 // ------------------------------------------------------------------------------- rule expressions
 
-namespace detail {
+/// @brief Base of the rule expressions (Is, IsAny, Hedged, AndExpr, OrExpr): what lets `&&`, `||`
+/// and the hedges take them, and nothing else.
 struct ExpressionTag {};
+namespace detail {
 template <class E>
 inline constexpr bool is_expression_v = std::is_base_of_v<ExpressionTag, E>;
 }  // namespace detail
 
 /// @brief The proposition "input `Input` is term `Term`" (indices in declaration order).
 template <std::size_t Input, std::size_t Term>
-struct Is : detail::ExpressionTag {
+struct Is : ExpressionTag {
   template <class Ctx>
   static auto eval(const Ctx& c) {
     return c.membership(Input, Term);
@@ -224,7 +226,7 @@ struct Is : detail::ExpressionTag {
 
 /// @brief "input `Input` is any": 1 whatever the input value.
 template <std::size_t Input>
-struct IsAny : detail::ExpressionTag {
+struct IsAny : ExpressionTag {
   template <class Ctx>
   static auto eval(const Ctx& /*context*/) {
     using T = typename Ctx::scalar_type;
@@ -238,7 +240,7 @@ struct IsAny : detail::ExpressionTag {
 
 /// @brief A hedge applied to an expression.
 template <class Hedge, class E>
-struct Hedged : detail::ExpressionTag {
+struct Hedged : ExpressionTag {
   template <class Ctx>
   static auto eval(const Ctx& c) {
     return Hedge{}(E::eval(c));
@@ -251,7 +253,7 @@ struct Hedged : detail::ExpressionTag {
 
 /// @brief Conjunction of two expressions (the engine's t-norm).
 template <class L, class R>
-struct AndExpr : detail::ExpressionTag {
+struct AndExpr : ExpressionTag {
   template <class Ctx>
   static auto eval(const Ctx& c) {
     return c.conjunction(L::eval(c), R::eval(c));
@@ -265,7 +267,7 @@ struct AndExpr : detail::ExpressionTag {
 
 /// @brief Disjunction of two expressions (the engine's s-norm).
 template <class L, class R>
-struct OrExpr : detail::ExpressionTag {
+struct OrExpr : ExpressionTag {
   template <class Ctx>
   static auto eval(const Ctx& c) {
     return c.disjunction(L::eval(c), R::eval(c));
