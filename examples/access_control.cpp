@@ -24,6 +24,7 @@
 namespace {
 
 namespace cli = proxemics::examples::cli;
+namespace access_control = proxemics::examples::access_control;
 
 // Sutton & Barto's step size for this task. With the library's default alpha = 0.1 the Q noise
 // (alpha times the variance of the next state's value) is larger than the gaps between accept and

@@ -29,7 +29,7 @@ const proxemics::examples::cli::Program program{
     "  --help, -h     this text\n"};
 
 int landscape(int argc, char** argv) {
-  using namespace proxemics_examples;
+  using namespace proxemics::examples;
   std::string file;
   std::size_t top = 10;
   bool strict = false;

@@ -3,7 +3,7 @@
 #include "common/reproduction.hpp"
 
 int main(int argc, char** argv) {
-  return proxemics_examples::main_for(
+  return proxemics::examples::main_for(
       argc, argv, "table2",
       {"examples/scenarios/people3.json", "examples/scenarios/people4.json", "examples/scenarios/people5.json"},
       "Table 2: learning the social model with the number of people");

@@ -3,7 +3,7 @@
 #include "common/reproduction.hpp"
 
 int main(int argc, char** argv) {
-  return proxemics_examples::main_for(
+  return proxemics::examples::main_for(
       argc, argv, "table3", {"examples/scenarios/people4_facing_in.json", "examples/scenarios/people4_facing_out.json"},
       "Table 3: learning the social model with 4 people facing different directions");
 }

@@ -18,7 +18,7 @@
 #include <random>
 #include <vector>
 
-namespace access_control {
+namespace proxemics::examples::access_control {
 
 inline constexpr std::array<double, 4> priorities{1.0, 2.0, 4.0, 8.0};
 
@@ -106,4 +106,4 @@ class Simulator {
 
 static_assert(proxemics::learning::is_environment_v<Simulator>);
 
-}  // namespace access_control
+}  // namespace proxemics::examples::access_control

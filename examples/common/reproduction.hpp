@@ -32,10 +32,9 @@
 #include <thread>
 #include <vector>
 
-namespace proxemics_examples {
+namespace proxemics::examples {
 
 namespace ex = proxemics::experiment;
-namespace cli = proxemics::examples::cli;
 using Model = proxemics::social::RelationshipModel<double>;
 using LegPlanner = ex::TrrtLegs;
 using PaperExperiment = ex::Experiment<Model, LegPlanner>;
@@ -455,4 +454,4 @@ inline int main_for(int argc, char** argv, const char* name, const std::vector<s
   });
 }
 
-}  // namespace proxemics_examples
+}  // namespace proxemics::examples

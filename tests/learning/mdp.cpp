@@ -140,8 +140,8 @@ TEST_CASE("the MDP and its solvers reject bad input") {
 }
 
 TEST_CASE("access control: the exact MDP, its optimum and the optimal policy's shape") {
-  const access_control::Task task{};
-  const pl::TabularMdp mdp = access_control::make_mdp(task);
+  const proxemics::examples::access_control::Task task{};
+  const pl::TabularMdp mdp = proxemics::examples::access_control::make_mdp(task);
   REQUIRE(mdp.num_states() == 44);
   REQUIRE_NOTHROW(mdp.validate());
   CHECK(mdp.num_actions(task.state(0, 3)) == 1);
@@ -177,9 +177,9 @@ TEST_CASE("access control: the exact MDP, its optimum and the optimal policy's s
 }
 
 TEST_CASE("access control: the simulator follows the MDP's transition law") {
-  const access_control::Task task{};
-  const pl::TabularMdp mdp = access_control::make_mdp(task);
-  access_control::Simulator sim(task, 99);
+  const proxemics::examples::access_control::Task task{};
+  const pl::TabularMdp mdp = proxemics::examples::access_control::make_mdp(task);
+  proxemics::examples::access_control::Simulator sim(task, 99);
   const std::size_t s = task.state(4, 1);
   std::vector<double> freq(44, 0.0);
   constexpr int n = 200000;
