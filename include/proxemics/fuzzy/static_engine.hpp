@@ -510,9 +510,25 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   }
   /// @brief Evaluates and writes each rule's strength (weight × antecedent; < 1e-6 means it did not fire).
   OutputRow evaluate(const InputRow& x, Strengths& strengths) const {
-    Context ctx;
-    fill_memberships(x, ctx.mu, std::index_sequence_for<Ins...>{});
-    fill_strengths(ctx, strengths, std::index_sequence_for<Rs...>{});
+    Memberships mu;
+    fill_memberships(x, mu, std::index_sequence_for<Ins...>{});
+    rule_strengths(mu, strengths);
+    return outputs_of(strengths);
+  }
+
+  /// @brief Every input term's membership, input by input in declaration order (step 1 above);
+  /// input i's terms start at `membership_offset(i)`.
+  using Memberships = std::array<T, InputCounts::total>;
+  /// @brief Where input `input`'s terms start in Memberships.
+  static constexpr std::size_t membership_offset(std::size_t input) { return input_offsets.at(input); }
+  /// @brief Step 2 alone: each rule's strength from given memberships, so that a caller who
+  /// changes one input's terms (e.g. a learner moving a term's mean) need not rebuild the engine.
+  void rule_strengths(const Memberships& mu, Strengths& strengths) const {
+    fill_strengths(Context{mu}, strengths, std::index_sequence_for<Rs...>{});
+  }
+  /// @brief Steps 3–4 alone: the outputs for given rule strengths (`evaluate` is
+  /// `outputs_of` of its strengths).
+  OutputRow outputs_of(const Strengths& strengths) const {
     OutputRow out;
     fill_outputs(strengths, out, std::index_sequence_for<Outs...>{});
     return out;
@@ -542,7 +558,7 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
  private:
   struct Context {
     using scalar_type = T;
-    std::array<T, InputCounts::total> mu;
+    const Memberships& mu;
     T membership(std::size_t input, std::size_t term) const { return mu[input_offsets[input] + term]; }
     T conjunction(T a, T b) const { return Conjunction{}(a, b); }
     T disjunction(T a, T b) const { return Disjunction{}(a, b); }

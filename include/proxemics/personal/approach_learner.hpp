@@ -129,7 +129,7 @@ struct ApproachGeometry {
   }
   /// σ_si [m] of the person seen from `robot` with means `m` (Eq. 5–8, r_r in cm).
   double sigma_si(const social::RelationshipMeans<double>& m, const Observation& o, const Eigen::Vector2d& robot) const {
-    return model.with_means(m).sigma_si(o.gender, 100.0 * (o.position - robot).norm(), o.relationship);
+    return model.sigma_si(o.gender, 100.0 * (o.position - robot).norm(), o.relationship, m);
   }
   /// The distance along the approach ray at which f_i falls to the private level, for σ_si
   /// (closed form, social/boundary.hpp).

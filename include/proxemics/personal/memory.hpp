@@ -190,8 +190,8 @@ class PersonalMemory {
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
   /// LateralSpread (docs/concepts.md) for social::SocialField.
   double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
-    return parameters_.geometry.model.with_means(means(person.id))
-        .sigma_si(person.gender, 100.0 * (person.position - robot).norm(), person.relationship);
+    return parameters_.geometry.model.sigma_si(person.gender, 100.0 * (person.position - robot).norm(),
+                                               person.relationship, means(person.id));
   }
 
   /// @brief A LateralSpread callable reading this memory (which must outlive it).

@@ -20,6 +20,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace proxemics::social {
 
@@ -99,11 +101,16 @@ void require_in(const char* name, T value, T lo, T hi) {
 }
 
 template <class T>
+void validate_means(const RelationshipMeans<T>& m) {
+  require_in("means.familiar", m.familiar, T(0), T(1));
+  require_in("means.acquaintance", m.acquaintance, T(0), T(1));
+  require_in("means.stranger", m.stranger, T(0), T(1));
+}
+
+template <class T>
 void validate(const RelationshipModelParameters<T>& p) {
   const T inf = std::numeric_limits<T>::infinity();
-  require_in("means.familiar", p.means.familiar, T(0), T(1));
-  require_in("means.acquaintance", p.means.acquaintance, T(0), T(1));
-  require_in("means.stranger", p.means.stranger, T(0), T(1));
+  validate_means(p.means);
   auto positive = [](const char* name, T v) {
     if (!(v > T(0) && v < std::numeric_limits<T>::infinity()))
       fail_model(std::string(name) + " must be > 0 and finite", v);
@@ -202,7 +209,7 @@ class RelationshipModel {
   /// @param relationship relationship degree r_i, nominally in [0, 1] (Eq. 7).
   /// @return centroid of the Table 1 rule outputs; `fallback_output` when no rule fires.
   T output(Gender g, T distance_cm, T relationship) const {
-    return engine_.evaluate({g == Gender::male ? T(0) : T(1), distance_cm, relationship})[0];
+    return engine_.evaluate({gender_input(g), distance_cm, relationship})[0];
   }
   /// @brief σ_si [m] = output_to_metres × output() (docs/model.md, "Units").
   T sigma_si(Gender g, T distance_cm, T relationship) const {
@@ -212,8 +219,37 @@ class RelationshipModel {
   /// M Near Fam/Acq/Str, M Far …, Fe Near …, Fe Far …).
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship) const {
     typename Engine::Strengths s;
-    engine_.evaluate({g == Gender::male ? T(0) : T(1), distance_cm, relationship}, s);
+    engine_.evaluate({gender_input(g), distance_cm, relationship}, s);
     return s;
+  }
+  /// @brief The rule strengths `with_means(means).rule_strengths(g, distance_cm, relationship)` gives,
+  /// without building a model: only the three relationship Gaussians (Eq. 7) depend on the means,
+  /// so they alone are evaluated with `means`, the other terms and the rules are this engine's.
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship,
+                                            const RelationshipMeans<T>& means) const {
+    detail::validate_means(means);
+    typename Engine::Memberships mu;
+    std::get<0>(engine_.inputs()).memberships(gender_input(g), mu.data() + Engine::membership_offset(0));
+    std::get<1>(engine_.inputs()).memberships(distance_cm, mu.data() + Engine::membership_offset(1));
+    T* rel = mu.data() + Engine::membership_offset(2);  // Fam, Acq, Str as in make_relationship_engine
+    rel[0] = fuzzy::Gaussian<T>(means.familiar, parameters_.relationship_sd)(relationship);
+    rel[1] = fuzzy::Gaussian<T>(means.acquaintance, parameters_.relationship_sd)(relationship);
+    rel[2] = fuzzy::Gaussian<T>(means.stranger, parameters_.relationship_sd)(relationship);
+    typename Engine::Strengths s;
+    engine_.rule_strengths(mu, s);
+    return s;
+  }
+  /// @brief σ_si [m] for given rule strengths (from either `rule_strengths`).
+  T sigma_si_of(const typename Engine::Strengths& strengths) const {
+    return parameters_.output_to_metres * engine_.outputs_of(strengths)[0];
+  }
+  /// @brief σ_si [m] with other means: `with_means(means).sigma_si(g, distance_cm, relationship)`,
+  /// bit for bit, at the cost of one inference instead of a model build (what a learner asks for
+  /// every means state it considers).
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  T sigma_si(Gender g, T distance_cm, T relationship, const RelationshipMeans<T>& means) const {
+    return sigma_si_of(rule_strengths(g, distance_cm, relationship, means));
   }
   /// @brief A copy with new relationship means (what the learner changes).
   RelationshipModel with_means(const RelationshipMeans<T>& means) const {
@@ -227,6 +263,8 @@ class RelationshipModel {
   const Engine& engine() const { return engine_; }
 
  private:
+  static T gender_input(Gender g) { return g == Gender::male ? T(0) : T(1); }  // Eq. 5's M = 0, Fe = 1
+
   Parameters parameters_;
   Engine engine_;
 };

@@ -1,0 +1,84 @@
+// RelationshipModel evaluated for other means without a model build (what the personal learner
+// does for each means state): the same numbers as with_means(m), bit for bit, and the same errors.
+#include <proxemics/social/relationship_model.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace proxemics::social;
+
+namespace {
+// The sweep: every mean in {0, 0.05, ..., 1} for one of the three (the others on a coarser grid,
+// including means out of order), both genders, distances round the 300 cm inflection and far from
+// it, relationship degrees in and outside [0, 1] (where no rule fires and the fallback applies).
+template <class T, class Check>
+void sweep(const RelationshipModel<T>& base, Check&& check) {
+  const std::vector<T> coarse{T(0), T(0.3), T(1)};
+  const std::vector<T> distances{T(0), T(50), T(250), T(299.5), T(300), T(340), T(600), T(1200)};
+  const std::vector<T> degrees{T(-2), T(0), T(0.13), T(0.5), T(0.77), T(1), T(3)};
+  for (int k = 0; k <= 20; ++k) {
+    const T fine = T(k) / T(20);
+    for (T a : coarse)
+      for (T b : coarse)
+        for (const RelationshipMeans<T>& m : {RelationshipMeans<T>{fine, a, b}, RelationshipMeans<T>{a, fine, b},
+                                               RelationshipMeans<T>{a, b, fine}}) {
+          const RelationshipModel<T> rebuilt = base.with_means(m);
+          for (Gender g : {Gender::male, Gender::female})
+            for (T d : distances)
+              for (T r : degrees) check(rebuilt, m, g, d, r);
+        }
+  }
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("sigma_si with other means equals with_means(m).sigma_si bit for bit",
+                   "[social][relationship_model]", double, float) {
+  using T = TestType;
+  for (const auto& parameters : {RelationshipModelParameters<T>{}, RelationshipModelParameters<T>::swapped_fpa_npa()}) {
+    const RelationshipModel<T> base(parameters);
+    std::size_t checked = 0, fallbacks = 0, differ = 0;
+    std::string first;  // the first point that differs, if any
+    sweep(base, [&](const RelationshipModel<T>& rebuilt, const RelationshipMeans<T>& m, Gender g, T d, T r) {
+      const T sigma = base.sigma_si(g, d, r, m), expected = rebuilt.sigma_si(g, d, r);
+      if (sigma != expected || base.rule_strengths(g, d, r, m) != rebuilt.rule_strengths(g, d, r)) {
+        if (differ++ == 0)
+          first = "means " + std::to_string(m.familiar) + " " + std::to_string(m.acquaintance) + " " +
+                  std::to_string(m.stranger) + ", distance " + std::to_string(d) + ", relationship " +
+                  std::to_string(r) + ": " + std::to_string(sigma) + " vs " + std::to_string(expected);
+      }
+      fallbacks += rebuilt.output(g, d, r) == parameters.fallback_output ? 1 : 0;
+      ++checked;
+    });
+    INFO(first);
+    CHECK(differ == 0);
+    CHECK(checked == 21 * 9 * 3 * 2 * 8 * 7);
+    CHECK(fallbacks > 0);  // the sweep reaches the no-rule-fires branch too
+  }
+}
+
+TEST_CASE("sigma_si with other means: the base model's own means give its own sigma_si", "[social][relationship_model]") {
+  const RelationshipModeld model(RelationshipModeld::Parameters{});
+  const RelationshipModeld truth = model.with_means(paper_ground_truth_means());
+  CHECK(model.sigma_si(Gender::female, 450, 0.8, model.means()) == model.sigma_si(Gender::female, 450, 0.8));
+  CHECK(truth.sigma_si(Gender::male, 120, 0.3, paper_initial_means()) == model.sigma_si(Gender::male, 120, 0.3));
+  // The means do matter (so the equality above is not that of a constant).
+  CHECK(model.sigma_si(Gender::male, 500, 0.8, paper_ground_truth_means()) != model.sigma_si(Gender::male, 500, 0.8));
+}
+
+TEST_CASE("sigma_si with other means rejects the means with_means rejects", "[social][relationship_model]") {
+  const RelationshipModeld model;
+  for (const RelationshipMeans<double>& bad : {RelationshipMeans<double>{-0.1, 0.5, 1.0},
+                                               RelationshipMeans<double>{0.0, 1.5, 1.0},
+                                               RelationshipMeans<double>{0.0, 0.5, std::nan("")}}) {
+    CHECK_THROWS_AS(model.with_means(bad), std::invalid_argument);
+    CHECK_THROWS_AS(model.sigma_si(Gender::male, 100, 0.5, bad), std::invalid_argument);
+    CHECK_THROWS_AS(model.rule_strengths(Gender::male, 100, 0.5, bad), std::invalid_argument);
+  }
+  CHECK_THROWS_WITH(model.sigma_si(Gender::male, 100, 0.5, {0.0, 0.5, 2.0}),
+                    Catch::Contains("means.stranger must be in [0, 1]"));
+}
