@@ -82,3 +82,31 @@ TEST_CASE("sigma_si with other means rejects the means with_means rejects", "[so
   CHECK_THROWS_WITH(model.sigma_si(Gender::male, 100, 0.5, {0.0, 0.5, 2.0}),
                     Catch::Contains("means.stranger must be in [0, 1]"));
 }
+
+TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for bit", "[social][relationship_model]") {
+  const RelationshipModeld base;
+  // A learner's grid (strictly increasing means on a 0.1 grid), then means out of order, repeated
+  // and off the grid.
+  std::vector<RelationshipMeans<double>> means;
+  for (int a = 0; a <= 10; ++a)
+    for (int b = a + 1; b <= 10; ++b)
+      for (int c = b + 1; c <= 10; ++c) means.push_back({0.1 * a, 0.1 * b, 0.1 * c});
+  for (const RelationshipMeans<double>& m : {RelationshipMeans<double>{1.0, 0.5, 0.0}, RelationshipMeans<double>{0.3, 0.3, 0.3},
+                                             RelationshipMeans<double>{0.15, 0.55, 0.85}, RelationshipMeans<double>{0.0, 0.5, 1.0}})
+    means.push_back(m);
+  std::vector<RelationshipModeld> rebuilt;
+  for (const auto& m : means) rebuilt.push_back(base.with_means(m));
+  std::size_t differ = 0;
+  for (Gender g : {Gender::male, Gender::female})
+    for (double d : {0.0, 150.0, 300.0, 333.3, 700.0})
+      for (double r : {-2.0, 0.0, 0.31, 0.5, 0.9, 1.0}) {
+        const std::vector<double> sigma = base.sigma_si_for_each(g, d, r, means);
+        REQUIRE(sigma.size() == means.size());
+        for (std::size_t k = 0; k < means.size(); ++k) differ += sigma[k] == rebuilt[k].sigma_si(g, d, r) ? 0 : 1;
+      }
+  CHECK(differ == 0);
+  CHECK(base.sigma_si_for_each(Gender::male, 100, 0.5, {}).empty());
+  CHECK_THROWS_WITH(base.sigma_si_for_each(Gender::male, 100, 0.5, {{0.0, 0.5, 1.0}, {0.0, -0.5, 1.0}}),
+                    Catch::Contains("means.acquaintance must be in [0, 1]"));
+  CHECK_THROWS_AS(base.sigma_si_for_each(Gender::male, 100, 0.5, {{std::nan(""), 0.5, 1.0}}), std::invalid_argument);
+}

@@ -129,7 +129,12 @@ struct ApproachGeometry {
   }
   /// σ_si [m] of the person seen from `robot` with means `m` (Eq. 5–8, r_r in cm).
   double sigma_si(const social::RelationshipMeans<double>& m, const Observation& o, const Eigen::Vector2d& robot) const {
-    return model.sigma_si(o.gender, 100.0 * (o.position - robot).norm(), o.relationship, m);
+    return model.sigma_si(o.gender, distance_cm(o.position, robot), o.relationship, m);
+  }
+  /// σ_si [m] for each of `means` (what sigma_si gives, the person's terms evaluated once).
+  std::vector<double> sigma_si_for_each(const std::vector<social::RelationshipMeans<double>>& means,
+                                        const Observation& o, const Eigen::Vector2d& robot) const {
+    return model.sigma_si_for_each(o.gender, distance_cm(o.position, robot), o.relationship, means);
   }
   /// The distance along the approach ray at which f_i falls to the private level, for σ_si
   /// (closed form, social/boundary.hpp).
@@ -144,6 +149,11 @@ struct ApproachGeometry {
     // σ_si is given: a fixed lateral spread, so that building the field builds no fuzzy model.
     const social::SocialField<double> f({p}, field, Eigen::Vector2d::Zero(), social::FixedLateralSpread<double>{sigma_si});
     return social::level_set_distance(f, 0, approach_angle, private_level);
+  }
+
+  /// r_r [cm] of Eq. 6: the person's distance from the robot.
+  static double distance_cm(const Eigen::Vector2d& person, const Eigen::Vector2d& robot) {
+    return 100.0 * (person - robot).norm();
   }
 
   void validate() const {
@@ -173,22 +183,33 @@ class ApproachChain {
       std::size_t state;
     };
     std::vector<Entry> entries;
+    std::vector<social::RelationshipMeans<double>> means;
+    entries.reserve(n * (n - 1) * (n - 2) / 6);
+    means.reserve(entries.capacity());
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = a + 1; b < n; ++b)
         for (std::size_t c = b + 1; c < n; ++c) {
           const learning::GridPoint p{a, b, c};
-          entries.push_back({g.sigma_si(g.means_of(p), o, robot), space.encode(p)});
+          means.push_back(g.means_of(p));
+          entries.push_back({0.0, space.encode(p)});
         }
+    const std::vector<double> sigma = g.sigma_si_for_each(means, o, robot);
+    for (std::size_t i = 0; i < entries.size(); ++i) entries[i].sigma = sigma[i];
     std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
       return x.sigma < y.sigma || (x.sigma == y.sigma && x.state < y.state);
     });
     sigma_of_.assign(space.num_states(), 0.0);
     distance_of_.assign(space.num_states(), 0.0);
-    for (const Entry& e : entries) {
+    double distance = 0.0;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Entry& e = entries[i];
+      // Many states give exactly the same σ_si (5 to 47 distinct values of 165 for 12 random people),
+      // and sorted they are adjacent: the distance, a function of σ_si, is computed once for each.
+      if (i == 0 || e.sigma != entries[i - 1].sigma) distance = g.approach_distance(e.sigma, o);
+      sigma_of_[e.state] = e.sigma;
+      distance_of_[e.state] = distance;
       // Equal up to rounding: the same person experience (the fuzzy engine ignores strengths
       // below 1e-6, so moving a mean far from r_i often changes nothing at all).
-      sigma_of_[e.state] = e.sigma;
-      distance_of_[e.state] = g.approach_distance(e.sigma, o);
       if (nodes_.empty() || e.sigma - nodes_.back().sigma_si > 1e-12 * e.sigma) {
         nodes_.push_back({e.sigma, distance_of_[e.state], {}});
       }

@@ -190,7 +190,7 @@ class PersonalMemory {
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
   /// LateralSpread (docs/concepts.md) for social::SocialField.
   double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
-    return parameters_.geometry.model.sigma_si(person.gender, 100.0 * (person.position - robot).norm(),
+    return parameters_.geometry.model.sigma_si(person.gender, ApproachGeometry::distance_cm(person.position, robot),
                                                person.relationship, means(person.id));
   }
 

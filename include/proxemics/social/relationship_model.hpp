@@ -22,6 +22,7 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 namespace proxemics::social {
 
@@ -229,16 +230,9 @@ class RelationshipModel {
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship,
                                             const RelationshipMeans<T>& means) const {
     detail::validate_means(means);
-    typename Engine::Memberships mu;
-    std::get<0>(engine_.inputs()).memberships(gender_input(g), mu.data() + Engine::membership_offset(0));
-    std::get<1>(engine_.inputs()).memberships(distance_cm, mu.data() + Engine::membership_offset(1));
-    T* rel = mu.data() + Engine::membership_offset(2);  // Fam, Acq, Str as in make_relationship_engine
-    rel[0] = fuzzy::Gaussian<T>(means.familiar, parameters_.relationship_sd)(relationship);
-    rel[1] = fuzzy::Gaussian<T>(means.acquaintance, parameters_.relationship_sd)(relationship);
-    rel[2] = fuzzy::Gaussian<T>(means.stranger, parameters_.relationship_sd)(relationship);
-    typename Engine::Strengths s;
-    engine_.rule_strengths(mu, s);
-    return s;
+    return strengths_with(person_memberships(g, distance_cm), relationship_membership(means.familiar, relationship),
+                          relationship_membership(means.acquaintance, relationship),
+                          relationship_membership(means.stranger, relationship));
   }
   /// @brief σ_si [m] for given rule strengths (from either `rule_strengths`).
   T sigma_si_of(const typename Engine::Strengths& strengths) const {
@@ -250,6 +244,31 @@ class RelationshipModel {
   /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
   T sigma_si(Gender g, T distance_cm, T relationship, const RelationshipMeans<T>& means) const {
     return sigma_si_of(rule_strengths(g, distance_cm, relationship, means));
+  }
+  /// @brief σ_si [m] of one person for each of `means`: `sigma_si(g, distance_cm, relationship,
+  /// means[k])` bit for bit, with the gender and distance terms evaluated once and each relationship
+  /// Gaussian once per distinct mean value (a learner's grid of means has few).
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  std::vector<T> sigma_si_for_each(Gender g, T distance_cm, T relationship,
+                                   const std::vector<RelationshipMeans<T>>& means) const {
+    const typename Engine::Memberships mu = person_memberships(g, distance_cm);
+    std::vector<std::pair<T, T>> seen;  // (mean, its Gaussian at r_i)
+    const auto membership = [&](const char* name, T mean) {
+      for (const auto& [m, v] : seen)
+        if (m == mean) return v;
+      detail::require_in(name, mean, T(0), T(1));  // as validate_means (a value seen has passed)
+      seen.emplace_back(mean, relationship_membership(mean, relationship));
+      return seen.back().second;
+    };
+    std::vector<T> sigma;
+    sigma.reserve(means.size());
+    for (const RelationshipMeans<T>& m : means) {
+      const T fam = membership("means.familiar", m.familiar);
+      const T acq = membership("means.acquaintance", m.acquaintance);
+      const T str = membership("means.stranger", m.stranger);
+      sigma.push_back(sigma_si_of(strengths_with(mu, fam, acq, str)));
+    }
+    return sigma;
   }
   /// @brief A copy with new relationship means (what the learner changes).
   RelationshipModel with_means(const RelationshipMeans<T>& means) const {
@@ -264,6 +283,28 @@ class RelationshipModel {
 
  private:
   static T gender_input(Gender g) { return g == Gender::male ? T(0) : T(1); }  // Eq. 5's M = 0, Fe = 1
+
+  // The memberships of Eq. 5 and 6 (gender, r_r); the relationship terms are left to strengths_with.
+  typename Engine::Memberships person_memberships(Gender g, T distance_cm) const {
+    typename Engine::Memberships mu{};
+    std::get<0>(engine_.inputs()).memberships(gender_input(g), mu.data() + Engine::membership_offset(0));
+    std::get<1>(engine_.inputs()).memberships(distance_cm, mu.data() + Engine::membership_offset(1));
+    return mu;
+  }
+  // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds.
+  T relationship_membership(T mean, T relationship) const {
+    return fuzzy::Gaussian<T>(mean, parameters_.relationship_sd)(relationship);
+  }
+  // The rule strengths with the relationship terms Fam, Acq, Str (input 2) at the given memberships.
+  typename Engine::Strengths strengths_with(typename Engine::Memberships mu, T fam, T acq, T str) const {
+    T* rel = mu.data() + Engine::membership_offset(2);
+    rel[0] = fam;
+    rel[1] = acq;
+    rel[2] = str;
+    typename Engine::Strengths s;
+    engine_.rule_strengths(mu, s);
+    return s;
+  }
 
   Parameters parameters_;
   Engine engine_;
