@@ -186,10 +186,10 @@ class ApproachChain {
     std::vector<social::RelationshipMeans<double>> means;
     entries.reserve(n * (n - 1) * (n - 2) / 6);
     means.reserve(entries.capacity());
-    for (std::size_t a = 0; a < n; ++a)
-      for (std::size_t b = a + 1; b < n; ++b)
-        for (std::size_t c = b + 1; c < n; ++c) {
-          const learning::GridPoint p{a, b, c};
+    learning::GridPoint p(3);  // one point for all states (a GridPoint is a vector: no allocation each)
+    for (p[0] = 0; p[0] < n; ++p[0])
+      for (p[1] = p[0] + 1; p[1] < n; ++p[1])
+        for (p[2] = p[1] + 1; p[2] < n; ++p[2]) {
           means.push_back(g.means_of(p));
           entries.push_back({0.0, space.encode(p)});
         }
@@ -198,23 +198,33 @@ class ApproachChain {
     std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
       return x.sigma < y.sigma || (x.sigma == y.sigma && x.state < y.state);
     });
+    // Node k is entries[first[k], first[k + 1]). Equal up to rounding: the same person experience
+    // (the fuzzy engine ignores strengths below 1e-6, so moving a mean far from r_i often changes
+    // nothing at all).
+    std::vector<std::size_t> first;
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      if (i == 0 || entries[i].sigma - entries[first.back()].sigma > 1e-12 * entries[i].sigma) first.push_back(i);
+    first.push_back(entries.size());
     sigma_of_.assign(space.num_states(), 0.0);
     distance_of_.assign(space.num_states(), 0.0);
+    nodes_.resize(first.size() - 1);
     double distance = 0.0;
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const Entry& e = entries[i];
-      // Many states give exactly the same σ_si (5 to 47 distinct values of 165 for 12 random people),
-      // and sorted they are adjacent: the distance, a function of σ_si, is computed once for each.
-      if (i == 0 || e.sigma != entries[i - 1].sigma) distance = g.approach_distance(e.sigma, o);
-      sigma_of_[e.state] = e.sigma;
-      distance_of_[e.state] = distance;
-      // Equal up to rounding: the same person experience (the fuzzy engine ignores strengths
-      // below 1e-6, so moving a mean far from r_i often changes nothing at all).
-      if (nodes_.empty() || e.sigma - nodes_.back().sigma_si > 1e-12 * e.sigma) {
-        nodes_.push_back({e.sigma, distance_of_[e.state], {}});
+    for (std::size_t k = 0; k + 1 < first.size(); ++k) {
+      Node& node = nodes_[k];
+      node.states.reserve(first[k + 1] - first[k]);
+      for (std::size_t i = first[k]; i < first[k + 1]; ++i) {
+        const Entry& e = entries[i];
+        // Many states give exactly the same σ_si (5 to 47 distinct values of 165 for 12 random
+        // people), and sorted they are adjacent: the distance, a function of σ_si, is computed once
+        // for each.
+        if (i == 0 || e.sigma != entries[i - 1].sigma) distance = g.approach_distance(e.sigma, o);
+        sigma_of_[e.state] = e.sigma;
+        distance_of_[e.state] = distance;
+        node.states.push_back(e.state);
+        node_of_[e.state] = k;
       }
-      nodes_.back().states.push_back(e.state);
-      node_of_[e.state] = nodes_.size() - 1;
+      node.sigma_si = entries[first[k]].sigma;
+      node.approach_distance = distance_of_[entries[first[k]].state];
     }
     space_ = space;
   }
