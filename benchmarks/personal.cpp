@@ -78,10 +78,12 @@ struct Cast {
   }
 };
 
-// The parts of a step, on person 0 of the trained 20: one σ_si of the fuzzy model (Eq. 5-8; the
-// model for the means built first, as ApproachGeometry::sigma_si does), the approach chain of an
-// observation (σ_si and the approach distance of every means state: what a moving person costs),
-// and the chain's values from the person's answers (every propose).
+// The parts of a step, on person 0 of the trained 20: one σ_si of the fuzzy model for given means
+// (Eq. 5-8; ApproachGeometry::sigma_si, which re-evaluates the relationship terms on the base
+// model's engine), the same with a model built for the means first (with_means, what it did
+// before), the approach chain of an observation (σ_si and the approach distance of every means
+// state: what a moving person costs), and the chain's values from the person's answers (every
+// propose).
 const Cast& cast_20() {
   static const Cast cast(20, 1);
   return cast;
@@ -92,6 +94,18 @@ void BM_part_sigma_si(benchmark::State& state) {
   double m = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(g.sigma_si({0.1, 0.4 + 1e-3 * m, 0.9}, o, cast_20().referees[0].robot()));
+    m = m < 50.0 ? m + 1.0 : 0.0;
+  }
+}
+// The same σ_si through with_means: a model (its engine, the output samples) built for each means.
+void BM_part_sigma_si_with_means(benchmark::State& state) {
+  const pe::ApproachGeometry g;
+  const pe::Observation o = cast_20().observation(0, 0, false);
+  const double r_r = pe::ApproachGeometry::distance_cm(o.position, cast_20().referees[0].robot());
+  double m = 0.0;
+  for (auto _ : state) {
+    const auto model = g.model.with_means({0.1, 0.4 + 1e-3 * m, 0.9});
+    benchmark::DoNotOptimize(model.sigma_si(o.gender, r_r, o.relationship));
     m = m < 50.0 ? m + 1.0 : 0.0;
   }
 }
@@ -320,6 +334,7 @@ std::unique_ptr<benchmark::BenchmarkReporter> display_reporter(int argc, char** 
 BENCHMARK(BM_personal_step_still)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_personal_step_moving)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_sigma_si)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_part_sigma_si_with_means)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_sigma_si_model_built)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_approach_distance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_approach_distance_given_spread)->Unit(benchmark::kMicrosecond);

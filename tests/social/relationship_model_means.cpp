@@ -18,6 +18,7 @@ namespace {
 // it, relationship degrees in and outside [0, 1] (where no rule fires and the fallback applies).
 template <class T, class Check>
 void sweep(const RelationshipModel<T>& base, Check&& check) {
+  using M = RelationshipMeans<T>;
   const std::vector<T> coarse{T(0), T(0.3), T(1)};
   const std::vector<T> distances{T(0), T(50), T(250), T(299.5), T(300), T(340), T(600), T(1200)};
   const std::vector<T> degrees{T(-2), T(0), T(0.13), T(0.5), T(0.77), T(1), T(3)};
@@ -25,8 +26,7 @@ void sweep(const RelationshipModel<T>& base, Check&& check) {
     const T fine = T(k) / T(20);
     for (T a : coarse)
       for (T b : coarse)
-        for (const RelationshipMeans<T>& m : {RelationshipMeans<T>{fine, a, b}, RelationshipMeans<T>{a, fine, b},
-                                               RelationshipMeans<T>{a, b, fine}}) {
+        for (const RelationshipMeans<T>& m : {M{fine, a, b}, M{a, fine, b}, M{a, b, fine}}) {
           const RelationshipModel<T> rebuilt = base.with_means(m);
           for (Gender g : {Gender::male, Gender::female})
             for (T d : distances)
@@ -39,7 +39,8 @@ void sweep(const RelationshipModel<T>& base, Check&& check) {
 TEMPLATE_TEST_CASE("sigma_si with other means equals with_means(m).sigma_si bit for bit",
                    "[social][relationship_model]", double, float) {
   using T = TestType;
-  for (const auto& parameters : {RelationshipModelParameters<T>{}, RelationshipModelParameters<T>::swapped_fpa_npa()}) {
+  using P = RelationshipModelParameters<T>;
+  for (const P& parameters : {P{}, P::swapped_fpa_npa()}) {
     const RelationshipModel<T> base(parameters);
     std::size_t checked = 0, fallbacks = 0, differ = 0;
     std::string first;  // the first point that differs, if any
@@ -61,13 +62,16 @@ TEMPLATE_TEST_CASE("sigma_si with other means equals with_means(m).sigma_si bit 
   }
 }
 
-TEST_CASE("sigma_si with other means: the base model's own means give its own sigma_si", "[social][relationship_model]") {
+TEST_CASE("sigma_si with other means: the base model's own means give its own sigma_si",
+          "[social][relationship_model]") {
   const RelationshipModeld model(RelationshipModeld::Parameters{});
   const RelationshipModeld truth = model.with_means(paper_ground_truth_means());
   CHECK(model.sigma_si(Gender::female, 450, 0.8, model.means()) == model.sigma_si(Gender::female, 450, 0.8));
-  CHECK(truth.sigma_si(Gender::male, 120, 0.3, paper_initial_means()) == model.sigma_si(Gender::male, 120, 0.3));
+  CHECK(truth.sigma_si(Gender::male, 120, 0.3, paper_initial_means()) ==
+        model.sigma_si(Gender::male, 120, 0.3));
   // The means do matter (so the equality above is not that of a constant).
-  CHECK(model.sigma_si(Gender::male, 500, 0.8, paper_ground_truth_means()) != model.sigma_si(Gender::male, 500, 0.8));
+  CHECK(model.sigma_si(Gender::male, 500, 0.8, paper_ground_truth_means()) !=
+        model.sigma_si(Gender::male, 500, 0.8));
 }
 
 TEST_CASE("sigma_si with other means rejects the means with_means rejects", "[social][relationship_model]") {
@@ -83,7 +87,8 @@ TEST_CASE("sigma_si with other means rejects the means with_means rejects", "[so
                     Catch::Contains("means.stranger must be in [0, 1]"));
 }
 
-TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for bit", "[social][relationship_model]") {
+TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for bit",
+          "[social][relationship_model]") {
   const RelationshipModeld base;
   // A learner's grid (strictly increasing means on a 0.1 grid), then means out of order, repeated
   // and off the grid.
@@ -91,8 +96,8 @@ TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for b
   for (int a = 0; a <= 10; ++a)
     for (int b = a + 1; b <= 10; ++b)
       for (int c = b + 1; c <= 10; ++c) means.push_back({0.1 * a, 0.1 * b, 0.1 * c});
-  for (const RelationshipMeans<double>& m : {RelationshipMeans<double>{1.0, 0.5, 0.0}, RelationshipMeans<double>{0.3, 0.3, 0.3},
-                                             RelationshipMeans<double>{0.15, 0.55, 0.85}, RelationshipMeans<double>{0.0, 0.5, 1.0}})
+  using M = RelationshipMeans<double>;
+  for (const M& m : {M{1.0, 0.5, 0.0}, M{0.3, 0.3, 0.3}, M{0.15, 0.55, 0.85}, M{0.0, 0.5, 1.0}})
     means.push_back(m);
   std::vector<RelationshipModeld> rebuilt;
   for (const auto& m : means) rebuilt.push_back(base.with_means(m));
@@ -102,11 +107,13 @@ TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for b
       for (double r : {-2.0, 0.0, 0.31, 0.5, 0.9, 1.0}) {
         const std::vector<double> sigma = base.sigma_si_for_each(g, d, r, means);
         REQUIRE(sigma.size() == means.size());
-        for (std::size_t k = 0; k < means.size(); ++k) differ += sigma[k] == rebuilt[k].sigma_si(g, d, r) ? 0 : 1;
+        for (std::size_t k = 0; k < means.size(); ++k)
+          differ += sigma[k] == rebuilt[k].sigma_si(g, d, r) ? 0 : 1;
       }
   CHECK(differ == 0);
   CHECK(base.sigma_si_for_each(Gender::male, 100, 0.5, {}).empty());
   CHECK_THROWS_WITH(base.sigma_si_for_each(Gender::male, 100, 0.5, {{0.0, 0.5, 1.0}, {0.0, -0.5, 1.0}}),
                     Catch::Contains("means.acquaintance must be in [0, 1]"));
-  CHECK_THROWS_AS(base.sigma_si_for_each(Gender::male, 100, 0.5, {{std::nan(""), 0.5, 1.0}}), std::invalid_argument);
+  CHECK_THROWS_AS(base.sigma_si_for_each(Gender::male, 100, 0.5, {{std::nan(""), 0.5, 1.0}}),
+                  std::invalid_argument);
 }

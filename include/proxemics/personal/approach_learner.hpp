@@ -203,7 +203,8 @@ class ApproachChain {
     // nothing at all).
     std::vector<std::size_t> first;
     for (std::size_t i = 0; i < entries.size(); ++i)
-      if (i == 0 || entries[i].sigma - entries[first.back()].sigma > 1e-12 * entries[i].sigma) first.push_back(i);
+      if (i == 0 || entries[i].sigma - entries[first.back()].sigma > 1e-12 * entries[i].sigma)
+        first.push_back(i);
     first.push_back(entries.size());
     sigma_of_.assign(space.num_states(), 0.0);
     distance_of_.assign(space.num_states(), 0.0);

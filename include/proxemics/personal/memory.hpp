@@ -190,8 +190,8 @@ class PersonalMemory {
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
   /// LateralSpread (docs/concepts.md) for social::SocialField.
   double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
-    return parameters_.geometry.model.sigma_si(person.gender, ApproachGeometry::distance_cm(person.position, robot),
-                                               person.relationship, means(person.id));
+    const double r_r = ApproachGeometry::distance_cm(person.position, robot);
+    return parameters_.geometry.model.sigma_si(person.gender, r_r, person.relationship, means(person.id));
   }
 
   /// @brief A LateralSpread callable reading this memory (which must outlive it).

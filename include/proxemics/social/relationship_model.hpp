@@ -230,7 +230,8 @@ class RelationshipModel {
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship,
                                             const RelationshipMeans<T>& means) const {
     detail::validate_means(means);
-    return strengths_with(person_memberships(g, distance_cm), relationship_membership(means.familiar, relationship),
+    return strengths_with(person_memberships(g, distance_cm),
+                          relationship_membership(means.familiar, relationship),
                           relationship_membership(means.acquaintance, relationship),
                           relationship_membership(means.stranger, relationship));
   }
