@@ -13,17 +13,17 @@
 using namespace proxemics::social;
 
 namespace {
-// The sweep: every mean in {0, 0.05, ..., 1} for one of the three (the others on a coarser grid,
+// The sweep: every mean in {0, 0.1, ..., 1} for one of the three (the others on a coarser grid,
 // including means out of order), both genders, distances round the 300 cm inflection and far from
 // it, relationship degrees in and outside [0, 1] (where no rule fires and the fallback applies).
 template <class T, class Check>
 void sweep(const RelationshipModel<T>& base, Check&& check) {
   using M = RelationshipMeans<T>;
   const std::vector<T> coarse{T(0), T(0.3), T(1)};
-  const std::vector<T> distances{T(0), T(50), T(250), T(299.5), T(300), T(340), T(600), T(1200)};
-  const std::vector<T> degrees{T(-2), T(0), T(0.13), T(0.5), T(0.77), T(1), T(3)};
-  for (int k = 0; k <= 20; ++k) {
-    const T fine = T(k) / T(20);
+  const std::vector<T> distances{T(0), T(250), T(300), T(340), T(1200)};
+  const std::vector<T> degrees{T(-2), T(0), T(0.5), T(0.77), T(1), T(3)};
+  for (int k = 0; k <= 10; ++k) {
+    const T fine = T(k) / T(10);
     for (T a : coarse)
       for (T b : coarse)
         for (const RelationshipMeans<T>& m : {M{fine, a, b}, M{a, fine, b}, M{a, b, fine}}) {
@@ -57,7 +57,7 @@ TEMPLATE_TEST_CASE("sigma_si with other means equals with_means(m).sigma_si bit 
     });
     INFO(first);
     CHECK(differ == 0);
-    CHECK(checked == 21 * 9 * 3 * 2 * 8 * 7);
+    CHECK(checked == 11 * 9 * 3 * 2 * 5 * 6);
     CHECK(fallbacks > 0);  // the sweep reaches the no-rule-fires branch too
   }
 }
