@@ -20,6 +20,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace proxemics::social {
 
@@ -99,11 +102,16 @@ void require_in(const char* name, T value, T lo, T hi) {
 }
 
 template <class T>
+void validate_means(const RelationshipMeans<T>& m) {
+  require_in("means.familiar", m.familiar, T(0), T(1));
+  require_in("means.acquaintance", m.acquaintance, T(0), T(1));
+  require_in("means.stranger", m.stranger, T(0), T(1));
+}
+
+template <class T>
 void validate(const RelationshipModelParameters<T>& p) {
   const T inf = std::numeric_limits<T>::infinity();
-  require_in("means.familiar", p.means.familiar, T(0), T(1));
-  require_in("means.acquaintance", p.means.acquaintance, T(0), T(1));
-  require_in("means.stranger", p.means.stranger, T(0), T(1));
+  validate_means(p.means);
   auto positive = [](const char* name, T v) {
     if (!(v > T(0) && v < std::numeric_limits<T>::infinity()))
       fail_model(std::string(name) + " must be > 0 and finite", v);
@@ -202,7 +210,7 @@ class RelationshipModel {
   /// @param relationship relationship degree r_i, nominally in [0, 1] (Eq. 7).
   /// @return centroid of the Table 1 rule outputs; `fallback_output` when no rule fires.
   T output(Gender g, T distance_cm, T relationship) const {
-    return engine_.evaluate({g == Gender::male ? T(0) : T(1), distance_cm, relationship})[0];
+    return engine_.evaluate({gender_input(g), distance_cm, relationship})[0];
   }
   /// @brief σ_si [m] = output_to_metres × output() (docs/model.md, "Units").
   T sigma_si(Gender g, T distance_cm, T relationship) const {
@@ -212,8 +220,56 @@ class RelationshipModel {
   /// M Near Fam/Acq/Str, M Far …, Fe Near …, Fe Far …).
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship) const {
     typename Engine::Strengths s;
-    engine_.evaluate({g == Gender::male ? T(0) : T(1), distance_cm, relationship}, s);
+    engine_.evaluate({gender_input(g), distance_cm, relationship}, s);
     return s;
+  }
+  /// @brief The rule strengths `with_means(means).rule_strengths(g, distance_cm, relationship)` gives,
+  /// without building a model: only the three relationship Gaussians (Eq. 7) depend on the means,
+  /// so they alone are evaluated with `means`, the other terms and the rules are this engine's.
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship,
+                                            const RelationshipMeans<T>& means) const {
+    detail::validate_means(means);
+    return strengths_with(person_memberships(g, distance_cm),
+                          relationship_membership(means.familiar, relationship),
+                          relationship_membership(means.acquaintance, relationship),
+                          relationship_membership(means.stranger, relationship));
+  }
+  /// @brief σ_si [m] for given rule strengths (from either `rule_strengths`).
+  T sigma_si_of(const typename Engine::Strengths& strengths) const {
+    return parameters_.output_to_metres * engine_.outputs_of(strengths)[0];
+  }
+  /// @brief σ_si [m] with other means: `with_means(means).sigma_si(g, distance_cm, relationship)`,
+  /// bit for bit, at the cost of one inference instead of a model build (what a learner asks for
+  /// every means state it considers).
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  T sigma_si(Gender g, T distance_cm, T relationship, const RelationshipMeans<T>& means) const {
+    return sigma_si_of(rule_strengths(g, distance_cm, relationship, means));
+  }
+  /// @brief σ_si [m] of one person for each of `means`: `sigma_si(g, distance_cm, relationship,
+  /// means[k])` bit for bit, with the gender and distance terms evaluated once and each relationship
+  /// Gaussian once per distinct mean value (a learner's grid of means has few).
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  std::vector<T> sigma_si_for_each(Gender g, T distance_cm, T relationship,
+                                   const std::vector<RelationshipMeans<T>>& means) const {
+    const typename Engine::Memberships mu = person_memberships(g, distance_cm);
+    std::vector<std::pair<T, T>> seen;  // (mean, its Gaussian at r_i)
+    const auto membership = [&](const char* name, T mean) {
+      for (const auto& [m, v] : seen)
+        if (m == mean) return v;
+      detail::require_in(name, mean, T(0), T(1));  // as validate_means (a value seen has passed)
+      seen.emplace_back(mean, relationship_membership(mean, relationship));
+      return seen.back().second;
+    };
+    std::vector<T> sigma;
+    sigma.reserve(means.size());
+    for (const RelationshipMeans<T>& m : means) {
+      const T fam = membership("means.familiar", m.familiar);
+      const T acq = membership("means.acquaintance", m.acquaintance);
+      const T str = membership("means.stranger", m.stranger);
+      sigma.push_back(sigma_si_of(strengths_with(mu, fam, acq, str)));
+    }
+    return sigma;
   }
   /// @brief A copy with new relationship means (what the learner changes).
   RelationshipModel with_means(const RelationshipMeans<T>& means) const {
@@ -227,6 +283,30 @@ class RelationshipModel {
   const Engine& engine() const { return engine_; }
 
  private:
+  static T gender_input(Gender g) { return g == Gender::male ? T(0) : T(1); }  // Eq. 5's M = 0, Fe = 1
+
+  // The memberships of Eq. 5 and 6 (gender, r_r); the relationship terms are left to strengths_with.
+  typename Engine::Memberships person_memberships(Gender g, T distance_cm) const {
+    typename Engine::Memberships mu{};
+    std::get<0>(engine_.inputs()).memberships(gender_input(g), mu.data() + Engine::membership_offset(0));
+    std::get<1>(engine_.inputs()).memberships(distance_cm, mu.data() + Engine::membership_offset(1));
+    return mu;
+  }
+  // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds.
+  T relationship_membership(T mean, T relationship) const {
+    return fuzzy::Gaussian<T>(mean, parameters_.relationship_sd)(relationship);
+  }
+  // The rule strengths with the relationship terms Fam, Acq, Str (input 2) at the given memberships.
+  typename Engine::Strengths strengths_with(typename Engine::Memberships mu, T fam, T acq, T str) const {
+    T* rel = mu.data() + Engine::membership_offset(2);
+    rel[0] = fam;
+    rel[1] = acq;
+    rel[2] = str;
+    typename Engine::Strengths s;
+    engine_.rule_strengths(mu, s);
+    return s;
+  }
+
   Parameters parameters_;
   Engine engine_;
 };
