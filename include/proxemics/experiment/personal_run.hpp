@@ -57,8 +57,9 @@ social::SocialField<double> personal_estimate(const Experiment<Model, Legs>& e, 
   const auto spread = [&](const social::Person<double>& p, const Eigen::Vector2d& robot) {
     std::size_t i = 0;
     while (i < people.size() && people[i].id != p.id) ++i;
-    return mp.geometry.model.with_means(mp.geometry.means_of(means.at(i)))
-        .sigma_si(p.gender, 100.0 * (p.position - robot).norm(), p.relationship);
+    // The model's engine with person i's means (no model is built per call).
+    return mp.geometry.model.sigma_si(p.gender, 100.0 * (p.position - robot).norm(), p.relationship,
+                                      mp.geometry.means_of(means.at(i)));
   };
   return detail::make_field(people, s.field, s.frontal_law, s.robot_start, spread);
 }
