@@ -13,9 +13,8 @@
 #include <proxemics/constants.hpp>
 #include <proxemics/social/grid.hpp>
 
-#include <benchmark/benchmark.h>
-
 #include <Eigen/Core>
+#include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
@@ -40,8 +39,8 @@ constexpr double kResolution = 0.01;   // m: a 10 m x 10 m room
 
 std::vector<Person<double>> bench_people(int n) {
   std::mt19937 rng(2019);
-  std::uniform_real_distribution<double> pos(0.5, 9.5), angle(-proxemics::pi, proxemics::pi), speed(0, 1),
-      spread(0.28, 0.45), unit(0, 1);
+  std::uniform_real_distribution<double> pos(0.5, 9.5), angle(-proxemics::pi, proxemics::pi),
+      speed(0, 1), spread(0.28, 0.45), unit(0, 1);
   std::vector<Person<double>> people;
   for (int i = 0; i < n; ++i) {
     Person<double> p;
@@ -171,7 +170,8 @@ class RatioReporter : public benchmark::BenchmarkReporter {
   }
   void Finalize() override { display_->Finalize(); }
   void print_ratios() const {
-    std::fprintf(stderr, "\nratios of CPU time (of real time in parentheses), medians when repeated:\n");
+    std::fprintf(stderr,
+                 "\nratios of CPU time (of real time in parentheses), medians when repeated:\n");
     for (const char* n : {"5", "50"}) {
       const std::string s(n);
       ratio("BM_FieldGrid_Proxemics/" + s, "BM_ExpLimit/" + s, "<= 1/0.6 = 1.667");
@@ -188,7 +188,8 @@ class RatioReporter : public benchmark::BenchmarkReporter {
     const auto ib = times_.find(b);
     if (ia == times_.end() || ib == times_.end()) return;
     std::fprintf(stderr, "  %-34s / %-30s = %7.3f (%7.3f) %s\n", a.c_str(), b.c_str(),
-                ia->second.first / ib->second.first, ia->second.second / ib->second.second, target);
+                 ia->second.first / ib->second.first, ia->second.second / ib->second.second,
+                 target);
   }
   benchmark::BenchmarkReporter* display_;                   // Google Benchmark's, not owned
   std::map<std::string, std::pair<double, double>> times_;  // CPU, real

@@ -16,7 +16,8 @@ namespace pp = proxemics::planning;
 struct Transitions {
   std::vector<std::size_t> s, a, s_next;
   std::vector<double> r;
-  Transitions(std::size_t states, std::size_t actions, std::size_t n) : s(n), a(n), s_next(n), r(n) {
+  Transitions(std::size_t states, std::size_t actions, std::size_t n)
+      : s(n), a(n), s_next(n), r(n) {
     std::mt19937_64 rng(1);
     std::uniform_int_distribution<std::size_t> us(0, states - 1), ua(0, actions - 1);
     std::uniform_real_distribution<double> ur(0.0, 2.0);
@@ -41,9 +42,15 @@ void learner_step(benchmark::State& state, std::size_t states, std::size_t actio
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_RLearning_step_joint_1331x27(benchmark::State& s) { learner_step<pl::RLearner<double>>(s, 1331, 27); }
-void BM_QLearning_step_joint_1331x27(benchmark::State& s) { learner_step<pl::QLearner<double>>(s, 1331, 27); }
-void BM_RLearning_step_factored_11x3(benchmark::State& s) { learner_step<pl::RLearner<double>>(s, 11, 3); }
+void BM_RLearning_step_joint_1331x27(benchmark::State& s) {
+  learner_step<pl::RLearner<double>>(s, 1331, 27);
+}
+void BM_QLearning_step_joint_1331x27(benchmark::State& s) {
+  learner_step<pl::QLearner<double>>(s, 1331, 27);
+}
+void BM_RLearning_step_factored_11x3(benchmark::State& s) {
+  learner_step<pl::RLearner<double>>(s, 11, 3);
+}
 
 // One full iteration of the paper's loop without the reward: ε-greedy selection, the joint move
 // on the constrained 11³ grid, and the learner step.
@@ -92,7 +99,12 @@ BENCHMARK(BM_RLearning_step_joint_1331x27);
 BENCHMARK(BM_QLearning_step_joint_1331x27);
 BENCHMARK(BM_RLearning_step_factored_11x3);
 BENCHMARK(BM_RLearning_iteration_joint_1331x27);
-BENCHMARK(BM_VisitOrder_genetic)->Arg(3)->Arg(5)->Arg(8)->Arg(10)->Arg(12)->Arg(14)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_VisitOrder_held_karp)->Arg(3)->Arg(5)->Arg(8)->Arg(10)->Arg(12)->Arg(14)->Unit(benchmark::kMillisecond);
+// The visit-order sizes, the same for the GA and the exact solver.
+void visit_order_sizes(benchmark::internal::Benchmark* b) {
+  for (const int n : {3, 5, 8, 10, 12, 14}) b->Arg(n);
+  b->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_VisitOrder_genetic)->Apply(visit_order_sizes);
+BENCHMARK(BM_VisitOrder_held_karp)->Apply(visit_order_sizes);
 
 BENCHMARK_MAIN();

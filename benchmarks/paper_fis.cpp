@@ -47,7 +47,8 @@ const std::vector<Row>& rows() {
   return r;
 }
 
-const std::string fll_path = std::string(PROXEMICS_SOURCE_DIR) + "/examples/data/paper_social_relationship.fll";
+const std::string fll_path =
+    std::string(PROXEMICS_SOURCE_DIR) + "/examples/data/paper_social_relationship.fll";
 
 void BM_PaperFis_Proxemics(benchmark::State& state) {
   const proxemics::social::RelationshipModeld model;
@@ -93,16 +94,22 @@ bool parsed_agrees() {
   const double tol = 1e-9 * (model.parameters().output_maximum - model.parameters().output_minimum);
   double worst = 0;
   for (const Row& x : rows()) {
-    const double a = model.output(x.gender, x.distance_cm, x.relationship), b = parsed_output(engine, ws, x);
+    const double a = model.output(x.gender, x.distance_cm, x.relationship),
+                 b = parsed_output(engine, ws, x);
     const double err = std::fabs(a - b);
     if (!(err <= tol)) {
-      std::fprintf(stderr, "paper_fis: parsed engine differs at (%d, %.17g, %.17g): preset %.17g, parsed %.17g\n",
-                   x.gender == Gender::male ? 0 : 1, x.distance_cm, x.relationship, a, b);
+      std::fprintf(
+          stderr,
+          "paper_fis: parsed engine differs at (%d, %.17g, %.17g): preset %.17g, parsed %.17g\n",
+          x.gender == Gender::male ? 0 : 1, x.distance_cm, x.relationship, a, b);
       return false;
     }
     worst = err > worst ? err : worst;
   }
-  std::fprintf(stderr, "paper_fis: 1024 rows, parsed engine = preset (largest difference %.3g, tolerance %.3g)\n", worst, tol);
+  std::fprintf(
+      stderr,
+      "paper_fis: 1024 rows, parsed engine = preset (largest difference %.3g, tolerance %.3g)\n",
+      worst, tol);
   return true;
 }
 
@@ -139,16 +146,22 @@ bool outputs_agree() {
   const double tol = 1e-9 * (model.parameters().output_maximum - model.parameters().output_minimum);
   double worst = 0;
   for (const Row& x : rows()) {
-    const double a = model.output(x.gender, x.distance_cm, x.relationship), b = fuzzylite_output(*engine, x);
+    const double a = model.output(x.gender, x.distance_cm, x.relationship),
+                 b = fuzzylite_output(*engine, x);
     const double err = std::fabs(a - b);
     if (!(err <= tol)) {
-      std::fprintf(stderr, "paper_fis: outputs differ at (%d, %.17g, %.17g): proxemics %.17g, fuzzylite %.17g\n",
-                   x.gender == Gender::male ? 0 : 1, x.distance_cm, x.relationship, a, b);
+      std::fprintf(
+          stderr,
+          "paper_fis: outputs differ at (%d, %.17g, %.17g): proxemics %.17g, fuzzylite %.17g\n",
+          x.gender == Gender::male ? 0 : 1, x.distance_cm, x.relationship, a, b);
       return false;
     }
     worst = err > worst ? err : worst;
   }
-  std::fprintf(stderr, "paper_fis: 1024 rows agree with fuzzylite (largest difference %.3g, tolerance %.3g)\n", worst, tol);
+  std::fprintf(
+      stderr,
+      "paper_fis: 1024 rows agree with fuzzylite (largest difference %.3g, tolerance %.3g)\n",
+      worst, tol);
   return true;
 }
 #endif

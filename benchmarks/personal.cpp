@@ -5,7 +5,8 @@
 // on the 5-person room over the field the memory estimates. The ratios step / leg go to stderr
 // (stdout is Google Benchmark's, so --benchmark_format=json stays JSON).
 //
-//   build/release/benchmarks/personal --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/release/benchmarks/personal --benchmark_repetitions=3
+//   --benchmark_report_aggregates_only=true
 
 #include <proxemics/experiment/personal_study.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
@@ -14,6 +15,7 @@
 #include <proxemics/social/boundary.hpp>
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>  // isatty
 
 #include <cmath>
 #include <cstdio>
@@ -24,8 +26,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <unistd.h>  // isatty
 
 namespace {
 namespace ex = proxemics::experiment;
@@ -46,7 +46,8 @@ struct Cast {
       p.id = "person " + std::to_string(i);
       p.position = ex::Point(at(rng), at(rng));
       p.facing = angle(rng);
-      p.gender = unit(rng) < 0.5 ? proxemics::social::Gender::male : proxemics::social::Gender::female;
+      p.gender =
+          unit(rng) < 0.5 ? proxemics::social::Gender::male : proxemics::social::Gender::female;
       p.relationship = unit(rng);
       scenario.people.push_back(p);
     }
@@ -60,7 +61,8 @@ struct Cast {
     if (moving) {
       const double phase = 0.7 * static_cast<double>(t) + static_cast<double>(i);
       o.position += 0.25 * ex::Point(std::cos(phase), std::sin(phase));
-      o.velocity = (0.3 + 0.01 * static_cast<double>(t % 7)) * ex::Point(-std::sin(phase), std::cos(phase));
+      o.velocity =
+          (0.3 + 0.01 * static_cast<double>(t % 7)) * ex::Point(-std::sin(phase), std::cos(phase));
     }
     return o;
   }
@@ -93,7 +95,8 @@ void BM_part_sigma_si(benchmark::State& state) {
   const pe::Observation o = cast_20().observation(0, 0, false);
   double m = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(g.sigma_si({0.1, 0.4 + 1e-3 * m, 0.9}, o, cast_20().referees[0].robot()));
+    benchmark::DoNotOptimize(
+        g.sigma_si({0.1, 0.4 + 1e-3 * m, 0.9}, o, cast_20().referees[0].robot()));
     m = m < 50.0 ? m + 1.0 : 0.0;
   }
 }
@@ -136,7 +139,9 @@ void BM_part_approach_distance(benchmark::State& state) {
 void BM_part_approach_distance_given_spread(benchmark::State& state) {
   const pe::ApproachGeometry g;
   const pe::Observation o = cast_20().observation(0, 0, false);
-  const auto spread = [](const proxemics::social::Person<double>& p, const Eigen::Vector2d&) { return *p.sigma_si; };
+  const auto spread = [](const proxemics::social::Person<double>& p, const Eigen::Vector2d&) {
+    return *p.sigma_si;
+  };
   double m = 0.0;
   for (auto _ : state) {
     proxemics::social::Person<double> p;
@@ -146,7 +151,8 @@ void BM_part_approach_distance_given_spread(benchmark::State& state) {
     p.relationship = o.relationship;
     p.sigma_si = 0.3 + 1e-4 * m;
     const proxemics::social::SocialField<double> f({p}, g.field, Eigen::Vector2d::Zero(), spread);
-    benchmark::DoNotOptimize(proxemics::social::level_set_distance(f, 0, g.approach_angle, g.private_level));
+    benchmark::DoNotOptimize(
+        proxemics::social::level_set_distance(f, 0, g.approach_angle, g.private_level));
     m = m < 50.0 ? m + 1.0 : 0.0;
   }
 }
@@ -165,7 +171,8 @@ void BM_part_plan_chain(benchmark::State& state) {
   const pe::PersonalMemory memory = cast_20().trained(false);
   const pe::PersonRecord& r = memory.person(cast_20().referees[0].observation().id);
   for (auto _ : state) {
-    const pe::ChainValues v = pe::plan_chain(*r.chain, r.mean, r.answers, memory.parameters().learner);
+    const pe::ChainValues v =
+        pe::plan_chain(*r.chain, r.mean, r.answers, memory.parameters().learner);
     benchmark::DoNotOptimize(v.gain);
   }
 }
@@ -206,7 +213,8 @@ const pe::PersonalMemory& memory_1000() {
 }
 
 const std::string& memory_path() {
-  static const std::string path = (std::filesystem::temp_directory_path() / "proxemics_bench_memory_1000.json").string();
+  static const std::string path =
+      (std::filesystem::temp_directory_path() / "proxemics_bench_memory_1000.json").string();
   return path;
 }
 
@@ -240,7 +248,7 @@ void BM_load_1000(benchmark::State& state) {
 // the approach rays, one leg per iteration, the seed changing every iteration.
 void BM_trrt_leg(benchmark::State& state) {
   ex::Scenario s = proxemics::io::read_scenario(std::string(PROXEMICS_SOURCE_DIR) +
-                                                                "/examples/scenarios/people5.json");
+                                                "/examples/scenarios/people5.json");
   pe::PersonalMemory memory;
   std::vector<ex::Point> stops{s.robot_start};
   for (std::size_t i = 0; i < s.people.size(); ++i) {
@@ -253,11 +261,12 @@ void BM_trrt_leg(benchmark::State& state) {
     o.facing = s.people[i].facing;
     memory.propose(o, s.robot_start);
   }
-  const proxemics::social::SocialField<double> field(s.people, memory.parameters().geometry.field, s.robot_start,
-                                                     memory.lateral_spread());
+  const proxemics::social::SocialField<double> field(s.people, memory.parameters().geometry.field,
+                                                     s.robot_start, memory.lateral_spread());
   for (std::size_t i = 0; i < s.people.size(); ++i) {
     const double a = s.people[i].facing + memory.parameters().geometry.approach_angle;
-    stops.push_back(s.people[i].position + s.protocol.visit.pre_approach_distance * ex::Point(std::cos(a), std::sin(a)));
+    stops.push_back(s.people[i].position +
+                    s.protocol.visit.pre_approach_distance * ex::Point(std::cos(a), std::sin(a)));
   }
   const ex::TrrtLegs legs(s.protocol.room, s.protocol.planner);
   std::uint64_t seed = 0;
@@ -276,7 +285,8 @@ void BM_trrt_leg(benchmark::State& state) {
 // time per iteration (the median when repeated) for the ratios.
 class RecordingReporter : public benchmark::BenchmarkReporter {
  public:
-  explicit RecordingReporter(std::unique_ptr<benchmark::BenchmarkReporter> display) : display_(std::move(display)) {}
+  explicit RecordingReporter(std::unique_ptr<benchmark::BenchmarkReporter> display)
+      : display_(std::move(display)) {}
   bool ReportContext(const Context& c) override { return display_->ReportContext(c); }
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
@@ -284,7 +294,8 @@ class RecordingReporter : public benchmark::BenchmarkReporter {
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
       // In seconds (GetAdjusted*Time are in the benchmark's display unit).
       const double unit = benchmark::GetTimeUnitMultiplier(run.time_unit);
-      times_[run.run_name.str()] = {run.GetAdjustedCPUTime() / unit, run.GetAdjustedRealTime() / unit};
+      times_[run.run_name.str()] = {run.GetAdjustedCPUTime() / unit,
+                                    run.GetAdjustedRealTime() / unit};
     }
     display_->ReportRuns(runs);
   }
@@ -297,12 +308,17 @@ class RecordingReporter : public benchmark::BenchmarkReporter {
     for (const char* name : {"BM_personal_step_still", "BM_personal_step_moving"}) {
       const auto step = times_.find(name);
       if (step == times_.end()) continue;
-      if (!header) std::fprintf(stderr, "\nlearning step / one T-RRT leg of the 5-person room (target < 1 %%):\n");
+      if (!header)
+        std::fprintf(stderr,
+                     "\nlearning step / one T-RRT leg of the 5-person room (target < 1 %%):\n");
       header = true;
-      const double cpu = step->second.first / leg->second.first, real = step->second.second / leg->second.second;
-      std::fprintf(stderr, "  %-24s %8.2f us / %8.2f us = %6.3f %% of CPU time (%6.3f %% of real time): %s\n", name,
-                   1e6 * step->second.first, 1e6 * leg->second.first, 100.0 * cpu, 100.0 * real,
-                   cpu < 0.01 ? "met" : "MISSED");
+      const double cpu = step->second.first / leg->second.first,
+                   real = step->second.second / leg->second.second;
+      std::fprintf(
+          stderr,
+          "  %-24s %8.2f us / %8.2f us = %6.3f %% of CPU time (%6.3f %% of real time): %s\n", name,
+          1e6 * step->second.first, 1e6 * leg->second.first, 100.0 * cpu, 100.0 * real,
+          cpu < 0.01 ? "met" : "MISSED");
     }
   }
 
@@ -321,11 +337,13 @@ std::unique_ptr<benchmark::BenchmarkReporter> display_reporter(int argc, char** 
   }
   if (format == "json") return std::make_unique<benchmark::JSONReporter>();
   if (format == "console") {
-    const bool on = color == "auto" ? isatty(fileno(stdout)) != 0 : color == "true" || color == "yes" || color == "1";
+    const bool on = color == "auto" ? isatty(fileno(stdout)) != 0
+                                    : color == "true" || color == "yes" || color == "1";
     return std::make_unique<benchmark::ConsoleReporter>(on ? benchmark::ConsoleReporter::OO_Color
                                                            : benchmark::ConsoleReporter::OO_None);
   }
-  std::fprintf(stderr, "personal: --benchmark_format must be console or json here, got '%s'\n", format.c_str());
+  std::fprintf(stderr, "personal: --benchmark_format must be console or json here, got '%s'\n",
+               format.c_str());
   return nullptr;
 }
 

@@ -6,9 +6,10 @@
 #include <proxemics/planning/trrt_settings.hpp>
 
 #ifdef PROXEMICS_HAVE_OMPL
+#include <proxemics/ompl.hpp>
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/RandomNumbers.h>
-#include <proxemics/ompl.hpp>
 #endif
 
 #include <algorithm>
@@ -62,8 +63,10 @@ inline planning::TrrtSettings our_settings(const CommonSettings& c, std::uint64_
 /// OMPL's query for the same run: the box, start and goal, the common tolerance and length
 /// weight, motions checked every `motion_check_step`.
 inline proxemics::ompl::BoxProblem<2> ompl_problem(const planning::Box<2>& bounds,
-                                                   const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
-                                                   const CommonSettings& c, double motion_check_step) {
+                                                   const Eigen::Vector2d& start,
+                                                   const Eigen::Vector2d& goal,
+                                                   const CommonSettings& c,
+                                                   double motion_check_step) {
   proxemics::ompl::BoxProblem<2> q;
   q.bounds = bounds;
   q.start = start;
@@ -91,14 +94,16 @@ inline ::ompl::base::PlannerPtr ompl_planner(proxemics::ompl::PlannerKind kind,
 /// the seed changes after the first generator was made but reseeds anyway; every OMPL object here
 /// is built after setSeed, so runs repeat (trrt_vs_ompl checks it).
 template <class Field, class Checker = planning::AlwaysValid>
-proxemics::ompl::OmplSolution<2> solve_ompl(const proxemics::ompl::BoxProblem<2>& problem, const Field& field,
-                                            proxemics::ompl::PlannerKind kind, std::uint32_t seed,
-                                            const CommonSettings& c, Checker checker = {}) {
+proxemics::ompl::OmplSolution<2> solve_ompl(const proxemics::ompl::BoxProblem<2>& problem,
+                                            const Field& field, proxemics::ompl::PlannerKind kind,
+                                            std::uint32_t seed, const CommonSettings& c,
+                                            Checker checker = {}) {
   ::ompl::RNG::setSeed(seed + 1);
   auto setup = proxemics::ompl::make_simple_setup(problem, field, std::move(checker));
   setup->setPlanner(ompl_planner(kind, setup->getSpaceInformation(), c));
   setup->setup();  // untimed, like constructing our planner
-  return proxemics::ompl::solve_points(*setup, ::ompl::base::timedPlannerTerminationCondition(c.time_budget));
+  return proxemics::ompl::solve_points(
+      *setup, ::ompl::base::timedPlannerTerminationCondition(c.time_budget));
 }
 #endif
 

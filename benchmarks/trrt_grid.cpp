@@ -19,21 +19,21 @@
 //
 // Needs OMPL (PROXEMICS_HAVE_OMPL); without it the program says so and exits 1.
 
-#include "../examples/common/cli.hpp"
-#include "planner_common.hpp"
-
 #include <proxemics/io/cost_grid.hpp>
 #include <proxemics/planning/grid_cost_field.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/planning/trrt.hpp>
 
+#include "../examples/common/cli.hpp"
+#include "planner_common.hpp"
+
 #ifdef PROXEMICS_HAVE_OMPL
-#include <ompl/util/Console.h>
 #include <proxemics/ompl.hpp>
+
+#include <ompl/util/Console.h>
 #endif
 
 #include <Eigen/Core>
-
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -76,7 +76,9 @@ struct Query {
 std::vector<MapEntry> read_manifest(const std::string& dir) {
   const std::string path = dir + "/maps.txt";
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the file (run scripts/make_grid_maps.py " + dir + ")");
+  if (!in)
+    throw std::runtime_error(path + ": cannot open the file (run scripts/make_grid_maps.py " + dir +
+                             ")");
   std::vector<MapEntry> maps;
   std::string line;
   std::size_t number = 0;
@@ -87,9 +89,11 @@ std::vector<MapEntry> read_manifest(const std::string& dir) {
     if (!(fields >> m.name >> m.kind >> m.file)) continue;
     m.file = dir + "/" + m.file;
     if (m.kind == "csv" && !(fields >> m.resolution >> m.origin.x() >> m.origin.y()))
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": a csv map needs RESOLUTION X0 Y0");
+      throw std::runtime_error(path + ":" + std::to_string(number) +
+                               ": a csv map needs RESOLUTION X0 Y0");
     if (m.kind != "csv" && m.kind != "map")
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": kind must be csv or map, got " + m.kind);
+      throw std::runtime_error(path + ":" + std::to_string(number) +
+                               ": kind must be csv or map, got " + m.kind);
     maps.push_back(m);
   }
   if (maps.empty()) throw std::runtime_error(path + ": no maps");
@@ -97,7 +101,8 @@ std::vector<MapEntry> read_manifest(const std::string& dir) {
 }
 
 GridCostField load(const MapEntry& m) {
-  if (m.kind == "csv") return GridCostField(proxemics::io::read_csv_grid_file(m.file), m.resolution, m.origin);
+  if (m.kind == "csv")
+    return GridCostField(proxemics::io::read_csv_grid_file(m.file), m.resolution, m.origin);
   return proxemics::io::occupancy_cost_field(proxemics::io::read_occupancy_map(m.file));
 }
 
@@ -127,15 +132,16 @@ long minor_faults() {
 
 double work_of(const GridCostField& field, const std::vector<P2>& path, const Common& c) {
   return proxemics::planning::evaluate_path(
-             field, path, proxemics::planning::PathCostSettings{field.resolution() / 4.0, c.path_length_weight})
+             field, path,
+             proxemics::planning::PathCostSettings{field.resolution() / 4.0, c.path_length_weight})
       .mechanical_work;
 }
 
 Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, const Common& c) {
   const double motion_check_step = field.resolution() / 4.0;
-  const proxemics::planning::Trrt planner(field, field.bounds(),
-                                          proxemics::benchmarks::our_settings(c, seed, motion_check_step),
-                                          proxemics::planning::GridObstacles{field});
+  const proxemics::planning::Trrt planner(
+      field, field.bounds(), proxemics::benchmarks::our_settings(c, seed, motion_check_step),
+      proxemics::planning::GridObstacles{field});
   const long faults = minor_faults();
   const auto result = planner.solve(q.start, q.goal);
   Run r;
@@ -148,10 +154,11 @@ Run run_ours(const GridCostField& field, const Query& q, std::uint32_t seed, con
 
 #ifdef PROXEMICS_HAVE_OMPL
 Run run_ompl(const GridCostField& field, const Query& q, std::uint32_t seed, const Common& c) {
-  const auto problem =
-      proxemics::benchmarks::ompl_problem(field.bounds(), q.start, q.goal, c, field.resolution() / 4.0);
-  const auto solution = proxemics::benchmarks::solve_ompl(problem, field, proxemics::ompl::PlannerKind::trrt,
-                                                          seed, c, proxemics::planning::GridObstacles{field});
+  const auto problem = proxemics::benchmarks::ompl_problem(field.bounds(), q.start, q.goal, c,
+                                                           field.resolution() / 4.0);
+  const auto solution =
+      proxemics::benchmarks::solve_ompl(problem, field, proxemics::ompl::PlannerKind::trrt, seed, c,
+                                        proxemics::planning::GridObstacles{field});
   Run r;
   r.solved = solution.exact;
   r.time_s = solution.time_s;
@@ -174,8 +181,10 @@ struct Ratios {
 // both solved, ratios; then the median and range of the per-map ratios.
 void print_table(const std::string& title, const std::vector<Row>& rows, const Common& c) {
   std::printf("\n### %s\n\n", title.c_str());
-  std::printf("| map | cells | runs | success ours | success OMPL | median time ours [ms] | median time OMPL [ms] "
-              "| time / OMPL | median work ours | median work OMPL | work / OMPL |\n");
+  std::printf(
+      "| map | cells | runs | success ours | success OMPL | median time ours [ms] | median time "
+      "OMPL [ms] "
+      "| time / OMPL | median work ours | median work OMPL | work / OMPL |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> time_ratios, work_ratios;
   for (const Row& r : rows) {
@@ -196,17 +205,18 @@ void print_table(const std::string& title, const std::vector<Row>& rows, const C
     const double work_ratio = median(w_ours) / median(w_ompl);
     time_ratios.push_back(time_ratio);
     work_ratios.push_back(work_ratio);
-    std::printf("| %s | %zu | %zu | %.0f%% | %.0f%% | %.3g | %.3g | %.3f | %.4g | %.4g | %.3f |\n", r.map.c_str(),
-                r.cells, r.ours.size(), 100.0 * static_cast<double>(s_ours) / n,
-                100.0 * static_cast<double>(s_ompl) / n, 1e3 * median(t_ours), 1e3 * median(t_ompl), time_ratio,
-                median(w_ours), median(w_ompl), work_ratio);
+    std::printf("| %s | %zu | %zu | %.0f%% | %.0f%% | %.3g | %.3g | %.3f | %.4g | %.4g | %.3f |\n",
+                r.map.c_str(), r.cells, r.ours.size(), 100.0 * static_cast<double>(s_ours) / n,
+                100.0 * static_cast<double>(s_ompl) / n, 1e3 * median(t_ours), 1e3 * median(t_ompl),
+                time_ratio, median(w_ours), median(w_ompl), work_ratio);
   }
   const auto range = [](const std::vector<double>& v) {
     return std::to_string(*std::min_element(v.begin(), v.end())).substr(0, 5) + "–" +
            std::to_string(*std::max_element(v.begin(), v.end())).substr(0, 5);
   };
-  std::printf("\nover the maps: time / OMPL median %.3f (%s), work / OMPL median %.3f (%s)\n", median(time_ratios),
-              range(time_ratios).c_str(), median(work_ratios), range(work_ratios).c_str());
+  std::printf("\nover the maps: time / OMPL median %.3f (%s), work / OMPL median %.3f (%s)\n",
+              median(time_ratios), range(time_ratios).c_str(), median(work_ratios),
+              range(work_ratios).c_str());
   std::fflush(stdout);
 }
 
@@ -244,11 +254,16 @@ Options parse(int argc, char** argv) {
   Options o;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--maps")) o.maps = args.path();
-    else if (args.is("--seeds")) o.seeds = static_cast<int>(args.count(1, 100000));
-    else if (args.is("--process-seeds")) o.process_seeds = static_cast<int>(args.count(0, 100000));
-    else if (args.is("--time-budget")) o.time_budget = args.number_above(0.0);
-    else if (args.is("--frontier")) o.frontier = args.number(0.0);
+    if (args.is("--maps"))
+      o.maps = args.path();
+    else if (args.is("--seeds"))
+      o.seeds = static_cast<int>(args.count(1, 100000));
+    else if (args.is("--process-seeds"))
+      o.process_seeds = static_cast<int>(args.count(0, 100000));
+    else if (args.is("--time-budget"))
+      o.time_budget = args.number_above(0.0);
+    else if (args.is("--frontier"))
+      o.frontier = args.number(0.0);
     else if (args.is("--mode")) {
       const char* const modes[] = {"many", "process", "both", "first"};
       o.mode = modes[args.choice({modes[0], modes[1], modes[2], modes[3]})];
@@ -258,11 +273,14 @@ Options parse(int argc, char** argv) {
       o.single_query = static_cast<std::size_t>(args.count(0, 1000000));
       o.single_seed = static_cast<std::uint32_t>(args.count(0, 1u << 31));
       o.single_ours = args.choice({"ours", "ompl"}) == 0;
-    } else if (args.is("--repeat")) o.single_repeat = static_cast<int>(args.count(1, 100));
-    else args.unknown();
+    } else if (args.is("--repeat"))
+      o.single_repeat = static_cast<int>(args.count(1, 100));
+    else
+      args.unknown();
   }
   if (o.maps.empty())
-    throw cli::UsageError("", "--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
+    throw cli::UsageError("",
+                          "--maps DIR is required (make it with scripts/make_grid_maps.py DIR)");
   return o;
 }
 
@@ -273,17 +291,19 @@ int single(const Options& o, const Common& c) {
     if (m.name != o.single_map) continue;
     const std::vector<Query> queries = read_queries(o.maps, m.name);
     if (o.single_query >= queries.size())
-      throw cli::UsageError("--single",
-                            "no query " + std::to_string(o.single_query) + " in " + m.name + ".queries");
+      throw cli::UsageError(
+          "--single", "no query " + std::to_string(o.single_query) + " in " + m.name + ".queries");
     const GridCostField field = load(m);
-    for (int k = 0; k < o.single_repeat; ++k) {  // the same solve again: the first against a warm process
+    for (int k = 0; k < o.single_repeat;
+         ++k) {  // the same solve again: the first against a warm process
       const Run r = o.single_ours ? run_ours(field, queries[o.single_query], o.single_seed, c)
-                                               : run_ompl(field, queries[o.single_query], o.single_seed, c);
+                                  : run_ompl(field, queries[o.single_query], o.single_seed, c);
       std::printf("%d %.9g %.9g %ld\n", r.solved ? 1 : 0, r.time_s, r.work, r.page_faults);
     }
     return 0;
   }
-  throw cli::UsageError("--single", "no map named '" + o.single_map + "' in " + o.maps + "/maps.txt");
+  throw cli::UsageError("--single",
+                        "no map named '" + o.single_map + "' in " + o.maps + "/maps.txt");
 }
 
 std::string self_path() {
@@ -293,18 +313,20 @@ std::string self_path() {
   return std::string(buffer, static_cast<std::size_t>(n));
 }
 
-std::vector<Run> spawn(const std::string& self, const Options& o, const std::string& map, std::size_t query,
-                       std::uint32_t seed, const char* planner, int repeat = 1) {
+std::vector<Run> spawn(const std::string& self, const Options& o, const std::string& map,
+                       std::size_t query, std::uint32_t seed, const char* planner, int repeat = 1) {
   std::ostringstream cmd;
-  cmd << "'" << self << "' --maps '" << o.maps << "' --time-budget " << o.time_budget << " --frontier " << o.frontier
-      << " --repeat " << repeat << " --single " << map << ' ' << query << ' ' << seed << ' ' << planner;
+  cmd << "'" << self << "' --maps '" << o.maps << "' --time-budget " << o.time_budget
+      << " --frontier " << o.frontier << " --repeat " << repeat << " --single " << map << ' '
+      << query << ' ' << seed << ' ' << planner;
   FILE* pipe = popen(cmd.str().c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("cannot run " + cmd.str());
   std::vector<Run> runs(static_cast<std::size_t>(repeat));
   int got = 4;
   for (Run& r : runs) {
     int solved = 0;
-    if (got == 4) got = std::fscanf(pipe, "%d %lf %lf %ld", &solved, &r.time_s, &r.work, &r.page_faults);
+    if (got == 4)
+      got = std::fscanf(pipe, "%d %lf %lf %ld", &solved, &r.time_s, &r.work, &r.page_faults);
     r.solved = solved == 1;
   }
   if (pclose(pipe) != 0 || got != 4) throw std::runtime_error("the child failed: " + cmd.str());
@@ -313,24 +335,30 @@ std::vector<Run> spawn(const std::string& self, const Options& o, const std::str
 
 // The first query of a process against the same query repeated in it: our planner only, each
 // map's queries, one process per query.
-void first_query_table(const std::string& self, const Options& o, const std::vector<MapEntry>& maps) {
-  std::printf("\n### Our first query in a fresh process against the same query repeated (%d seeds)\n\n",
-              o.process_seeds);
-  std::printf("| map | runs | median first [ms] | median repeat [ms] | first / repeat | median page faults, first "
-              "| median page faults, repeat |\n|---|---|---|---|---|---|---|\n");
+void first_query_table(const std::string& self, const Options& o,
+                       const std::vector<MapEntry>& maps) {
+  std::printf(
+      "\n### Our first query in a fresh process against the same query repeated (%d seeds)\n\n",
+      o.process_seeds);
+  std::printf(
+      "| map | runs | median first [ms] | median repeat [ms] | first / repeat | median page "
+      "faults, first "
+      "| median page faults, repeat |\n|---|---|---|---|---|---|---|\n");
   for (const MapEntry& m : maps) {
     std::vector<double> first, again, first_faults, again_faults;
     const std::size_t n = read_queries(o.maps, m.name).size();
     for (int seed = 0; seed < o.process_seeds; ++seed)
       for (std::size_t q = 0; q < n; ++q) {
-        const std::vector<Run> runs = spawn(self, o, m.name, q, static_cast<std::uint32_t>(seed), "ours", 3);
+        const std::vector<Run> runs =
+            spawn(self, o, m.name, q, static_cast<std::uint32_t>(seed), "ours", 3);
         first.push_back(runs[0].time_s);
         first_faults.push_back(static_cast<double>(runs[0].page_faults));
         again.push_back(std::min(runs[1].time_s, runs[2].time_s));
         again_faults.push_back(static_cast<double>(runs[2].page_faults));
       }
-    std::printf("| %s | %zu | %.3g | %.3g | %.2f | %.0f | %.0f |\n", m.name.c_str(), first.size(), 1e3 * median(first),
-                1e3 * median(again), median(first) / median(again), median(first_faults), median(again_faults));
+    std::printf("| %s | %zu | %.3g | %.3g | %.2f | %.0f | %.0f |\n", m.name.c_str(), first.size(),
+                1e3 * median(first), 1e3 * median(again), median(first) / median(again),
+                median(first_faults), median(again_faults));
   }
   std::fflush(stdout);
 }
@@ -348,9 +376,12 @@ int compare(int argc, char** argv) {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);
   if (o.single) return single(o, c);
   const std::vector<MapEntry> maps = read_manifest(o.maps);
-  std::printf("trrt_grid: maps from %s, step (range) %g m, goal tolerance %g m, goal bias %g, motion checks every "
-              "resolution/4, frontier threshold %g m, time budget %g s; our time: PlanStatistics::time_seconds, OMPL's: solve()\n",
-              o.maps.c_str(), c.step, c.goal_tolerance, c.goal_bias, o.frontier, c.time_budget);
+  std::printf(
+      "trrt_grid: maps from %s, step (range) %g m, goal tolerance %g m, goal bias %g, motion "
+      "checks every "
+      "resolution/4, frontier threshold %g m, time budget %g s; our time: "
+      "PlanStatistics::time_seconds, OMPL's: solve()\n",
+      o.maps.c_str(), c.step, c.goal_tolerance, c.goal_bias, o.frontier, c.time_budget);
   if (o.mode == "first") {
     first_query_table(self_path(), o, maps);
     return 0;
@@ -372,7 +403,9 @@ int compare(int argc, char** argv) {
         }
       rows.push_back(std::move(row));
     }
-    print_table("Many queries per process (" + std::to_string(o.seeds) + " seeds x each map's queries)", rows, c);
+    print_table(
+        "Many queries per process (" + std::to_string(o.seeds) + " seeds x each map's queries)",
+        rows, c);
   }
   if (o.mode != "many" && o.process_seeds > 0) {
     const std::string self = self_path();
@@ -385,7 +418,8 @@ int compare(int argc, char** argv) {
       for (int seed = 0; seed < o.process_seeds; ++seed)
         for (std::size_t q = 0; q < n; ++q) {
           const auto s = static_cast<std::uint32_t>(seed);
-          const bool ours_first = (q + static_cast<std::size_t>(seed)) % 2 == 0;  // alternate the order
+          const bool ours_first =
+              (q + static_cast<std::size_t>(seed)) % 2 == 0;  // alternate the order
           if (ours_first) row.ours.push_back(spawn(self, o, m.name, q, s, "ours").front());
           row.ompl.push_back(spawn(self, o, m.name, q, s, "ompl").front());
           if (!ours_first) row.ours.push_back(spawn(self, o, m.name, q, s, "ours").front());

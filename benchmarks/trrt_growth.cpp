@@ -6,9 +6,8 @@
 #include <proxemics/planning/detail/kd_tree.hpp>
 #include <proxemics/planning/trrt.hpp>
 
-#include <benchmark/benchmark.h>
-
 #include <Eigen/Core>
+#include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <limits>
@@ -40,7 +39,8 @@ void BM_TrrtGrowth(benchmark::State& state) {
   s.goal_tolerance = 0.0;  // never reached: the tree grows for the whole budget
   s.goal_bias = 0.0;
   s.max_iterations = static_cast<std::size_t>(state.range(0));
-  const TransitionTest tests[] = {TransitionTest::devaurs, TransitionTest::jaillet, TransitionTest::none};
+  const TransitionTest tests[] = {TransitionTest::devaurs, TransitionTest::jaillet,
+                                  TransitionTest::none};
   const char* labels[] = {"T-RRT (Devaurs, default)", "T-RRT (Jaillet)", "RRT"};
   const auto variant = static_cast<std::size_t>(state.range(1));
   s.transition = tests[variant];
@@ -78,12 +78,22 @@ void nn_workload(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 void BM_NearestKdTree(benchmark::State& state) { nn_workload<detail::KdTree<2>>(state); }
-// The wide bucket layout (64 points, comparison masks), for AVX2 builds (-DPROXEMICS_BENCH_NATIVE=ON).
+// The wide bucket layout (64 points, comparison masks), for AVX2 builds
+// (-DPROXEMICS_BENCH_NATIVE=ON).
 void BM_NearestKdTreeWide(benchmark::State& state) { nn_workload<detail::KdTree<2, true>>(state); }
 void BM_NearestLinear(benchmark::State& state) { nn_workload<detail::LinearNearest<2>>(state); }
-BENCHMARK(BM_NearestKdTree)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NearestKdTreeWide)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NearestLinear)->RangeMultiplier(10)->Range(1000, 100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestKdTree)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestKdTreeWide)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestLinear)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

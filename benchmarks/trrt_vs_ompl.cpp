@@ -23,9 +23,6 @@
 //
 // Without OMPL (PROXEMICS_HAVE_OMPL undefined) only our planners run.
 
-#include "../examples/common/cli.hpp"
-#include "planner_common.hpp"
-
 #include <proxemics/constants.hpp>
 #include <proxemics/planning/bitrrt.hpp>
 #include <proxemics/planning/cost_field.hpp>
@@ -34,11 +31,15 @@
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/spreads.hpp>
 
+#include "../examples/common/cli.hpp"
+#include "planner_common.hpp"
+
 #ifdef PROXEMICS_HAVE_OMPL
+#include <proxemics/ompl.hpp>
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <proxemics/ompl.hpp>
 #endif
 
 #include <Eigen/Core>
@@ -99,11 +100,11 @@ struct Scene {
   P2 lower, upper, start, goal;
 };
 
-// The room of docs/model.md, Experiment protocol: 7.5 m, robot at (3.75, 0.5), n people on a
-// ring of radius 1.6 m around (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. The social field with A = 1,
-// σ_f0 = 0.5 m, v = 0; the lateral spreads are fixed stand-ins in the fuzzy model's output range
-// (0.28–0.45 m), one per cast member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5). The goal is across
-// the room, behind the group.
+// The room of docs/model.md, Experiment protocol: 7.5 m, robot at (3.75, 0.5), n people on a ring
+// of radius 1.6 m around (3.75, 3.9), person k at −90° + off + 360°·k/n, facing out. The social
+// field with A = 1, σ_f0 = 0.5 m, v = 0; the lateral spreads are fixed stand-ins in the fuzzy
+// model's output range (0.28–0.45 m), one per cast member (M 0.8, Fe 0.4, M 0.7, M 0.9, Fe 0.5).
+// The goal is across the room, behind the group.
 Scene room(int n) {
   const double offsets[] = {0.0, 0.0, 0.0, 0.0, 45.0, 36.0};
   const double sigma_si[] = {0.30, 0.42, 0.33, 0.28, 0.40};
@@ -199,8 +200,10 @@ proxemics::ompl::BoxProblem<2> ompl_problem(const Scene& scene, const Common& c)
   return proxemics::benchmarks::ompl_problem(box, scene.start, scene.goal, c, motion_check_step(c));
 }
 
-Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed, proxemics::ompl::PlannerKind kind) {
-  auto solution = proxemics::benchmarks::solve_ompl(ompl_problem(scene, c), scene.field, kind, seed, c);
+Run run_ompl(const Scene& scene, const Common& c, std::uint32_t seed,
+             proxemics::ompl::PlannerKind kind) {
+  auto solution =
+      proxemics::benchmarks::solve_ompl(ompl_problem(scene, c), scene.field, kind, seed, c);
   Run run;
   run.solved = solution.exact;
   run.time_s = solution.time_s;
@@ -221,8 +224,10 @@ double seconds_per_evaluation(const std::vector<Scene>& scenes) {
       points.push_back(sc.lower + P2(u(rng), u(rng)).cwiseProduct(sc.upper - sc.lower));
   double sink = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < points.size(); ++i) sink += scenes[i / per_scene].field.cost(points[i]);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    sink += scenes[i / per_scene].field.cost(points[i]);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (sink == -1.0) std::printf(" ");  // keeps the loop
   return seconds / static_cast<double>(points.size());
 }
@@ -242,7 +247,8 @@ struct Summary {
 // 95 % percentile-bootstrap interval of median(a) / median(b) over the seeds solved by both,
 // resampling seeds jointly (a field per seed for the bumps): is a work ratio distinguishable
 // from 1 with this many seeds? 2,000 resamples, a fixed generator: the interval repeats.
-std::pair<double, double> ratio_interval(const std::vector<double>& a, const std::vector<double>& b) {
+std::pair<double, double> ratio_interval(const std::vector<double>& a,
+                                         const std::vector<double>& b) {
   std::vector<std::size_t> both;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     if (!std::isnan(a[i]) && !std::isnan(b[i])) both.push_back(i);
@@ -293,18 +299,18 @@ Summary summarize(const std::string& name, const std::vector<Scene>& scenes,
 
 void print_table(const std::string& field, const std::vector<Summary>& rows, std::size_t ref) {
   std::printf("\n### %s\n\n", field.c_str());
-  std::printf("| planner | success | median time [ms] | median mech. work | median integral cost "
-              "| median length [m] | time / OMPL TRRT | work / OMPL TRRT | work ratio 95%% CI "
-              "| integral / OMPL TRRT |\n");
+  std::printf(
+      "| planner | success | median time [ms] | median mech. work | median integral cost "
+      "| median length [m] | time / OMPL TRRT | work / OMPL TRRT | work ratio 95%% CI "
+      "| integral / OMPL TRRT |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Summary& s : rows) {
     const Summary& r = rows[std::min(ref, rows.size() - 1)];
     const auto ci = ratio_interval(s.work_by_seed, r.work_by_seed);
     std::printf("| %s | %.0f%% | %.3g | %.4g | %.4g | %.3g | %.3f | %.3f | %.2f–%.2f | %.3f |\n",
-                s.planner.c_str(), 100.0 * s.success, s.time_ms, s.mechanical_work,
-                s.integral_cost, s.length, s.time_ms / r.time_ms,
-                s.mechanical_work / r.mechanical_work, ci.first, ci.second,
-                s.integral_cost / r.integral_cost);
+                s.planner.c_str(), 100.0 * s.success, s.time_ms, s.mechanical_work, s.integral_cost,
+                s.length, s.time_ms / r.time_ms, s.mechanical_work / r.mechanical_work, ci.first,
+                ci.second, s.integral_cost / r.integral_cost);
   }
   std::fflush(stdout);
 }
@@ -316,7 +322,7 @@ struct Options {
   bool warm_up = false;
   bool settle = true;
   bool classic_first = false;
-  double reach = 0.0;   // 0: the default
+  double reach = 0.0;  // 0: the default
   double time_budget = 5.0;
   std::size_t growth = 100000;
   int flat_queries = 100;
@@ -332,8 +338,10 @@ const cli::Program program{
     "  --time-budget S     time budget per solve [s], > 0 (default 5)\n"
     "  --growth N          the growth table up to N iterations, 0 to 2^30 (default 100000;\n"
     "                      below 1000: none)\n"
-    "  --flat QUERIES      queries per height of the nearly flat fields, 0 to 2^30 (default 100; 0: none)\n"
-    "  --ancestors K       our planners' parent choice among K ancestors, 0 to 2^30 (default TrrtSettings')\n"
+    "  --flat QUERIES      queries per height of the nearly flat fields, 0 to 2^30 (default 100; "
+    "0: none)\n"
+    "  --ancestors K       our planners' parent choice among K ancestors, 0 to 2^30 (default "
+    "TrrtSettings')\n"
     "  --reach R           within R steps, >= 1 (default TrrtSettings')\n"
     "  --warm-up           every run first made untimed\n"
     "  --no-settle         no heap settling before a timed run\n"
@@ -345,17 +353,28 @@ Options parse(int argc, char** argv) {
   Options o;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--seeds")) o.seeds = static_cast<int>(args.count(1, 100000));  // a scene per seed
-    else if (args.is("--time-budget")) o.time_budget = args.number_above(0.0);
-    else if (args.is("--flat")) o.flat_queries = static_cast<int>(args.count(0, most));
-    else if (args.is("--growth")) o.growth = static_cast<std::size_t>(args.count(0, most));
-    else if (args.is("--warm-up")) o.warm_up = true;
-    else if (args.is("--no-settle")) o.settle = false;
-    else if (args.is("--classic-first")) o.classic_first = true;
-    else if (args.is("--first-seed")) o.first_seed = static_cast<int>(args.count(0, most));
-    else if (args.is("--ancestors")) o.ancestors = static_cast<long>(args.count(0, most));
-    else if (args.is("--reach")) o.reach = args.number(1.0);
-    else args.unknown();
+    if (args.is("--seeds"))
+      o.seeds = static_cast<int>(args.count(1, 100000));  // a scene per seed
+    else if (args.is("--time-budget"))
+      o.time_budget = args.number_above(0.0);
+    else if (args.is("--flat"))
+      o.flat_queries = static_cast<int>(args.count(0, most));
+    else if (args.is("--growth"))
+      o.growth = static_cast<std::size_t>(args.count(0, most));
+    else if (args.is("--warm-up"))
+      o.warm_up = true;
+    else if (args.is("--no-settle"))
+      o.settle = false;
+    else if (args.is("--classic-first"))
+      o.classic_first = true;
+    else if (args.is("--first-seed"))
+      o.first_seed = static_cast<int>(args.count(0, most));
+    else if (args.is("--ancestors"))
+      o.ancestors = static_cast<long>(args.count(0, most));
+    else if (args.is("--reach"))
+      o.reach = args.number(1.0);
+    else
+      args.unknown();
   }
   return o;
 }
@@ -366,19 +385,22 @@ void growth_table(std::size_t max_iterations, const Common& c, bool settle) {
   if (max_iterations < 1000) return;
   const Scene scene = room(5);
   std::printf("\n### Growth: room with 5 people, unreachable goal, iteration budget\n\n");
-  std::printf("| iterations | ours T-RRT (Devaurs) nodes | time [ms] | ours T-RRT (Jaillet) nodes | time [ms]"
-              " | ours RRT nodes | time [ms]"
+  std::printf(
+      "| iterations | ours T-RRT (Devaurs) nodes | time [ms] | ours T-RRT (Jaillet) nodes | time "
+      "[ms]"
+      " | ours RRT nodes | time [ms]"
 #ifdef PROXEMICS_HAVE_OMPL
-              " | OMPL TRRT nodes | time [ms]"
+      " | OMPL TRRT nodes | time [ms]"
 #endif
-              " |\n|---|---|---|---|---|---|---"
+      " |\n|---|---|---|---|---|---|---"
 #ifdef PROXEMICS_HAVE_OMPL
-              "|---|---"
+      "|---|---"
 #endif
-              "|\n");
+      "|\n");
   for (std::size_t n = 1000; n <= max_iterations; n *= 10) {
     std::printf("| %zu", n);
-    for (const auto test : {proxemics::planning::TransitionTest::devaurs, proxemics::planning::TransitionTest::jaillet,
+    for (const auto test : {proxemics::planning::TransitionTest::devaurs,
+                            proxemics::planning::TransitionTest::jaillet,
                             proxemics::planning::TransitionTest::none}) {
       auto s = our_settings(c, 1);
       s.transition = test;
@@ -386,8 +408,8 @@ void growth_table(std::size_t max_iterations, const Common& c, bool settle) {
       s.goal_bias = 0.0;
       s.max_iterations = n;
       s.max_time = std::numeric_limits<double>::infinity();
-      const proxemics::planning::Trrt planner(scene.field,
-                                              proxemics::planning::Box<2>{scene.lower, scene.upper}, s);
+      const proxemics::planning::Trrt planner(
+          scene.field, proxemics::planning::Box<2>{scene.lower, scene.upper}, s);
       if (settle) settle_heap();
       const auto result = planner.solve(scene.start, scene.goal);
       std::printf(" | %zu | %.3g", result.stats.nodes, 1e3 * result.stats.time_seconds);
@@ -419,33 +441,37 @@ void growth_table(std::size_t max_iterations, const Common& c, bool settle) {
 // 7.5 m room have height 1, 1e-2, 1e-4 or 1e-8 — ours only (the point is our default).
 void flat_table(int queries) {
   if (queries < 1) return;
-  std::printf("\n### Nearly flat fields: queries solved of %d (4 bumps of height h in a 7.5 m room, "
-              "4000 iterations, step 0.15 m, tolerance 0.1 m)\n\n",
-              queries);
-  std::printf("| bump height h | ours T-RRT (Devaurs, default) | ours T-RRT (Jaillet) |\n|---|---|---|\n");
+  std::printf(
+      "\n### Nearly flat fields: queries solved of %d (4 bumps of height h in a 7.5 m room, "
+      "4000 iterations, step 0.15 m, tolerance 0.1 m)\n\n",
+      queries);
+  std::printf(
+      "| bump height h | ours T-RRT (Devaurs, default) | ours T-RRT (Jaillet) |\n|---|---|---|\n");
   for (const double height : {1.0, 1e-2, 1e-4, 1e-8}) {
     int solved[2] = {0, 0};
     for (int q = 0; q < queries; ++q) {
       std::mt19937_64 rng(static_cast<std::uint64_t>(q));
       std::uniform_real_distribution<double> u(0.5, 7.0);
-      const auto point = [&] {  // x before y: the order of two calls in one expression is unspecified
-        const double x = u(rng);
-        return P2(x, u(rng));
-      };
+      const auto point =
+          [&] {  // x before y: the order of two calls in one expression is unspecified
+            const double x = u(rng);
+            return P2(x, u(rng));
+          };
       SceneField field;
       for (int k = 0; k < 4; ++k) field.bumps.push_back(Bump{point(), 0.5, height});
       const P2 start = point();
       const P2 goal = point();
       int k = 0;
-      for (const auto test :
-           {proxemics::planning::TransitionTest::devaurs, proxemics::planning::TransitionTest::jaillet}) {
+      for (const auto test : {proxemics::planning::TransitionTest::devaurs,
+                              proxemics::planning::TransitionTest::jaillet}) {
         proxemics::planning::TrrtSettings s;
         s.step = 0.15;
         s.goal_tolerance = 0.1;
         s.max_iterations = 4000;
         s.seed = static_cast<std::uint64_t>(q);
         s.transition = test;
-        const proxemics::planning::Trrt planner(field, proxemics::planning::Box<2>{P2(0, 0), P2(7.5, 7.5)}, s);
+        const proxemics::planning::Trrt planner(
+            field, proxemics::planning::Box<2>{P2(0, 0), P2(7.5, 7.5)}, s);
         solved[k++] += planner.solve(start, goal).solved() ? 1 : 0;
       }
     }
@@ -503,16 +529,18 @@ int compare(int argc, char** argv) {
                       }});
 #endif
 
-  std::printf("trrt_vs_ompl: seeds %d..%d per field, time budget %g s, step (range) %g m, goal "
-              "tolerance %g m, goal bias %g, motion checks every %g m, length weight %g; ours: parent "
-              "choice among %zu ancestors within %g steps\n",
-              options.first_seed, options.first_seed + options.seeds - 1, c.time_budget, c.step,
-              c.goal_tolerance, c.goal_bias, motion_check_step(c), c.path_length_weight, c.ancestor_parents,
-              c.ancestor_reach);
-  std::printf("time: median wall-clock time to the first solution, failures counted at the budget%s%s;"
-              " costs: medians over the solved runs, by planning/path_cost.hpp\n",
-              options.warm_up ? " (each timed run after the same run untimed)" : "",
-              options.settle ? "; the heap settled before each run" : "");
+  std::printf(
+      "trrt_vs_ompl: seeds %d..%d per field, time budget %g s, step (range) %g m, goal "
+      "tolerance %g m, goal bias %g, motion checks every %g m, length weight %g; ours: parent "
+      "choice among %zu ancestors within %g steps\n",
+      options.first_seed, options.first_seed + options.seeds - 1, c.time_budget, c.step,
+      c.goal_tolerance, c.goal_bias, motion_check_step(c), c.path_length_weight, c.ancestor_parents,
+      c.ancestor_reach);
+  std::printf(
+      "time: median wall-clock time to the first solution, failures counted at the budget%s%s;"
+      " costs: medians over the solved runs, by planning/path_cost.hpp\n",
+      options.warm_up ? " (each timed run after the same run untimed)" : "",
+      options.settle ? "; the heap settled before each run" : "");
 
   std::vector<std::function<Scene(std::uint64_t)>> fields = {
       [](std::uint64_t) { return room(3); }, [](std::uint64_t) { return room(4); },
@@ -549,11 +577,12 @@ int compare(int argc, char** argv) {
     }
     const auto n = static_cast<double>(runs[ours_default].size());
     const double field_s = seconds_per_evaluation(scenes);
-    std::printf("\n%s: %.3f field evaluations per iteration (OMPL's TRRT makes 3 per sample past its "
-                "expansion control), %.0f ns per iteration; the field alone, %.0f ns per evaluation, "
-                "is %.0f %% of that (means over the seeds)\n",
-                planners[ours_default].first.c_str(), evaluations / n, 1e9 * per_iteration / n, 1e9 * field_s,
-                100.0 * field_s * evaluations / per_iteration);
+    std::printf(
+        "\n%s: %.3f field evaluations per iteration (OMPL's TRRT makes 3 per sample past its "
+        "expansion control), %.0f ns per iteration; the field alone, %.0f ns per evaluation, "
+        "is %.0f %% of that (means over the seeds)\n",
+        planners[ours_default].first.c_str(), evaluations / n, 1e9 * per_iteration / n,
+        1e9 * field_s, 100.0 * field_s * evaluations / per_iteration);
   }
 
 #ifdef PROXEMICS_HAVE_OMPL

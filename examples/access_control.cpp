@@ -7,10 +7,10 @@
 // Prints the learned greedy policy (1 = accept, 0 = reject, for 0 … 10 free servers), the learned
 // ρ, the optimal average reward by relative value iteration, and the exact average reward of the
 // learned greedy policy (ties broken towards reject).
+#include <proxemics/learning.hpp>
+
 #include "common/access_control_mdp.hpp"
 #include "common/cli.hpp"
-
-#include <proxemics/learning.hpp>
 
 #include <cstdint>
 #include <cstdio>
@@ -45,7 +45,8 @@ struct Options {
 
 const cli::Program program{
     "access_control",
-    "usage: access_control [--steps N] [--seed S] [--epsilon E] [--alpha A] [--beta B] [--differential]\n",
+    "usage: access_control [--steps N] [--seed S] [--epsilon E] [--alpha A] [--beta B] "
+    "[--differential]\n",
     "  --steps N       learning steps (default 2000000, at most 10^10)\n"
     "  --seed S        random seed, 0 to 2^64 - 1 (default 1)\n"
     "  --epsilon E     exploration rate, in [0, 1] (default 0.1)\n"
@@ -58,13 +59,20 @@ Options parse(int argc, char** argv) {
   Options o;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--differential")) o.learning.rho_update = proxemics::learning::RhoUpdate::differential;
-    else if (args.is("--steps")) o.steps = args.count(0, 10000000000ULL);
-    else if (args.is("--seed")) o.seed = args.count(0, ~0ULL);
-    else if (args.is("--epsilon")) o.epsilon = args.number(0.0, 1.0);
-    else if (args.is("--alpha")) o.learning.alpha = args.number_above(0.0, 1.0);
-    else if (args.is("--beta")) o.learning.beta = args.number_above(0.0, 1.0);
-    else args.unknown();
+    if (args.is("--differential"))
+      o.learning.rho_update = proxemics::learning::RhoUpdate::differential;
+    else if (args.is("--steps"))
+      o.steps = args.count(0, 10000000000ULL);
+    else if (args.is("--seed"))
+      o.seed = args.count(0, ~0ULL);
+    else if (args.is("--epsilon"))
+      o.epsilon = args.number(0.0, 1.0);
+    else if (args.is("--alpha"))
+      o.learning.alpha = args.number_above(0.0, 1.0);
+    else if (args.is("--beta"))
+      o.learning.beta = args.number_above(0.0, 1.0);
+    else
+      args.unknown();
   }
   return o;
 }

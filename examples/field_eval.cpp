@@ -7,11 +7,10 @@
 //       rasterizes F on a grid of RES-metre cells (the scenario's "map", or the people and the
 //       robot with a 2 m margin) and writes a PNG heat map with each person's boundaries B_p
 //       (white) and B_i (cyan), and/or the ROS map_server pair out.pgm + out.yaml.
-#include "common/cli.hpp"
-
 #include <proxemics/io/scenario_json.hpp>
-
 #include <proxemics/social.hpp>
+
+#include "common/cli.hpp"
 
 #ifdef PROXEMICS_HAVE_STB
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -62,15 +61,21 @@ Options parse_args(int argc, char** argv) {
   Options o;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--grid")) o.grid = args.number_above(0.0, 1000.0);
-    else if (args.is("--png")) o.png = args.text();
-    else if (args.is("--pgm")) o.pgm = args.text();
+    if (args.is("--grid"))
+      o.grid = args.number_above(0.0, 1000.0);
+    else if (args.is("--png"))
+      o.png = args.text();
+    else if (args.is("--pgm"))
+      o.pgm = args.text();
     else if (args.is("--cutoff")) {
       o.cutoff = args.number(0.0, 1.0);
       if (*o.cutoff >= 1.0) throw cli::UsageError("--cutoff", "must be below 1");
-    } else if (args.positional() && o.scenario.empty()) o.scenario = args.current();
-    else if (args.positional()) throw cli::UsageError("", "more than one scenario file ('" + args.current() + "')");
-    else args.unknown();
+    } else if (args.positional() && o.scenario.empty())
+      o.scenario = args.current();
+    else if (args.positional())
+      throw cli::UsageError("", "more than one scenario file ('" + args.current() + "')");
+    else
+      args.unknown();
   }
   if (o.scenario.empty()) throw cli::UsageError("", "no scenario file given");
   if (!o.grid && (!o.png.empty() || !o.pgm.empty() || o.cutoff))
@@ -98,8 +103,9 @@ int evaluate_points(const social::SocialField<double>& field) {
     std::string out;
     const auto put = [&](double v, const char* what) {
       if (!std::isfinite(v))
-        throw std::runtime_error("stdin:" + std::to_string(line_number) + ": " + what +
-                                 " is not finite at this point (the scenario's values are too large)");
+        throw std::runtime_error(
+            "stdin:" + std::to_string(line_number) + ": " + what +
+            " is not finite at this point (the scenario's values are too large)");
       std::snprintf(buffer, sizeof buffer, "%.17g", v);
       out += buffer;
     };
@@ -135,7 +141,8 @@ social::Grid<double> scenario_grid(const Scenario& s, double resolution) {
   const double cells = std::ceil(size.x() / resolution) * std::ceil(size.y() / resolution);
   if (!(cells <= max_cells)) {
     char what[200];
-    std::snprintf(what, sizeof what, "'%g' gives %.3g cells over %g m x %g m, more than the limit of %.0f", resolution,
+    std::snprintf(what, sizeof what,
+                  "'%g' gives %.3g cells over %g m x %g m, more than the limit of %.0f", resolution,
                   cells, size.x(), size.y(), max_cells);
     throw cli::UsageError("--grid", what);
   }
@@ -151,8 +158,8 @@ std::array<unsigned char, 3> heat(double v) {
   const double f = t - k;
   std::array<unsigned char, 3> rgb{};
   for (int c = 0; c < 3; ++c)
-    rgb[std::size_t(c)] = static_cast<unsigned char>(
-        std::lround(stops[k][c] + f * (stops[k + 1][c] - stops[k][c])));
+    rgb[std::size_t(c)] =
+        static_cast<unsigned char>(std::lround(stops[k][c] + f * (stops[k + 1][c] - stops[k][c])));
   return rgb;
 }
 
@@ -188,12 +195,15 @@ void write_png(const std::string& path, const social::SocialField<double>& field
   // Encoded in memory, then written with every step checked (stbi_write_png ignores fwrite errors).
   std::string png;
   const auto append = [](void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
   };
   if (stbi_write_png_to_func(append, &png, w, h, 3, rgb.data(), w * 3) == 0)
     throw std::runtime_error("cannot encode the PNG image for " + path);
-  cli::write_file(path, [&](std::ostream& out) { out.write(png.data(), static_cast<std::streamsize>(png.size())); },
-                  std::ios::binary);
+  cli::write_file(
+      path,
+      [&](std::ostream& out) { out.write(png.data(), static_cast<std::streamsize>(png.size())); },
+      std::ios::binary);
 }
 #endif
 
@@ -207,7 +217,8 @@ int rasterize(const Options& o, const Scenario& s, const social::SocialField<dou
   }
   const social::GridArray<double> map = social::rasterize(field, grid, options);
   if (!map.allFinite())
-    throw std::runtime_error(s.file + ": F is not finite on the grid (the scenario's values are too large)");
+    throw std::runtime_error(s.file +
+                             ": F is not finite on the grid (the scenario's values are too large)");
   if (!o.pgm.empty()) social::write_ros_map(o.pgm, map, grid);
   if (!o.png.empty()) {
 #ifdef PROXEMICS_HAVE_STB
@@ -216,9 +227,9 @@ int rasterize(const Options& o, const Scenario& s, const social::SocialField<dou
     throw std::runtime_error("--png: this build has no stb_image_write (libstb-dev)");
 #endif
   }
-  std::printf("grid %ld x %ld cells of %g m, origin (%g, %g); max F %.17g\n",
-              long(grid.rows), long(grid.cols), grid.resolution, grid.origin.x(),
-              grid.origin.y(), map.size() > 0 ? map.maxCoeff() : 0.0);
+  std::printf("grid %ld x %ld cells of %g m, origin (%g, %g); max F %.17g\n", long(grid.rows),
+              long(grid.cols), grid.resolution, grid.origin.x(), grid.origin.y(),
+              map.size() > 0 ? map.maxCoeff() : 0.0);
   return 0;
 }
 

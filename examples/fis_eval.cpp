@@ -6,9 +6,9 @@
 // per row: each output variable's value in the file's order, with 17 significant digits, "nan"
 // where the default NaN applies. Errors go to stderr ("stdin:LINE: ..." for a bad row) with exit
 // status 1; a bad command line exits with 2.
-#include "common/cli.hpp"
-
 #include <proxemics/fuzzy/fll.hpp>
+
+#include "common/cli.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -26,7 +26,8 @@ namespace cli = proxemics::examples::cli;
 const cli::Program program{
     "fis_eval", "usage: fis_eval ENGINE.fll < rows.txt\n",
     "  ENGINE.fll  a fuzzy engine in fuzzylite's FLL format (docs/fll.md)\n"
-    "  stdin       rows of input values, one per enabled input variable; '#' comments, blank lines\n"
+    "  stdin       rows of input values, one per enabled input variable; '#' comments, blank "
+    "lines\n"
     "              and a first line of variable names are skipped; nan and inf are values\n"
     "  stdout      one line per row: the output variables' values, 17 significant digits\n"
     "  --help, -h  this text\n"};
@@ -58,8 +59,10 @@ int evaluate(int argc, char** argv) {
   std::string fll;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.positional() && fll.empty()) fll = args.current();
-    else args.unknown();
+    if (args.positional() && fll.empty())
+      fll = args.current();
+    else
+      args.unknown();
   }
   if (fll.empty()) throw cli::UsageError("", "no engine file given");
 
@@ -96,8 +99,8 @@ int evaluate(int argc, char** argv) {
       }
     }
     if (values.size() != enabled.size())
-      fail("expected " + std::to_string(enabled.size()) + " values (one per enabled input variable), got " +
-           std::to_string(values.size()));
+      fail("expected " + std::to_string(enabled.size()) +
+           " values (one per enabled input variable), got " + std::to_string(values.size()));
     for (std::size_t k = 0; k < enabled.size(); ++k) in[enabled[k]] = values[k];
     engine.evaluate(in.data(), out.data(), ws);
     for (std::size_t o = 0; o < out.size(); ++o) {

@@ -4,12 +4,11 @@
 // number of tours until every person's proposal first was (docs/reproduction.md).
 //
 //   personal_casts --help   (the options)
-#include "common/cli.hpp"
-
-#include <proxemics/io/scenario_json.hpp>
-
 #include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/personal_study.hpp>
+#include <proxemics/io/scenario_json.hpp>
+
+#include "common/cli.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -24,17 +23,23 @@ namespace cli = proxemics::examples::cli;
 namespace {
 const cli::Program program{
     "personal_casts",
-    "usage: personal_casts [--casts N] [--cast-seed S] [--scenario FILE]... [--seeds N] [--tours N]\n"
+    "usage: personal_casts [--casts N] [--cast-seed S] [--scenario FILE]... [--seeds N] [--tours "
+    "N]\n"
     "       [--answer reward|yes-no|reaction] [--noise X] [--flip P] [--tolerance M]\n"
-    "       [--optimism K] [--alpha-min A] [--epsilon-start E] [--epsilon-decay D] [--epsilon-min E] [--jump M]\n",
-    "  --casts N          random casts (default 20, at most 10000), from --cast-seed S (default 1) on\n"
+    "       [--optimism K] [--alpha-min A] [--epsilon-start E] [--epsilon-decay D] [--epsilon-min "
+    "E] [--jump M]\n",
+    "  --casts N          random casts (default 20, at most 10000), from --cast-seed S (default 1) "
+    "on\n"
     "  --scenario FILE    a scenario file instead of random casts (repeatable)\n"
     "  --seeds N          learning seeds per scenario (default 20, at most 100000)\n"
-    "  --tours N          tours per seed, each visiting everyone once (default 300, at most 1000000)\n"
+    "  --tours N          tours per seed, each visiting everyone once (default 300, at most "
+    "1000000)\n"
     "  --answer KIND      what the simulated people say: reward (default), yes-no, reaction\n"
-    "  --noise X          Gaussian noise on the reward, sd = X times the person's reward range, [0, 10]\n"
+    "  --noise X          Gaussian noise on the reward, sd = X times the person's reward range, "
+    "[0, 10]\n"
     "  --flip P           probability that a yes/no answer is flipped, [0, 0.5]\n"
-    "  --tolerance M      a best state: reward tie or approach within M metres of a best one (default 0.005)\n"
+    "  --tolerance M      a best state: reward tie or approach within M metres of a best one "
+    "(default 0.005)\n"
     "  --optimism ... --jump  the learner's parameters (personal::LearnerParameters)\n"
     "  --help, -h         this text\n"};
 
@@ -54,27 +59,46 @@ int casts_main(int argc, char** argv) {
   proxemics::personal::MemoryParameters mp;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--casts")) casts = static_cast<std::size_t>(args.count(1, 10000));
-    else if (args.is("--seeds")) seeds = static_cast<std::size_t>(args.count(1, 100000));
-    else if (args.is("--tours")) tours = static_cast<std::size_t>(args.count(1, 1000000));
-    else if (args.is("--cast-seed")) cast_seed = args.count(0, ~0ULL);
-    else if (args.is("--scenario")) files.push_back(args.text());
+    if (args.is("--casts"))
+      casts = static_cast<std::size_t>(args.count(1, 10000));
+    else if (args.is("--seeds"))
+      seeds = static_cast<std::size_t>(args.count(1, 100000));
+    else if (args.is("--tours"))
+      tours = static_cast<std::size_t>(args.count(1, 1000000));
+    else if (args.is("--cast-seed"))
+      cast_seed = args.count(0, ~0ULL);
+    else if (args.is("--scenario"))
+      files.push_back(args.text());
     else if (args.is("--answer")) {
       const std::string v = args.text();
-      if (v == "reward") judge.kind = ex::Answer::reward;
-      else if (v == "yes-no") judge.kind = ex::Answer::yes_no;
-      else if (v == "reaction") judge.kind = ex::Answer::reaction;
-      else throw cli::UsageError("--answer", "'" + v + "' is not reward, yes-no or reaction");
-    } else if (args.is("--noise")) noise.reward_sd = args.number(0.0, 10.0);
-    else if (args.is("--flip")) noise.flip = args.number(0.0, 0.5);
-    else if (args.is("--tolerance")) judge.tolerance = args.number(0.0, 1.0);
-    else if (args.is("--optimism")) mp.learner.optimism = args.number(0.0, 100.0);
-    else if (args.is("--alpha-min")) mp.learner.alpha_min = args.number(0.0, 1.0);
-    else if (args.is("--epsilon-start")) mp.learner.epsilon_start = args.number(0.0, 1.0);
-    else if (args.is("--epsilon-decay")) mp.learner.epsilon_decay = args.number_above(0.0, 1.0);
-    else if (args.is("--epsilon-min")) mp.learner.epsilon_min = args.number(0.0, 1.0);
-    else if (args.is("--jump")) mp.learner.jump = args.number_above(0.0, 1.0);
-    else args.unknown();
+      if (v == "reward")
+        judge.kind = ex::Answer::reward;
+      else if (v == "yes-no")
+        judge.kind = ex::Answer::yes_no;
+      else if (v == "reaction")
+        judge.kind = ex::Answer::reaction;
+      else
+        throw cli::UsageError("--answer", "'" + v + "' is not reward, yes-no or reaction");
+    } else if (args.is("--noise"))
+      noise.reward_sd = args.number(0.0, 10.0);
+    else if (args.is("--flip"))
+      noise.flip = args.number(0.0, 0.5);
+    else if (args.is("--tolerance"))
+      judge.tolerance = args.number(0.0, 1.0);
+    else if (args.is("--optimism"))
+      mp.learner.optimism = args.number(0.0, 100.0);
+    else if (args.is("--alpha-min"))
+      mp.learner.alpha_min = args.number(0.0, 1.0);
+    else if (args.is("--epsilon-start"))
+      mp.learner.epsilon_start = args.number(0.0, 1.0);
+    else if (args.is("--epsilon-decay"))
+      mp.learner.epsilon_decay = args.number_above(0.0, 1.0);
+    else if (args.is("--epsilon-min"))
+      mp.learner.epsilon_min = args.number(0.0, 1.0);
+    else if (args.is("--jump"))
+      mp.learner.jump = args.number_above(0.0, 1.0);
+    else
+      args.unknown();
   }
   {
     std::vector<ex::Scenario> scenarios;
@@ -82,11 +106,17 @@ int casts_main(int argc, char** argv) {
     if (files.empty())
       for (std::size_t k = 0; k < casts; ++k) scenarios.push_back(ex::random_cast(cast_seed + k));
     mp.validate();
-    std::printf("# %zu seeds x %zu tours; answers: %s, noise %.3g of the range, flips %.3g; best = reward tie or "
-                "within %.4g m of a best approach (yes-no/reaction: inside [B_p, B_i])\n",
-                seeds, tours, judge.kind == ex::Answer::reward ? "reward" : judge.kind == ex::Answer::yes_no ? "yes-no" : "reaction",
-                noise.reward_sd, noise.flip, judge.tolerance);
-    std::printf("%-34s %6s %9s %11s %13s\n", "scenario", "people", "all best", "per person", "median tours");
+    std::printf(
+        "# %zu seeds x %zu tours; answers: %s, noise %.3g of the range, flips %.3g; best = reward "
+        "tie or "
+        "within %.4g m of a best approach (yes-no/reaction: inside [B_p, B_i])\n",
+        seeds, tours,
+        judge.kind == ex::Answer::reward   ? "reward"
+        : judge.kind == ex::Answer::yes_no ? "yes-no"
+                                           : "reaction",
+        noise.reward_sd, noise.flip, judge.tolerance);
+    std::printf("%-34s %6s %9s %11s %13s\n", "scenario", "people", "all best", "per person",
+                "median tours");
     double sum = 0.0, worst = 1.0;
     std::vector<double> medians;
     for (const auto& s : scenarios) {
@@ -106,7 +136,8 @@ int casts_main(int argc, char** argv) {
           all = all && b;
         }
         all_best += all ? 1 : 0;
-        first.push_back(r.first_all_best ? static_cast<double>(*r.first_all_best) : std::numeric_limits<double>::infinity());
+        first.push_back(r.first_all_best ? static_cast<double>(*r.first_all_best)
+                                         : std::numeric_limits<double>::infinity());
       }
       const double frac = static_cast<double>(all_best) / static_cast<double>(seeds);
       const double med = median(first);
@@ -114,7 +145,8 @@ int casts_main(int argc, char** argv) {
       worst = std::min(worst, frac);
       medians.push_back(med);
       std::printf("%-34s %6zu %9.2f %11.2f %13.0f\n", s.name.c_str(), s.people.size(), frac,
-                  static_cast<double>(person_best) / static_cast<double>(seeds * people.size()), med);
+                  static_cast<double>(person_best) / static_cast<double>(seeds * people.size()),
+                  med);
     }
     std::printf("mean all-best fraction %.3f, worst %.2f, median of the medians %.0f tours\n",
                 sum / static_cast<double>(scenarios.size()), worst, median(medians));

@@ -1,17 +1,17 @@
 // plan_grid: T-RRT (or BiT-RRT) over a cost grid given as CSV, or over a ROS map_server map.
 //
-//   plan_grid --cost GRID.csv --resolution R --origin X0 Y0 (--start XS YS --goal XG YG | --queries FILE)
-//   plan_grid --map MAP.yaml (--start XS YS --goal XG YG | --queries FILE)
+//   plan_grid --cost GRID.csv --resolution R --origin X0 Y0 (--start XS YS --goal XG YG | --queries
+//   FILE) plan_grid --map MAP.yaml (--start XS YS --goal XG YG | --queries FILE)
 //             [--goal-tolerance T] [--step D] [--seed S] [--max-time SEC] [--max-iterations N]
 //             [--planner trrt|bitrrt] [--no-path] [--out FILE]
 //
 // The map is read once; with --queries FILE every line of FILE ('-': stdin) "XS YS XG YG" is one
-// query, planned on the same field (blank lines and lines starting with '#' are skipped).
-// CSV: row k holds the cells centred at y = Y0 + (k + 0.5) R, column j those at x = X0 + (j + 0.5) R;
-// the cost is bilinear between centres, clamped at the border; the grid's extent bounds the space;
-// "nan" cells are obstacles. Map: read by proxemics::io::read_occupancy_map (occupancy p of a pixel;
-// p > occupied_thresh is an obstacle, every other cell costs p); the image's bottom row is y = origin y.
-// Output per query: the path as lines "x y" (unless --no-path), then
+// query, planned on the same field (blank lines and lines starting with '#' are skipped). CSV: row
+// k holds the cells centred at y = Y0 + (k + 0.5) R, column j those at x = X0 + (j + 0.5) R; the
+// cost is bilinear between centres, clamped at the border; the grid's extent bounds the space;
+// "nan" cells are obstacles. Map: read by proxemics::io::read_occupancy_map (occupancy p of a
+// pixel; p > occupied_thresh is an obstacle, every other cell costs p); the image's bottom row is y
+// = origin y. Output per query: the path as lines "x y" (unless --no-path), then
 //   summary solved=0|1 time_ms=… iterations=… nodes=… goal_distance=… length=… mechanical_work=…
 //           integral_cost=… max_cost=…
 // goal_distance is the distance from the path's end to the goal (nan without a path).
@@ -48,8 +48,9 @@ using proxemics::planning::GridCostField;
 using Point = Eigen::Vector2d;
 
 // Caps checked before anything is allocated or planned.
-constexpr unsigned long long max_iterations_limit = 100000000;  // the tree reserves nothing beyond 1024 nodes,
-                                                                 // but each iteration may add one
+constexpr unsigned long long max_iterations_limit =
+    100000000;  // the tree reserves nothing beyond 1024 nodes,
+                // but each iteration may add one
 constexpr std::size_t max_query_line = 4096;
 
 const cli::Program program{
@@ -68,7 +69,8 @@ const cli::Program program{
     "                       (the map is read once)\n"
     "  --goal-tolerance T   goal reached within T [m], >= 0 (default 0.5, TrrtSettings)\n"
     "  --step D             steering step [m], > 0 (default 0.5, TrrtSettings)\n"
-    "  --seed S             random seed, integer >= 0 (default 0; query k of --queries uses S + k)\n"
+    "  --seed S             random seed, integer >= 0 (default 0; query k of --queries uses S + "
+    "k)\n"
     "  --max-time SEC       time budget per query [s], > 0 (default 10)\n"
     "  --max-iterations N   iteration budget per query, 1 to 100000000 (default 1000000)\n"
     "  --planner P          trrt (default) or bitrrt\n"
@@ -106,31 +108,46 @@ Options parse(int argc, char** argv) {
   Options o;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--cost")) o.cost_file = args.path();
-    else if (args.is("--map")) o.map_file = args.path();
-    else if (args.is("--resolution")) o.resolution = args.number_above(0.0);
-    else if (args.is("--origin")) o.origin = point(args);
-    else if (args.is("--start")) o.start = point(args);
-    else if (args.is("--goal")) o.goal = point(args);
-    else if (args.is("--queries")) o.queries_file = args.path();
-    else if (args.is("--goal-tolerance")) o.tolerance = args.number(0.0);
-    else if (args.is("--step")) o.step = args.number_above(0.0);
-    else if (args.is("--seed")) o.seed = args.count(0, ~0ULL);
-    else if (args.is("--max-time")) o.max_time = args.number_above(0.0);
+    if (args.is("--cost"))
+      o.cost_file = args.path();
+    else if (args.is("--map"))
+      o.map_file = args.path();
+    else if (args.is("--resolution"))
+      o.resolution = args.number_above(0.0);
+    else if (args.is("--origin"))
+      o.origin = point(args);
+    else if (args.is("--start"))
+      o.start = point(args);
+    else if (args.is("--goal"))
+      o.goal = point(args);
+    else if (args.is("--queries"))
+      o.queries_file = args.path();
+    else if (args.is("--goal-tolerance"))
+      o.tolerance = args.number(0.0);
+    else if (args.is("--step"))
+      o.step = args.number_above(0.0);
+    else if (args.is("--seed"))
+      o.seed = args.count(0, ~0ULL);
+    else if (args.is("--max-time"))
+      o.max_time = args.number_above(0.0);
     else if (args.is("--max-iterations"))
       o.max_iterations = static_cast<std::size_t>(args.count(1, max_iterations_limit));
-    else if (args.is("--planner")) o.bitrrt = args.choice({"trrt", "bitrrt"}) == 1;
-    else if (args.is("--no-path")) o.print_path = false;
-    else if (args.is("--out")) o.out_file = args.path();
-    else args.unknown();
+    else if (args.is("--planner"))
+      o.bitrrt = args.choice({"trrt", "bitrrt"}) == 1;
+    else if (args.is("--no-path"))
+      o.print_path = false;
+    else if (args.is("--out"))
+      o.out_file = args.path();
+    else
+      args.unknown();
   }
   if (o.cost_file.empty() == o.map_file.empty())
     throw cli::UsageError("", "give exactly one of --cost and --map");
   if (!o.cost_file.empty() && (!o.resolution || !o.origin))
     throw cli::UsageError("--cost", "needs --resolution and --origin");
   if (!o.map_file.empty() && (o.resolution || o.origin))
-    throw cli::UsageError("",
-                          "--resolution and --origin apply to --cost only (the map's YAML file gives them)");
+    throw cli::UsageError(
+        "", "--resolution and --origin apply to --cost only (the map's YAML file gives them)");
   if (!o.queries_file.empty() == (o.start || o.goal))
     throw cli::UsageError("", "give either --start and --goal, or --queries FILE");
   if (o.queries_file.empty() && (!o.start || !o.goal))
@@ -143,7 +160,8 @@ GridCostField load_field(const Options& o) {
     return GridCostField(proxemics::io::read_csv_grid_file(o.cost_file), *o.resolution, *o.origin);
   const proxemics::io::OccupancyMap map = proxemics::io::read_occupancy_map(o.map_file);
   if (map.metadata.origin_yaw != 0.0)
-    throw std::runtime_error(o.map_file + ": origin: a yaw of " + std::to_string(map.metadata.origin_yaw) +
+    throw std::runtime_error(o.map_file + ": origin: a yaw of " +
+                             std::to_string(map.metadata.origin_yaw) +
                              " rad is not supported (the grid would be rotated); give 0");
   return proxemics::io::occupancy_cost_field(map);
 }
@@ -162,8 +180,10 @@ std::optional<Query> parse_query(const std::string& line, const std::string& whe
   int n = 0;
   while (n >= 0 && in >> t) {
     const auto value = proxemics::examples::whole_number(t);
-    if (n < 4 && value) v[n++] = *value;
-    else n = -1;  // a fifth value or not a number
+    if (n < 4 && value)
+      v[n++] = *value;
+    else
+      n = -1;  // a fifth value or not a number
   }
   if (n != 4)
     throw std::runtime_error(where + ": a query is 'XS YS XG YG' (four finite numbers), got '" +
@@ -195,13 +215,16 @@ class Planner {
       result = Trrt(field_, field_.bounds(), s_, obstacles_).solve(q.start, q.goal);
     if (o_.print_path)
       for (const Point& p : result.path) out << p.x() << ' ' << p.y() << '\n';
-    const PathCosts c = evaluate_path(field_, result.path, PathCostSettings{field_.resolution() / 4.0, 1e-5});
-    out << "summary solved=" << (result.solved() ? 1 : 0) << " time_ms=" << result.stats.time_seconds * 1e3
+    const PathCosts c =
+        evaluate_path(field_, result.path, PathCostSettings{field_.resolution() / 4.0, 1e-5});
+    out << "summary solved=" << (result.solved() ? 1 : 0)
+        << " time_ms=" << result.stats.time_seconds * 1e3
         << " iterations=" << result.stats.iterations << " nodes=" << result.stats.nodes
         << " goal_distance=" << result.goal_distance << " length=" << c.length
         << " mechanical_work=" << c.mechanical_work << " integral_cost=" << c.integral_cost
         << " max_cost=" << c.max_cost << '\n';
-    if (!result.solved()) std::cerr << "plan_grid: " << to_string(result.status) << ": " << result.reason << '\n';
+    if (!result.solved())
+      std::cerr << "plan_grid: " << to_string(result.status) << ": " << result.reason << '\n';
     return result.solved();
   }
 
@@ -220,7 +243,8 @@ void check_written(std::ostream& out, const std::string& target) {
 }
 
 // Plans the query of the command line, or each query of the queries file; 0 if all are solved.
-int plan(const Options& o, const GridCostField& field, std::ostream& out, const std::string& target) {
+int plan(const Options& o, const GridCostField& field, std::ostream& out,
+         const std::string& target) {
   Planner planner(o, field);
   if (o.queries_file.empty()) return planner.run(Query{*o.start, *o.goal}, o.seed, out) ? 0 : 1;
   const bool from_stdin = o.queries_file == "-";
@@ -239,22 +263,25 @@ int plan(const Options& o, const GridCostField& field, std::ostream& out, const 
   while (std::getline(in, line)) {
     const std::string where = name + ":" + std::to_string(++number);
     if (line.size() > max_query_line)
-      throw std::runtime_error(where + ": a query line is longer than " + std::to_string(max_query_line) +
-                               " characters");
+      throw std::runtime_error(where + ": a query line is longer than " +
+                               std::to_string(max_query_line) + " characters");
     if (const auto q = parse_query(line, where)) {
       all_solved = planner.run(*q, o.seed + k++, out) && all_solved;
       check_written(out, target);  // each answer reaches a reader waiting for it
     }
   }
-  if (from_stdin) cli::check_stdin();
-  else if (in.bad()) throw std::runtime_error(name + ": read error");
+  if (from_stdin)
+    cli::check_stdin();
+  else if (in.bad())
+    throw std::runtime_error(name + ": read error");
   return all_solved ? 0 : 1;
 }
 
 int plan_grid(int argc, char** argv) {
   const Options o = parse(argc, argv);
   const GridCostField field = load_field(o);
-  if (o.out_file.empty()) return plan(o, field, std::cout, "standard output");  // cli::run checks stdout
+  if (o.out_file.empty())
+    return plan(o, field, std::cout, "standard output");  // cli::run checks stdout
   int status = 1;
   cli::write_file(o.out_file, [&](std::ostream& out) { status = plan(o, field, out, o.out_file); });
   return status;

@@ -35,15 +35,21 @@ int landscape(int argc, char** argv) {
   bool strict = false;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--top")) top = static_cast<std::size_t>(args.count(1, 1000000));
-    else if (args.is("--strict")) strict = true;
-    else if (args.positional() && file.empty()) file = args.current();
-    else args.unknown();
+    if (args.is("--top"))
+      top = static_cast<std::size_t>(args.count(1, 1000000));
+    else if (args.is("--strict"))
+      strict = true;
+    else if (args.positional() && file.empty())
+      file = args.current();
+    else
+      args.unknown();
   }
   if (file.empty()) throw cli::UsageError("", "no scenario file given");
   {
     const ex::Scenario s = proxemics::io::read_scenario(file);
-    const PaperExperiment e(s, relationship_model_for(s), LegPlanner(s.protocol.room, s.protocol.planner), ex::ga_visit_plan_for(s));
+    const PaperExperiment e(s, relationship_model_for(s),
+                            LegPlanner(s.protocol.room, s.protocol.planner),
+                            ex::ga_visit_plan_for(s));
     const auto n = static_cast<std::size_t>(s.protocol.means.grid_size());
     // The learner's own order predicates (proxemics/learning/grid_space.hpp).
     const auto ordered = [&](std::size_t a, std::size_t b, std::size_t c) {
@@ -61,7 +67,9 @@ int landscape(int argc, char** argv) {
           table[a + n * (b + n * c)] = r;
           all.push_back({r, m});
         }
-    std::stable_sort(all.begin(), all.end(), [](const StateReward& x, const StateReward& y) { return x.reward > y.reward; });
+    std::stable_sort(all.begin(), all.end(), [](const StateReward& x, const StateReward& y) {
+      return x.reward > y.reward;
+    });
     const auto& g = s.protocol.means;
     const auto show = [&](const ex::MeansIndex& m) {
       char buf[64];
@@ -69,14 +77,16 @@ int landscape(int argc, char** argv) {
       std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", v.familiar, v.acquaintance, v.stranger);
       return std::string(buf);
     };
-    std::cout << s.name << ": " << all.size() << " ordered states (" << (strict ? "<" : "<=") << ")\n";
+    std::cout << s.name << ": " << all.size() << " ordered states (" << (strict ? "<" : "<=")
+              << ")\n";
     for (std::size_t k = 0; k < std::min(top, all.size()); ++k)
       std::printf("  %2zu. %s  R = %.6f\n", k + 1, show(all[k].state).c_str(), all[k].reward);
     if (e.target()) {
       std::size_t rank = 0;
       while (rank < all.size() && all[rank].state != *e.target()) ++rank;
       if (rank < all.size())
-        std::printf("ground truth %s: rank %zu of %zu\n", show(*e.target()).c_str(), rank + 1, all.size());
+        std::printf("ground truth %s: rank %zu of %zu\n", show(*e.target()).c_str(), rank + 1,
+                    all.size());
       else
         std::printf("ground truth %s: not an ordered state\n", show(*e.target()).c_str());
     } else {

@@ -5,6 +5,7 @@
 int main(int argc, char** argv) {
   return proxemics::examples::main_for(
       argc, argv, "table2",
-      {"examples/scenarios/people3.json", "examples/scenarios/people4.json", "examples/scenarios/people5.json"},
+      {"examples/scenarios/people3.json", "examples/scenarios/people4.json",
+       "examples/scenarios/people5.json"},
       "Table 2: learning the social model with the number of people");
 }

@@ -4,6 +4,7 @@
 
 int main(int argc, char** argv) {
   return proxemics::examples::main_for(
-      argc, argv, "table3", {"examples/scenarios/people4_facing_in.json", "examples/scenarios/people4_facing_out.json"},
+      argc, argv, "table3",
+      {"examples/scenarios/people4_facing_in.json", "examples/scenarios/people4_facing_out.json"},
       "Table 3: learning the social model with 4 people facing different directions");
 }

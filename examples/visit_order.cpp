@@ -49,12 +49,12 @@ Eigen::MatrixX2d read_points(std::istream& in) {
     double y = 0.0;
     std::string rest;
     if (!(fields >> x >> y) || (fields >> rest) || !std::isfinite(x) || !std::isfinite(y)) {
-      throw std::invalid_argument("stdin:" + std::to_string(number) + ": expected \"x y\" (two finite numbers), got \"" +
-                                  line + "\"");
+      throw std::invalid_argument("stdin:" + std::to_string(number) +
+                                  ": expected \"x y\" (two finite numbers), got \"" + line + "\"");
     }
     if (xy.size() / 2 >= max_points) {
-      throw std::invalid_argument("stdin:" + std::to_string(number) + ": more than " + std::to_string(max_points) +
-                                  " points");
+      throw std::invalid_argument("stdin:" + std::to_string(number) + ": more than " +
+                                  std::to_string(max_points) + " points");
     }
     xy.push_back(x);
     xy.push_back(y);
@@ -86,11 +86,16 @@ int plan(int argc, char** argv) {
   pp::VisitOrderParameters params;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--closed")) params.closed = true;
-    else if (args.is("--seed")) params.seed = args.count(0, ~0ULL);
-    else if (args.is("--population")) params.population = static_cast<std::size_t>(args.count(2, 10000));
-    else if (args.is("--generations")) params.generations = static_cast<std::size_t>(args.count(1, 1000000));
-    else args.unknown();
+    if (args.is("--closed"))
+      params.closed = true;
+    else if (args.is("--seed"))
+      params.seed = args.count(0, ~0ULL);
+    else if (args.is("--population"))
+      params.population = static_cast<std::size_t>(args.count(2, 10000));
+    else if (args.is("--generations"))
+      params.generations = static_cast<std::size_t>(args.count(1, 1000000));
+    else
+      args.unknown();
   }
   params.validate();
   const Eigen::MatrixXd cost = pp::euclidean_cost_matrix(read_points(std::cin));

@@ -27,11 +27,12 @@ PROXEMICS_ROS_DEPS=(pkg-config libroscpp-dev libnav-msgs-dev libvisualization-ms
   python3-rosmaster python3-rosparam python3-roslaunch)
 
 # What building everything needs: the core (Eigen), tests (Catch2), examples (JSON, images,
-# k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang),
+# k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang), the
+# style test (clang-format-14),
 # and the ROS 1 node with its integration test (ros/, docs/ros.md: roscpp, the message headers
 # and definitions, gencpp, rosmaster, rosparam, roslaunch).
 PROXEMICS_BUILD_DEPS=(cmake make g++ libeigen3-dev catch2 nlohmann-json3-dev libstb-dev
-  libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev
+  libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev clang-format-14
   "${PROXEMICS_ROS_DEPS[@]}")
 PROXEMICS_FUZZ_DEPS=(clang-14 libclang-rt-14-dev)
 PROXEMICS_PLOT_DEPS=(python3 python3-matplotlib python3-numpy)

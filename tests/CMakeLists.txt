@@ -88,5 +88,15 @@ add_test(NAME "build: every public header compiles on its own"
   COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target proxemics_header_standalone --parallel 2)
 set_tests_properties("build: every public header compiles on its own" PROPERTIES RESOURCE_LOCK proxemics_build_tree)
 
+# The sources are as .clang-format says (Debian's clang-format-14; skipped, with a notice, without it).
+find_program(PROXEMICS_CLANG_FORMAT NAMES clang-format-14)
+if(PROXEMICS_CLANG_FORMAT)
+  add_test(NAME "style: every C++ source is formatted (.clang-format)"
+    COMMAND "${CMAKE_COMMAND}" -DCLANG_FORMAT=${PROXEMICS_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/style/format_check.cmake")
+else()
+  message(STATUS "proxemics: clang-format-14 not found, the style test is skipped")
+endif()
+
 add_subdirectory(fail)
 add_subdirectory(consumer)

@@ -39,7 +39,8 @@ struct Task {
 inline double binomial_pmf(std::size_t n, std::size_t k, double p) {
   const double dn = static_cast<double>(n);
   const double dk = static_cast<double>(k);
-  const double log_choose = std::lgamma(dn + 1.0) - std::lgamma(dk + 1.0) - std::lgamma(dn - dk + 1.0);
+  const double log_choose =
+      std::lgamma(dn + 1.0) - std::lgamma(dk + 1.0) - std::lgamma(dn - dk + 1.0);
   return std::exp(log_choose + dk * std::log(p) + (dn - dk) * std::log1p(-p));
 }
 

@@ -96,7 +96,9 @@ class Args {
   }
 
   /// The value as a finite number in [lo, hi] (either bound may be infinite).
-  double number(double lo = -infinity, double hi = infinity) { return checked_number(lo, hi, false); }
+  double number(double lo = -infinity, double hi = infinity) {
+    return checked_number(lo, hi, false);
+  }
 
   /// The value as a finite number in (lo, hi].
   double number_above(double lo, double hi = infinity) { return checked_number(lo, hi, true); }
@@ -142,7 +144,8 @@ class Args {
                                    (digits ? "an integer below 2^64" : "a non-negative integer"));
     }
     if (*n < lo || *n > hi)
-      throw UsageError(option, "'" + v + "' is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw UsageError(option, "'" + v + "' is out of range [" + std::to_string(lo) + ", " +
+                                   std::to_string(hi) + "]");
     return *n;
   }
 
@@ -172,8 +175,8 @@ class Args {
       if (hi == infinity)
         throw UsageError(option, "'" + v + "' is not " + (above ? "> " : ">= ") + format(lo));
       if (lo == -infinity) throw UsageError(option, "'" + v + "' is not <= " + format(hi));
-      throw UsageError(option, "'" + v + "' is out of range " + (above ? "(" : "[") + format(lo) + ", " +
-                                   format(hi) + "]");
+      throw UsageError(option, "'" + v + "' is out of range " + (above ? "(" : "[") + format(lo) +
+                                   ", " + format(hi) + "]");
     }
     return *x;
   }
@@ -207,16 +210,20 @@ inline void finish_stdout() {
   } else {
     errno = 0;
     std::cout.flush();
-    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) || std::fclose(stdout) != 0) error = errno;
-    else return;
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) || std::fclose(stdout) != 0)
+      error = errno;
+    else
+      return;
   }
   throw OutputError("standard output", error);
 }
 
-/// Throws if reading standard input failed (rather than reached its end): a directory, an I/O error.
+/// Throws if reading standard input failed (rather than reached its end): a directory, an I/O
+/// error.
 inline void check_stdin() {
   if (std::cin.bad() || std::ferror(stdin))
-    throw std::runtime_error(std::string("cannot read stdin: ") + (errno ? std::strerror(errno) : "read error"));
+    throw std::runtime_error(std::string("cannot read stdin: ") +
+                             (errno ? std::strerror(errno) : "read error"));
 }
 
 /// Runs a program's body under the common handler: no exception leaves it, standard output is

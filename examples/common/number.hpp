@@ -27,7 +27,8 @@ inline std::optional<double> whole_number(const std::string& text) {
 /// most `max`.
 inline std::optional<unsigned long long> whole_count(const std::string& text,
                                                      unsigned long long max = ~0ULL) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
   unsigned long long value = 0;
   try {
     value = std::stoull(text);

@@ -3,15 +3,15 @@
 // paper's numbers beside ours, write the --json summary and the data files the figures are drawn
 // from (--data DIR).
 
-#include "cli.hpp"
-#include "number.hpp"
-
 #include <proxemics/experiment/experiment.hpp>
 #include <proxemics/experiment/personal_run.hpp>
 #include <proxemics/experiment/summary.hpp>
 #include <proxemics/experiment/trrt_legs.hpp>
 #include <proxemics/io/scenario_json.hpp>
 #include <proxemics/social/relationship_model.hpp>
+
+#include "cli.hpp"
+#include "number.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -57,7 +57,8 @@ inline std::optional<PaperRow> paper_row(const std::string& name) {
 }
 
 struct Options {
-  std::size_t seeds = 100;  // the README's: over 20 seeds a fraction has a standard error of 0.05-0.07
+  std::size_t seeds =
+      100;  // the README's: over 20 seeds a fraction has a standard error of 0.05-0.07
   std::size_t tours = 300;  // personal runs: tours per seed
   std::optional<std::size_t> iterations;
   std::vector<std::string> scenarios;
@@ -76,18 +77,23 @@ inline constexpr unsigned long long max_record_megabytes = 2048;
 
 inline cli::Program table_program(const char* name) {
   return {name,
-          name == std::string("table2")
-              ? "usage: table2 [--seeds N] [--tours N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR]\n"
-                "              [--threads N]\n"
-              : "usage: table3 [--seeds N] [--tours N] [--iterations N] [--scenario FILE]... [--json FILE] [--data DIR]\n"
-                "              [--threads N]\n",
+          name == std::string("table2") ? "usage: table2 [--seeds N] [--tours N] [--iterations N] "
+                                          "[--scenario FILE]... [--json FILE] [--data DIR]\n"
+                                          "              [--threads N]\n"
+                                        : "usage: table3 [--seeds N] [--tours N] [--iterations N] "
+                                          "[--scenario FILE]... [--json FILE] [--data DIR]\n"
+                                          "              [--threads N]\n",
           "  --seeds N        learning seeds per scenario (default 100, at most 100000)\n"
-          "  --tours N        tours per seed of the personal memory's runs (default 300, at most 1000000)\n"
-          "  --iterations N   learning iterations per run (default: the scenario's experiment.learning.iterations;\n"
-          "                   at most 10000000; seeds x iterations is limited by the records' memory, 2048 MB)\n"
+          "  --tours N        tours per seed of the personal memory's runs (default 300, at most "
+          "1000000)\n"
+          "  --iterations N   learning iterations per run (default: the scenario's "
+          "experiment.learning.iterations;\n"
+          "                   at most 10000000; seeds x iterations is limited by the records' "
+          "memory, 2048 MB)\n"
           "  --scenario FILE  a scenario file (repeatable; default: the paper's scenarios)\n"
           "  --json FILE      write the summary as JSON\n"
-          "  --data DIR       write curves_<name>.csv, personal_curves_<name>.csv and maps_<name>.json for the\n"
+          "  --data DIR       write curves_<name>.csv, personal_curves_<name>.csv and "
+          "maps_<name>.json for the\n"
           "                   figures (DIR must exist)\n"
           "  --threads N      seeds run at once (default: the hardware threads, at most 256)\n"
           "  --help, -h       this text\n"};
@@ -97,30 +103,41 @@ inline Options parse_options(int argc, char** argv, std::vector<std::string> def
   Options o;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--seeds")) o.seeds = static_cast<std::size_t>(args.count(1, max_seeds));
-    else if (args.is("--iterations")) o.iterations = static_cast<std::size_t>(args.count(1, max_iterations));
-    else if (args.is("--tours")) o.tours = static_cast<std::size_t>(args.count(1, max_tours));
-    else if (args.is("--scenario")) o.scenarios.push_back(args.text());
-    else if (args.is("--json")) o.json_path = args.text();
-    else if (args.is("--data")) o.data_dir = args.text();
-    else if (args.is("--threads")) o.threads = static_cast<unsigned>(args.count(1, max_threads));
-    else args.unknown();
+    if (args.is("--seeds"))
+      o.seeds = static_cast<std::size_t>(args.count(1, max_seeds));
+    else if (args.is("--iterations"))
+      o.iterations = static_cast<std::size_t>(args.count(1, max_iterations));
+    else if (args.is("--tours"))
+      o.tours = static_cast<std::size_t>(args.count(1, max_tours));
+    else if (args.is("--scenario"))
+      o.scenarios.push_back(args.text());
+    else if (args.is("--json"))
+      o.json_path = args.text();
+    else if (args.is("--data"))
+      o.data_dir = args.text();
+    else if (args.is("--threads"))
+      o.threads = static_cast<unsigned>(args.count(1, max_threads));
+    else
+      args.unknown();
   }
   if (o.scenarios.empty())
-    for (auto& s : default_scenarios) o.scenarios.push_back(std::string(PROXEMICS_SOURCE_DIR) + "/" + s);
+    for (auto& s : default_scenarios)
+      o.scenarios.push_back(std::string(PROXEMICS_SOURCE_DIR) + "/" + s);
   return o;
 }
 
 /// Refuses a run whose iteration records would not fit the memory limit (before allocating).
-inline void check_record_memory(const Options& o, std::size_t iterations, const std::string& scenario) {
+inline void check_record_memory(const Options& o, std::size_t iterations,
+                                const std::string& scenario) {
   const double megabytes = 3.0 * static_cast<double>(o.seeds) * static_cast<double>(iterations) *
                            static_cast<double>(sizeof(ex::IterationRecord)) / (1024.0 * 1024.0);
   if (megabytes > static_cast<double>(max_record_megabytes))
-    throw cli::UsageError("--seeds", std::to_string(o.seeds) + " seeds x " + std::to_string(iterations) +
-                                         " iterations (" + scenario + ") need " +
-                                         std::to_string(static_cast<unsigned long long>(megabytes)) +
-                                         " MB of run records, more than the limit of " +
-                                         std::to_string(max_record_megabytes) + " MB");
+    throw cli::UsageError("--seeds",
+                          std::to_string(o.seeds) + " seeds x " + std::to_string(iterations) +
+                              " iterations (" + scenario + ") need " +
+                              std::to_string(static_cast<unsigned long long>(megabytes)) +
+                              " MB of run records, more than the limit of " +
+                              std::to_string(max_record_megabytes) + " MB");
 }
 
 /// Output files are checked before the (long) runs: --data must be a directory, --json writable.
@@ -142,12 +159,15 @@ struct ScenarioResult {
   std::string name;
   std::string stem;
   std::size_t people = 0;
-  std::vector<ex::RunRecord> personal;  // the default: one learner per person (personal::PersonalMemory)
-  std::vector<ex::RunRecord> learned, fixed, literal;  // one shared model: factored learner, fixed, literal
+  std::vector<ex::RunRecord>
+      personal;  // the default: one learner per person (personal::PersonalMemory)
+  std::vector<ex::RunRecord> learned, fixed,
+      literal;  // one shared model: factored learner, fixed, literal
   ex::PersonalRunOptions personal_options;
   std::optional<ex::MeansIndex> target;
   double seconds = 0.0;
-  double visit_cost_ga = 0.0, visit_cost_exact = 0.0;  // open tour through the pre-approach points, m
+  double visit_cost_ga = 0.0,
+         visit_cost_exact = 0.0;  // open tour through the pre-approach points, m
 };
 
 inline std::string stem_of(const std::string& path) {
@@ -159,8 +179,8 @@ inline std::string stem_of(const std::string& path) {
 
 /// Runs personal (the default), learned (one shared model), fixed and literal over the seeds,
 /// `threads` seeds at once.
-inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& name, std::size_t people,
-                                   const Options& o) {
+inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& name,
+                                   std::size_t people, const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioResult r;
   r.name = name;
@@ -200,9 +220,12 @@ inline ScenarioResult run_scenario(const PaperExperiment& e, const std::string& 
 }
 
 inline nlohmann::json model_json(const ex::ModelSummary& m) {
-  return {{"id_initial", m.id_initial.mean},         {"id_after", m.id_after.mean},
-          {"ud_initial", m.ud_initial.mean},         {"ud_after", m.ud_after.mean},
-          {"map_error_initial", m.map_error_initial.mean}, {"map_error_after", m.map_error_after.mean}};
+  return {{"id_initial", m.id_initial.mean},
+          {"id_after", m.id_after.mean},
+          {"ud_initial", m.ud_initial.mean},
+          {"ud_after", m.ud_after.mean},
+          {"map_error_initial", m.map_error_initial.mean},
+          {"map_error_after", m.map_error_after.mean}};
 }
 
 inline std::string pm(const ex::MeanSd& v, int precision = 4) {
@@ -237,49 +260,62 @@ inline nlohmann::json report(const ScenarioResult& r) {
     all_best += run.all_best ? 1 : 0;
     people_best += run.people_best;
   }
-  const double personal_best = r.personal.empty() ? 0.0 : static_cast<double>(all_best) / static_cast<double>(r.personal.size());
-  const double person_best = r.personal.empty() ? 0.0 : static_cast<double>(people_best) /
-                                                           static_cast<double>(r.personal.size() * r.people);
+  const double personal_best =
+      r.personal.empty() ? 0.0
+                         : static_cast<double>(all_best) / static_cast<double>(r.personal.size());
+  const double person_best =
+      r.personal.empty()
+          ? 0.0
+          : static_cast<double>(people_best) / static_cast<double>(r.personal.size() * r.people);
   const auto paper = paper_row(r.name);
 
-  std::cout << "\n== " << r.name << " (" << r.people << " people, " << r.learned.size() << " seeds, "
-            << (r.learned.empty() ? 0 : r.learned.front().iterations.size()) << " iterations (personal: "
-            << r.personal_options.tours << " tours), " << num(r.seconds, 1) << " s)\n";
-  std::cout << "   visit order: GA tour " << num(r.visit_cost_ga, 3) << " m, exact " << num(r.visit_cost_exact, 3)
-            << " m (through the pre-approach points)\n";
+  std::cout << "\n== " << r.name << " (" << r.people << " people, " << r.learned.size()
+            << " seeds, " << (r.learned.empty() ? 0 : r.learned.front().iterations.size())
+            << " iterations (personal: " << r.personal_options.tours << " tours), "
+            << num(r.seconds, 1) << " s)\n";
+  std::cout << "   visit order: GA tour " << num(r.visit_cost_ga, 3) << " m, exact "
+            << num(r.visit_cost_exact, 3) << " m (through the pre-approach points)\n";
   std::cout << "   per person; ours: mean ± sd over seeds; 'after' = at the final greedy means\n";
-  std::cout << "   model                     | ID initial       | ID after         | UD initial       | UD after         "
+  std::cout << "   model                     | ID initial       | ID after         | UD initial    "
+               "   | UD after         "
                "| map error initial  | map error after\n";
   const auto row = [](const std::string& label, const ex::ModelSummary& m) {
-    std::cout << "   " << label << std::string(label.size() < 26 ? 26 - label.size() : 0, ' ') << "| "
-              << pm(m.id_initial) << " | " << pm(m.id_after) << " | " << pm(m.ud_initial) << " | " << pm(m.ud_after)
-              << " | " << pm(m.map_error_initial, 5) << " | " << pm(m.map_error_after, 5) << "\n";
+    std::cout << "   " << label << std::string(label.size() < 26 ? 26 - label.size() : 0, ' ')
+              << "| " << pm(m.id_initial) << " | " << pm(m.id_after) << " | " << pm(m.ud_initial)
+              << " | " << pm(m.ud_after) << " | " << pm(m.map_error_initial, 5) << " | "
+              << pm(m.map_error_after, 5) << "\n";
   };
   if (paper)
-    std::cout << "   paper (its own units)     | " << num(paper->id_initial) << "           | " << num(paper->id_after)
-              << "           | " << num(paper->ud_initial) << "           | " << num(paper->ud_after)
-              << "           | " << num(paper->map_error_initial) << "             | " << num(paper->map_error_after)
+    std::cout << "   paper (its own units)     | " << num(paper->id_initial) << "           | "
+              << num(paper->id_after) << "           | " << num(paper->ud_initial)
+              << "           | " << num(paper->ud_after) << "           | "
+              << num(paper->map_error_initial) << "             | " << num(paper->map_error_after)
               << "\n";
   row("learned, personal memory", personal);
   row("learned, one shared model", learned);
   row("  same runs, literal ID/UD", learned_lit);
   row("fixed parameters", fixed);
   row("literal protocol", literal);
-  std::cout << "   personal memory: every person's final means a best state (reward tie or approach within "
-            << num(r.personal_options.tolerance * 1000, 0) << " mm of a best one): " << num(personal_best, 2)
-            << " of seeds, " << num(person_best, 2) << " of people; median first tour with every proposal best: "
+  std::cout << "   personal memory: every person's final means a best state (reward tie or "
+               "approach within "
+            << num(r.personal_options.tolerance * 1000, 0)
+            << " mm of a best one): " << num(personal_best, 2) << " of seeds, "
+            << num(person_best, 2) << " of people; median first tour with every proposal best: "
             << (personal_hit ? num(*personal_hit, 0) : std::string("never")) << "\n";
-  std::cout << "   one shared model: converged (final greedy means = ground truth): learned " << num(conv, 2)
-            << ", literal " << num(conv_lit, 2) << "; median first hit (learned): "
-            << (hit ? num(*hit, 0) : std::string("never")) << "\n";
+  std::cout << "   one shared model: converged (final greedy means = ground truth): learned "
+            << num(conv, 2) << ", literal " << num(conv_lit, 2)
+            << "; median first hit (learned): " << (hit ? num(*hit, 0) : std::string("never"))
+            << "\n";
   // Where the learned runs end, most frequent first (grid indices: mean = index × grid step).
   std::map<std::string, std::size_t> finals;
   for (const auto& run : r.learned) {
     const auto& g = run.final_greedy;
-    ++finals[std::to_string(g.at(0)) + "," + std::to_string(g.at(1)) + "," + std::to_string(g.at(2))];
+    ++finals[std::to_string(g.at(0)) + "," + std::to_string(g.at(1)) + "," +
+             std::to_string(g.at(2))];
   }
   std::vector<std::pair<std::string, std::size_t>> by_count(finals.begin(), finals.end());
-  std::stable_sort(by_count.begin(), by_count.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::stable_sort(by_count.begin(), by_count.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
   std::cout << "   final greedy means of the shared-model runs (grid indices, runs):";
   for (const auto& [state, count] : by_count) std::cout << " (" << state << ") " << count;
   std::cout << "\n";
@@ -289,16 +325,20 @@ inline nlohmann::json report(const ScenarioResult& r) {
     std::cout << "   " << (ok ? "holds:        " : "DOES NOT HOLD:") << " " << what << "\n";
   };
   says(personal.id_after.mean > personal.id_initial.mean, "personal: ID after > ID initial");
-  says(personal.ud_after.mean < personal.ud_initial.mean || (personal.ud_initial.mean == 0 && personal.ud_after.mean == 0),
+  says(personal.ud_after.mean < personal.ud_initial.mean ||
+           (personal.ud_initial.mean == 0 && personal.ud_after.mean == 0),
        "personal: UD after < UD initial");
   says(personal.map_error_after.mean <= 0.1 * personal.map_error_initial.mean,
        "personal: map error after <= 10% of initial");
   says(personal_best >= 0.95, "personal: every person at a best state in >= 95% of seeds");
   says(learned.id_after.mean > learned.id_initial.mean, "shared: ID after > ID initial");
-  says(learned.ud_after.mean < learned.ud_initial.mean || (learned.ud_initial.mean == 0 && learned.ud_after.mean == 0),
+  says(learned.ud_after.mean < learned.ud_initial.mean ||
+           (learned.ud_initial.mean == 0 && learned.ud_after.mean == 0),
        "shared: UD after < UD initial");
-  says(learned.map_error_after.mean <= 0.1 * learned.map_error_initial.mean, "shared: map error after <= 10% of initial");
-  says(fixed.id_after.mean == fixed.id_initial.mean && fixed.map_error_after.mean == fixed.map_error_initial.mean,
+  says(learned.map_error_after.mean <= 0.1 * learned.map_error_initial.mean,
+       "shared: map error after <= 10% of initial");
+  says(fixed.id_after.mean == fixed.id_initial.mean &&
+           fixed.map_error_after.mean == fixed.map_error_initial.mean,
        "fixed: flat (after = initial)");
   says(conv >= 0.9, "shared: converged fraction >= 0.9");
   says(literal.id_after.mean > literal.id_initial.mean, "literal protocol: ID after > ID initial");
@@ -311,7 +351,8 @@ inline nlohmann::json report(const ScenarioResult& r) {
                    {"seeds", r.learned.size()},
                    {"personal_all_best_fraction", personal_best},
                    {"personal_person_best_fraction", person_best},
-                   {"personal_first_all_best_median", personal_hit ? nlohmann::json(*personal_hit) : nlohmann::json(nullptr)},
+                   {"personal_first_all_best_median",
+                    personal_hit ? nlohmann::json(*personal_hit) : nlohmann::json(nullptr)},
                    {"personal_tours", r.personal_options.tours},
                    {"personal", model_json(personal)},
                    {"converged_fraction", conv},
@@ -328,22 +369,25 @@ inline nlohmann::json report(const ScenarioResult& r) {
 inline ex::MeansIndex modal_final(const std::vector<ex::RunRecord>& runs) {
   std::map<ex::MeansIndex, int> count;
   for (const auto& r : runs) ++count[r.final_greedy];
-  return std::max_element(count.begin(), count.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  return std::max_element(count.begin(), count.end(),
+                          [](auto& a, auto& b) { return a.second < b.second; })
+      ->first;
 }
 
 inline void write_curves(const std::string& path, const ScenarioResult& r) {
   cli::write_file(path, [&](std::ostream& out) {
-  const std::size_t stride = 20;
-  const auto l = ex::mean_curves(r.learned, ex::Reading::band, r.people, stride);
-  const auto f = ex::mean_curves(r.fixed, ex::Reading::band, r.people, stride);
-  const auto q = ex::mean_curves(r.literal, ex::Reading::literal, r.people, stride);
-  out << "iteration,shared_map_error,shared_id,shared_ud,shared_reward,fixed_map_error,fixed_id,fixed_ud,"
-         "literal_map_error,literal_id,literal_ud\n";
-  out.precision(9);
-  for (std::size_t k = 0; k < l.iteration.size(); ++k)
-    out << l.iteration[k] << ',' << l.map_error[k] << ',' << l.id[k] << ',' << l.ud[k] << ',' << l.reward[k] << ','
-        << f.map_error[k] << ',' << f.id[k] << ',' << f.ud[k] << ',' << q.map_error[k] << ',' << q.id[k] << ','
-        << q.ud[k] << '\n';
+    const std::size_t stride = 20;
+    const auto l = ex::mean_curves(r.learned, ex::Reading::band, r.people, stride);
+    const auto f = ex::mean_curves(r.fixed, ex::Reading::band, r.people, stride);
+    const auto q = ex::mean_curves(r.literal, ex::Reading::literal, r.people, stride);
+    out << "iteration,shared_map_error,shared_id,shared_ud,shared_reward,fixed_map_error,fixed_id,"
+           "fixed_ud,"
+           "literal_map_error,literal_id,literal_ud\n";
+    out.precision(9);
+    for (std::size_t k = 0; k < l.iteration.size(); ++k)
+      out << l.iteration[k] << ',' << l.map_error[k] << ',' << l.id[k] << ',' << l.ud[k] << ','
+          << l.reward[k] << ',' << f.map_error[k] << ',' << f.id[k] << ',' << f.ud[k] << ','
+          << q.map_error[k] << ',' << q.id[k] << ',' << q.ud[k] << '\n';
   });
 }
 
@@ -354,7 +398,8 @@ inline void write_personal_curves(const std::string& path, const ScenarioResult&
     out << "tour,personal_map_error,personal_id,personal_ud,personal_reward\n";
     out.precision(9);
     for (std::size_t k = 0; k < c.iteration.size(); ++k)
-      out << c.iteration[k] << ',' << c.map_error[k] << ',' << c.id[k] << ',' << c.ud[k] << ',' << c.reward[k] << '\n';
+      out << c.iteration[k] << ',' << c.map_error[k] << ',' << c.id[k] << ',' << c.ud[k] << ','
+          << c.reward[k] << '\n';
   });
 }
 
@@ -377,7 +422,8 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
   };
   const auto max_map = [&](const proxemics::social::SocialField<double>& f) {
     proxemics::social::GridArray<double> m = proxemics::social::rasterize_person(f, 0, g);
-    for (std::size_t i = 1; i < f.size(); ++i) m = m.max(proxemics::social::rasterize_person(f, i, g));
+    for (std::size_t i = 1; i < f.size(); ++i)
+      m = m.max(proxemics::social::rasterize_person(f, i, g));
     return m;
   };
   const auto tour_json = [](const ex::Tour& t) {
@@ -401,32 +447,39 @@ inline void write_maps(const std::string& path, const PaperExperiment& e, const 
                       {"facing", p.facing},
                       {"gender", p.gender == proxemics::social::Gender::male ? "M" : "Fe"},
                       {"relationship", p.relationship}});
-  nlohmann::json j{{"name", s.name},
-                   {"origin", {g.origin.x(), g.origin.y()}},
-                   {"resolution", g.resolution},
-                   {"private_level", s.protocol.feedback.private_level()},
-                   {"interaction_level", s.protocol.feedback.interaction_level()},
-                   {"spread", s.protocol.means.spread},
-                   {"means", {{"ground_truth", s.truth.means}, {"initial", means(e.initial_state())}, {"learned", means(learned)},
-                              {"personal", personal_means}}},
-                   {"people", people},
-                   {"robot_start", {s.robot_start.x(), s.robot_start.y()}},
-                   {"map", {{"ground_truth", grid_json(e.ground_truth_map())},
-                            {"initial", grid_json(proxemics::social::rasterize(est0, g))},
-                            {"learned", grid_json(proxemics::social::rasterize(est1, g))}}},
-                   {"max_map", {{"ground_truth", grid_json(max_map(e.ground_truth_field()))},
-                                {"initial", grid_json(max_map(est0))},
-                                {"learned", grid_json(max_map(est1))}}},
-                   {"tour", {{"initial", tour_json(e.tour(e.initial_state()))},
-                             {"learned", tour_json(e.robot().tour(
-                                             std::make_shared<const proxemics::social::SocialField<double>>(est1),
-                                             s.protocol.planner.seed))}}}};
+  nlohmann::json j{
+      {"name", s.name},
+      {"origin", {g.origin.x(), g.origin.y()}},
+      {"resolution", g.resolution},
+      {"private_level", s.protocol.feedback.private_level()},
+      {"interaction_level", s.protocol.feedback.interaction_level()},
+      {"spread", s.protocol.means.spread},
+      {"means",
+       {{"ground_truth", s.truth.means},
+        {"initial", means(e.initial_state())},
+        {"learned", means(learned)},
+        {"personal", personal_means}}},
+      {"people", people},
+      {"robot_start", {s.robot_start.x(), s.robot_start.y()}},
+      {"map",
+       {{"ground_truth", grid_json(e.ground_truth_map())},
+        {"initial", grid_json(proxemics::social::rasterize(est0, g))},
+        {"learned", grid_json(proxemics::social::rasterize(est1, g))}}},
+      {"max_map",
+       {{"ground_truth", grid_json(max_map(e.ground_truth_field()))},
+        {"initial", grid_json(max_map(est0))},
+        {"learned", grid_json(max_map(est1))}}},
+      {"tour",
+       {{"initial", tour_json(e.tour(e.initial_state()))},
+        {"learned", tour_json(e.robot().tour(
+                        std::make_shared<const proxemics::social::SocialField<double>>(est1),
+                        s.protocol.planner.seed))}}}};
   cli::write_file(path, [&](std::ostream& out) { out << j.dump() << "\n"; });
 }
 
 /// The whole program: table2 and table3 differ only in their default scenarios.
-inline int main_for(int argc, char** argv, const char* name, const std::vector<std::string>& default_scenarios,
-                    const char* title) {
+inline int main_for(int argc, char** argv, const char* name,
+                    const std::vector<std::string>& default_scenarios, const char* title) {
   const cli::Program program = table_program(name);
   return cli::run(program, [&] {
     const Options o = parse_options(argc, argv, default_scenarios);
@@ -437,8 +490,10 @@ inline int main_for(int argc, char** argv, const char* name, const std::vector<s
       const ex::Scenario s = proxemics::io::read_scenario(file);
       check_record_memory(o, o.iterations.value_or(s.protocol.learning.iterations), file);
       const ex::VisitPlan ga = ex::ga_visit_plan_for(s), exact = ex::exact_visit_plan_for(s);
-      const PaperExperiment e(s, relationship_model_for(s), LegPlanner(s.protocol.room, s.protocol.planner), ga);
-      ScenarioResult r = run_scenario(e, s.name.empty() ? stem_of(file) : s.name, s.people.size(), o);
+      const PaperExperiment e(s, relationship_model_for(s),
+                              LegPlanner(s.protocol.room, s.protocol.planner), ga);
+      ScenarioResult r =
+          run_scenario(e, s.name.empty() ? stem_of(file) : s.name, s.people.size(), o);
       r.stem = stem_of(file);
       r.visit_cost_ga = ga.cost;
       r.visit_cost_exact = exact.cost;
@@ -449,7 +504,8 @@ inline int main_for(int argc, char** argv, const char* name, const std::vector<s
         write_maps(o.data_dir + "/maps_" + r.stem + ".json", e, s, r);
       }
     }
-    if (!o.json_path.empty()) cli::write_file(o.json_path, [&](std::ostream& out) { out << all.dump(2) << "\n"; });
+    if (!o.json_path.empty())
+      cli::write_file(o.json_path, [&](std::ostream& out) { out << all.dump(2) << "\n"; });
     return 0;
   });
 }

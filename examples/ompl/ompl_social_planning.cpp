@@ -1,8 +1,9 @@
 // ompl_social_planning: plan with OMPL's TRRT over a proxemics cost field through the adapter.
 //
 // A 6 m × 5 m room with three people (the social field, Eq. 1–4, 9) and a table (an obstacle). The
-// field and the obstacle test are plain proxemics types; proxemics::ompl::make_simple_setup turns them into an
-// OMPL SimpleSetup, OMPL's TRRT plans, and the path is scored with the planning area's evaluator.
+// field and the obstacle test are plain proxemics types; proxemics::ompl::make_simple_setup turns
+// them into an OMPL SimpleSetup, OMPL's TRRT plans, and the path is scored with the planning area's
+// evaluator.
 //
 //   ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]
 //
@@ -10,14 +11,14 @@
 // `summary solved=0|1 planner=… time_ms=… length=… mechanical_work=… integral_cost=… max_cost=…`.
 // Exit status 0 if solved, 1 if not, 2 on a bad command line or an error (examples/common/cli.hpp).
 
-#include "../common/cli.hpp"
-
-#include <proxemics/ompl.hpp>
 #include <proxemics/constants.hpp>
+#include <proxemics/ompl.hpp>
 #include <proxemics/planning/path_cost.hpp>
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/person.hpp>
 #include <proxemics/social/spreads.hpp>
+
+#include "../common/cli.hpp"
 
 #include <Eigen/Core>
 #include <ompl/util/Console.h>
@@ -49,8 +50,8 @@ proxemics::social::SocialField<double> room_field(const P2& robot) {
   people[1].facing = pi;
   people[2].position = P2(3.5, 1.0);
   people[2].facing = pi / 2.0;
-  return proxemics::social::SocialField<double>(std::move(people), {}, robot,
-                                                proxemics::social::FixedLateralSpread<double>{0.35});
+  return proxemics::social::SocialField<double>(
+      std::move(people), {}, robot, proxemics::social::FixedLateralSpread<double>{0.35});
 }
 
 // A 1.2 m × 0.8 m table centred at (4.5, 1.5).
@@ -80,10 +81,14 @@ int plan(int argc, char** argv) {
   double time_s = 2.0;
   cli::Args args(argc, argv);
   while (args.next()) {
-    if (args.is("--planner")) planner = args.choice({names[0], names[1], names[2]});
-    else if (args.is("--seed")) seed = static_cast<std::uint_fast32_t>(args.count(0, 0xFFFFFFFFu));
-    else if (args.is("--time")) time_s = args.number_above(0.0, 86400.0);
-    else args.unknown();
+    if (args.is("--planner"))
+      planner = args.choice({names[0], names[1], names[2]});
+    else if (args.is("--seed"))
+      seed = static_cast<std::uint_fast32_t>(args.count(0, 0xFFFFFFFFu));
+    else if (args.is("--time"))
+      time_s = args.number_above(0.0, 86400.0);
+    else
+      args.unknown();
   }
   const char* const planner_name = names[planner];
 
@@ -98,9 +103,10 @@ int plan(int argc, char** argv) {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
   if (seed > 0) ::ompl::RNG::setSeed(seed);  // before any OMPL object is made
   auto setup = proxemics::ompl::make_simple_setup(problem, field, Table{});
-  setup->setPlanner(proxemics::ompl::make_planner(kinds[planner], setup->getSpaceInformation(), 0.25));
-  const auto solution = proxemics::ompl::solve_points(
-      *setup, ::ompl::base::timedPlannerTerminationCondition(time_s));
+  setup->setPlanner(
+      proxemics::ompl::make_planner(kinds[planner], setup->getSpaceInformation(), 0.25));
+  const auto solution =
+      proxemics::ompl::solve_points(*setup, ::ompl::base::timedPlannerTerminationCondition(time_s));
 
   for (const P2& p : solution.path) std::printf("%.4f %.4f\n", p.x(), p.y());
   const auto costs = proxemics::planning::evaluate_path(field, solution.path);

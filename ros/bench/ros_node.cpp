@@ -4,17 +4,15 @@
 // 400 x 400 grid; the same with the B_p / B_i markers; and make_plan in the paper's 5-person room
 // with its walls as a static map. Checks go to stderr, stdout is Google Benchmark's.
 
-#include <proxemics_ros/memory_file.hpp>
-#include <proxemics_ros/planner.hpp>
-#include <proxemics_ros/social_layer.hpp>
-
 #include <proxemics/io/scenario_json.hpp>
-
 #include <proxemics/personal/memory.hpp>
 
 #include <benchmark/benchmark.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <people_msgs/People.h>
+#include <proxemics_ros/memory_file.hpp>
+#include <proxemics_ros/planner.hpp>
+#include <proxemics_ros/social_layer.hpp>
 #include <ros/serialization.h>
 
 #include <cmath>
@@ -42,7 +40,8 @@ people_msgs::People ten_people(double shift) {
     p.position.y = pos(rng);
     if (i % 3 == 0) p.velocity.x = 0.8;
     p.tagnames = {"gender", "relationship", "facing"};
-    p.tags = {i % 2 ? "female" : "male", std::to_string(unit(rng)), std::to_string(6.28 * unit(rng))};
+    p.tags = {i % 2 ? "female" : "male", std::to_string(unit(rng)),
+              std::to_string(6.28 * unit(rng))};
     p.reliability = 1.0;
     m.people.push_back(p);
   }
@@ -52,7 +51,8 @@ people_msgs::People ten_people(double shift) {
 // The node's memory after the first sighting of each person: one pending proposal each.
 proxemics::personal::PersonalMemory memory_for(proxemics_ros::SocialLayer& layer) {
   proxemics::personal::PersonalMemory memory;
-  for (const auto& p : layer.people()) memory.propose(proxemics_ros::observation_of(p), layer.robot());
+  for (const auto& p : layer.people())
+    memory.propose(proxemics_ros::observation_of(p), layer.robot());
   return memory;
 }
 
@@ -96,7 +96,8 @@ void people_to_grid(benchmark::State& state, bool markers) {
     for (Eigen::Index c = 0; c < g.cols; c += 13)
       worst = std::max(worst, std::abs(grid.data[std::size_t(r * g.cols + c)] -
                                        proxemics_ros::occupancy(f.cost(g.cell_center(r, c)), 1.0)));
-  if (worst > 1) fail("the grid agrees with SocialField within 1 unit (worst " + std::to_string(worst) + ")");
+  if (worst > 1)
+    fail("the grid agrees with SocialField within 1 unit (worst " + std::to_string(worst) + ")");
   state.counters["people"] = double(f.size());
   state.counters["cells"] = double(grid.data.size());
   state.counters["bytes"] = double(bytes);
@@ -108,9 +109,11 @@ void BM_PeopleToGridAndMarkers(benchmark::State& state) { people_to_grid(state, 
 // make_plan in the 5-person room (examples/scenarios/people5.json): 7.5 m x 7.5 m, walls of one
 // cell round it as the static map, from the robot's position to the far side of the group.
 void BM_GetPlan_People5(benchmark::State& state) {
-  const auto scenario = proxemics::io::read_scenario(PROXEMICS_SOURCE_DIR "/examples/scenarios/people5.json");
+  const auto scenario =
+      proxemics::io::read_scenario(PROXEMICS_SOURCE_DIR "/examples/scenarios/people5.json");
   proxemics_ros::LayerParameters lp;
-  lp.grid = social::Grid<double>::covering(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(7.5, 7.5), 0.05);
+  lp.grid =
+      social::Grid<double>::covering(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(7.5, 7.5), 0.05);
   lp.field = scenario.field;
   proxemics_ros::SocialLayer layer(lp);
   people_msgs::People m;
@@ -122,7 +125,8 @@ void BM_GetPlan_People5(benchmark::State& state) {
     p.position.x = s.position.x();
     p.position.y = s.position.y();
     p.tagnames = {"gender", "relationship", "facing"};
-    p.tags = {s.gender == social::Gender::male ? "male" : "female", std::to_string(s.relationship), std::to_string(s.facing)};
+    p.tags = {s.gender == social::Gender::male ? "male" : "female", std::to_string(s.relationship),
+              std::to_string(s.facing)};
     m.people.push_back(p);
   }
   layer.set_robot(scenario.robot_start);
@@ -155,15 +159,18 @@ void BM_GetPlan_People5(benchmark::State& state) {
   nav_msgs::Path path;
   std::size_t iterations = 0;
   for (auto _ : state) {
-    const auto result = proxemics_ros::plan_path(layer.field(), obstacles, obstacles.bounds(), s, start, goal, path);
+    const auto result = proxemics_ros::plan_path(layer.field(), obstacles, obstacles.bounds(), s,
+                                                 start, goal, path);
     if (!result.solved()) fail("make_plan solves the 5-person room: " + result.reason);
     iterations = result.stats.iterations;
     benchmark::DoNotOptimize(path.poses.data());
   }
   const auto& last = path.poses.back().pose.position;
-  if (std::hypot(last.x - 3.75, last.y - 7.0) > 0.2) fail("the path ends within the goal tolerance");
+  if (std::hypot(last.x - 3.75, last.y - 7.0) > 0.2)
+    fail("the path ends within the goal tolerance");
   for (const auto& p : path.poses)
-    if (!obstacles.is_valid(Eigen::Vector2d(p.pose.position.x, p.pose.position.y))) fail("every pose is free");
+    if (!obstacles.is_valid(Eigen::Vector2d(p.pose.position.x, p.pose.position.y)))
+      fail("every pose is free");
   state.counters["iterations"] = double(iterations);
   state.counters["poses"] = double(path.poses.size());
 }

@@ -2,10 +2,6 @@
 // B_p / B_i boundaries as RViz markers, and nav_msgs/GetPlan answered by T-RRT over the field
 // (docs/ros.md lists the topics, the service and the parameters).
 
-#include <proxemics_ros/memory_file.hpp>
-#include <proxemics_ros/planner.hpp>
-#include <proxemics_ros/social_layer.hpp>
-
 #include <proxemics/personal/memory.hpp>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -13,6 +9,9 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <people_msgs/People.h>
 #include <proxemics_msgs/Feedback.h>
+#include <proxemics_ros/memory_file.hpp>
+#include <proxemics_ros/planner.hpp>
+#include <proxemics_ros/social_layer.hpp>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -77,17 +76,20 @@ std::map<std::string, proxemics_ros::PersonAttributes> people_parameter(const ro
   if (!nh.hasParam("people")) return out;
   XmlRpc::XmlRpcValue people;
   nh.getParam("people", people);
-  if (people.getType() != XmlRpc::XmlRpcValue::TypeStruct) bad_parameter("people", "must be a map from person id to attributes");
+  if (people.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    bad_parameter("people", "must be a map from person id to attributes");
   for (auto it = people.begin(); it != people.end(); ++it) {
     const std::string key = "people/" + it->first;
     XmlRpc::XmlRpcValue& v = it->second;
-    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) bad_parameter(key, "must be a map (gender, relationship)");
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      bad_parameter(key, "must be a map (gender, relationship)");
     proxemics_ros::PersonAttributes a;
     for (auto field = v.begin(); field != v.end(); ++field) {
       XmlRpc::XmlRpcValue& x = field->second;
       const std::string fkey = key + "/" + field->first;
       if (field->first == "gender") {
-        if (x.getType() != XmlRpc::XmlRpcValue::TypeString) bad_parameter(fkey, "must be male or female");
+        if (x.getType() != XmlRpc::XmlRpcValue::TypeString)
+          bad_parameter(fkey, "must be male or female");
         a.gender = gender_parameter(fkey, static_cast<std::string>(x));
       } else if (field->first == "relationship") {
         double r = std::numeric_limits<double>::quiet_NaN();
@@ -129,13 +131,16 @@ LayerParameters layer_parameters(const ros::NodeHandle& nh) {
     bad_parameter("combination", "must be sum or max (got '" + combination + "')");
   p.lethal_value = positive(nh, "lethal_value", p.field.amplitude);
   p.cutoff_epsilon = parameter(nh, "cutoff_epsilon", p.cutoff_epsilon);
-  if (!(p.cutoff_epsilon >= 0.0) || !std::isfinite(p.cutoff_epsilon)) bad_parameter("cutoff_epsilon", "must be finite and >= 0");
-  p.default_gender = gender_parameter("default_gender", parameter<std::string>(nh, "default_gender", "male"));
+  if (!(p.cutoff_epsilon >= 0.0) || !std::isfinite(p.cutoff_epsilon))
+    bad_parameter("cutoff_epsilon", "must be finite and >= 0");
+  p.default_gender =
+      gender_parameter("default_gender", parameter<std::string>(nh, "default_gender", "male"));
   p.default_relationship = parameter(nh, "default_relationship", p.default_relationship);
   if (!(p.default_relationship >= 0.0 && p.default_relationship <= 1.0))
     bad_parameter("default_relationship", "must lie in [0, 1]");
   p.facing_speed = parameter(nh, "facing_speed", p.facing_speed);
-  if (!(p.facing_speed >= 0.0) || !std::isfinite(p.facing_speed)) bad_parameter("facing_speed", "must be finite and >= 0");
+  if (!(p.facing_speed >= 0.0) || !std::isfinite(p.facing_speed))
+    bad_parameter("facing_speed", "must be finite and >= 0");
   p.attributes = people_parameter(nh);
   return p;
 }
@@ -196,12 +201,15 @@ class ProxemicsNode {
         warnings_(positive(pnh, "warning_period", 5.0)) {
     settings_.validate();
     robot_radius_ = parameter(pnh, "robot_radius", 0.15);
-    if (!(robot_radius_ >= 0.0) || !std::isfinite(robot_radius_)) bad_parameter("robot_radius", "must be finite and >= 0");
+    if (!(robot_radius_ >= 0.0) || !std::isfinite(robot_radius_))
+      bad_parameter("robot_radius", "must be finite and >= 0");
     occupied_threshold_ = parameter(pnh, "occupied_threshold", 65);
-    if (occupied_threshold_ < 1 || occupied_threshold_ > 100) bad_parameter("occupied_threshold", "must lie in [1, 100]");
+    if (occupied_threshold_ < 1 || occupied_threshold_ > 100)
+      bad_parameter("occupied_threshold", "must lie in [1, 100]");
     unknown_is_obstacle_ = parameter(pnh, "unknown_is_obstacle", true);
     const double rate = parameter(pnh, "publish_rate", 1.0);
-    if (!(rate >= 0.0) || !std::isfinite(rate)) bad_parameter("publish_rate", "must be finite and >= 0 (0: on change only)");
+    if (!(rate >= 0.0) || !std::isfinite(rate))
+      bad_parameter("publish_rate", "must be finite and >= 0 (0: on change only)");
     layer_.set_robot(Eigen::Vector2d(finite(pnh, "robot_x", 0.0), finite(pnh, "robot_y", 0.0)));
     load_memory(pnh);
     layer_.set_lateral_spread(memory_.lateral_spread());
@@ -213,16 +221,19 @@ class ProxemicsNode {
     robot_sub_ = nh.subscribe("robot_pose", 10, &ProxemicsNode::on_robot, this);
     feedback_sub_ = nh.subscribe("feedback", 10, &ProxemicsNode::on_feedback, this);
     plan_srv_ = nh.advertiseService("make_plan", &ProxemicsNode::on_plan, this);
-    if (rate > 0.0) timer_ = nh.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { publish(); });
+    if (rate > 0.0)
+      timer_ =
+          nh.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { publish(); });
     publish();
     const auto& g = layer_.parameters().grid;
-    ROS_INFO("proxemics_node: %ldx%ld grid of %.3f m in '%s', publishing at %.2f Hz", long(g.cols), long(g.rows),
-             g.resolution, layer_.parameters().frame_id.c_str(), rate);
+    ROS_INFO("proxemics_node: %ldx%ld grid of %.3f m in '%s', publishing at %.2f Hz", long(g.cols),
+             long(g.rows), g.resolution, layer_.parameters().frame_id.c_str(), rate);
   }
 
   /// @brief Saves the memory (at shutdown).
   void shutdown() {
-    if (save_memory()) ROS_INFO("saved the personal memory to '%s' at shutdown", memory_file_.c_str());
+    if (save_memory())
+      ROS_INFO("saved the personal memory to '%s' at shutdown", memory_file_.c_str());
   }
 
  private:
@@ -241,8 +252,10 @@ class ProxemicsNode {
       ROS_INFO("personal memory: no file '%s' yet, starting empty", memory_file_.c_str());
       return;
     }
-    memory_ = proxemics_ros::load_memory_file(memory_file_, mp);  // a bad file is fatal: never overwrite it
-    ROS_INFO("loaded the personal memory from '%s': %zu people", memory_file_.c_str(), memory_.size());
+    memory_ = proxemics_ros::load_memory_file(memory_file_,
+                                              mp);  // a bad file is fatal: never overwrite it
+    ROS_INFO("loaded the personal memory from '%s': %zu people", memory_file_.c_str(),
+             memory_.size());
   }
 
   bool save_memory() {
@@ -292,14 +305,17 @@ class ProxemicsNode {
           memory_.feedback(f.id, personal::Reward{f.value});
           break;
         case proxemics_msgs::Feedback::ACCEPTABLE:
-          if (f.value != 0.0 && f.value != 1.0) return warnings_.warn(who + "ACCEPTABLE takes 1 (yes) or 0 (no), got " + std::to_string(f.value));
+          if (f.value != 0.0 && f.value != 1.0)
+            return warnings_.warn(who + "ACCEPTABLE takes 1 (yes) or 0 (no), got " +
+                                  std::to_string(f.value));
           memory_.feedback(f.id, personal::Acceptable{f.value == 1.0});
           break;
         case proxemics_msgs::Feedback::REACTED_DISTANCE:
           memory_.feedback(f.id, personal::ReactedAt{f.value});
           break;
         default:
-          return warnings_.warn(who + "unknown kind " + std::to_string(int(f.kind)) + " (0 reward, 1 acceptable, 2 reacted distance)");
+          return warnings_.warn(who + "unknown kind " + std::to_string(int(f.kind)) +
+                                " (0 reward, 1 acceptable, 2 reacted distance)");
       }
     } catch (const std::exception& e) {
       return warnings_.warn(who + e.what());
@@ -308,8 +324,8 @@ class ProxemicsNode {
     for (const auto& p : layer_.people())
       if (p.id == f.id) propose(p);
     const auto m = memory_.means(f.id);
-    ROS_INFO("feedback for '%s' (kind %d, value %g): means now (%.2f, %.2f, %.2f)", f.id.c_str(), int(f.kind), f.value,
-             m.familiar, m.acquaintance, m.stranger);
+    ROS_INFO("feedback for '%s' (kind %d, value %g): means now (%.2f, %.2f, %.2f)", f.id.c_str(),
+             int(f.kind), f.value, m.familiar, m.acquaintance, m.stranger);
     save_memory();
     layer_.invalidate();
     publish();
@@ -318,7 +334,8 @@ class ProxemicsNode {
   void on_robot(const geometry_msgs::PoseStamped& pose) {
     const auto& frame = layer_.parameters().frame_id;
     if (pose.header.frame_id != frame) {
-      warnings_.warn("dropped a robot pose: frame '" + pose.header.frame_id + "' is not the grid frame '" + frame + "'");
+      warnings_.warn("dropped a robot pose: frame '" + pose.header.frame_id +
+                     "' is not the grid frame '" + frame + "'");
       return;
     }
     if (!std::isfinite(pose.pose.position.x) || !std::isfinite(pose.pose.position.y)) {
@@ -338,12 +355,14 @@ class ProxemicsNode {
   void on_map(const nav_msgs::OccupancyGrid& map) {
     const auto& frame = layer_.parameters().frame_id;
     if (map.header.frame_id != frame) {
-      warnings_.warn("dropped a map: frame '" + map.header.frame_id + "' is not the grid frame '" + frame + "'");
+      warnings_.warn("dropped a map: frame '" + map.header.frame_id + "' is not the grid frame '" +
+                     frame + "'");
       return;
     }
     try {
       obstacles_ = MapObstacles(map, robot_radius_, occupied_threshold_, unknown_is_obstacle_);
-      ROS_INFO("static map: %ux%u cells of %.3f m", map.info.width, map.info.height, double(map.info.resolution));
+      ROS_INFO("static map: %ux%u cells of %.3f m", map.info.width, map.info.height,
+               double(map.info.resolution));
     } catch (const std::invalid_argument& e) {
       warnings_.warn(std::string("dropped a map: ") + e.what());
     }
@@ -363,24 +382,31 @@ class ProxemicsNode {
       ROS_WARN("make_plan: empty plan: %s", why.c_str());
       return true;
     };
-    if (start.header.frame_id != frame) return refuse("the start frame '" + start.header.frame_id + "' is not '" + frame + "'");
+    if (start.header.frame_id != frame)
+      return refuse("the start frame '" + start.header.frame_id + "' is not '" + frame + "'");
     if (request.goal.header.frame_id != frame)
       return refuse("the goal frame '" + request.goal.header.frame_id + "' is not '" + frame + "'");
     planning::TrrtSettings s = settings_;
     if (!std::isfinite(request.tolerance) || request.tolerance < 0.0f)
-      return refuse("the tolerance " + std::to_string(request.tolerance) + " is not a finite number >= 0");
+      return refuse("the tolerance " + std::to_string(request.tolerance) +
+                    " is not a finite number >= 0");
     if (request.tolerance > 0.0f) s.goal_tolerance = double(request.tolerance);
     const auto& g = layer_.parameters().grid;
     const planning::Box<2> bounds =
-        obstacles_.has_map() ? obstacles_.bounds()
-                             : planning::Box<2>{g.origin, g.origin + g.resolution * Eigen::Vector2d(double(g.cols), double(g.rows))};
-    const auto result = proxemics_ros::plan_path(layer_.field(), obstacles_, bounds, s, start, request.goal, response.plan);
+        obstacles_.has_map()
+            ? obstacles_.bounds()
+            : planning::Box<2>{g.origin, g.origin + g.resolution * Eigen::Vector2d(double(g.cols),
+                                                                                   double(g.rows))};
+    const auto result = proxemics_ros::plan_path(layer_.field(), obstacles_, bounds, s, start,
+                                                 request.goal, response.plan);
     if (!result.solved())
-      return refuse(std::string(planning::to_string(result.status)) + ": " + result.reason + " (from (" +
-                    std::to_string(start.pose.position.x) + ", " + std::to_string(start.pose.position.y) + ") to (" +
-                    std::to_string(request.goal.pose.position.x) + ", " + std::to_string(request.goal.pose.position.y) + "))");
-    ROS_INFO("make_plan: %zu poses, %zu iterations, %.1f ms", response.plan.poses.size(), result.stats.iterations,
-             1e3 * result.stats.time_seconds);
+      return refuse(std::string(planning::to_string(result.status)) + ": " + result.reason +
+                    " (from (" + std::to_string(start.pose.position.x) + ", " +
+                    std::to_string(start.pose.position.y) + ") to (" +
+                    std::to_string(request.goal.pose.position.x) + ", " +
+                    std::to_string(request.goal.pose.position.y) + "))");
+    ROS_INFO("make_plan: %zu poses, %zu iterations, %.1f ms", response.plan.poses.size(),
+             result.stats.iterations, 1e3 * result.stats.time_seconds);
     return true;
   }
 
@@ -428,7 +454,8 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   try {
     ProxemicsNode node(nh, pnh);
-    while (ros::ok() && !stop_requested) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+    while (ros::ok() && !stop_requested)
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
     node.shutdown();
   } catch (const std::exception& e) {
     ROS_FATAL("proxemics_node: %s", e.what());

@@ -7,10 +7,6 @@
 //   proxemics_ros_client first <memory_file>    checks against a node started fresh
 //   proxemics_ros_client restart <memory_file>  checks against the node started again
 
-#include <proxemics_ros/memory_file.hpp>
-#include <proxemics_ros/planner.hpp>
-#include <proxemics_ros/social_layer.hpp>
-
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/field.hpp>
 
@@ -19,6 +15,9 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <people_msgs/People.h>
 #include <proxemics_msgs/Feedback.h>
+#include <proxemics_ros/memory_file.hpp>
+#include <proxemics_ros/planner.hpp>
+#include <proxemics_ros/social_layer.hpp>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -80,7 +79,8 @@ people_msgs::Person person(const std::string& name, double x, double y, double v
 people_msgs::People test_people() {
   people_msgs::People m;
   m.header.frame_id = "map";
-  m.people.push_back(person("alice", 1.0, 0.5, 0.0, 0.0, {{"gender", "female"}, {"relationship", "0.9"}, {"facing", "1.5708"}}));
+  m.people.push_back(person("alice", 1.0, 0.5, 0.0, 0.0,
+                            {{"gender", "female"}, {"relationship", "0.9"}, {"facing", "1.5708"}}));
   m.people.push_back(person("bob", -1.5, 1.2, 0.0, 0.0));
   m.people.push_back(person("carol", 0.5, -2.0, 0.0, -0.4, {{"gender", "m"}}));
   return m;
@@ -91,7 +91,8 @@ const Eigen::Vector2d robot_position(2.0, -1.0);
 // What the node should compute, written out here rather than taken from the node's code: bob's
 // attributes are those integration.sh sets as ~people/bob; the others' come from the tags.
 // With a memory, σ_si is the memory's (the means of each person's pending proposal).
-social::SocialField<double> expected_field(const proxemics::personal::PersonalMemory* memory = nullptr) {
+social::SocialField<double> expected_field(
+    const proxemics::personal::PersonalMemory* memory = nullptr) {
   std::vector<social::Person<double>> people(3);
   people[0].id = "alice";
   people[0].position = {1.0, 0.5};
@@ -108,14 +109,15 @@ social::SocialField<double> expected_field(const proxemics::personal::PersonalMe
   people[2].facing = std::atan2(-0.4, 0.0);
   people[2].gender = social::Gender::male;
   people[2].relationship = 0.0;
-  if (memory) return social::SocialField<double>(people, {}, robot_position, memory->lateral_spread());
+  if (memory)
+    return social::SocialField<double>(people, {}, robot_position, memory->lateral_spread());
   return social::SocialField<double>(people, {}, robot_position);
 }
 
 // The largest |occupancy − expected| over sample cells (each person's cell and its row, and
 // a lattice over the grid), and the cell where it occurs.
-int grid_mismatch(const nav_msgs::OccupancyGrid& grid, const social::SocialField<double>& field, std::string& where,
-                  int& costly) {
+int grid_mismatch(const nav_msgs::OccupancyGrid& grid, const social::SocialField<double>& field,
+                  std::string& where, int& costly) {
   const auto& info = grid.info;
   const double res = double(info.resolution);
   const long w = long(info.width);
@@ -132,8 +134,8 @@ int grid_mismatch(const nav_msgs::OccupancyGrid& grid, const social::SocialField
     if (std::abs(got - expected) > worst) {
       worst = std::abs(got - expected);
       std::ostringstream os;
-      os << "cell (" << r << ", " << c << ") at (" << centre.x() << ", " << centre.y() << "): " << got << ", expected "
-         << expected;
+      os << "cell (" << r << ", " << c << ") at (" << centre.x() << ", " << centre.y()
+         << "): " << got << ", expected " << expected;
       where = os.str();
     }
   };
@@ -227,8 +229,8 @@ proxemics::personal::PersonalMemory load(const std::string& path) {
   }
 }
 
-bool call_plan(ros::ServiceClient& client, const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
-               double tolerance, nav_msgs::Path& plan) {
+bool call_plan(ros::ServiceClient& client, const geometry_msgs::PoseStamped& start,
+               const geometry_msgs::PoseStamped& goal, double tolerance, nav_msgs::Path& plan) {
   nav_msgs::GetPlan srv;
   srv.request.start = start;
   srv.request.goal = goal;
@@ -238,17 +240,21 @@ bool call_plan(ros::ServiceClient& client, const geometry_msgs::PoseStamped& sta
   return true;
 }
 
-void check_grid_and_markers(Listener& l, const social::SocialField<double>& field, const std::string& when) {
+void check_grid_and_markers(Listener& l, const social::SocialField<double>& field,
+                            const std::string& when) {
   std::string where;
   int mismatch = -1;
   int costly = 0;
-  const bool matched =
-      wait_for([&] { return l.grids > 0 && (mismatch = grid_mismatch(l.grid, field, where, costly)) <= 1; }, 10.0);
-  check(matched, when + ": the grid matches SocialField within 1 unit at the sample cells (worst " + std::to_string(mismatch) +
-                     (where.empty() ? "" : ", " + where) + ")");
-  check(costly >= 100, when + ": " + std::to_string(costly) + " of the sample cells have a cost (at least 100 must)");
+  const bool matched = wait_for(
+      [&] { return l.grids > 0 && (mismatch = grid_mismatch(l.grid, field, where, costly)) <= 1; },
+      10.0);
+  check(matched, when + ": the grid matches SocialField within 1 unit at the sample cells (worst " +
+                     std::to_string(mismatch) + (where.empty() ? "" : ", " + where) + ")");
+  check(costly >= 100, when + ": " + std::to_string(costly) +
+                           " of the sample cells have a cost (at least 100 must)");
   check(l.grid.header.frame_id == "map" && l.grid.info.width == 400 && l.grid.info.height == 400 &&
-            std::abs(l.grid.info.resolution - 0.05f) < 1e-7f && l.grid.info.origin.position.x == -10.0,
+            std::abs(l.grid.info.resolution - 0.05f) < 1e-7f &&
+            l.grid.info.origin.position.x == -10.0,
         when + ": the grid's frame, size, resolution and origin are the parameters'");
   // Markers: DELETEALL, then B_p and B_i per person on f_i = e^-2 and e^-3 (waiting, as for the
   // grid, until the node has published the array of this field).
@@ -261,15 +267,18 @@ void check_grid_and_markers(Listener& l, const social::SocialField<double>& fiel
       const std::size_t i = std::size_t(m.id);
       const double level = m.ns == "private_area" ? std::exp(-2.0) : std::exp(-3.0);
       if (i >= n || m.points.size() < 4) return std::numeric_limits<double>::infinity();
-      for (const auto& q : m.points) worst = std::max(worst, std::abs(field.person_cost(i, Eigen::Vector2d(q.x, q.y)) - level));
+      for (const auto& q : m.points)
+        worst = std::max(worst, std::abs(field.person_cost(i, Eigen::Vector2d(q.x, q.y)) - level));
     }
     return worst;
   };
   double worst = marker_error();
   wait_for([&] { return (worst = marker_error()) < 1e-9; }, 8.0);
-  check(l.markers.markers.size() == 1 + 2 * n, when + ": the marker array holds DELETEALL and 2 markers per person");
-  check(worst < 1e-9, when + ": every marker vertex lies on its level set of f_i (worst |f_i - level| " +
-                          std::to_string(worst) + ")");
+  check(l.markers.markers.size() == 1 + 2 * n,
+        when + ": the marker array holds DELETEALL and 2 markers per person");
+  check(worst < 1e-9,
+        when + ": every marker vertex lies on its level set of f_i (worst |f_i - level| " +
+            std::to_string(worst) + ")");
 }
 
 // What both runs open to the node: its grid and markers, the people and robot pose it reads, and
@@ -311,10 +320,13 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
   ros::Publisher& robot_pub = node.robot_pub;
   ros::ServiceClient& plan = node.plan;
   auto map_pub = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  check(wait_for([&] { return people_pub.getNumSubscribers() > 0 && robot_pub.getNumSubscribers() > 0; }, 5.0),
+  check(wait_for(
+            [&] { return people_pub.getNumSubscribers() > 0 && robot_pub.getNumSubscribers() > 0; },
+            5.0),
         "the node subscribes to people and robot_pose");
 
-  check(std::string(ros::message_traits::md5sum<people_msgs::People>()) == "18722f4b8db20cc2369740732357847b",
+  check(std::string(ros::message_traits::md5sum<people_msgs::People>()) ==
+            "18722f4b8db20cc2369740732357847b",
         "people_msgs/People has the people trackers' MD5 sum");
 
   const auto good = test_people();
@@ -345,10 +357,15 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
   map_pub.publish(map);
   nav_msgs::Path path;
   // The map arrives asynchronously: a goal inside the wall is valid until it does.
-  const bool map_in_use = wait_for([&] { return call_plan(plan, pose(-4.0, -2.0), pose(0.0, -1.0), 0.0, path) && path.poses.empty(); }, 10.0);
+  const bool map_in_use = wait_for(
+      [&] {
+        return call_plan(plan, pose(-4.0, -2.0), pose(0.0, -1.0), 0.0, path) && path.poses.empty();
+      },
+      10.0);
   check(map_in_use, "a goal inside the wall of the static map gets an empty plan");
   const bool answered = call_plan(plan, pose(-4.0, -2.0), pose(4.0, -2.0), 0.2, path);
-  check(answered && !path.poses.empty(), "make_plan round the wall answers a path (" + std::to_string(path.poses.size()) + " poses)");
+  check(answered && !path.poses.empty(), "make_plan round the wall answers a path (" +
+                                             std::to_string(path.poses.size()) + " poses)");
   if (answered && !path.poses.empty()) {
     const auto& first = path.poses.front().pose.position;
     const auto& last = path.poses.back().pose.position;
@@ -372,23 +389,29 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
   }
   check(call_plan(plan, pose(-4.0, -2.0), pose(9.0, 0.0), 0.0, path) && path.poses.empty(),
         "a goal outside the map gets an empty plan");
-  check(call_plan(plan, pose(-4.0, -2.0), pose(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0, path) && path.poses.empty(),
+  check(call_plan(plan, pose(-4.0, -2.0), pose(std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0,
+                  path) &&
+            path.poses.empty(),
         "a NaN goal gets an empty plan");
   check(call_plan(plan, pose(-4.0, -2.0), pose(4.0, -2.0, "odom"), 0.0, path) && path.poses.empty(),
         "a goal in another frame gets an empty plan");
 
   // The personal memory: each person got a proposal at first sight, and the node saved them.
-  check(wait_for([&] { return !file_text(memory_file).empty(); }, 3.0), "the node saved the memory file");
+  check(wait_for([&] { return !file_text(memory_file).empty(); }, 3.0),
+        "the node saved the memory file");
   auto memory = load(memory_file);
-  check(memory.size() == 3 && memory.pending("alice") && memory.pending("bob") && memory.pending("carol"),
+  check(memory.size() == 3 && memory.pending("alice") && memory.pending("bob") &&
+            memory.pending("carol"),
         "the memory file holds alice, bob and carol with a pending proposal each");
   auto feedback_pub = nh.advertise<proxemics_msgs::Feedback>("feedback", 10);
-  check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0), "the node subscribes to feedback");
+  check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0),
+        "the node subscribes to feedback");
   // Bad feedback is dropped (integration.sh reads the reasons in the log): the file stays.
   const std::string saved = file_text(memory_file);
   feedback_pub.publish(feedback("zoe", proxemics_msgs::Feedback::REWARD, 1.0));
   feedback_pub.publish(feedback("alice", 7, 1.0));
-  feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::REWARD, std::numeric_limits<double>::quiet_NaN()));
+  feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::REWARD,
+                                std::numeric_limits<double>::quiet_NaN()));
   feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::ACCEPTABLE, 0.5));
   ros::WallDuration(0.5).sleep();
   check(file_text(memory_file) == saved, "bad feedback leaves the memory file as it was");
@@ -401,7 +424,8 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
           "the memory file changes after feedback " + std::to_string(k + 1));
   }
   memory = load(memory_file);
-  check(memory.person("alice").trials == answers.size(), "alice's record counts " + std::to_string(answers.size()) + " answers");
+  check(memory.person("alice").trials == answers.size(),
+        "alice's record counts " + std::to_string(answers.size()) + " answers");
   check(memory.pending("alice") != nullptr, "alice has a new pending proposal");
   const auto m = memory.means("alice");
   check(!(m.familiar == 0.0 && m.acquaintance == 0.5 && m.stranger == 1.0),
@@ -415,14 +439,18 @@ int run_restart(ros::NodeHandle& nh, const std::string& memory_file) {
   auto feedback_pub = nh.advertise<proxemics_msgs::Feedback>("feedback", 10);
   // The memory as the first node left it (saved at its shutdown).
   const auto memory = load(memory_file);
-  check(memory.size() == 3 && memory.person("alice").trials == 4, "the memory file holds the first run's people and answers");
+  check(memory.size() == 3 && memory.person("alice").trials == 4,
+        "the memory file holds the first run's people and answers");
   node.people_in(nh, test_people(), expected_field(&memory), "restarted, memory loaded");
   // Learning goes on from the loaded record.
-  check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0), "the restarted node subscribes to feedback");
+  check(wait_for([&] { return feedback_pub.getNumSubscribers() > 0; }, 5.0),
+        "the restarted node subscribes to feedback");
   const std::string before = file_text(memory_file);
   feedback_pub.publish(feedback("alice", proxemics_msgs::Feedback::REACTED_DISTANCE, 0.6));
-  check(wait_for([&] { return file_text(memory_file) != before; }, 5.0), "the memory file changes after feedback");
-  check(load(memory_file).person("alice").trials == 5, "alice's answers go on from the loaded 4 to 5");
+  check(wait_for([&] { return file_text(memory_file) != before; }, 5.0),
+        "the memory file changes after feedback");
+  check(load(memory_file).person("alice").trials == 5,
+        "alice's answers go on from the loaded 4 to 5");
   return failures == 0 ? 0 : 1;
 }
 
@@ -435,7 +463,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   ros::NodeHandle nh;
-  const int status = std::string(argv[1]) == "first" ? run_first(nh, argv[2]) : run_restart(nh, argv[2]);
-  std::cerr << (status == 0 ? "all checks passed\n" : std::to_string(failures) + " check(s) failed\n");
+  const int status =
+      std::string(argv[1]) == "first" ? run_first(nh, argv[2]) : run_restart(nh, argv[2]);
+  std::cerr << (status == 0 ? "all checks passed\n"
+                            : std::to_string(failures) + " check(s) failed\n");
   return status;
 }

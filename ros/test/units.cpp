@@ -1,13 +1,12 @@
 // The node's pieces that need no master: people messages to people, the grid and markers, the
 // static-map obstacles, the memory file.
 
-#include <proxemics_ros/memory_file.hpp>
-#include <proxemics_ros/planner.hpp>
-#include <proxemics_ros/social_layer.hpp>
-
 #include <proxemics/social/grid.hpp>
 
 #include <catch2/catch.hpp>
+#include <proxemics_ros/memory_file.hpp>
+#include <proxemics_ros/planner.hpp>
+#include <proxemics_ros/social_layer.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -36,14 +35,17 @@ void tag(people_msgs::Person& p, const std::string& name, const std::string& val
   p.tags.push_back(value);
 }
 
-people_msgs::People message(std::vector<people_msgs::Person> people, const std::string& frame = "map") {
+people_msgs::People message(std::vector<people_msgs::Person> people,
+                            const std::string& frame = "map") {
   people_msgs::People m;
   m.header.frame_id = frame;
   m.people = std::move(people);
   return m;
 }
 
-std::string temp_path(const std::string& name) { return std::string(PROXEMICS_ROS_TEST_DIR) + "/" + name; }
+std::string temp_path(const std::string& name) {
+  return std::string(PROXEMICS_ROS_TEST_DIR) + "/" + name;
+}
 
 // A memory file of one person with a pending proposal.
 void save_alice(const std::string& path) {
@@ -134,7 +136,8 @@ TEST_CASE("people messages: a bad message is refused with the reason and changes
 
 TEST_CASE("people messages: another frame is refused") {
   proxemics_ros::SocialLayer layer{proxemics_ros::LayerParameters{}};
-  CHECK(layer.set_people(message({person("alice", 1.0, 2.0)}, "odom")) == "frame 'odom' is not the grid frame 'map'");
+  CHECK(layer.set_people(message({person("alice", 1.0, 2.0)}, "odom")) ==
+        "frame 'odom' is not the grid frame 'map'");
   CHECK(layer.people().empty());
 }
 
@@ -176,7 +179,8 @@ TEST_CASE("the grid message is the rasterized field, cell for cell") {
     for (Eigen::Index c = 0; c < lp.grid.cols; ++c) {
       const int got = grid.data[std::size_t(r * lp.grid.cols + c)];
       REQUIRE(got == proxemics_ros::occupancy(values(r, c), 1.0));
-      REQUIRE(std::abs(got - proxemics_ros::occupancy(layer.field().cost(lp.grid.cell_center(r, c)), 1.0)) <= 1);
+      REQUIRE(std::abs(got - proxemics_ros::occupancy(layer.field().cost(lp.grid.cell_center(r, c)),
+                                                      1.0)) <= 1);
       costly += got > 0;
     }
   CHECK(costly > 100);
@@ -196,7 +200,8 @@ TEST_CASE("markers: DELETEALL, then B_p and B_i of each person, closed, on their
     CHECK(x.points.front() == x.points.back());
     const double level = x.ns == "private_area" ? std::exp(-2.0) : std::exp(-3.0);
     for (const auto& q : x.points)
-      CHECK_THAT(layer.field().person_cost(std::size_t(x.id), Eigen::Vector2d(q.x, q.y)), WithinAbs(level, 1e-12));
+      CHECK_THAT(layer.field().person_cost(std::size_t(x.id), Eigen::Vector2d(q.x, q.y)),
+                 WithinAbs(level, 1e-12));
   }
 }
 
@@ -226,7 +231,8 @@ TEST_CASE("static map: occupied and unknown cells, inflated by the robot radius"
   SECTION("unusable maps name the field") {
     auto bad = map;
     bad.data.pop_back();
-    CHECK_THROWS_WITH(proxemics_ros::MapObstacles(bad, 0.1, 65, true), Contains("'data' holds 199 cells"));
+    CHECK_THROWS_WITH(proxemics_ros::MapObstacles(bad, 0.1, 65, true),
+                      Contains("'data' holds 199 cells"));
     bad = map;
     bad.info.resolution = 0.0f;
     CHECK_THROWS_WITH(proxemics_ros::MapObstacles(bad, 0.1, 65, true), Contains("info.resolution"));
@@ -286,7 +292,8 @@ TEST_CASE("memory file: a bad file names the file and the key") {
   const std::string path = temp_path("memory_bad.json");
   const auto write = [&](const std::string& text) { std::ofstream(path, std::ios::trunc) << text; };
   SECTION("missing") {
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(temp_path("no_such_memory.json"), mp), Contains("cannot be opened"));
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(temp_path("no_such_memory.json"), mp),
+                      Contains("cannot be opened"));
   }
   SECTION("not JSON") {
     write("{people");

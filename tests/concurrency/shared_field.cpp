@@ -15,7 +15,8 @@ namespace {
 using Point = Eigen::Vector2d;
 using Field = proxemics::social::SocialField<double>;
 
-// A cost field that reads one shared SocialField (the planner copies its field; this copy is a pointer).
+// A cost field that reads one shared SocialField (the planner copies its field; this copy is a
+// pointer).
 struct SharedField {
   std::shared_ptr<const Field> field;
   double cost(const Point& p) const { return field->cost(p); }
@@ -30,7 +31,8 @@ std::shared_ptr<const Field> three_people() {
     people[i].gender = i % 2 ? proxemics::social::Gender::female : proxemics::social::Gender::male;
     people[i].relationship = 0.3 * static_cast<double>(i);
   }
-  return std::make_shared<const Field>(people, proxemics::social::FieldParameters<double>{}, Point(1.0, 1.0),
+  return std::make_shared<const Field>(people, proxemics::social::FieldParameters<double>{},
+                                       Point(1.0, 1.0),
                                        proxemics::social::PaperLateralSpread<double>{});
 }
 

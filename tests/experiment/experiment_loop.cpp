@@ -56,27 +56,33 @@ struct SpreadOnlyModel {  // a LateralSpread is not a model
   double operator()(const Person<double>&, const Eigen::Vector2d&) const { return 0.4; }
 };
 struct MutableLegs {  // not const-callable
-  LegResult operator()(const proxemics::social::SocialField<double>&, const Point& a, const Point& b, std::uint64_t) {
+  LegResult operator()(const proxemics::social::SocialField<double>&, const Point& a,
+                       const Point& b, std::uint64_t) {
     return LegResult{{a, b}, true};
   }
 };
 }  // namespace
 
 // The library's own pluggable types model the experiment's concepts; near misses do not.
-static_assert(is_means_model_v<proxemics::social::RelationshipModel<double>>, "RelationshipModel is a MeansModel");
-static_assert(is_means_model_v<StandInModel>, "a stand-in with with_means and sigma_si is a MeansModel");
+static_assert(is_means_model_v<proxemics::social::RelationshipModel<double>>,
+              "RelationshipModel is a MeansModel");
+static_assert(is_means_model_v<StandInModel>,
+              "a stand-in with with_means and sigma_si is a MeansModel");
 static_assert(!is_means_model_v<ArrayMeansModel> && !is_means_model_v<NoSigmaModel> &&
                   !is_means_model_v<SpreadOnlyModel>,
               "near misses are not MeansModels");
 static_assert(proxemics::social::is_sigma_si_model_v<StandInModel, double> &&
                   !proxemics::social::is_sigma_si_model_v<SpreadOnlyModel, double>,
               "PaperLateralSpread<double, M> takes a model with sigma_si, not a LateralSpread");
-static_assert(is_leg_planner_v<StraightLegs> && is_leg_planner_v<TrrtLegs>, "the shipped leg planners");
-static_assert(!is_leg_planner_v<MutableLegs> && !is_leg_planner_v<proxemics::social::SocialField<double>>,
+static_assert(is_leg_planner_v<StraightLegs> && is_leg_planner_v<TrrtLegs>,
+              "the shipped leg planners");
+static_assert(!is_leg_planner_v<MutableLegs> &&
+                  !is_leg_planner_v<proxemics::social::SocialField<double>>,
               "near misses are not LegPlanners");
 static_assert(is_person_field_v<PersonTerm>, "PersonTerm is a PersonField");
 
-TEST_CASE("a state's outcome is a pure function of (run seed, means)", "[experiment][determinism]") {
+TEST_CASE("a state's outcome is a pure function of (run seed, means)",
+          "[experiment][determinism]") {
   const Scenario s = ring(3, false);
   const Experiment<StandInModel> e(s, StandInModel{}, StraightLegs{}, exact_visit_plan_for(s));
   const MeansIndex m{1, 5, 9};
@@ -87,11 +93,13 @@ TEST_CASE("a state's outcome is a pure function of (run seed, means)", "[experim
   const Outcome c = e.outcome(m);
   CHECK(c.feedback.band_reward == e.evaluate(m, s.protocol.planner.seed).feedback.band_reward);
   SECTION("two runs with one seed record the same iterations") {
-    const RunRecord r1 = e.run(Reading::band, true, 5, 300), r2 = e.run(Reading::band, true, 5, 300);
+    const RunRecord r1 = e.run(Reading::band, true, 5, 300),
+                    r2 = e.run(Reading::band, true, 5, 300);
     REQUIRE(r1.iterations.size() == 300);
     bool same = true;
     for (std::size_t t = 0; t < 300; ++t)
-      same = same && r1.iterations[t].state == r2.iterations[t].state && r1.iterations[t].reward == r2.iterations[t].reward;
+      same = same && r1.iterations[t].state == r2.iterations[t].state &&
+             r1.iterations[t].reward == r2.iterations[t].reward;
     CHECK(same);
   }
 }
@@ -104,7 +112,8 @@ TEST_CASE("the referee's map error is zero at the ground truth only", "[experime
   CHECK(e.evaluate(e.initial_state(), 1).map_error > 0.0);
 }
 
-TEST_CASE("a tour visits everyone once, each goal on the estimated private boundary", "[experiment][tour]") {
+TEST_CASE("a tour visits everyone once, each goal on the estimated private boundary",
+          "[experiment][tour]") {
   const Scenario s = ring(5, false);
   const Experiment<StandInModel> e(s, StandInModel{}, StraightLegs{}, exact_visit_plan_for(s));
   const Tour t = e.tour(e.initial_state());
@@ -114,7 +123,8 @@ TEST_CASE("a tour visits everyone once, each goal on the estimated private bound
   for (const Approach& a : t.approaches) {
     ++seen[a.person];
     CHECK_THAT(est.person_cost(a.person, a.goal), Catch::Matchers::WithinRel(std::exp(-2.0), 1e-6));
-    CHECK_THAT((a.pre_approach - s.people[a.person].position).norm(), Catch::Matchers::WithinAbs(1.45, 1e-12));
+    CHECK_THAT((a.pre_approach - s.people[a.person].position).norm(),
+               Catch::Matchers::WithinAbs(1.45, 1e-12));
   }
   CHECK(seen == std::vector<int>(5, 1));
   CHECK(t.path.front() == s.robot_start);
@@ -143,15 +153,18 @@ TEST_CASE("the sides chosen for an order are the best of all 2^n choices", "[exp
   }
   const VisitPlan exact = exact_visit_plan(s.robot_start, c);
   CHECK(exact.cost <= best.cost + 1e-12);
-  SECTION("the GA's plan (mid-point proxy, exact sides) against the exact one on the paper's scenes") {
-    CHECK_THAT(ga_visit_plan_for(ring(3, false)).cost, Catch::Matchers::WithinRel(exact_visit_plan_for(ring(3, false)).cost, 1e-9));
-    CHECK_THAT(ga_visit_plan_for(ring(5, false)).cost, Catch::Matchers::WithinRel(exact_visit_plan_for(ring(5, false)).cost, 1e-9));
+  SECTION(
+      "the GA's plan (mid-point proxy, exact sides) against the exact one on the paper's scenes") {
+    CHECK_THAT(ga_visit_plan_for(ring(3, false)).cost,
+               Catch::Matchers::WithinRel(exact_visit_plan_for(ring(3, false)).cost, 1e-9));
+    CHECK_THAT(ga_visit_plan_for(ring(5, false)).cost,
+               Catch::Matchers::WithinRel(exact_visit_plan_for(ring(5, false)).cost, 1e-9));
     // Facing in, the mid-points lie inside the ring and the proxy's order is 11.5 % longer.
-    const double ga4 = ga_visit_plan_for(ring(4, true)).cost, exact4 = exact_visit_plan_for(ring(4, true)).cost;
+    const double ga4 = ga_visit_plan_for(ring(4, true)).cost,
+                 exact4 = exact_visit_plan_for(ring(4, true)).cost;
     CHECK(ga4 >= exact4);
     CHECK(ga4 <= 1.12 * exact4);
   }
-
 }
 
 TEST_CASE("a scenario out of range is rejected naming the part", "[experiment][scenario]") {

@@ -1,7 +1,6 @@
 // The simulated feedback (Eq. 11-13) on hand-built paths, in both readings.
 #include <proxemics/experiment/approach.hpp>
 #include <proxemics/experiment/feedback.hpp>
-
 #include <proxemics/social/field.hpp>
 
 #include <catch2/catch.hpp>
@@ -18,7 +17,8 @@ namespace {
 const auto exp_x = [](const Point& p) { return std::exp(-p.x()); };
 }  // namespace
 
-TEST_CASE("band reading: one point adds to ID in the band, to UD inside the private area", "[experiment][feedback]") {
+TEST_CASE("band reading: one point adds to ID in the band, to UD inside the private area",
+          "[experiment][feedback]") {
   const FeedbackParameters p;
   const double e2 = std::exp(-2.0), e3 = std::exp(-3.0);
   SECTION("inside the private area: UD += f") {
@@ -43,19 +43,22 @@ TEST_CASE("band reading: one point adds to ID in the band, to UD inside the priv
   }
 }
 
-TEST_CASE("band reading on a straight approach, resampled at the spacing", "[experiment][feedback]") {
+TEST_CASE("band reading on a straight approach, resampled at the spacing",
+          "[experiment][feedback]") {
   FeedbackParameters p;
   p.spacing = 0.5;
   p.band_quadrature = BandQuadrature::points;
   // Points x = 3.5, 3, 2.5, 2, 1.5: f = e^-3.5 (out), e^-3 (out, on B_i), e^-2.5 (band),
   // e^-2 (band: on B_p counts outside), e^-1.5 (private).
   const Degrees d = band_degrees(exp_x, Point(3.5, 0.0), Point(1.5, 0.0), p);
-  CHECK_THAT(d.interaction_degree, WithinRel((1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0)), 1e-12));
+  CHECK_THAT(d.interaction_degree,
+             WithinRel((1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0)), 1e-12));
   CHECK_THAT(d.unacceptable_degree, WithinRel(std::exp(-1.5), 1e-12));
   SECTION("a goal exactly on the boundary adds no UD") {
     const Degrees on = band_degrees(exp_x, Point(3.5, 0.0), Point(2.0, 0.0), p);
     CHECK(on.unacceptable_degree == 0.0);
-    CHECK_THAT(on.interaction_degree, WithinRel((1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0)), 1e-12));
+    CHECK_THAT(on.interaction_degree,
+               WithinRel((1.0 - std::exp(-2.5)) + (1.0 - std::exp(-2.0)), 1e-12));
   }
   SECTION("a zero-length approach is one point") {
     const Degrees one = band_degrees(exp_x, Point(1.0, 0.0), Point(1.0, 0.0), p);
@@ -63,14 +66,15 @@ TEST_CASE("band reading on a straight approach, resampled at the spacing", "[exp
   }
 }
 
-TEST_CASE("band reading as an integral: (1/spacing) times the integral of Eq. 12/13 over the approach",
-          "[experiment][feedback]") {
+TEST_CASE(
+    "band reading as an integral: (1/spacing) times the integral of Eq. 12/13 over the approach",
+    "[experiment][feedback]") {
   FeedbackParameters p;
   p.spacing = 0.5;
   // f = exp(-x) from x = 3.5 to 1.5: band for x in (2, 3), private area for x < 2.
   const Degrees d = band_degrees(exp_x, Point(3.5, 0.0), Point(1.5, 0.0), p);
   const double id = (1.0 - (std::exp(-2.0) - std::exp(-3.0))) / 0.5;  // ∫_2^3 (1 - e^-x) dx / h
-  const double ud = (std::exp(-1.5) - std::exp(-2.0)) / 0.5;           // ∫_1.5^2 e^-x dx / h
+  const double ud = (std::exp(-1.5) - std::exp(-2.0)) / 0.5;          // ∫_1.5^2 e^-x dx / h
   CHECK_THAT(d.interaction_degree, WithinRel(id, 1e-8));
   CHECK_THAT(d.unacceptable_degree, WithinRel(ud, 1e-8));
   SECTION("the direction of travel does not matter") {
@@ -104,7 +108,8 @@ TEST_CASE("band reading as an integral: (1/spacing) times the integral of Eq. 12
         CHECK(now.interaction_degree >= last.interaction_degree - 1e-9);
         CHECK(now.unacceptable_degree == 0.0);
       } else {
-        CHECK_THAT(now.interaction_degree, WithinRel((1.0 - (std::exp(-2.0) - std::exp(-3.0))) / 0.005, 1e-9));
+        CHECK_THAT(now.interaction_degree,
+                   WithinRel((1.0 - (std::exp(-2.0) - std::exp(-3.0))) / 0.005, 1e-9));
         CHECK(now.unacceptable_degree > last.unacceptable_degree);
       }
       last = now;
@@ -120,7 +125,8 @@ TEST_CASE("Eq. 11: R = k1 ID / (k2 UD + c)", "[experiment][feedback]") {
   CHECK(reward(d, 2.0, 3.0, 3.0) == 2.0);
 }
 
-TEST_CASE("literal reading: every path point within the distance limit, Eq. 12/13", "[experiment][feedback]") {
+TEST_CASE("literal reading: every path point within the distance limit, Eq. 12/13",
+          "[experiment][feedback]") {
   FeedbackParameters p;
   p.literal_distance_limit = 1.0;
   const Polyline pts{Point(0.5, 0.0), Point(1.0, 0.0), Point(1.5, 0.0), Point(0.0, 0.25)};
@@ -130,8 +136,9 @@ TEST_CASE("literal reading: every path point within the distance limit, Eq. 12/1
   CHECK_THAT(d.interaction_degree, WithinRel(3.0 - f, 1e-12));
 }
 
-TEST_CASE("the simulated people judge a tour: their own approach (band) and all nearby points (literal)",
-          "[experiment][feedback]") {
+TEST_CASE(
+    "the simulated people judge a tour: their own approach (band) and all nearby points (literal)",
+    "[experiment][feedback]") {
   FeedbackParameters p;
   p.spacing = 0.5;
   p.band_quadrature = BandQuadrature::points;
@@ -171,7 +178,8 @@ TEST_CASE("the simulated people judge a tour: their own approach (band) and all 
   }
 }
 
-TEST_CASE("the goal lies where the estimated field falls to the private level", "[experiment][approach]") {
+TEST_CASE("the goal lies where the estimated field falls to the private level",
+          "[experiment][approach]") {
   // An isotropic Gaussian of spread 0.5 m (σ_f0 = σ_si = 0.5, v = 0): f = e^-2 at d = 2σ = 1 m.
   proxemics::social::Person<double> person;
   person.position = Point(1, 2);
@@ -189,5 +197,6 @@ TEST_CASE("the goal lies where the estimated field falls to the private level", 
   CHECK(make_approach(f, 1, ApproachSide::left, v, std::exp(-2.0)).pre_approach.y() > 2.0);
   // A private area reaching past the pre-approach point: the goal stops there.
   v.pre_approach_distance = 0.5;
-  CHECK((make_approach(f, 0, ApproachSide::left, v, std::exp(-2.0)).goal - Point(1, 2)).norm() == Approx(0.5));
+  CHECK((make_approach(f, 0, ApproachSide::left, v, std::exp(-2.0)).goal - Point(1, 2)).norm() ==
+        Approx(0.5));
 }

@@ -19,7 +19,8 @@ namespace {
 template <class L, class Arg, class = void>
 struct learns_from : std::false_type {};
 template <class L, class Arg>
-struct learns_from<L, Arg, std::void_t<decltype(std::declval<L&>().learn(std::declval<Arg>()))>> : std::true_type {};
+struct learns_from<L, Arg, std::void_t<decltype(std::declval<L&>().learn(std::declval<Arg>()))>>
+    : std::true_type {};
 
 template <class T, class = void>
 struct has_ground_truth_member : std::false_type {};
@@ -31,7 +32,8 @@ using Field = std::function<double(const Point&)>;
 // A synthetic "tour outcome" whose reward peaks at the target (2, 5, 8): 10 - L1 distance.
 Outcome peaked(const MeansIndex& s) {
   Outcome o;
-  const double d = std::abs(static_cast<double>(s[0]) - 2) + std::abs(static_cast<double>(s[1]) - 5) +
+  const double d = std::abs(static_cast<double>(s[0]) - 2) +
+                   std::abs(static_cast<double>(s[1]) - 5) +
                    std::abs(static_cast<double>(s[2]) - 8);
   o.feedback.band_reward = 10.0 - d;
   o.feedback.literal_reward = 10.0 - d;
@@ -42,16 +44,23 @@ Outcome peaked(const MeansIndex& s) {
 
 // The learners are built from parameters and fed rewards; nothing else reaches them.
 static_assert(learns_from<FactoredMeansLearner, double>::value, "a learner learns from a reward");
-static_assert(!learns_from<FactoredMeansLearner, Feedback>::value, "a learner must not see the feedback's parts");
-static_assert(!learns_from<FactoredMeansLearner, Outcome>::value, "a learner must not see the map error");
-static_assert(!learns_from<JointMeansLearner, Outcome>::value, "a learner must not see the map error");
-static_assert(!std::is_constructible_v<FactoredMeansLearner, GroundTruth, LearningParameters, double>,
-              "a learner cannot be given the ground truth");
-static_assert(!std::is_constructible_v<JointMeansLearner, GroundTruth, LiteralLearningParameters, double>,
-              "a learner cannot be given the ground truth");
-static_assert(!std::is_constructible_v<FactoredMeansLearner, SimulatedHuman<Field>, LearningParameters, double>,
+static_assert(!learns_from<FactoredMeansLearner, Feedback>::value,
+              "a learner must not see the feedback's parts");
+static_assert(!learns_from<FactoredMeansLearner, Outcome>::value,
+              "a learner must not see the map error");
+static_assert(!learns_from<JointMeansLearner, Outcome>::value,
+              "a learner must not see the map error");
+static_assert(
+    !std::is_constructible_v<FactoredMeansLearner, GroundTruth, LearningParameters, double>,
+    "a learner cannot be given the ground truth");
+static_assert(
+    !std::is_constructible_v<JointMeansLearner, GroundTruth, LiteralLearningParameters, double>,
+    "a learner cannot be given the ground truth");
+static_assert(!std::is_constructible_v<FactoredMeansLearner, SimulatedHuman<Field>,
+                                       LearningParameters, double>,
               "a learner cannot be given the simulated people");
-// The shipped learners model MeansLearner; what run evaluates models MeansEvaluator (docs/concepts.md).
+// The shipped learners model MeansLearner; what run evaluates models MeansEvaluator
+// (docs/concepts.md).
 static_assert(is_means_learner_v<FactoredMeansLearner> && is_means_learner_v<JointMeansLearner>,
               "the shipped learners are MeansLearners");
 static_assert(!is_means_learner_v<const FactoredMeansLearner> && !is_means_learner_v<Outcome>,
@@ -59,14 +68,17 @@ static_assert(!is_means_learner_v<const FactoredMeansLearner> && !is_means_learn
 static_assert(is_means_evaluator_v<Outcome (*)(const MeansIndex&)> &&
                   is_means_evaluator_v<std::function<Outcome(const MeansIndex&)>>,
               "evaluators of a state");
-static_assert(!is_means_evaluator_v<double (*)(const MeansIndex&)> && !is_means_evaluator_v<Outcome (*)(double)>,
+static_assert(!is_means_evaluator_v<double (*)(const MeansIndex&)> &&
+                  !is_means_evaluator_v<Outcome (*)(double)>,
               "near misses are not MeansEvaluators");
 static_assert(is_person_field_v<Field> && !is_person_field_v<double (*)(double)>, "PersonField");
 // What the robot side is configured with holds no ground truth at all.
-static_assert(!has_ground_truth_member<Protocol>::value && !has_ground_truth_member<MeansGrid>::value,
+static_assert(!has_ground_truth_member<Protocol>::value &&
+                  !has_ground_truth_member<MeansGrid>::value,
               "the protocol (robot side) must not carry the ground truth");
 
-TEST_CASE("the factored learner finds the peak of a reward from rewards alone", "[experiment][learning]") {
+TEST_CASE("the factored learner finds the peak of a reward from rewards alone",
+          "[experiment][learning]") {
   MeansGrid grid;  // starts at (0, 5, 10)
   LearningParameters p;
   p.iterations = 4000;
@@ -84,7 +96,8 @@ TEST_CASE("the factored learner finds the peak of a reward from rewards alone", 
   for (std::size_t t = 3000; t < 4000; ++t) late += rec.iterations[t].reward / 1000.0;
   CHECK(late > rec.initial.feedback.band_reward + 3.0);
   CHECK(rec.distinct_states <= 165);  // only strictly ordered states (C(11, 3)) are ever visited
-  for (const auto& it : rec.iterations) CHECK((it.state[0] < it.state[1] && it.state[1] < it.state[2]));
+  for (const auto& it : rec.iterations)
+    CHECK((it.state[0] < it.state[1] && it.state[1] < it.state[2]));
   SECTION("with strict_order off, equal means are allowed but the order still holds") {
     p.strict_order = false;
     FactoredMeansLearner loose(grid, p, 0.0);
@@ -127,7 +140,8 @@ TEST_CASE("greedy ties: stay, or a random action", "[experiment][learning]") {
   }
 }
 
-TEST_CASE("the fixed-parameter model is the same loop with learning off", "[experiment][learning]") {
+TEST_CASE("the fixed-parameter model is the same loop with learning off",
+          "[experiment][learning]") {
   MeansGrid grid;
   LearningParameters p;
   std::mt19937_64 rng(1);
@@ -141,7 +155,8 @@ TEST_CASE("the fixed-parameter model is the same loop with learning off", "[expe
   for (const auto& it : rec.iterations) CHECK(it.reward == rec.initial.feedback.band_reward);
 }
 
-TEST_CASE("the joint learner moves all means at once and clamps at the grid's edge", "[experiment][learning]") {
+TEST_CASE("the joint learner moves all means at once and clamps at the grid's edge",
+          "[experiment][learning]") {
   MeansGrid grid;
   LiteralLearningParameters p;
   p.epsilon = 1.0;  // pure exploration
@@ -184,7 +199,8 @@ TEST_CASE("the initial means must respect the order constraint", "[experiment][l
   CHECK_NOTHROW(proto.validate());
 }
 
-TEST_CASE("learners: learn or follow before propose is a clear error, not undefined behaviour", "[learners]") {
+TEST_CASE("learners: learn or follow before propose is a clear error, not undefined behaviour",
+          "[learners]") {
   const MeansGrid g;
   FactoredMeansLearner f(g, LearningParameters{}, 0.0);
   CHECK_THROWS_AS(f.learn(1.0), std::logic_error);
@@ -200,7 +216,8 @@ TEST_CASE("learners: learn or follow before propose is a clear error, not undefi
   CHECK_THROWS_AS(j.follow(), std::logic_error);
 }
 
-TEST_CASE("the means grid: one conversion from indices to values and one back", "[experiment][means]") {
+TEST_CASE("the means grid: one conversion from indices to values and one back",
+          "[experiment][means]") {
   const MeansGrid g;  // step 0.1
   const proxemics::social::RelationshipMeans<double> m = g.means_of({2, 5, 8});
   CHECK(m.familiar == Approx(0.2));

@@ -33,7 +33,9 @@ Scenario paper_like() {
 }
 }  // namespace
 
-TEST_CASE("random casts: seeded, inside the room, apart, spanning the three terms, truth on the grid", "[personal]") {
+TEST_CASE(
+    "random casts: seeded, inside the room, apart, spanning the three terms, truth on the grid",
+    "[personal]") {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const Scenario s = random_cast(seed);
     CHECK(s.people.size() >= 3);
@@ -59,7 +61,9 @@ TEST_CASE("random casts: seeded, inside the room, apart, spanning the three term
   CHECK_THROWS_WITH(random_cast(1, bad), Contains("min_people"));
 }
 
-TEST_CASE("referee: the ground truth's means earn the best reward; the band lies between B_p and B_i", "[personal]") {
+TEST_CASE(
+    "referee: the ground truth's means earn the best reward; the band lies between B_p and B_i",
+    "[personal]") {
   const Scenario s = paper_like();
   const auto mp = memory_parameters_for(s);
   const auto space = mp.geometry.space();
@@ -78,8 +82,10 @@ TEST_CASE("referee: the ground truth's means earn the best reward; the band lies
   }
 }
 
-TEST_CASE("personal run: every person of the paper-like cast reaches a best state, the map error its minimum",
-          "[personal]") {
+TEST_CASE(
+    "personal run: every person of the paper-like cast reaches a best state, the map error its "
+    "minimum",
+    "[personal]") {
   const Scenario s = paper_like();
   const Experiment<Model> e(s, Model{}, StraightLegs{}, ga_visit_plan_for(s));
   const auto mp = memory_parameters_for(s);
@@ -93,11 +99,13 @@ TEST_CASE("personal run: every person of the paper-like cast reaches a best stat
     CHECK(r.people_best == 3);
     REQUIRE(r.first_hit);
     CHECK(*r.first_hit < 200);
-    CHECK(r.final_outcome.feedback.band.interaction_degree > r.initial.feedback.band.interaction_degree);
+    CHECK(r.final_outcome.feedback.band.interaction_degree >
+          r.initial.feedback.band.interaction_degree);
     CHECK(r.final_outcome.map_error < 1e-6);
     CHECK(r.initial.map_error > 1e-3);
     // The run's initial outcome is the shared run's (the same initial means for everyone).
-    CHECK(std::abs(r.initial.map_error - e.run(Reading::band, false, 1, 1).initial.map_error) < 1e-15);
+    CHECK(std::abs(r.initial.map_error - e.run(Reading::band, false, 1, 1).initial.map_error) <
+          1e-15);
   }
   o.tours = 0;
   CHECK_THROWS_WITH(run_personal(e, referees, mp, 1, o), Contains("tours"));

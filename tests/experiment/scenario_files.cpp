@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-using proxemics::io::read_scenario;
 using Catch::Matchers::Contains;
+using proxemics::io::read_scenario;
 
 namespace {
 const std::string kScenarios = std::string(PROXEMICS_SOURCE_DIR) + "/examples/scenarios/";
@@ -20,8 +20,8 @@ const std::string kScenarios = std::string(PROXEMICS_SOURCE_DIR) + "/examples/sc
 proxemics::experiment::Scenario load_text(const std::string& text) {
   static int calls = 0;
   const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  const std::string path = std::string(PROXEMICS_BINARY_DIR) + "/scenario_under_test_" + std::to_string(stamp) +
-                           "_" + std::to_string(++calls) + ".json";
+  const std::string path = std::string(PROXEMICS_BINARY_DIR) + "/scenario_under_test_" +
+                           std::to_string(stamp) + "_" + std::to_string(++calls) + ".json";
   std::ofstream(path) << text;
   struct Remove {
     std::string path;
@@ -40,7 +40,8 @@ std::string people4_with(const std::string& from, const std::string& to) {
 }
 }  // namespace
 
-TEST_CASE("the five paper scenarios load with the geometry of docs/reproduction.md", "[experiment][scenario]") {
+TEST_CASE("the five paper scenarios load with the geometry of docs/reproduction.md",
+          "[experiment][scenario]") {
   const auto s3 = read_scenario(kScenarios + "people3.json");
   CHECK(s3.people.size() == 3);
   CHECK(s3.name == "3 people");
@@ -59,19 +60,25 @@ TEST_CASE("the five paper scenarios load with the geometry of docs/reproduction.
 
 TEST_CASE("the field, robot and people are read by the scene reader", "[experiment][scenario]") {
   SECTION("a standing person needs no velocity") {
-    const auto s = load_text(people4_with("\"velocity\": [\n        0.0,\n        0.0\n      ],", ""));
+    const auto s =
+        load_text(people4_with("\"velocity\": [\n        0.0,\n        0.0\n      ],", ""));
     CHECK(s.people[0].velocity.norm() == 0.0);
   }
   SECTION("a walking person's velocity is read") {
-    const auto s = load_text(people4_with("\"velocity\": [\n        0.0,", "\"velocity\": [\n        0.3,"));
+    const auto s =
+        load_text(people4_with("\"velocity\": [\n        0.0,", "\"velocity\": [\n        0.3,"));
     CHECK(s.people[0].velocity.x() == 0.3);
   }
-  SECTION("field_eval's optional map extent is not an experiment key (the experiment has its room)") {
-    CHECK_THROWS_WITH(load_text(people4_with("\"experiment\": {", "\"map\": {\"origin\": [0, 0], \"size\": [1, 1]}, \"experiment\": {")),
+  SECTION(
+      "field_eval's optional map extent is not an experiment key (the experiment has its room)") {
+    CHECK_THROWS_WITH(load_text(people4_with(
+                          "\"experiment\": {",
+                          "\"map\": {\"origin\": [0, 0], \"size\": [1, 1]}, \"experiment\": {")),
                       Contains("map: is not a known key"));
   }
   SECTION("the field's combination is read") {
-    const auto s = load_text(people4_with("\"frontal_law\": \"paper\"", "\"frontal_law\": \"paper\", \"combination\": \"max\""));
+    const auto s = load_text(people4_with("\"frontal_law\": \"paper\"",
+                                          "\"frontal_law\": \"paper\", \"combination\": \"max\""));
     CHECK(s.field.combination == proxemics::social::Combination::max);
   }
 }
@@ -83,11 +90,13 @@ TEST_CASE("malformed scenario files are errors naming the key", "[experiment][sc
   }
   SECTION("a missing key") {
     CHECK_THROWS_WITH(load_text(people4_with("\"robot\"", "\"robut\"")), Contains("robut"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relation\": 0.8")), Contains("relation"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relation\": 0.8")),
+                      Contains("relation"));
   }
   SECTION("unknown keys, at every level") {
-    CHECK_THROWS_WITH(load_text(people4_with("\"experiment\": {", "\"experiment\": {\"colour\": 1, ")),
-                      Contains("experiment.colour") && Contains("not a known key"));
+    CHECK_THROWS_WITH(
+        load_text(people4_with("\"experiment\": {", "\"experiment\": {\"colour\": 1, ")),
+        Contains("experiment.colour") && Contains("not a known key"));
     CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": 0.5, \"gamma\": 1")),
                       Contains("experiment.learning.gamma"));
     CHECK_THROWS_WITH(load_text(people4_with("\"cell\": 0.05", "\"cell\": 0.05, \"depth\": 3")),
@@ -98,37 +107,49 @@ TEST_CASE("malformed scenario files are errors naming the key", "[experiment][sc
                       Contains("experiment.learning.alpha") && Contains("number"));
     CHECK_THROWS_WITH(load_text(people4_with("\"ground_truth\": [", "\"ground_truth\": [0.1, ")),
                       Contains("experiment.means.ground_truth"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"gender\": \"M\"", "\"gender\": \"X\"")), Contains("gender"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"gender\": \"M\"", "\"gender\": \"X\"")),
+                      Contains("gender"));
     CHECK_THROWS_WITH(load_text(people4_with("\"iterations\": 20000", "\"iterations\": 0")),
                       Contains("experiment.learning.iterations"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"transition\": \"devaurs\"", "\"transition\": \"fast\"")),
-                      Contains("experiment.planner.transition"));
+    CHECK_THROWS_WITH(
+        load_text(people4_with("\"transition\": \"devaurs\"", "\"transition\": \"fast\"")),
+        Contains("experiment.planner.transition"));
     CHECK_THROWS_WITH(load_text(people4_with("\"ties\": \"stay\"", "\"ties\": \"first\"")),
                       Contains("experiment.learning.ties"));
     CHECK_THROWS_WITH(load_text(people4_with("\"strict_order\": true", "\"strict_order\": 1")),
                       Contains("experiment.learning.strict_order"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"band_quadrature\": \"integral\"", "\"band_quadrature\": \"simpson\"")),
+    CHECK_THROWS_WITH(load_text(people4_with("\"band_quadrature\": \"integral\"",
+                                             "\"band_quadrature\": \"simpson\"")),
                       Contains("experiment.feedback.band_quadrature"));
   }
   SECTION("out-of-range values") {
-    CHECK_THROWS_WITH(load_text(people4_with("\"initial\": [\n        0.0,\n        0.5", "\"initial\": [\n        0.5,\n        0.5")),
+    CHECK_THROWS_WITH(load_text(people4_with("\"initial\": [\n        0.0,\n        0.5",
+                                             "\"initial\": [\n        0.5,\n        0.5")),
                       Contains("must be strictly increasing (learning.strict_order)"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"cell\": 0.05", "\"cell\": -0.05")), Contains("experiment.room.cell"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": 1.5")), Contains("experiment.learning.alpha"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"initial\": [\n        0.0", "\"initial\": [\n        0.05")),
-                      Contains("experiment.means.initial"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"ground_truth\": [\n        0.2", "\"ground_truth\": [\n        1.2")),
+    CHECK_THROWS_WITH(load_text(people4_with("\"cell\": 0.05", "\"cell\": -0.05")),
+                      Contains("experiment.room.cell"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"alpha\": 0.5", "\"alpha\": 1.5")),
+                      Contains("experiment.learning.alpha"));
+    CHECK_THROWS_WITH(
+        load_text(people4_with("\"initial\": [\n        0.0", "\"initial\": [\n        0.05")),
+        Contains("experiment.means.initial"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"ground_truth\": [\n        0.2",
+                                             "\"ground_truth\": [\n        1.2")),
                       Contains("experiment.means.ground_truth"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"interaction_exponent\": 3.0", "\"interaction_exponent\": 1.0")),
-                      Contains("experiment.feedback.interaction_exponent"));
+    CHECK_THROWS_WITH(
+        load_text(people4_with("\"interaction_exponent\": 3.0", "\"interaction_exponent\": 1.0")),
+        Contains("experiment.feedback.interaction_exponent"));
     CHECK_THROWS_WITH(load_text(people4_with("\"c_per_person\": 3.0", "\"c_per_person\": 0")),
                       Contains("experiment.feedback.c_per_person"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"side_angle_deg\": 45.0", "\"side_angle_deg\": 200")),
-                      Contains("experiment.visit.side_angle_deg"));
+    CHECK_THROWS_WITH(
+        load_text(people4_with("\"side_angle_deg\": 45.0", "\"side_angle_deg\": 200")),
+        Contains("experiment.visit.side_angle_deg"));
     CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relationship\": 1.5")),
                       Contains("people[0].relationship"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"width\": 7.5", "\"width\": 2.0")), Contains("inside the room"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relationship\": 0.8, \"sigma_si\": 0.3")),
+    CHECK_THROWS_WITH(load_text(people4_with("\"width\": 7.5", "\"width\": 2.0")),
+                      Contains("inside the room"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8",
+                                             "\"relationship\": 0.8, \"sigma_si\": 0.3")),
                       Contains("sigma_si"));
   }
 }

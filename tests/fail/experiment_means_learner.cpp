@@ -12,7 +12,9 @@ struct PeekingLearner {
   ex::MeansIndex s{0, 5, 10};
   const ex::MeansIndex& state() const { return s; }
   template <class Rng>
-  ex::MeansIndex propose(Rng&) { return s; }
+  ex::MeansIndex propose(Rng&) {
+    return s;
+  }
   void learn(const ex::Outcome&) {}
   ex::MeansIndex greedy_state() const { return s; }
   void set_rho(double) {}

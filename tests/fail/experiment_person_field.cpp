@@ -18,7 +18,8 @@ struct ByPoint {
 
 std::size_t people() {
 #ifdef PROXEMICS_FAIL_TEST
-  const ex::SimulatedHuman<ByDistance> human({ByDistance{}}, {ex::Point(0, 0)}, ex::FeedbackParameters{});
+  const ex::SimulatedHuman<ByDistance> human({ByDistance{}}, {ex::Point(0, 0)},
+                                             ex::FeedbackParameters{});
 #else
   (void)ByDistance{}(1.0);
   const ex::SimulatedHuman<ByPoint> human({ByPoint{}}, {ex::Point(0, 0)}, ex::FeedbackParameters{});

@@ -13,7 +13,8 @@ struct Midpoint {  // no from_samples
   double operator()(double minimum, double maximum) const { return 0.5 * (minimum + maximum); }
 };
 struct SampledMidpoint {
-  double from_samples(const double* /*mu*/, std::size_t /*resolution*/, double minimum, double maximum) const {
+  double from_samples(const double* /*mu*/, std::size_t /*resolution*/, double minimum,
+                      double maximum) const {
     return Midpoint{}(minimum, maximum);
   }
 };
@@ -27,6 +28,7 @@ using Defuzzifier = SampledMidpoint;
 double midpoint_output();
 double midpoint_output() {
   using namespace proxemics::fuzzy;
-  const OutputVariable out(std::string("y"), 0.0, 1.0, Defuzzifier{}, term("B", Triangle<>(0, 0.5, 1)));
+  const OutputVariable out(std::string("y"), 0.0, 1.0, Defuzzifier{},
+                           term("B", Triangle<>(0, 0.5, 1)));
   return out.minimum();
 }

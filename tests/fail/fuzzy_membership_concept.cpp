@@ -1,4 +1,5 @@
-// A user type without `T operator()(T x) const` is rejected where a membership function is required.
+// A user type without `T operator()(T x) const` is rejected where a membership function is
+// required.
 // PROXEMICS_FAIL_EXPECT: the type is not a membership function: it needs `T operator\(\)\(T x\) const`
 #include <proxemics/fuzzy/membership.hpp>
 

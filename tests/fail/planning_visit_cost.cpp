@@ -7,7 +7,9 @@
 
 namespace {
 struct MemberCost {
-  double cost(std::size_t from, std::size_t to) const { return from < to ? double(to - from) : double(from - to); }
+  double cost(std::size_t from, std::size_t to) const {
+    return from < to ? double(to - from) : double(from - to);
+  }
 };
 struct CallableCost {
   double operator()(std::size_t from, std::size_t to) const { return MemberCost{}.cost(from, to); }

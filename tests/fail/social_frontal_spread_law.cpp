@@ -21,9 +21,11 @@ double build() {
   std::vector<proxemics::social::Person<double>> people(1);
   const proxemics::social::FixedLateralSpread<double> lateral{0.4};
 #ifdef PROXEMICS_FAIL_TEST
-  const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0), lateral, BySpeedOnly{});
+  const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0), lateral,
+                                                     BySpeedOnly{});
 #else
-  const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0), lateral, Kirby{});
+  const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0), lateral,
+                                                     Kirby{});
 #endif
   return field.cost(Eigen::Vector2d(1, 0));
 }

@@ -17,7 +17,8 @@ struct Good {
 double build() {
   std::vector<proxemics::social::Person<double>> people(1);
 #ifdef PROXEMICS_FAIL_TEST
-  const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0), ByDistance{});
+  const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0),
+                                                     ByDistance{});
 #else
   (void)ByDistance{}(1.0);
   const proxemics::social::SocialField<double> field(people, {}, Eigen::Vector2d(0, 0), Good{});

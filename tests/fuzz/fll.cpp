@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto engine = proxemics::fuzzy::read_fll<double>(text);
     auto ws = engine.make_workspace();
     std::vector<double> in(engine.inputs().size()), out(engine.outputs().size());
-    const double probes[] = {0.0, 0.5, 1.0, -1e300, 1e300, std::numeric_limits<double>::quiet_NaN()};
+    const double probes[] = {0.0,    0.5,   1.0,
+                             -1e300, 1e300, std::numeric_limits<double>::quiet_NaN()};
     for (double p : probes) {
       for (std::size_t i = 0; i < in.size(); ++i) in[i] = p * static_cast<double>(i + 1);
       engine.evaluate(in.data(), out.data(), ws);

@@ -14,7 +14,8 @@
 namespace fz = proxemics::fuzzy;
 using Catch::Matchers::WithinAbs;
 
-TEMPLATE_TEST_CASE("integral defuzzifiers on hand-computed memberships", "[fuzzy][defuzzifiers]", float, double) {
+TEMPLATE_TEST_CASE("integral defuzzifiers on hand-computed memberships", "[fuzzy][defuzzifiers]",
+                   float, double) {
   using T = TestType;
   const T eps = std::is_same_v<T, float> ? T(1e-5) : T(1e-12);
   // Resolution 10 on [0, 10]: samples at 0.5, 1.5, ..., 9.5.
@@ -26,11 +27,14 @@ TEMPLATE_TEST_CASE("integral defuzzifiers on hand-computed memberships", "[fuzzy
   CHECK_THAT(double(fz::MeanOfMaximum{}(block, T(0), T(10), 10)), WithinAbs(3.0, double(eps)));
   // A right triangle: samples 0.5 .. 9.5 weighted by x / 10, centroid = sum x^2 / sum x.
   const fz::Ramp<T> ramp(0, 10);
-  CHECK_THAT(double(fz::Centroid{}(ramp, T(0), T(10), 10)), WithinAbs(332.5 / 50.0, double(eps) * 10));
+  CHECK_THAT(double(fz::Centroid{}(ramp, T(0), T(10), 10)),
+             WithinAbs(332.5 / 50.0, double(eps) * 10));
   // The default resolution is fuzzylite's 100.
   CHECK(fz::default_resolution == 100);
-  CHECK_THAT(double(fz::Centroid{}(fz::Triangle<T>(2, 5, 8), T(0), T(10))), WithinAbs(5.0, double(eps) * 10));
-  CHECK_THAT(double(fz::Bisector{}(fz::Triangle<T>(2, 5, 8), T(0), T(10))), WithinAbs(5.0, double(eps) * 10));
+  CHECK_THAT(double(fz::Centroid{}(fz::Triangle<T>(2, 5, 8), T(0), T(10))),
+             WithinAbs(5.0, double(eps) * 10));
+  CHECK_THAT(double(fz::Bisector{}(fz::Triangle<T>(2, 5, 8), T(0), T(10))),
+             WithinAbs(5.0, double(eps) * 10));
 }
 
 TEST_CASE("MeanOfMaximum takes the first plateau only, as fuzzylite", "[fuzzy][defuzzifiers]") {
@@ -56,9 +60,12 @@ TEST_CASE("from_samples equals sampling the callable", "[fuzzy][defuzzifiers]") 
   for (std::size_t i = 0; i < n; ++i) mu[i] = g(x[i]);
   CHECK(fz::Centroid{}.from_samples(mu.data(), n, 0.0, 1.0) == fz::Centroid{}(g, 0.0, 1.0, n));
   CHECK(fz::Bisector{}.from_samples(mu.data(), n, 0.0, 1.0) == fz::Bisector{}(g, 0.0, 1.0, n));
-  CHECK(fz::MeanOfMaximum{}.from_samples(mu.data(), n, 0.0, 1.0) == fz::MeanOfMaximum{}(g, 0.0, 1.0, n));
-  CHECK(fz::SmallestOfMaximum{}.from_samples(mu.data(), n, 0.0, 1.0) == fz::SmallestOfMaximum{}(g, 0.0, 1.0, n));
-  CHECK(fz::LargestOfMaximum{}.from_samples(mu.data(), n, 0.0, 1.0) == fz::LargestOfMaximum{}(g, 0.0, 1.0, n));
+  CHECK(fz::MeanOfMaximum{}.from_samples(mu.data(), n, 0.0, 1.0) ==
+        fz::MeanOfMaximum{}(g, 0.0, 1.0, n));
+  CHECK(fz::SmallestOfMaximum{}.from_samples(mu.data(), n, 0.0, 1.0) ==
+        fz::SmallestOfMaximum{}(g, 0.0, 1.0, n));
+  CHECK(fz::LargestOfMaximum{}.from_samples(mu.data(), n, 0.0, 1.0) ==
+        fz::LargestOfMaximum{}(g, 0.0, 1.0, n));
 }
 
 namespace {
@@ -72,13 +79,15 @@ const FlRow fl_rows[] = {
 };
 }  // namespace
 
-TEST_CASE("integral defuzzifiers match fuzzylite 6 on a Mamdani aggregate", "[fuzzy][defuzzifiers]") {
+TEST_CASE("integral defuzzifiers match fuzzylite 6 on a Mamdani aggregate",
+          "[fuzzy][defuzzifiers]") {
   const fz::Triangle<double> A(1, 3, 5);
   const fz::Trapezoid<double> B(4, 6, 7, 9);
   const fz::Rectangle<double> C(8.2, 8.8);
   for (const FlRow& r : fl_rows) {
     // fuzzylite fires a rule only when its degree exceeds 0 by its 1e-6 tolerance.
-    const double wa = r.a >= 1e-6 ? r.a : 0, wb = r.b >= 1e-6 ? r.b : 0, wc = r.b * r.b >= 1e-6 ? r.b * r.b : 0;
+    const double wa = r.a >= 1e-6 ? r.a : 0, wb = r.b >= 1e-6 ? r.b : 0,
+                 wc = r.b * r.b >= 1e-6 ? r.b * r.b : 0;
     const auto aggregate = [&](double x) {
       return std::max({std::min(wa, A(x)), std::min(wb, B(x)), std::min(wc, C(x))});
     };
@@ -87,14 +96,16 @@ TEST_CASE("integral defuzzifiers match fuzzylite 6 on a Mamdani aggregate", "[fu
     if (d == "Centroid") value = fz::Centroid{}(aggregate, 0.0, 10.0, r.resolution);
     if (d == "Bisector") value = fz::Bisector{}(aggregate, 0.0, 10.0, r.resolution);
     if (d == "MeanOfMaximum") value = fz::MeanOfMaximum{}(aggregate, 0.0, 10.0, r.resolution);
-    if (d == "SmallestOfMaximum") value = fz::SmallestOfMaximum{}(aggregate, 0.0, 10.0, r.resolution);
+    if (d == "SmallestOfMaximum")
+      value = fz::SmallestOfMaximum{}(aggregate, 0.0, 10.0, r.resolution);
     if (d == "LargestOfMaximum") value = fz::LargestOfMaximum{}(aggregate, 0.0, 10.0, r.resolution);
     INFO(d << " resolution " << r.resolution << " a = " << r.a << " b = " << r.b);
     CHECK_THAT(value, WithinAbs(r.expected, 1e-11));
   }
 }
 
-TEST_CASE("Takagi-Sugeno weighted defuzzifiers, without grouping terms (as fuzzylite)", "[fuzzy][defuzzifiers]") {
+TEST_CASE("Takagi-Sugeno weighted defuzzifiers, without grouping terms (as fuzzylite)",
+          "[fuzzy][defuzzifiers]") {
   // fuzzylite 6: rules a -> A (2), b -> A (2), very b -> B (6) at a = b = 0.5: 2.8 and 3.5;
   // at a = 0.2, b = 0.9: 3.696335078534 and 7.06.
   const double w1[] = {0.5, 0.5, 0.25}, z[] = {2, 2, 6};
@@ -109,7 +120,9 @@ TEST_CASE("Takagi-Sugeno weighted defuzzifiers, without grouping terms (as fuzzy
 
 namespace {
 struct UserDefuzzifier {
-  double from_samples(const double* mu, std::size_t n, double lo, double) const { return lo + mu[n - 1]; }
+  double from_samples(const double* mu, std::size_t n, double lo, double) const {
+    return lo + mu[n - 1];
+  }
 };
 }  // namespace
 

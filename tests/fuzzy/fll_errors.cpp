@@ -12,25 +12,25 @@ namespace {
 
 // A small valid engine; each test replaces one line (1-based) or appends lines.
 const std::string base_lines[] = {
-    "Engine: e",                               // 1
-    "InputVariable: x",                        // 2
-    "  enabled: true",                         // 3
-    "  range: 0 1",                            // 4
-    "  term: lo Ramp 1 0",                     // 5
-    "  term: hi Ramp 0 1",                     // 6
-    "OutputVariable: y",                       // 7
-    "  range: 0 1",                            // 8
-    "  aggregation: Maximum",                  // 9
-    "  defuzzifier: Centroid 100",             // 10
-    "  default: nan",                          // 11
-    "  term: a Triangle 0 0.25 0.5",           // 12
-    "  term: b Triangle 0.5 0.75 1",           // 13
-    "RuleBlock: r",                            // 14
-    "  conjunction: Minimum",                  // 15
-    "  disjunction: Maximum",                  // 16
-    "  implication: Minimum",                  // 17
-    "  activation: General",                   // 18
-    "  rule: if x is lo then y is a",          // 19
+    "Engine: e",                       // 1
+    "InputVariable: x",                // 2
+    "  enabled: true",                 // 3
+    "  range: 0 1",                    // 4
+    "  term: lo Ramp 1 0",             // 5
+    "  term: hi Ramp 0 1",             // 6
+    "OutputVariable: y",               // 7
+    "  range: 0 1",                    // 8
+    "  aggregation: Maximum",          // 9
+    "  defuzzifier: Centroid 100",     // 10
+    "  default: nan",                  // 11
+    "  term: a Triangle 0 0.25 0.5",   // 12
+    "  term: b Triangle 0.5 0.75 1",   // 13
+    "RuleBlock: r",                    // 14
+    "  conjunction: Minimum",          // 15
+    "  disjunction: Maximum",          // 16
+    "  implication: Minimum",          // 17
+    "  activation: General",           // 18
+    "  rule: if x is lo then y is a",  // 19
 };
 
 std::string with_line(std::size_t line, const std::string& replacement) {
@@ -59,7 +59,8 @@ void check_error(std::size_t line, const std::string& replacement, std::size_t e
   const Failure f = failure(with_line(line, replacement));
   INFO("replacing line " << line << " by '" << replacement << "': " << f.message);
   CHECK(f.line == expected_line);
-  CHECK_THAT(f.message, Contains("FLL line " + std::to_string(expected_line) + ":") && Contains(expected_text));
+  CHECK_THAT(f.message, Contains("FLL line " + std::to_string(expected_line) + ":") &&
+                            Contains(expected_text));
 }
 
 }  // namespace
@@ -92,7 +93,8 @@ TEST_CASE("FLL errors: terms", "[fuzzy][fll][errors]") {
   check_error(12, "  term: a Triangle 0 0.25", 12, "expected 3 parameters");
   check_error(12, "  term: a Triangle 0 0.25 0.5 1 2", 12, "expected 3 parameters");
   check_error(5, "  term: lo Gaussian 0.5 -1", 5, "standard deviation");
-  check_error(5, "  term: lo Ramp 1 zero", 5, "expected a number for a parameter of term 'lo', got 'zero'");
+  check_error(5, "  term: lo Ramp 1 zero", 5,
+              "expected a number for a parameter of term 'lo', got 'zero'");
   check_error(6, "  term: lo Ramp 0 1", 6, "duplicate term name 'lo'");
   check_error(5, "  term: lo Function x*x", 5, "'Function' is not supported");
   check_error(5, "  term: lo Linear 1 0", 5, "Linear terms are for Takagi-Sugeno outputs only");
@@ -102,12 +104,14 @@ TEST_CASE("FLL errors: terms", "[fuzzy][fll][errors]") {
 TEST_CASE("FLL errors: variables, norms and defuzzifiers", "[fuzzy][fll][errors]") {
   check_error(7, "OutputVariable: x", 7, "duplicate variable name 'x'");
   check_error(9, "  aggregation: Maximal", 9, "unknown aggregation operator 'Maximal'");
-  check_error(9, "  aggregation: Minimum", 9, "unknown aggregation operator 'Minimum'");  // a t-norm
+  check_error(9, "  aggregation: Minimum", 9,
+              "unknown aggregation operator 'Minimum'");  // a t-norm
   check_error(9, "  aggregation: none", 7, "needs an aggregation operator");
   check_error(10, "  defuzzifier: Middle 100", 10, "unknown defuzzifier 'Middle'");
   check_error(10, "  defuzzifier: none", 10, "needs a defuzzifier");
   check_error(10, "  defuzzifier: Centroid 0", 10, "resolution must be an integer in [1, 100000]");
-  check_error(10, "  defuzzifier: Centroid 100000000000000000000000", 10, "resolution must be an integer");
+  check_error(10, "  defuzzifier: Centroid 100000000000000000000000", 10,
+              "resolution must be an integer");
   check_error(10, "  defuzzifier: Centroid 1e3", 10, "integer resolution");
   check_error(10, "  defuzzifier: Centroid -5", 10, "integer resolution");
   check_error(10, "  defuzzifier: WeightedAverage Tsukamoto", 10, "Tsukamoto' is not supported");
@@ -124,15 +128,20 @@ TEST_CASE("FLL errors: variables, norms and defuzzifiers", "[fuzzy][fll][errors]
 
 TEST_CASE("FLL errors: rules", "[fuzzy][fll][errors]") {
   check_error(19, "  rule: if z is lo then y is a", 19, "unknown input variable 'z'");
-  check_error(19, "  rule: if x is mid then y is a", 19, "unknown term 'mid' of input variable 'x'");
+  check_error(19, "  rule: if x is mid then y is a", 19,
+              "unknown term 'mid' of input variable 'x'");
   check_error(19, "  rule: if x is lo then w is a", 19, "unknown output variable 'w'");
   check_error(19, "  rule: if x is lo then y is c", 19, "unknown term 'c' of output variable 'y'");
   check_error(19, "  rule: if y is a then y is a", 19, "output variable 'y' in an antecedent");
   check_error(19, "  rule: if x is lo y is a", 19, "expected 'and', 'or', ')' or 'then'");
-  check_error(19, "  rule: if x is lo then y is a with much", 19, "finite number as the rule weight");
-  check_error(15, "  conjunction: none\n  rule: if x is lo and x is hi then y is a", 16, "no conjunction operator");
-  check_error(16, "  disjunction: none\n  rule: if x is lo or x is hi then y is a", 17, "uses 'or'");
-  CHECK(failure(with_line(16, "  disjunction: none")).message == "(no error)");  // no rule uses 'or'
+  check_error(19, "  rule: if x is lo then y is a with much", 19,
+              "finite number as the rule weight");
+  check_error(15, "  conjunction: none\n  rule: if x is lo and x is hi then y is a", 16,
+              "no conjunction operator");
+  check_error(16, "  disjunction: none\n  rule: if x is lo or x is hi then y is a", 17,
+              "uses 'or'");
+  CHECK(failure(with_line(16, "  disjunction: none")).message ==
+        "(no error)");  // no rule uses 'or'
   check_error(17, "  implication: none", 19, "needs an implication operator");
 }
 
@@ -148,5 +157,6 @@ TEST_CASE("FLL errors: bounded work on hostile input", "[fuzzy][fll][errors]") {
 }
 
 TEST_CASE("FLL errors: read_fll_file names the file", "[fuzzy][fll][errors]") {
-  CHECK_THROWS_WITH(read_fll_file<double>("no/such/file.fll"), Contains("cannot open FLL file 'no/such/file.fll'"));
+  CHECK_THROWS_WITH(read_fll_file<double>("no/such/file.fll"),
+                    Contains("cannot open FLL file 'no/such/file.fll'"));
 }

@@ -16,7 +16,9 @@ using namespace proxemics::fuzzy;
 
 namespace {
 
-std::string data(const std::string& relative) { return std::string(PROXEMICS_SOURCE_DIR) + "/" + relative; }
+std::string data(const std::string& relative) {
+  return std::string(PROXEMICS_SOURCE_DIR) + "/" + relative;
+}
 
 bool numbers(const std::string& line, std::vector<double>& out) {
   std::istringstream ls(line);
@@ -37,7 +39,9 @@ std::vector<std::vector<double>> read_rows(const std::string& path) {
   bool first = true;
   std::vector<double> v;
   for (std::string line; std::getline(in, line);) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if (line.find_first_not_of(" \t\r") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
+      continue;
     const bool ok = numbers(line, v);
     if (!ok && first) {
       first = false;
@@ -82,8 +86,8 @@ void check_against_reference(const std::string& fll_path, const std::string& nam
       if (!same && ++mismatches <= 10) {
         std::ostringstream os;
         os.precision(17);
-        os << name << " row " << r << " output " << engine.outputs()[o].name << ": proxemics " << out[o]
-           << ", fuzzylite " << expected[o];
+        os << name << " row " << r << " output " << engine.outputs()[o].name << ": proxemics "
+           << out[o] << ", fuzzylite " << expected[o];
         FAIL_CHECK(os.str());
       }
       nan_outputs += std::isnan(expected[o]) ? 1 : 0;
@@ -99,7 +103,8 @@ void check_against_reference(const std::string& fll_path, const std::string& nam
 
 }  // namespace
 
-TEST_CASE("FLL engines agree with fuzzylite 6 to 1e-9 x the output range", "[fuzzy][fll][fuzzylite]") {
+TEST_CASE("FLL engines agree with fuzzylite 6 to 1e-9 x the output range",
+          "[fuzzy][fll][fuzzylite]") {
   SECTION("every term type and integral defuzzifier") {
     check_against_reference(data("tests/data/fuzzy/mamdani_terms.fll"), "mamdani_terms");
   }

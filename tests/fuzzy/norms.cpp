@@ -57,8 +57,8 @@ TEMPLATE_TEST_CASE("s-norms", "[fuzzy][norms]", float, double) {
   check_norm<fz::BoundedSum>(T(0.8), T(0.9), 1.0);
   check_norm<fz::DrasticSum>(a, b, 1.0);
   check_norm<fz::DrasticSum>(T(0), T(0.4), 0.4);
-  check_norm<fz::EinsteinSum>(a, b, 0.9 / 1.18);                    // 0.762711864407
-  check_norm<fz::HamacherSum>(a, b, (0.9 - 0.36) / (1 - 0.18));     // 0.658536585366
+  check_norm<fz::EinsteinSum>(a, b, 0.9 / 1.18);                 // 0.762711864407
+  check_norm<fz::HamacherSum>(a, b, (0.9 - 0.36) / (1 - 0.18));  // 0.658536585366
   check_norm<fz::HamacherSum>(T(1), T(1), 1.0);
   check_norm<fz::NilpotentMaximum>(a, b, 0.6);
   check_norm<fz::NilpotentMaximum>(T(0.5), T(0.5), 1.0);
@@ -113,7 +113,9 @@ TEMPLATE_TEST_CASE("hedges", "[fuzzy][hedges]", float, double) {
 namespace {
 struct UserTNorm {
   template <class T>
-  T operator()(T a, T b) const { return a * b * b; }
+  T operator()(T a, T b) const {
+    return a * b * b;
+  }
 };
 struct UserSNorm {
   static constexpr bool is_snorm = true;

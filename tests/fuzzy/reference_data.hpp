@@ -52,7 +52,8 @@ inline ReferenceData read_reference(const std::string& name) {
     if (line.empty() || line[0] == '#') continue;
     d.outputs.push_back(parse_numbers(line));
   }
-  if (d.rows.size() != d.outputs.size()) throw std::runtime_error(base + ": rows and outputs differ in count");
+  if (d.rows.size() != d.outputs.size())
+    throw std::runtime_error(base + ": rows and outputs differ in count");
   return d;
 }
 

@@ -18,14 +18,17 @@ std::string show(const RuleSyntax& r, std::size_t node) {
     if (!p.term.empty()) s += " " + p.term;
     return s;
   }
-  return "(" + show(r, n.left) + (n.kind == AntecedentNode::Kind::And ? " and " : " or ") + show(r, n.right) + ")";
+  return "(" + show(r, n.left) + (n.kind == AntecedentNode::Kind::And ? " and " : " or ") +
+         show(r, n.right) + ")";
 }
 std::string show(const RuleSyntax& r) { return show(r, r.nodes.size() - 1); }
 }  // namespace
 
-TEST_CASE("rule text: the issue's example parses with hedges, parentheses and a weight", "[fuzzy][rule]") {
-  const RuleSyntax r =
-      parse_rule("if gender is Fe and distance is very Near or (relationship is not Str) then area is FPA with 0.5");
+TEST_CASE("rule text: the issue's example parses with hedges, parentheses and a weight",
+          "[fuzzy][rule]") {
+  const RuleSyntax r = parse_rule(
+      "if gender is Fe and distance is very Near or (relationship is not Str) then area is FPA "
+      "with 0.5");
   CHECK(show(r) == "((gender is Fe and distance is very Near) or relationship is not Str)");
   REQUIRE(r.consequents.size() == 1);
   CHECK(r.consequents[0].variable == "area");
@@ -35,21 +38,28 @@ TEST_CASE("rule text: the issue's example parses with hedges, parentheses and a 
   CHECK(r.nodes.size() == 5);  // post-order: 3 leaves + 2 operators, root last
 }
 
-TEST_CASE("rule text: 'and' binds tighter than 'or'; chains associate to the left", "[fuzzy][rule]") {
-  CHECK(show(parse_rule("if a is x or b is y and c is z then o is t")) == "(a is x or (b is y and c is z))");
-  CHECK(show(parse_rule("if a is x and b is y or c is z then o is t")) == "((a is x and b is y) or c is z)");
-  CHECK(show(parse_rule("if a is x or b is y or c is z then o is t")) == "((a is x or b is y) or c is z)");
-  CHECK(show(parse_rule("if a is x and (b is y or c is z) then o is t")) == "(a is x and (b is y or c is z))");
+TEST_CASE("rule text: 'and' binds tighter than 'or'; chains associate to the left",
+          "[fuzzy][rule]") {
+  CHECK(show(parse_rule("if a is x or b is y and c is z then o is t")) ==
+        "(a is x or (b is y and c is z))");
+  CHECK(show(parse_rule("if a is x and b is y or c is z then o is t")) ==
+        "((a is x and b is y) or c is z)");
+  CHECK(show(parse_rule("if a is x or b is y or c is z then o is t")) ==
+        "((a is x or b is y) or c is z)");
+  CHECK(show(parse_rule("if a is x and (b is y or c is z) then o is t")) ==
+        "(a is x and (b is y or c is z))");
   CHECK(show(parse_rule("if ((a is x)) then o is t")) == "a is x");
   CHECK(show(parse_rule("if(a is x)then o is t")) == "a is x");  // parentheses need no blanks
 }
 
-TEST_CASE("rule text: every hedge, in written order, and 'any' ends a proposition", "[fuzzy][rule]") {
-  const RuleSyntax r = parse_rule("if a is not very somewhat extremely seldom x and b is very any then o is t");
+TEST_CASE("rule text: every hedge, in written order, and 'any' ends a proposition",
+          "[fuzzy][rule]") {
+  const RuleSyntax r =
+      parse_rule("if a is not very somewhat extremely seldom x and b is very any then o is t");
   REQUIRE(r.propositions.size() == 2);
   CHECK(r.propositions[0].hedges ==
-        std::vector<HedgeKind>{HedgeKind::Not, HedgeKind::Very, HedgeKind::Somewhat, HedgeKind::Extremely,
-                               HedgeKind::Seldom});
+        std::vector<HedgeKind>{HedgeKind::Not, HedgeKind::Very, HedgeKind::Somewhat,
+                               HedgeKind::Extremely, HedgeKind::Seldom});
   CHECK(r.propositions[1].hedges == std::vector<HedgeKind>{HedgeKind::Very, HedgeKind::Any});
   CHECK(r.propositions[1].term.empty());
 }
@@ -74,16 +84,21 @@ TEST_CASE("rule text: errors name the position, the token and what was expected"
     }
     return std::string("(no error)");
   };
-  CHECK_THAT(message("when a is x then o is t"), Contains("position 0") && Contains("'when'") && Contains("'if'"));
-  CHECK_THAT(message("if a x then o is t"), Contains("position 5") && Contains("'x'") && Contains("'is'"));
+  CHECK_THAT(message("when a is x then o is t"),
+             Contains("position 0") && Contains("'when'") && Contains("'if'"));
+  CHECK_THAT(message("if a x then o is t"),
+             Contains("position 5") && Contains("'x'") && Contains("'is'"));
   CHECK_THAT(message("if a is x o is t"), Contains("'o'") && Contains("'then'"));
   CHECK_THAT(message("if a is x then"), Contains("end of rule") && Contains("consequent"));
   CHECK_THAT(message("if a is x then o is t with"), Contains("end of rule") && Contains("weight"));
-  CHECK_THAT(message("if a is x then o is t with heavy"), Contains("'heavy'") && Contains("finite number"));
-  CHECK_THAT(message("if a is x then o is t with 0.5 extra"), Contains("'extra'") && Contains("end of the rule"));
+  CHECK_THAT(message("if a is x then o is t with heavy"),
+             Contains("'heavy'") && Contains("finite number"));
+  CHECK_THAT(message("if a is x then o is t with 0.5 extra"),
+             Contains("'extra'") && Contains("end of the rule"));
   CHECK_THAT(message("if (a is x then o is t"), Contains("'then'") && Contains("')'"));
   CHECK_THAT(message("if a is x) then o is t"), Contains("')'") && Contains("'then'"));
-  CHECK_THAT(message("if a is x then o is any"), Contains("'any'") && Contains("consequent needs a term"));
+  CHECK_THAT(message("if a is x then o is any"),
+             Contains("'any'") && Contains("consequent needs a term"));
   CHECK_THAT(message("if a is x then o is t or p is u"), Contains("'or'"));
   CHECK_THAT(message("if a is very then o is t"), Contains("'then'") && Contains("term"));
   CHECK_THAT(message("if is a x then o is t"), Contains("'is'") && Contains("variable name"));

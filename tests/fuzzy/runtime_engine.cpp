@@ -47,7 +47,8 @@ Engine two_rule_engine(double default_value = std::nan("")) {
 
 }  // namespace
 
-TEST_CASE("runtime engine: hand-computed centroid, firing strengths and weights", "[fuzzy][runtime]") {
+TEST_CASE("runtime engine: hand-computed centroid, firing strengths and weights",
+          "[fuzzy][runtime]") {
   const Engine e = two_rule_engine();
   auto ws = e.make_workspace();
   double x = 0.25, y = 0;
@@ -56,13 +57,15 @@ TEST_CASE("runtime engine: hand-computed centroid, firing strengths and weights"
   REQUIRE(ws.firing_strengths().size() == 2);
   CHECK_THAT(ws.firing_strengths()[0], WithinAbs(0.75, 1e-15));
   CHECK_THAT(ws.firing_strengths()[1], WithinAbs(0.125, 1e-15));
-  const double expected = (0.75 * (0.05 + 0.15 + 0.25 + 0.35 + 0.45) + 0.125 * (0.55 + 0.65 + 0.75 + 0.85 + 0.95)) /
-                          (5 * 0.75 + 5 * 0.125);
+  const double expected =
+      (0.75 * (0.05 + 0.15 + 0.25 + 0.35 + 0.45) + 0.125 * (0.55 + 0.65 + 0.75 + 0.85 + 0.95)) /
+      (5 * 0.75 + 5 * 0.125);
   CHECK_THAT(y, WithinAbs(expected, 1e-12));
   CHECK_THAT(e.evaluate(std::vector<double>{0.25})[0], WithinAbs(expected, 1e-12));
 }
 
-TEST_CASE("runtime engine: the default applies when no rule fires (NaN unless set)", "[fuzzy][runtime]") {
+TEST_CASE("runtime engine: the default applies when no rule fires (NaN unless set)",
+          "[fuzzy][runtime]") {
   const double nan = std::nan("");
   CHECK(std::isnan(two_rule_engine().evaluate(std::vector<double>{nan})[0]));
   CHECK(two_rule_engine(0.3).evaluate(std::vector<double>{nan})[0] == 0.3);
@@ -107,12 +110,17 @@ TEST_CASE("runtime engine: batch evaluation equals row-by-row evaluation", "[fuz
   const Eigen::MatrixXd out = e.evaluate_batch(rows);
   REQUIRE(out.rows() == 5);
   REQUIRE(out.cols() == 1);
-  for (Eigen::Index r = 0; r < 5; ++r) CHECK(out(r, 0) == e.evaluate(std::vector<double>{rows(r, 0)})[0]);
-  CHECK_THROWS_WITH(e.evaluate_batch(Eigen::MatrixXd(2, 3)), Contains("proxemics::fuzzy::RuntimeEngine::evaluate_batch: expected 1 columns, got 3"));
+  for (Eigen::Index r = 0; r < 5; ++r)
+    CHECK(out(r, 0) == e.evaluate(std::vector<double>{rows(r, 0)})[0]);
+  CHECK_THROWS_WITH(
+      e.evaluate_batch(Eigen::MatrixXd(2, 3)),
+      Contains("proxemics::fuzzy::RuntimeEngine::evaluate_batch: expected 1 columns, got 3"));
 }
 
-TEST_CASE("runtime engine: const evaluation from several threads, one workspace each", "[fuzzy][runtime]") {
-  const auto e = read_fll_file<double>(std::string(PROXEMICS_SOURCE_DIR) + "/tests/data/fuzzy/mamdani_terms.fll");
+TEST_CASE("runtime engine: const evaluation from several threads, one workspace each",
+          "[fuzzy][runtime]") {
+  const auto e = read_fll_file<double>(std::string(PROXEMICS_SOURCE_DIR) +
+                                       "/tests/data/fuzzy/mamdani_terms.fll");
   std::vector<std::vector<double>> expected(200);
   for (std::size_t i = 0; i < expected.size(); ++i)
     expected[i] = e.evaluate(std::vector<double>{0.05 * double(i) - 0.5, 0.06 * double(i) - 6});
@@ -129,7 +137,8 @@ TEST_CASE("runtime engine: const evaluation from several threads, one workspace 
           e.evaluate(in, out.data(), ws);
           bool same = true;
           for (std::size_t o = 0; o < out.size(); ++o)
-            same = same && (out[o] == expected[i][o] || (std::isnan(out[o]) && std::isnan(expected[i][o])));
+            same = same &&
+                   (out[o] == expected[i][o] || (std::isnan(out[o]) && std::isnan(expected[i][o])));
           good += same ? 1 : 0;
         }
       ok[static_cast<std::size_t>(t)] = good;
@@ -140,18 +149,24 @@ TEST_CASE("runtime engine: const evaluation from several threads, one workspace 
 
 TEST_CASE("runtime engine: building errors name the variable, term or token", "[fuzzy][runtime]") {
   Engine e = two_rule_engine();
-  CHECK_THROWS_WITH(e.add_rule(0, "if x is lo then z is a"), Contains("unknown output variable 'z'"));
+  CHECK_THROWS_WITH(e.add_rule(0, "if x is lo then z is a"),
+                    Contains("unknown output variable 'z'"));
   CHECK_THROWS_WITH(e.add_rule(0, "if x is lo then y is very"), Contains("end of rule"));
-  CHECK_THROWS_WITH(e.add_rule(5, "if x is lo then y is a"), Contains("proxemics::fuzzy::RuntimeEngine::add_rule: block must be below 1, got 5"));
+  CHECK_THROWS_WITH(
+      e.add_rule(5, "if x is lo then y is a"),
+      Contains("proxemics::fuzzy::RuntimeEngine::add_rule: block must be below 1, got 5"));
   Engine::InputVariable late;
   late.name = "late";
   CHECK_THROWS_WITH(e.add_input(late), Contains("before the output variables"));
   Engine::OutputVariable dup;
   dup.name = "x";
   CHECK_THROWS_WITH(e.add_output(dup), Contains("duplicate variable name 'x'"));
-  CHECK_THROWS_WITH(make_runtime_term<double>("Wiggle", {1.0}, "w", 1), Contains("unknown term type 'Wiggle'"));
-  CHECK_THROWS_WITH(make_runtime_term<double>("Linear", {1.0}, "l", 2), Contains("expected 3 coefficients"));
-  CHECK_THROWS_WITH(make_runtime_term<double>("Gaussian", {0.0, -1.0}, "g", 0), Contains("proxemics::fuzzy::Gaussian 'g': standard deviation"));
+  CHECK_THROWS_WITH(make_runtime_term<double>("Wiggle", {1.0}, "w", 1),
+                    Contains("unknown term type 'Wiggle'"));
+  CHECK_THROWS_WITH(make_runtime_term<double>("Linear", {1.0}, "l", 2),
+                    Contains("expected 3 coefficients"));
+  CHECK_THROWS_WITH(make_runtime_term<double>("Gaussian", {0.0, -1.0}, "g", 0),
+                    Contains("proxemics::fuzzy::Gaussian 'g': standard deviation"));
 }
 
 TEST_CASE("runtime engine: the engine and its workspace are copyable values", "[fuzzy][runtime]") {

@@ -67,7 +67,8 @@ TEST_CASE("CSV errors name the file, the line and the column as fields", "[io][c
 }
 
 TEST_CASE("CSV files: a missing file or a directory is named", "[io][csv]") {
-  CHECK_THROWS_WITH(read_csv_grid_file("/nonexistent.csv"), Catch::Matchers::StartsWith("/nonexistent.csv: cannot open"));
+  CHECK_THROWS_WITH(read_csv_grid_file("/nonexistent.csv"),
+                    Catch::Matchers::StartsWith("/nonexistent.csv: cannot open"));
   try {
     (void)read_csv_grid_file(PROXEMICS_BINARY_DIR);
     FAIL("a directory was read");
@@ -75,6 +76,7 @@ TEST_CASE("CSV files: a missing file or a directory is named", "[io][csv]") {
     CHECK(e.file() == PROXEMICS_BINARY_DIR);
     CHECK(e.reason() == "is a directory, not a file");
   }
-  const auto hill = read_csv_grid_file(std::string(PROXEMICS_SOURCE_DIR) + "/examples/data/planning_hill.csv");
+  const auto hill =
+      read_csv_grid_file(std::string(PROXEMICS_SOURCE_DIR) + "/examples/data/planning_hill.csv");
   CHECK(hill.size() > 0);
 }

@@ -8,11 +8,11 @@
 #include <iterator>
 #include <string>
 
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 using proxemics::io::Error;
 using proxemics::io::parse_scenario;
 using proxemics::io::parse_scene;
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
 
 namespace {
 const std::string kScene = R"({
@@ -20,7 +20,8 @@ const std::string kScene = R"({
   "robot": {"position": [0, -3]},
   "people": [
     {"id": "a", "position": [0, 0], "facing": 0, "gender": "M", "relationship": 0.8},
-    {"position": [2, 0], "velocity": [0.5, 0], "facing": 3.14, "gender": "Fe", "relationship": 0.4, "sigma_si": 0.5}
+    {"position": [2, 0], "velocity": [0.5, 0], "facing": 3.14, "gender": "Fe", "relationship": 0.4,
+     "sigma_si": 0.5}
   ],
   "map": {"origin": [-1, -4], "size": [4, 5]}
 })";
@@ -29,7 +30,8 @@ std::string text_of(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
-const std::string kPeople4 = text_of(std::string(PROXEMICS_SOURCE_DIR) + "/examples/scenarios/people4.json");
+const std::string kPeople4 =
+    text_of(std::string(PROXEMICS_SOURCE_DIR) + "/examples/scenarios/people4.json");
 
 // `text` with its first `from` replaced by `to` (which must occur).
 std::string with(std::string text, const std::string& from, const std::string& to) {
@@ -41,8 +43,10 @@ std::string with(std::string text, const std::string& from, const std::string& t
 // The Error that parsing `text` as a scene (or, with experiment, a scenario) throws.
 Error error_of(const std::string& text, bool experiment = false) {
   try {
-    if (experiment) (void)parse_scenario(text, "s.json");
-    else (void)parse_scene(text, "s.json");
+    if (experiment)
+      (void)parse_scenario(text, "s.json");
+    else
+      (void)parse_scene(text, "s.json");
   } catch (const Error& e) {
     return e;
   }
@@ -76,21 +80,28 @@ TEST_CASE("a scene: field, robot, people and the map extent", "[io][scenario]") 
   CHECK(growing.frontal_law == proxemics::experiment::FrontalLaw::growing);
 }
 
-TEST_CASE("scene errors: syntax, duplicates, unknown and missing keys, types, bounds", "[io][scenario]") {
-  check_error(error_of("{\"field\": {\n  \"amplitude\": 1,,\n}}"), "line 2, column 18", "not valid JSON: syntax error");
-  check_error(error_of(with(kScene, "\"facing\": 0,", "\"facing\": 0, \"facing\": 1,")), "people[0].facing",
-              "key given twice in one object");
-  check_error(error_of(with(kScene, "\"facing\": 0,", "\"facng\": 0,")), "people[0].facng", "is not a known key");
-  check_error(error_of(with(kScene, "\"robot\"", "\"robut\"")), "robut", "is not a known key (allowed: field, robot");
+TEST_CASE("scene errors: syntax, duplicates, unknown and missing keys, types, bounds",
+          "[io][scenario]") {
+  check_error(error_of("{\"field\": {\n  \"amplitude\": 1,,\n}}"), "line 2, column 18",
+              "not valid JSON: syntax error");
+  check_error(error_of(with(kScene, "\"facing\": 0,", "\"facing\": 0, \"facing\": 1,")),
+              "people[0].facing", "key given twice in one object");
+  check_error(error_of(with(kScene, "\"facing\": 0,", "\"facng\": 0,")), "people[0].facng",
+              "is not a known key");
+  check_error(error_of(with(kScene, "\"robot\"", "\"robut\"")), "robut",
+              "is not a known key (allowed: field, robot");
   check_error(error_of(with(kScene, "\"sigma_f0\": 0.5, ", "")), "field.sigma_f0", "is missing");
   check_error(error_of(with(kScene, "\"gender\": \"M\"", "\"gender\": \"X\"")), "people[0].gender",
               "must be \"M\" or \"Fe\"");
-  check_error(error_of(with(kScene, "[0, -3]", "[0]")), "robot.position", "must be an array [x, y]");
-  check_error(error_of(with(kScene, "[0, -3]", "[0, \"3\"]")), "robot.position[1]", "must be a number");
-  check_error(error_of(with(kScene, "\"relationship\": 0.8", "\"relationship\": 1.5")), "people[0].relationship",
-              "must be in [0, 1]");
+  check_error(error_of(with(kScene, "[0, -3]", "[0]")), "robot.position",
+              "must be an array [x, y]");
+  check_error(error_of(with(kScene, "[0, -3]", "[0, \"3\"]")), "robot.position[1]",
+              "must be a number");
+  check_error(error_of(with(kScene, "\"relationship\": 0.8", "\"relationship\": 1.5")),
+              "people[0].relationship", "must be in [0, 1]");
   check_error(error_of(with(kScene, "[4, 5]", "[4, 0]")), "map.size", "must be positive");
-  check_error(error_of(with(kScene, "\"frontal_law\": \"paper\"", "\"frontal_law\": \"paper\", \"combination\": \"min\"")),
+  check_error(error_of(with(kScene, "\"frontal_law\": \"paper\"",
+                            "\"frontal_law\": \"paper\", \"combination\": \"min\"")),
               "field.combination", "must be \"sum\" or \"max\"");
   check_error(error_of("{\"field\": 1e400}"), "", "not valid JSON: number overflow");
 }
@@ -112,8 +123,9 @@ TEST_CASE("a value the social field refuses is named by the part it belongs to",
   CHECK(field_error(with(kScene, "\"gamma_f\": 1", "\"gamma_f\": -4")).key() == "people[1]");
 }
 
-TEST_CASE("the experiment's scenario: sections, the reader's bounds and the library's checks by key",
-          "[io][scenario]") {
+TEST_CASE(
+    "the experiment's scenario: sections, the reader's bounds and the library's checks by key",
+    "[io][scenario]") {
   const auto s = parse_scenario(kPeople4, "s.json");
   CHECK(s.people.size() == 4);
   struct Case {
@@ -125,27 +137,34 @@ TEST_CASE("the experiment's scenario: sections, the reader's bounds and the libr
   const Case cases[] = {
       // The scene's map is not an experiment key (the experiment has its room).
       {"\"experiment\": {", "\"map\": {}, \"experiment\": {", "map", "is not a known key"},
-      {"\"alpha\": 0.5", "\"alpha\": 0.5, \"gamma\": 1", "experiment.learning.gamma", "is not a known key"},
+      {"\"alpha\": 0.5", "\"alpha\": 0.5, \"gamma\": 1", "experiment.learning.gamma",
+       "is not a known key"},
       {"\"alpha\": 0.5", "\"alpha\": \"half\"", "experiment.learning.alpha", "must be a number"},
       {"\"iterations\": 20000", "\"iterations\": 0", "experiment.learning.iterations",
        "must be an integer in [1, 10000000]"},
-      {"\"k1\": 1.0", "\"k1\": 1e308", "experiment.feedback.k1", "must be in [1e-06, 1e+06] (the reader's bound)"},
+      {"\"k1\": 1.0", "\"k1\": 1e308", "experiment.feedback.k1",
+       "must be in [1e-06, 1e+06] (the reader's bound)"},
       // Refused by the protocol's own checks (experiment/protocol.hpp), named by the key read.
-      {"\"cell\": 0.05", "\"cell\": -0.05", "experiment.room.cell", "proxemics::experiment: room.cell must be > 0"},
+      {"\"cell\": 0.05", "\"cell\": -0.05", "experiment.room.cell",
+       "proxemics::experiment: room.cell must be > 0"},
       {"\"alpha\": 0.5", "\"alpha\": 1.5", "experiment.learning.alpha",
        "proxemics::experiment: learning.alpha must be in (0, 1]"},
-      {"\"interaction_exponent\": 3.0", "\"interaction_exponent\": 1.0", "experiment.feedback.interaction_exponent",
+      {"\"interaction_exponent\": 3.0", "\"interaction_exponent\": 1.0",
+       "experiment.feedback.interaction_exponent",
        "proxemics::experiment: feedback.interaction_exponent"},
       {"\"epsilon_min\": 0.005", "\"epsilon_min\": 0.5", "experiment.learning.epsilon_min",
        "proxemics::experiment: learning.epsilon_min"},
-      {"\"ground_truth\": [\n        0.2", "\"ground_truth\": [\n        1.2", "experiment.means.ground_truth",
-       "proxemics::experiment: means.ground_truth"},
-      {"\"initial\": [\n        0.0,\n        0.5", "\"initial\": [\n        0.5,\n        0.5", "experiment.means.initial",
+      {"\"ground_truth\": [\n        0.2", "\"ground_truth\": [\n        1.2",
+       "experiment.means.ground_truth", "proxemics::experiment: means.ground_truth"},
+      {"\"initial\": [\n        0.0,\n        0.5", "\"initial\": [\n        0.5,\n        0.5",
+       "experiment.means.initial",
        "proxemics::experiment: means.initial must be strictly increasing"},
       // The reader's checks of the whole scenario.
       {"\"width\": 7.5", "\"width\": 2.0", "robot.position", "must lie inside the room"},
-      {"\"relationship\": 0.8", "\"relationship\": 0.8, \"sigma_si\": 0.3", "people[0].sigma_si", "must not be set"},
-      {"\"amplitude\": 1.0", "\"amplitude\": 1e-300", "field.amplitude", "must be in (0.0497871, 1e6]"},
+      {"\"relationship\": 0.8", "\"relationship\": 0.8, \"sigma_si\": 0.3", "people[0].sigma_si",
+       "must not be set"},
+      {"\"amplitude\": 1.0", "\"amplitude\": 1e-300", "field.amplitude",
+       "must be in (0.0497871, 1e6]"},
   };
   for (const Case& c : cases) {
     INFO(c.from << " -> " << c.to);
@@ -153,9 +172,9 @@ TEST_CASE("the experiment's scenario: sections, the reader's bounds and the libr
   }
   // Values the protocol accepts together are read, whatever each would give with the defaults
   // (epsilon_start 0.001 with the default epsilon_min 0.005 would be refused).
-  const auto low = parse_scenario(
-      with(with(kPeople4, "\"epsilon_start\": 0.1", "\"epsilon_start\": 0.001"), "\"epsilon_min\": 0.005",
-           "\"epsilon_min\": 0.0005"),
-      "s.json");
+  const auto low =
+      parse_scenario(with(with(kPeople4, "\"epsilon_start\": 0.1", "\"epsilon_start\": 0.001"),
+                          "\"epsilon_min\": 0.005", "\"epsilon_min\": 0.0005"),
+                     "s.json");
   CHECK(low.protocol.learning.epsilon_start == 0.001);
 }

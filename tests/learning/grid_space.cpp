@@ -9,9 +9,9 @@ using proxemics::learning::ConstraintMode;
 using proxemics::learning::GridAxis;
 using proxemics::learning::GridPoint;
 using proxemics::learning::GridSpace;
+using proxemics::learning::increasing;
 using proxemics::learning::JointMoves;
 using proxemics::learning::Move;
-using proxemics::learning::increasing;
 using proxemics::learning::non_decreasing;
 using proxemics::learning::SingleParameterMoves;
 
@@ -80,7 +80,8 @@ TEST_CASE("joint moves: a component that would leave the grid stays, the others 
   CHECK(moves.apply(GridPoint{0, 10, 5}, {Move::down, Move::up, Move::up}) == GridPoint{0, 10, 6});
   CHECK(moves.apply(GridPoint{0, 10, 5}, {Move::up, Move::down, Move::stay}) == GridPoint{1, 9, 5});
   const std::size_t s = space.encode({10, 0, 3});
-  CHECK(moves.apply(s, moves.compose({Move::up, Move::down, Move::down})) == space.encode({10, 0, 2}));
+  CHECK(moves.apply(s, moves.compose({Move::up, Move::down, Move::down})) ==
+        space.encode({10, 0, 2}));
   // Every action from every state stays on the grid and changes each index by at most 1.
   for (std::size_t st = 0; st < space.num_states(); st += 7) {
     const GridPoint p = space.decode(st);
@@ -142,7 +143,7 @@ TEST_CASE("single-parameter moves: 2k + 1 actions, clamped, constrained") {
   const GridPoint p{2, 5, 10};
   CHECK(moves.apply(p, 0) == p);
   CHECK(moves.apply(p, 1) == GridPoint{3, 5, 10});
-  CHECK(moves.apply(p, 5) == p);                     // Str up: off the grid, stays
+  CHECK(moves.apply(p, 5) == p);  // Str up: off the grid, stays
   CHECK(moves.apply(p, 6) == GridPoint{2, 5, 9});
   CHECK(moves.apply(GridPoint{5, 5, 7}, 1) == GridPoint{5, 5, 7});  // Fam 6 > Acq 5: no-op
   CHECK(moves.apply(GridPoint{0, 0, 0}, 2) == GridPoint{0, 0, 0});  // clamped at 0

@@ -1,6 +1,6 @@
-#include "../../examples/common/access_control_mdp.hpp"
-
 #include <proxemics/learning/mdp.hpp>
+
+#include "../../examples/common/access_control_mdp.hpp"
 
 #include <catch2/catch.hpp>
 

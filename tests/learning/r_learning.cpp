@@ -108,14 +108,20 @@ TEST_CASE("R-learning rejects bad parameters, naming them") {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_WITH(RLearner<double>(2, 2, with([](auto& p) { p.alpha = 0.0; })), Contains("alpha"));
-  CHECK_THROWS_WITH(RLearner<double>(2, 2, with([](auto& p) { p.alpha = 1.5; })), Contains("alpha"));
-  CHECK_THROWS_WITH(RLearner<double>(2, 2, with([&](auto& p) { p.alpha = nan; })), Contains("alpha"));
+  CHECK_THROWS_WITH(RLearner<double>(2, 2, with([](auto& p) { p.alpha = 0.0; })),
+                    Contains("alpha"));
+  CHECK_THROWS_WITH(RLearner<double>(2, 2, with([](auto& p) { p.alpha = 1.5; })),
+                    Contains("alpha"));
+  CHECK_THROWS_WITH(RLearner<double>(2, 2, with([&](auto& p) { p.alpha = nan; })),
+                    Contains("alpha"));
   CHECK_THROWS_WITH(RLearner<double>(2, 2, with([](auto& p) { p.beta = -0.1; })), Contains("beta"));
   CHECK_THROWS_WITH(RLearner<double>(2, 2, with([&](auto& p) { p.rho0 = inf; })), Contains("rho0"));
   CHECK_THROWS_WITH(RLearner<double>(2, 2, with([&](auto& p) { p.initial_q = nan; })),
                     Contains("initial_q"));
-  CHECK_NOTHROW(RLearner<double>(2, 2, with([](auto& p) { p.alpha = 1.0; p.beta = 1.0; })));
+  CHECK_NOTHROW(RLearner<double>(2, 2, with([](auto& p) {
+                                   p.alpha = 1.0;
+                                   p.beta = 1.0;
+                                 })));
   CHECK_THROWS_AS(RLearner<double>(0, 2), std::invalid_argument);
   CHECK_THROWS_AS(RLearner<double>(2, 0), std::invalid_argument);
 }

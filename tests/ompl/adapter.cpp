@@ -20,7 +20,9 @@ using P2 = proxemics::ompl::Point<2>;
 
 // A bump of height 2 at (5, 5) in a 10 × 10 box: F = 2 exp(−r²/2) + 0.1.
 struct Bump {
-  double cost(const P2& p) const { return 2.0 * std::exp(-(p - P2(5, 5)).squaredNorm() / 2.0) + 0.1; }
+  double cost(const P2& p) const {
+    return 2.0 * std::exp(-(p - P2(5, 5)).squaredNorm() / 2.0) + 0.1;
+  }
 };
 
 // A disc obstacle of radius 1 at (5, 2).
@@ -44,7 +46,7 @@ struct QuietOmpl {
 const QuietOmpl quiet_ompl;
 
 ::ompl::base::PlannerTerminationCondition first_solution_or(::ompl::geometric::SimpleSetup& s,
-                                                           double seconds) {
+                                                            double seconds) {
   return ::ompl::base::plannerOrTerminationCondition(
       ::ompl::base::timedPlannerTerminationCondition(seconds),
       ::ompl::base::exactSolnPlannerTerminationCondition(s.getProblemDefinition()));
@@ -198,8 +200,9 @@ TEST_CASE("bad problems and settings are rejected with a message naming the para
   auto q = room();
   SECTION("empty box") {
     q.bounds.upper.x() = q.bounds.lower.x();
-    CHECK_THROWS_WITH(proxemics::ompl::make_simple_setup(q, Bump{}),
-                      Contains("proxemics::planning::Box: lower and upper must be finite with upper > lower"));
+    CHECK_THROWS_WITH(
+        proxemics::ompl::make_simple_setup(q, Bump{}),
+        Contains("proxemics::planning::Box: lower and upper must be finite with upper > lower"));
   }
   SECTION("start outside") {
     q.start = P2(-1, 0);
@@ -219,7 +222,8 @@ TEST_CASE("bad problems and settings are rejected with a message naming the para
   }
   SECTION("length weight") {
     q.path_length_weight = -1.0;
-    CHECK_THROWS_WITH(proxemics::ompl::make_simple_setup(q, Bump{}), Contains("path_length_weight"));
+    CHECK_THROWS_WITH(proxemics::ompl::make_simple_setup(q, Bump{}),
+                      Contains("path_length_weight"));
   }
   SECTION("range") {
     auto setup = proxemics::ompl::make_simple_setup(q, Bump{});
@@ -231,7 +235,8 @@ TEST_CASE("bad problems and settings are rejected with a message naming the para
     auto space = std::make_shared<::ompl::base::RealVectorStateSpace>(3);
     space->setBounds(0, 1);
     auto si = std::make_shared<::ompl::base::SpaceInformation>(space);
-    CHECK_THROWS_AS(proxemics::ompl::make_cost_field_objective<2>(si, Bump{}), std::invalid_argument);
+    CHECK_THROWS_AS(proxemics::ompl::make_cost_field_objective<2>(si, Bump{}),
+                    std::invalid_argument);
     CHECK_THROWS_AS(proxemics::ompl::make_validity_checker<2>(si.get(), Disc{}),
                     std::invalid_argument);
   }
@@ -256,7 +261,8 @@ TEST_CASE("the objective and the checker work in three dimensions", "[ompl]") {
   CHECK_FALSE(checker->isValid(s.get()));
 }
 
-TEST_CASE("our devaurs T-RRT grows trees of OMPL TRRT's size on the same field and budget", "[ompl]") {
+TEST_CASE("our devaurs T-RRT grows trees of OMPL TRRT's size on the same field and budget",
+          "[ompl]") {
   // The devaurs test is written after OMPL's TRRT (transition test, cost range over the tree's
   // nodes, expansion control and its default threshold): on an unreachable goal and equal
   // iteration budgets the two trees should hold about as many nodes. Medians over 9 seeds.
@@ -276,7 +282,8 @@ TEST_CASE("our devaurs T-RRT grows trees of OMPL TRRT's size on the same field a
 
     ::ompl::RNG::setSeed(seed);
     auto setup = proxemics::ompl::make_simple_setup(q, Bump{});
-    auto trrt = proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt, setup->getSpaceInformation(), 0.5);
+    auto trrt = proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt,
+                                              setup->getSpaceInformation(), 0.5);
     trrt->params().setParam("goal_bias", "0.05");
     setup->setPlanner(trrt);
     std::size_t checks = 0;  // TRRT checks the condition once per iteration

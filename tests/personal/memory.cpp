@@ -34,10 +34,14 @@ const Eigen::Vector2d robot(3.75, 0.5);
 
 // A person whose satisfaction peaks where the robot stops `preferred` metres away: unimodal in
 // the approach distance, as the band reward of Eq. 11 is.
-double satisfaction(double distance, double preferred) { return 1.0 - std::abs(distance - preferred) / 0.1; }
+double satisfaction(double distance, double preferred) {
+  return 1.0 - std::abs(distance - preferred) / 0.1;
+}
 }  // namespace
 
-TEST_CASE("approach chain: nodes sorted by sigma_si and approach distance, every ordered state once", "[personal]") {
+TEST_CASE(
+    "approach chain: nodes sorted by sigma_si and approach distance, every ordered state once",
+    "[personal]") {
   const MemoryParameters p;
   const ApproachChain c(p.geometry, ann(), robot);
   std::size_t states = 0;
@@ -56,7 +60,10 @@ TEST_CASE("approach chain: nodes sorted by sigma_si and approach distance, every
   CHECK_THROWS_WITH(c.move(0, ApproachMove::closer, 0.03), Contains("not strictly increasing"));
 }
 
-TEST_CASE("approach chain: moves go one node, or about a jump, closer or farther; past the ends they stay", "[personal]") {
+TEST_CASE(
+    "approach chain: moves go one node, or about a jump, closer or farther; past the ends they "
+    "stay",
+    "[personal]") {
   const MemoryParameters p;
   const ApproachChain c(p.geometry, ann(), robot);
   const std::size_t last = c.nodes().size() - 1;
@@ -66,7 +73,8 @@ TEST_CASE("approach chain: moves go one node, or about a jump, closer or farther
   CHECK(c.target(3, ApproachMove::farther, 0.03) == 4);
   const std::size_t far = c.target(0, ApproachMove::much_farther, 0.03);
   CHECK(far >= 1);
-  const bool within_jump = c.nodes()[far].approach_distance - c.nodes()[0].approach_distance <= 0.03 + 1e-12;
+  const bool within_jump =
+      c.nodes()[far].approach_distance - c.nodes()[0].approach_distance <= 0.03 + 1e-12;
   CHECK((within_jump || far == 1));
   if (far + 1 < c.nodes().size())
     CHECK(c.nodes()[far + 1].approach_distance - c.nodes()[0].approach_distance > 0.03);
@@ -76,8 +84,10 @@ TEST_CASE("approach chain: moves go one node, or about a jump, closer or farther
   CHECK(c.move(s, ApproachMove::stay, 0.03) == s);
 }
 
-TEST_CASE("memory: the first proposal is the initial means, with sigma_si and approach distance of the robot's model",
-          "[personal]") {
+TEST_CASE(
+    "memory: the first proposal is the initial means, with sigma_si and approach distance of the "
+    "robot's model",
+    "[personal]") {
   PersonalMemory m;
   const auto& p = m.propose(ann(), robot);
   CHECK(p.trial == 0);
@@ -85,7 +95,9 @@ TEST_CASE("memory: the first proposal is the initial means, with sigma_si and ap
   CHECK(p.means.acquaintance == 0.5);
   CHECK(p.means.stranger == 1.0);
   const proxemics::social::RelationshipModel<double> model;
-  CHECK_THAT(p.sigma_si, WithinAbs(model.sigma_si(Gender::female, 100.0 * (ann().position - robot).norm(), 0.58), 1e-15));
+  CHECK_THAT(p.sigma_si, WithinAbs(model.sigma_si(Gender::female,
+                                                  100.0 * (ann().position - robot).norm(), 0.58),
+                                   1e-15));
   // B_p at e^-2 along 45°, v = 0 (σ_front = σ_f0 = 0.5): ρ² (k cos² + k_si sin²) = 2.
   const double k = 1.0 / (2 * 0.25), ks = 1.0 / (2 * p.sigma_si * p.sigma_si);
   CHECK_THAT(p.approach_distance, WithinAbs(std::sqrt(2.0 / (0.5 * k + 0.5 * ks)), 1e-12));
@@ -103,8 +115,10 @@ TEST_CASE("memory: misuse is an exception naming the person, and changes nothing
   CHECK_THROWS_AS(m.feedback("ann", Reward{1.0}), std::logic_error);
   CHECK_THROWS_WITH(m.feedback("ann", Acceptable{true}), Contains("without a pending proposal"));
   m.propose(ann(), robot);
-  CHECK_THROWS_WITH(m.feedback("ann", Reward{std::numeric_limits<double>::quiet_NaN()}), Contains("must be finite"));
-  CHECK_THROWS_WITH(m.feedback("ann", Reward{std::numeric_limits<double>::infinity()}), Contains("must be finite"));
+  CHECK_THROWS_WITH(m.feedback("ann", Reward{std::numeric_limits<double>::quiet_NaN()}),
+                    Contains("must be finite"));
+  CHECK_THROWS_WITH(m.feedback("ann", Reward{std::numeric_limits<double>::infinity()}),
+                    Contains("must be finite"));
   CHECK_THROWS_WITH(m.feedback("ann", ReactedAt{-0.1}), Contains("finite and >= 0"));
   CHECK(m.pending("ann") != nullptr);  // still pending after the refused answers
   CHECK(m.person("ann").trials == 1);
@@ -121,7 +135,8 @@ TEST_CASE("memory: misuse is an exception naming the person, and changes nothing
   o.id = "cy";
   o.position.x() = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(m.propose(o, robot), Contains("must be finite"));
-  CHECK_THROWS_WITH(m.propose(ann(), Eigen::Vector2d(std::nan(""), 0.0)), Contains("robot position"));
+  CHECK_THROWS_WITH(m.propose(ann(), Eigen::Vector2d(std::nan(""), 0.0)),
+                    Contains("robot position"));
   CHECK_THROWS_AS(m.person("nobody"), std::out_of_range);
 }
 
@@ -146,7 +161,8 @@ TEST_CASE("memory: parameters are validated", "[personal]") {
   CHECK_THROWS_WITH(PersonalMemory(p), Contains("grid_step"));
 }
 
-TEST_CASE("memory: a proposal pending is re-evaluated, not redrawn, when the person is seen again", "[personal]") {
+TEST_CASE("memory: a proposal pending is re-evaluated, not redrawn, when the person is seen again",
+          "[personal]") {
   PersonalMemory m;
   m.propose(ann(), robot);
   m.feedback("ann", Reward{0.0});
@@ -162,7 +178,8 @@ TEST_CASE("memory: a proposal pending is re-evaluated, not redrawn, when the per
   CHECK(m.person("ann").trials == 1);
 }
 
-TEST_CASE("memory: each person learns their own preferred distance from each kind of feedback", "[personal]") {
+TEST_CASE("memory: each person learns their own preferred distance from each kind of feedback",
+          "[personal]") {
   const MemoryParameters p;
   const ApproachChain c(p.geometry, ann(), robot);
   // A preferred distance on a node in the middle of the chain, so that the best state is unique.
@@ -235,5 +252,6 @@ TEST_CASE("memory: the lateral spread reads each person's current means", "[pers
   CHECK(m.lateral_spread()(p, robot) == q.sigma_si);
   p.id = "stranger";  // unknown: the initial means
   const proxemics::social::RelationshipModel<double> model;
-  CHECK(m.sigma_si(p, robot) == model.sigma_si(Gender::female, 100.0 * (p.position - robot).norm(), 0.58));
+  CHECK(m.sigma_si(p, robot) ==
+        model.sigma_si(Gender::female, 100.0 * (p.position - robot).norm(), 0.58));
 }

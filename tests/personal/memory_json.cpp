@@ -2,7 +2,6 @@
 #include <proxemics/personal.hpp>
 
 #include <catch2/catch.hpp>
-
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -27,7 +26,8 @@ using proxemics::social::Gender;
 
 namespace {
 std::string temp_path(const std::string& name) {
-  return std::string(PROXEMICS_BINARY_DIR) + "/tests/personal_" + name + "_" + std::to_string(::getpid()) + ".json";
+  return std::string(PROXEMICS_BINARY_DIR) + "/tests/personal_" + name + "_" +
+         std::to_string(::getpid()) + ".json";
 }
 
 std::string slurp(const std::string& path) {
@@ -49,7 +49,8 @@ std::vector<Observation> cast() {
     people[i].id = "person " + std::to_string(i);
     people[i].gender = i == 1 ? Gender::female : Gender::male;
     people[i].relationship = r[i];
-    people[i].position = Eigen::Vector2d(1.5 + 2.0 * static_cast<double>(i), 3.0 + 0.4 * static_cast<double>(i));
+    people[i].position =
+        Eigen::Vector2d(1.5 + 2.0 * static_cast<double>(i), 3.0 + 0.4 * static_cast<double>(i));
     people[i].facing = -1.0 + static_cast<double>(i);
   }
   return people;
@@ -71,8 +72,10 @@ void trial(PersonalMemory& m, std::vector<double>& log) {
 }
 }  // namespace
 
-TEST_CASE("memory file: a memory saved after k trials and loaded resumes exactly like one that never stopped",
-          "[personal][io]") {
+TEST_CASE(
+    "memory file: a memory saved after k trials and loaded resumes exactly like one that never "
+    "stopped",
+    "[personal][io]") {
   const std::string path = temp_path("resume");
   for (std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{17}}) {
     PersonalMemory straight(MemoryParameters{}, 42);
@@ -120,8 +123,10 @@ TEST_CASE("memory file: a pending proposal survives a restart", "[personal][io]"
   std::remove(path.c_str());
 }
 
-TEST_CASE("memory file: a corrupt, truncated or newer file is refused naming the file and key, and left untouched",
-          "[personal][io]") {
+TEST_CASE(
+    "memory file: a corrupt, truncated or newer file is refused naming the file and key, and left "
+    "untouched",
+    "[personal][io]") {
   const std::string path = temp_path("bad");
   PersonalMemory m(MemoryParameters{}, 3);
   std::vector<double> log;
@@ -148,15 +153,29 @@ TEST_CASE("memory file: a corrupt, truncated or newer file is refused naming the
   };
   SECTION("truncated") { refuse(good.substr(0, good.size() / 2), "line "); }
   SECTION("empty") { refuse("", "line 1"); }
-  SECTION("newer version") { refuse(replace("\"version\": 1", "\"version\": 2"), "version: is 2, newer than"); }
+  SECTION("newer version") {
+    refuse(replace("\"version\": 1", "\"version\": 2"), "version: is 2, newer than");
+  }
   SECTION("wrong format") { refuse(replace("proxemics.personal_memory", "something"), "format:"); }
-  SECTION("duplicate key") { refuse(replace("\"seed\": \"3\",", "\"seed\": \"3\", \"seed\": \"4\","), "seed: key given twice"); }
-  SECTION("unknown key") { refuse(replace("\"seed\": \"3\",", "\"seed\": \"3\", \"extra\": 0,"), "extra: is not a known key"); }
-  SECTION("wrong type") { refuse(replace("\"trials\": 3", "\"trials\": \"three\""), "people[0].trials: must be an integer"); }
+  SECTION("duplicate key") {
+    refuse(replace("\"seed\": \"3\",", "\"seed\": \"3\", \"seed\": \"4\","),
+           "seed: key given twice");
+  }
+  SECTION("unknown key") {
+    refuse(replace("\"seed\": \"3\",", "\"seed\": \"3\", \"extra\": 0,"),
+           "extra: is not a known key");
+  }
+  SECTION("wrong type") {
+    refuse(replace("\"trials\": 3", "\"trials\": \"three\""),
+           "people[0].trials: must be an integer");
+  }
   SECTION("state off the grid") { refuse(replace("\"state\": 1", "\"state\": 99999"), "state"); }
-  SECTION("bad parameter") { refuse(replace("\"optimism\": 0.25", "\"optimism\": -1.0"), "parameters:"); }
+  SECTION("bad parameter") {
+    refuse(replace("\"optimism\": 0.25", "\"optimism\": -1.0"), "parameters:");
+  }
   SECTION("relationship out of range") {
-    refuse(replace("\"relationship\": 0.15", "\"relationship\": 1.5"), "people[0].last_seen.relationship: must be in [0, 1]");
+    refuse(replace("\"relationship\": 0.15", "\"relationship\": 1.5"),
+           "people[0].last_seen.relationship: must be in [0, 1]");
   }
   SECTION("missing file and directory") {
     CHECK_THROWS_WITH(load_memory(path + ".missing"), Contains("cannot open"));
@@ -166,7 +185,8 @@ TEST_CASE("memory file: a corrupt, truncated or newer file is refused naming the
   std::remove(path.c_str());
 }
 
-TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the previous file whole", "[personal][io]") {
+TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the previous file whole",
+          "[personal][io]") {
   const std::string path = temp_path("full");
   PersonalMemory m(MemoryParameters{}, 3);
   std::vector<double> log;
@@ -195,7 +215,7 @@ TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the p
   CHECK(WEXITSTATUS(status) == 3);  // it threw io::Error
   CHECK(slurp(path) == before);     // the previous file is whole
   std::ifstream tmp(path + ".tmp");
-  CHECK_FALSE(tmp.good());          // and the temporary file is gone
+  CHECK_FALSE(tmp.good());  // and the temporary file is gone
   CHECK_THROWS_WITH(save_memory(m, "/nonexistent-dir/memory.json"), Contains("cannot create"));
   std::remove(path.c_str());
 }

@@ -13,7 +13,9 @@ using namespace proxemics::planning;
 using Point = Eigen::Vector2d;
 const Box<2> box{Point(0, 0), Point(10, 10)};
 struct Hill {
-  double cost(const Point& p) const { return 10.0 * std::exp(-(p - Point(5.0, 5.0)).squaredNorm() / 4.0); }
+  double cost(const Point& p) const {
+    return 10.0 * std::exp(-(p - Point(5.0, 5.0)).squaredNorm() / 4.0);
+  }
 };
 struct Disc {
   bool is_valid(const Point& p) const { return (p - Point(5, 5)).norm() > 2.0; }
@@ -31,10 +33,12 @@ TEST_CASE("BiT-RRT joins the trees into a path from start to goal and avoids the
     REQUIRE(r.solved());
     CHECK(r.path.front() == Point(1, 5));
     CHECK(r.path.back() == Point(9, 5));
-    for (std::size_t i = 1; i < r.path.size(); ++i) CHECK((r.path[i] - r.path[i - 1]).norm() <= s.ancestor_reach * s.step + 1e-12);
+    for (std::size_t i = 1; i < r.path.size(); ++i)
+      CHECK((r.path[i] - r.path[i - 1]).norm() <= s.ancestor_reach * s.step + 1e-12);
     bi.push_back(evaluate_path(Hill{}, r.path).integral_cost);
     s.transition = TransitionTest::none;
-    rrt.push_back(evaluate_path(Hill{}, BiTrrt(Hill{}, box, s).solve(Point(1, 5), Point(9, 5)).path).integral_cost);
+    rrt.push_back(evaluate_path(Hill{}, BiTrrt(Hill{}, box, s).solve(Point(1, 5), Point(9, 5)).path)
+                      .integral_cost);
   }
   std::sort(bi.begin(), bi.end());
   std::sort(rrt.begin(), rrt.end());
@@ -51,7 +55,8 @@ TEST_CASE("BiT-RRT: determinism, obstacles and statuses") {
   REQUIRE(a.path.size() == b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) CHECK(a.path[i] == b.path[i]);
   for (std::size_t i = 1; i < a.path.size(); ++i)
-    for (int k = 0; k <= 50; ++k) CHECK(Disc{}.is_valid(Point(a.path[i - 1] + (k / 50.0) * (a.path[i] - a.path[i - 1]))));
+    for (int k = 0; k <= 50; ++k)
+      CHECK(Disc{}.is_valid(Point(a.path[i - 1] + (k / 50.0) * (a.path[i] - a.path[i - 1]))));
   CHECK(planner.solve(Point(5, 5), Point(9, 5)).status == PlanStatus::start_invalid);
   CHECK(planner.solve(Point(1, 5), Point(5, 5)).status == PlanStatus::goal_invalid);
   struct Ring {

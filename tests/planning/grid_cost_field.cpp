@@ -13,14 +13,14 @@ using Point = Eigen::Vector2d;
 
 TEST_CASE("the grid field interpolates between cell centres and clamps at the border") {
   Eigen::MatrixXd v(2, 3);
-  v << 0, 1, 2,   // row 0: y = Y0 + 0.5 R
+  v << 0, 1, 2,    // row 0: y = Y0 + 0.5 R
       10, 11, 12;  // row 1: y = Y0 + 1.5 R
   const GridCostField f(v, 2.0, Point(-1, -1));
-  CHECK_THAT(f.cost(Point(0, 0)), WithinAbs(0.0, 1e-12));   // centre of (0, 0)
-  CHECK_THAT(f.cost(Point(2, 0)), WithinAbs(1.0, 1e-12));   // centre of (0, 1)
-  CHECK_THAT(f.cost(Point(1, 1)), WithinAbs(5.5, 1e-12));   // midway between four centres
-  CHECK_THAT(f.cost(Point(4, 2)), WithinAbs(12.0, 1e-12));  // centre of (1, 2)
-  CHECK_THAT(f.cost(Point(-1, -1)), WithinAbs(0.0, 1e-12)); // clamped
+  CHECK_THAT(f.cost(Point(0, 0)), WithinAbs(0.0, 1e-12));    // centre of (0, 0)
+  CHECK_THAT(f.cost(Point(2, 0)), WithinAbs(1.0, 1e-12));    // centre of (0, 1)
+  CHECK_THAT(f.cost(Point(1, 1)), WithinAbs(5.5, 1e-12));    // midway between four centres
+  CHECK_THAT(f.cost(Point(4, 2)), WithinAbs(12.0, 1e-12));   // centre of (1, 2)
+  CHECK_THAT(f.cost(Point(-1, -1)), WithinAbs(0.0, 1e-12));  // clamped
   CHECK_THAT(f.cost(Point(5, 0.5)), WithinAbs(2.0 + 10.0 * 0.25, 1e-12));
   const Box<2> b = f.bounds();
   CHECK(b.lower == Point(-1, -1));
@@ -56,13 +56,15 @@ TEST_CASE("the grid field stores rows as social::rasterize does, and moves them 
   const GridCostField f(std::move(v), 1.0);
   CHECK(f.values().data() == data);  // no copy
   CHECK(f.cost(Point(2.5, 1.5)) == 12.0);
-  CHECK_THROWS_WITH(GridCostField(GridValues(0, 0), 1.0),
-                    "proxemics::planning::GridCostField: the grid must have at least one cell, got 0 x 0");
+  CHECK_THROWS_WITH(
+      GridCostField(GridValues(0, 0), 1.0),
+      "proxemics::planning::GridCostField: the grid must have at least one cell, got 0 x 0");
   CHECK_THROWS_WITH(GridCostField(GridValues::Zero(1, 1), -1.0),
                     Catch::Matchers::Contains("resolution must be finite and > 0, got -1"));
 }
 
-TEST_CASE("GridObstacles: NaN cells are obstacles, with the half cell the interpolation spreads them") {
+TEST_CASE(
+    "GridObstacles: NaN cells are obstacles, with the half cell the interpolation spreads them") {
   GridValues v = GridValues::Zero(3, 3);
   v(1, 1) = std::nan("");
   const GridObstacles obstacles{GridCostField(std::move(v), 1.0)};

@@ -10,8 +10,9 @@ using proxemics::planning::detail::KdTree;
 using proxemics::planning::detail::LinearNearest;
 
 // Every test runs on both bucket layouts (KdTree's Wide parameter).
-TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear scan", "", ((int D, bool W), D, W),
-                       (1, false), (2, false), (3, false), (5, false), (1, true), (2, true), (3, true), (5, true)) {
+TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear scan", "",
+                       ((int D, bool W), D, W), (1, false), (2, false), (3, false), (5, false),
+                       (1, true), (2, true), (3, true), (5, true)) {
   using Point = Eigen::Matrix<double, D, 1>;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -33,7 +34,8 @@ TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear sc
   CHECK(tree.size() == 3000);
 }
 
-TEMPLATE_TEST_CASE_SIG("ties go to the smallest index, as in the linear scan", "", ((bool W), W), false, true) {
+TEMPLATE_TEST_CASE_SIG("ties go to the smallest index, as in the linear scan", "", ((bool W), W),
+                       false, true) {
   KdTree<2, W> tree;
   LinearNearest<2> scan;
   for (int n = 0; n < 100; ++n) {  // duplicated grid points
@@ -46,14 +48,15 @@ TEMPLATE_TEST_CASE_SIG("ties go to the smallest index, as in the linear scan", "
       CHECK(tree.nearest(Eigen::Vector2d(x, y)) == scan.nearest(Eigen::Vector2d(x, y)));
 }
 
-TEMPLATE_TEST_CASE_SIG("many copies of a point: full buckets of identical points stay exact", "", ((bool W), W),
-                       false, true) {
+TEMPLATE_TEST_CASE_SIG("many copies of a point: full buckets of identical points stay exact", "",
+                       ((bool W), W), false, true) {
   // A full bucket is split at the middle of its widest dimension; when all its points are the
   // same, nothing lies below the middle and the general rebuild takes over.
   KdTree<2, W> tree;
   LinearNearest<2> scan;
   for (int n = 0; n < 600; ++n) {
-    const Eigen::Vector2d p = n % 10 == 9 ? Eigen::Vector2d(0.001 * n, 1.0) : Eigen::Vector2d(0.0, 1.0);
+    const Eigen::Vector2d p =
+        n % 10 == 9 ? Eigen::Vector2d(0.001 * n, 1.0) : Eigen::Vector2d(0.0, 1.0);
     tree.insert(p);
     scan.insert(p);
     if (n % 25 == 0)
@@ -63,8 +66,8 @@ TEMPLATE_TEST_CASE_SIG("many copies of a point: full buckets of identical points
   CHECK(tree.nearest(Eigen::Vector2d(-5.0, 1.0)) == 0);
 }
 
-TEMPLATE_TEST_CASE_SIG("the k-d tree stays shallow and exact when points arrive in sorted order", "", ((bool W), W),
-                       false, true) {
+TEMPLATE_TEST_CASE_SIG("the k-d tree stays shallow and exact when points arrive in sorted order",
+                       "", ((bool W), W), false, true) {
   // A frontier that keeps growing in one direction (a corridor) and a spiral: without the
   // partial rebuilds the leaves on the growing side would chain.
   KdTree<2, W> line, spiral;
@@ -88,7 +91,8 @@ TEMPLATE_TEST_CASE_SIG("the k-d tree stays shallow and exact when points arrive 
   // Balanced (half-full leaves): log2(20000 / 16) ≈ 10.3 levels; the rebuild rule keeps the
   // height within one level of 2·⌈log2(n / bucket_size + 1)⌉ + 4.
   const double bound =
-      2.0 * std::ceil(std::log2(20000.0 / static_cast<double>(KdTree<2, W>::bucket_size) + 1.0)) + 5.0;
+      2.0 * std::ceil(std::log2(20000.0 / static_cast<double>(KdTree<2, W>::bucket_size) + 1.0)) +
+      5.0;
   CHECK(static_cast<double>(line.height()) <= bound);
   CHECK(static_cast<double>(spiral.height()) <= bound);
   CHECK(line.height() >= (W ? 8 : 9));  // at least the balanced depth: the tree really splits

@@ -53,8 +53,9 @@ TEST_CASE("path functionals on hand-computed paths") {
     CHECK(one.integral_cost == 0.0);
   }
   SECTION("bad settings are named") {
-    CHECK_THROWS_WITH(evaluate_path(Linear{}, std::vector<Point>{}, PathCostSettings{0.0, 0.0}),
-                      "proxemics::planning::PathCostSettings: spacing must be finite and > 0, got 0.000000");
+    CHECK_THROWS_WITH(
+        evaluate_path(Linear{}, std::vector<Point>{}, PathCostSettings{0.0, 0.0}),
+        "proxemics::planning::PathCostSettings: spacing must be finite and > 0, got 0.000000");
   }
 }
 
@@ -65,14 +66,16 @@ TEST_CASE("resample_path keeps the vertices and respects the spacing") {
   CHECK(fine.front() == path[0]);
   CHECK(fine[4] == path[1]);
   CHECK(fine.back() == path[2]);
-  for (std::size_t i = 1; i < fine.size(); ++i) CHECK((fine[i] - fine[i - 1]).norm() <= 0.3 + 1e-12);
+  for (std::size_t i = 1; i < fine.size(); ++i)
+    CHECK((fine[i] - fine[i - 1]).norm() <= 0.3 + 1e-12);
 }
 
 TEST_CASE("shortcut never increases the chosen functional (random paths and fields)") {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.0, 10.0);
-  const PathFunctional functionals[] = {PathFunctional::mechanical_work, PathFunctional::integral_cost,
-                                        PathFunctional::max_cost, PathFunctional::length};
+  const PathFunctional functionals[] = {PathFunctional::mechanical_work,
+                                        PathFunctional::integral_cost, PathFunctional::max_cost,
+                                        PathFunctional::length};
   struct Bumps {
     std::vector<Point> centres;
     double cost(const Point& p) const {
@@ -123,5 +126,6 @@ TEST_CASE("shortcut keeps new segments out of obstacles") {
   const auto out = shortcut(flat, path, s, Wall{});
   CHECK(evaluate_path(flat, out).length < evaluate_path(flat, path).length);
   for (std::size_t i = 1; i < out.size(); ++i)
-    for (int k = 0; k <= 200; ++k) CHECK(Wall{}.is_valid(Point(out[i - 1] + (k / 200.0) * (out[i] - out[i - 1]))));
+    for (int k = 0; k <= 200; ++k)
+      CHECK(Wall{}.is_valid(Point(out[i - 1] + (k / 200.0) * (out[i] - out[i - 1]))));
 }

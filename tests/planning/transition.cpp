@@ -5,10 +5,10 @@
 #include <cmath>
 #include <random>
 
+using Catch::Matchers::WithinRel;
 using proxemics::planning::TransitionTest;
 using proxemics::planning::TrrtSettings;
 using proxemics::planning::detail::TransitionControl;
-using Catch::Matchers::WithinRel;
 
 namespace {
 TrrtSettings devaurs_settings() {
@@ -62,7 +62,7 @@ TEST_CASE("minimum-expansion control: OMPL's attempt counts (devaurs), node coun
   SECTION("devaurs: refinement / frontier attempts <= rho, both counts starting at 1") {
     TrrtSettings s = devaurs_settings();
     s.refinement_ratio = 0.5;
-    TransitionControl control(s, 10.0);  // threshold 0.1
+    TransitionControl control(s, 10.0);               // threshold 0.1
     CHECK_FALSE(control.expansion_allowed(0.05, 1));  // 1/1 > 0.5
     CHECK(control.expansion_allowed(0.2, 1));         // frontier: always; frontier count 2
     CHECK(control.expansion_allowed(0.05, 1));        // 1/2 <= 0.5; refinement count 2

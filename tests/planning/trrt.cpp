@@ -26,7 +26,9 @@ struct Flat {
 
 // A hill of height 10 centred between start and goal: the cheap way goes around it.
 struct Hill {
-  double cost(const Point& p) const { return 10.0 * std::exp(-(p - Point(5.0, 5.0)).squaredNorm() / 4.0); }
+  double cost(const Point& p) const {
+    return 10.0 * std::exp(-(p - Point(5.0, 5.0)).squaredNorm() / 4.0);
+  }
 };
 
 // A disc obstacle.
@@ -101,7 +103,8 @@ TEST_CASE("the parent choice keeps classic T-RRT's nodes and never makes the bra
   const auto node_work = [](const std::vector<Point>& path, double eps) {
     double w = 0.0;
     for (std::size_t i = 1; i < path.size(); ++i)
-      w += std::max(0.0, Hill{}.cost(path[i]) - Hill{}.cost(path[i - 1])) + eps * (path[i] - path[i - 1]).norm();
+      w += std::max(0.0, Hill{}.cost(path[i]) - Hill{}.cost(path[i - 1])) +
+           eps * (path[i] - path[i - 1]).norm();
     return w;
   };
   int cheaper = 0;
@@ -126,7 +129,8 @@ TEST_CASE("the parent choice keeps classic T-RRT's nodes and never makes the bra
       CHECK(a <= b * (1.0 + 1e-12));
       cheaper += a < b ? 1 : 0;
       for (std::size_t i = 1; i < choosing.path.size(); ++i)
-        CHECK((choosing.path[i] - choosing.path[i - 1]).norm() <= s.ancestor_reach * s.step + 1e-12);
+        CHECK((choosing.path[i] - choosing.path[i - 1]).norm() <=
+              s.ancestor_reach * s.step + 1e-12);
     }
   }
   CHECK(cheaper >= 10);  // and it does choose: most branches get cheaper
@@ -167,7 +171,8 @@ TEST_CASE("the Devaurs (OMPL) transition test solves and avoids the hill too") {
   std::vector<double> rrt;
   for (std::uint64_t seed = 0; seed < 9; ++seed) {
     s.seed = seed;
-    rrt.push_back(integral_cost(Hill{}, Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5)).path));
+    rrt.push_back(
+        integral_cost(Hill{}, Trrt(Hill{}, unit_box, s).solve(Point(1, 5), Point(9, 5)).path));
   }
   CHECK(median(costs) < median(rrt));
 }
@@ -197,7 +202,8 @@ struct CountingHill {
   }
 };
 
-TEST_CASE("goal samples extend the node nearest the goal, and a repeat from it costs no evaluation") {
+TEST_CASE(
+    "goal samples extend the node nearest the goal, and a repeat from it costs no evaluation") {
   // Only goal samples: every extension steers the node nearest the goal towards it, so the path
   // is the straight line, one step per node, and uphill steps are refused until the temperature
   // lets them pass. Each refused repeat reuses the state's cost.
@@ -246,7 +252,8 @@ TEST_CASE("a goal step into an obstacle is checked once, however often it repeat
     TrrtSettings s;
     s.goal_bias = 1.0;
     s.max_iterations = budget;
-    const auto r = Trrt(Flat{}, unit_box, s, CountingDisc{&checks[k]}).solve(Point(1, 5), Point(9, 5));
+    const auto r =
+        Trrt(Flat{}, unit_box, s, CountingDisc{&checks[k]}).solve(Point(1, 5), Point(9, 5));
     CHECK(r.status == PlanStatus::no_solution);
     CHECK(r.stats.iterations == budget);
     CHECK(r.stats.invalid_rejections == budget - (r.stats.nodes - 1));
@@ -345,12 +352,14 @@ TEST_CASE("invalid settings are rejected with the setting's name") {
     CHECK_THROWS_WITH(bad.validate(), Catch::Matchers::Contains(name));
     CHECK_THROWS_AS(Trrt(Flat{}, unit_box, bad), std::invalid_argument);
   }
-  CHECK_THROWS_WITH(Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}),
-                    "proxemics::planning::Box: lower and upper must be finite with upper > lower in every "
-                    "dimension, got lower (0.000000, 0.000000), upper (0.000000, 1.000000)");
+  CHECK_THROWS_WITH(
+      Trrt(Flat{}, Box<2>{Point(0, 0), Point(0, 1)}),
+      "proxemics::planning::Box: lower and upper must be finite with upper > lower in every "
+      "dimension, got lower (0.000000, 0.000000), upper (0.000000, 1.000000)");
   TrrtSettings s;
   s.step = -1.0;
-  CHECK_THROWS_WITH(s.validate(), "proxemics::planning::TrrtSettings: step must be finite and > 0, got -1");
+  CHECK_THROWS_WITH(s.validate(),
+                    "proxemics::planning::TrrtSettings: step must be finite and > 0, got -1");
 }
 
 TEST_CASE("the result says how far the path ends from the goal") {
@@ -421,7 +430,9 @@ TEST_CASE("T-RRT works in three dimensions") {
   CHECK(d.path.back() == P3(0.5, 0.5, 0.5));
 }
 
-TEST_CASE("the default (devaurs) test solves on a nearly flat field, where jaillet's refuses most climbs") {
+TEST_CASE(
+    "the default (devaurs) test solves on a nearly flat field, where jaillet's refuses most "
+    "climbs") {
   // Four bumps of height 1e-8 in a 7.5 m room: numerically flat. The jaillet test divides each
   // climb by the mean cost K, so these climbs look as steep as real ones; the devaurs test lets
   // motion costs below 1e-4 through.

@@ -149,7 +149,8 @@ TEST_CASE("visit order: the GA finds the Held-Karp optimum on most small instanc
   constexpr int instances = 100;
   for (int i = 0; i < instances; ++i) {
     const std::size_t n = 5 + static_cast<std::size_t>(i % 6);
-    const Eigen::MatrixXd m = i % 3 == 0 ? random_asymmetric(n + 1, rng) : random_points(n + 1, rng);
+    const Eigen::MatrixXd m =
+        i % 3 == 0 ? random_asymmetric(n + 1, rng) : random_points(n + 1, rng);
     pp::VisitOrderParameters p;
     p.seed = static_cast<std::uint64_t>(i) + 1;
     p.closed = i % 4 == 0;
@@ -208,7 +209,8 @@ TEST_CASE("visit order: bad parameters and inputs are rejected, naming them") {
   CHECK_THROWS_WITH(pp::visit_order_genetic(inf_cost, 3), Contains("finite"));
   const auto unit = [](std::size_t, std::size_t) { return 1.0; };
   CHECK_THROWS_WITH(pp::visit_order_held_karp(unit, 18),
-                    "proxemics::planning::visit_order_held_karp: at most 16 people (use visit_order_genetic), got 17");
+                    "proxemics::planning::visit_order_held_karp: at most 16 people (use "
+                    "visit_order_genetic), got 17");
   CHECK_NOTHROW(pp::visit_order_held_karp(unit, 13));
   CHECK_THROWS_WITH(pp::visit_order_brute_force(unit, 12), Contains("at most 10"));
   CHECK_THROWS_AS(pp::visit_order_genetic(unit, 0), std::invalid_argument);

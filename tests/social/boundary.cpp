@@ -2,9 +2,9 @@
 #include <proxemics/constants.hpp>
 #include <proxemics/social/boundary.hpp>
 
-#include <catch2/catch.hpp>
-
 #include "random_people.hpp"
+
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
@@ -51,8 +51,8 @@ T polygon_area(const std::vector<Eigen::Matrix<T, 2, 1>>& poly) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("every polygon vertex lies on the level set of f_i", "[social][boundary]",
-                   float, double) {
+TEMPLATE_TEST_CASE("every polygon vertex lies on the level set of f_i", "[social][boundary]", float,
+                   double) {
   using T = TestType;
   const T tol = std::is_same<T, float>::value ? T(2e-5) : T(1e-13);
   for (const T amplitude : {T(1), T(2.5)}) {
@@ -70,8 +70,7 @@ TEMPLATE_TEST_CASE("every polygon vertex lies on the level set of f_i", "[social
       CHECK(polygon_area(bp) > T(0));
       CHECK(polygon_area(bi) > polygon_area(bp));
       for (std::size_t k = 0; k < bp.size(); ++k)
-        CHECK((bp[k] - field.terms(i).position).norm() <
-              (bi[k] - field.terms(i).position).norm());
+        CHECK((bp[k] - field.terms(i).position).norm() < (bi[k] - field.terms(i).position).norm());
       const auto custom = level_set_polygon(field, i, T(0.5), 7);
       for (const auto& v : custom) CHECK_THAT(field.person_cost(i, v), WithinRel(T(0.5), tol));
     }
@@ -87,7 +86,7 @@ TEST_CASE("the level set of a standing person: 2σ along each axis for e^-2 with
   const SocialField<double> field({p}, {}, {0, 0}, FixedLateralSpread<double>{});
   const double e2 = std::exp(-2.0);
   const double e3 = std::exp(-3.0);
-  CHECK_THAT(level_set_distance(field, 0, 0.0, e2), WithinRel(1.0, 1e-15));   // 2 σ_f0
+  CHECK_THAT(level_set_distance(field, 0, 0.0, e2), WithinRel(1.0, 1e-15));  // 2 σ_f0
   CHECK_THAT(level_set_distance(field, 0, proxemics::pi, e2), WithinRel(1.0, 1e-15));
   CHECK_THAT(level_set_distance(field, 0, proxemics::pi / 2, e2), WithinRel(0.8, 1e-14));  // 2 σ_si
   CHECK_THAT(level_set_distance(field, 0, 0.0, e3), WithinRel(std::sqrt(6.0) * 0.5, 1e-15));

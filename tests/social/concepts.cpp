@@ -51,7 +51,8 @@ static_assert(std::is_copy_constructible<SocialField<float>>::value, "");
 
 }  // namespace
 
-TEST_CASE("a lambda of the person and the robot position is a lateral spread", "[social][concepts]") {
+TEST_CASE("a lambda of the person and the robot position is a lateral spread",
+          "[social][concepts]") {
   const auto by_distance = [](const Person<double>& p, const Eigen::Vector2d& robot) {
     return 0.2 + 0.05 * (p.position - robot).norm();
   };

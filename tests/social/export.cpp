@@ -37,7 +37,9 @@ TEST_CASE("the PGM puts the highest row first and inverts the costs", "[social][
   const std::string header = "P5\n3 2\n255\n";
   REQUIRE(pgm.size() == header.size() + 6);
   CHECK(pgm.substr(0, header.size()) == header);
-  const auto px = [&](std::size_t k) { return int(static_cast<unsigned char>(pgm[header.size() + k])); };
+  const auto px = [&](std::size_t k) {
+    return int(static_cast<unsigned char>(pgm[header.size() + k]));
+  };
   CHECK(px(0) == 1);  // row 1, col 0: cost 254
   CHECK(px(1) == 155);
   CHECK(px(2) == 250);

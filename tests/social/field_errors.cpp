@@ -84,9 +84,9 @@ TEMPLATE_TEST_CASE("bad people are rejected, naming the person and the parameter
     people[1].velocity = {T(2), T(0)};
     FieldParameters<T> params;
     params.gamma_f = T(-0.5);  // 1 + γ_f v = 0
-    CHECK_THROWS_WITH(build<T>(people, params),
-                      Contains("person 1 ('bob')") && Contains("'sigma_front'") &&
-                          Contains("1 + gamma_f * v = 0"));
+    CHECK_THROWS_WITH(build<T>(people, params), Contains("person 1 ('bob')") &&
+                                                    Contains("'sigma_front'") &&
+                                                    Contains("1 + gamma_f * v = 0"));
     params.gamma_f = T(-1);  // 1 + γ_f v = −1
     CHECK_THROWS_WITH(build<T>(people, params), Contains("'sigma_front'"));
     CHECK_THROWS_WITH(build<T>(people, params, T(0.4), GrowingFrontalLaw{}),
@@ -132,10 +132,13 @@ TEST_CASE("messages follow the library's style: proxemics::social::<Name>: <what
   std::vector<Person<double>> people(1);
   people[0].id = "ann";
   people[0].relationship = 1.5;
-  CHECK_THROWS_WITH(SocialField<double>(people, {}, Eigen::Vector2d::Zero(), FixedLateralSpread<double>{0.4}),
-                    "proxemics::social::SocialField: person 0 ('ann'): 'relationship' must lie in [0, 1], got 1.5");
+  CHECK_THROWS_WITH(
+      SocialField<double>(people, {}, Eigen::Vector2d::Zero(), FixedLateralSpread<double>{0.4}),
+      "proxemics::social::SocialField: person 0 ('ann'): 'relationship' must lie in [0, 1], got "
+      "1.5");
   FieldParameters<double> params;
   params.amplitude = -1;
-  CHECK_THROWS_WITH(SocialField<double>({}, params),
-                    "proxemics::social::SocialField: parameter 'amplitude' must be positive and finite, got -1");
+  CHECK_THROWS_WITH(
+      SocialField<double>({}, params),
+      "proxemics::social::SocialField: parameter 'amplitude' must be positive and finite, got -1");
 }

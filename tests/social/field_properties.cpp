@@ -3,9 +3,9 @@
 #include <proxemics/constants.hpp>
 #include <proxemics/social/field.hpp>
 
-#include <catch2/catch.hpp>
-
 #include "random_people.hpp"
+
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
@@ -43,8 +43,8 @@ double kirby(const Person<double>& p, double sigma_front, double sigma_f0, doubl
   const double c = std::cos(p.facing);
   const double s = std::sin(p.facing);
   const double a = c * c / (2 * sigma * sigma) + s * s / (2 * ss * ss);
-  const double b = std::sin(2 * p.facing) / (4 * sigma * sigma) -
-                   std::sin(2 * p.facing) / (4 * ss * ss);
+  const double b =
+      std::sin(2 * p.facing) / (4 * sigma * sigma) - std::sin(2 * p.facing) / (4 * ss * ss);
   const double cc = s * s / (2 * sigma * sigma) + c * c / (2 * ss * ss);
   return amplitude * std::exp(-(a * dx * dx + 2 * b * dx * dy + cc * dy * dy));
 }
@@ -63,9 +63,9 @@ TEMPLATE_TEST_CASE("f_i equals Kirby's quadratic-form asymmetric Gaussian", "[so
   const auto people = random_people<T>(rng, 6);
   for (const bool growing : {false, true}) {
     const SocialField<T> field =
-        growing ? SocialField<T>(people, params, V(0, 0), FixedLateralSpread<T>{},
-                                 GrowingFrontalLaw{})
-                : SocialField<T>(people, params, V(0, 0), FixedLateralSpread<T>{});
+        growing
+            ? SocialField<T>(people, params, V(0, 0), FixedLateralSpread<T>{}, GrowingFrontalLaw{})
+            : SocialField<T>(people, params, V(0, 0), FixedLateralSpread<T>{});
     for (int k = 0; k < 500; ++k) {
       const double x = pt(rng);
       const double y = pt(rng);
@@ -116,8 +116,9 @@ TEST_CASE("the closed-form gradient matches central finite differences", "[socia
       CHECK_THAT(g.y(), WithinAbs(fd.y(), 1e-7));
       for (std::size_t i = 0; i < field.size() && combination == Combination::sum; ++i) {
         const V gi = field.person_gradient(i, p);
-        const V fdi((field.person_cost(i, p + V(h, 0)) - field.person_cost(i, p - V(h, 0))) / (2 * h),
-                    (field.person_cost(i, p + V(0, h)) - field.person_cost(i, p - V(0, h))) / (2 * h));
+        const V fdi(
+            (field.person_cost(i, p + V(h, 0)) - field.person_cost(i, p - V(h, 0))) / (2 * h),
+            (field.person_cost(i, p + V(0, h)) - field.person_cost(i, p - V(0, h))) / (2 * h));
         CHECK_THAT(gi.x(), WithinAbs(fdi.x(), 1e-7));
         CHECK_THAT(gi.y(), WithinAbs(fdi.y(), 1e-7));
       }

@@ -63,8 +63,8 @@ TEMPLATE_TEST_CASE("the facing rotates the frame", "[social][field]", float, dou
   using T = TestType;
   using V = Eigen::Matrix<T, 2, 1>;
   const T half_pi = proxemics::pi_v<T> / T(2);
-  const SocialField<T> field({person_at<T>(0, 0, half_pi, T(0.4))}, FieldParameters<T>{},
-                             V(0, 0), FixedLateralSpread<T>{});
+  const SocialField<T> field({person_at<T>(0, 0, half_pi, T(0.4))}, FieldParameters<T>{}, V(0, 0),
+                             FixedLateralSpread<T>{});
   const T tol = std::is_same<T, float>::value ? T(1e-6) : T(1e-14);
   // Facing +y: (0, 0.5) is in front, (0, -1) behind, (0.5, 0) on the right (w = -0.5).
   CHECK_THAT(field.cost(V(0, T(0.5))), WithinRel(T(std::exp(-0.5)), tol));
@@ -129,8 +129,7 @@ TEMPLATE_TEST_CASE("amplitude, sum (Eq. 1) and max combination", "[social][field
   CHECK(empty.gradient(V(1, 1)).isZero());
 }
 
-TEST_CASE("the lateral-spread callable sees the person and the robot position",
-          "[social][field]") {
+TEST_CASE("the lateral-spread callable sees the person and the robot position", "[social][field]") {
   using V = Eigen::Vector2d;
   Person<double> near = person_at<double>(3, 4, 0, 0.4);
   near.sigma_si.reset();
@@ -153,7 +152,8 @@ TEST_CASE("the field is a copyable value and reports its people", "[social][fiel
   using V = Eigen::Vector2d;
   Person<double> p = person_at<double>(0, 0, 0, 0.4);
   p.id = "alice";
-  const SocialField<double> a({p}, FieldParameters<double>{}, V(0, 0), FixedLateralSpread<double>{});
+  const SocialField<double> a({p}, FieldParameters<double>{}, V(0, 0),
+                              FixedLateralSpread<double>{});
   SocialField<double> b = a;
   CHECK(b.size() == 1);
   CHECK(b.people()[0].id == "alice");
@@ -188,8 +188,7 @@ TEST_CASE("by default σ_si is the paper's fuzzy model at the robot distance, in
       model.with_means(proxemics::social::paper_ground_truth_means<double>());
   const SocialField<double> moved(people, FieldParameters<double>{}, V(0, 0),
                                   PaperLateralSpread<double>(learned));
-  CHECK_THAT(moved.terms(0).sigma_si,
-             WithinRel(learned.sigma_si(Gender::male, 500.0, 0.8), 1e-15));
+  CHECK_THAT(moved.terms(0).sigma_si, WithinRel(learned.sigma_si(Gender::male, 500.0, 0.8), 1e-15));
   const SocialField<double> far_robot(people, FieldParameters<double>{}, V(-10, 0));
   CHECK_THAT(far_robot.terms(1).sigma_si,
              WithinRel(model.sigma_si(Gender::female, 1100.0, 0.4), 1e-15));

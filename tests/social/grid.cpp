@@ -3,9 +3,9 @@
 #include <proxemics/constants.hpp>
 #include <proxemics/social/grid.hpp>
 
-#include <catch2/catch.hpp>
-
 #include "random_people.hpp"
+
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
@@ -21,9 +21,9 @@ using proxemics::social::Grid;
 using proxemics::social::GridArray;
 using proxemics::social::map_error;
 using proxemics::social::Person;
-using proxemics::social::RasterOptions;
 using proxemics::social::rasterize;
 using proxemics::social::rasterize_person;
+using proxemics::social::RasterOptions;
 using proxemics::social::SocialField;
 
 namespace {
@@ -65,22 +65,22 @@ TEMPLATE_TEST_CASE("every cell equals the field at the cell centre", "[social][g
     const SocialField<T> field = random_field<T>(3, 6, combination);
     // 123 columns: rows in a scratch buffer; 128: rows of whole packets, accumulated in place.
     for (const Eigen::Index cols : {Eigen::Index(123), Eigen::Index(128)})
-    for (const unsigned threads : {1u, 3u}) {
-      Grid<T> grid = test_grid<T>();
-      grid.cols = cols;
-      RasterOptions<T> options;
-      options.threads = threads;
-      const GridArray<T> map = rasterize(field, grid, options);
-      REQUIRE(map.rows() == grid.rows);
-      REQUIRE(map.cols() == grid.cols);
-      T worst = T(0);
-      for (Eigen::Index r = 0; r < grid.rows; ++r)
-        for (Eigen::Index c = 0; c < grid.cols; ++c) {
-          const T expected = field.cost(grid.cell_center(r, c));
-          worst = std::max(worst, std::abs(map(r, c) - expected) / std::max(T(1), expected));
-        }
-      CHECK(worst <= T(6) * tol);
-    }
+      for (const unsigned threads : {1u, 3u}) {
+        Grid<T> grid = test_grid<T>();
+        grid.cols = cols;
+        RasterOptions<T> options;
+        options.threads = threads;
+        const GridArray<T> map = rasterize(field, grid, options);
+        REQUIRE(map.rows() == grid.rows);
+        REQUIRE(map.cols() == grid.cols);
+        T worst = T(0);
+        for (Eigen::Index r = 0; r < grid.rows; ++r)
+          for (Eigen::Index c = 0; c < grid.cols; ++c) {
+            const T expected = field.cost(grid.cell_center(r, c));
+            worst = std::max(worst, std::abs(map(r, c) - expected) / std::max(T(1), expected));
+          }
+        CHECK(worst <= T(6) * tol);
+      }
   }
 }
 
@@ -109,8 +109,8 @@ TEST_CASE("cell centres and the grid layout", "[social][grid]") {
   CHECK_THAT(map(0, 1), WithinRel(std::exp(-0.5), 1e-14));
 }
 
-TEMPLATE_TEST_CASE("the cut-off error is below n·ε and it does skip cells", "[social][grid]",
-                   float, double) {
+TEMPLATE_TEST_CASE("the cut-off error is below n·ε and it does skip cells", "[social][grid]", float,
+                   double) {
   using T = TestType;
   for (const auto combination : {Combination::sum, Combination::max}) {
     const int n = 7;

@@ -16,13 +16,14 @@ namespace {
 template <class T, class = void>
 struct takes_empty_velocity : std::false_type {};
 template <class T>
-struct takes_empty_velocity<
-    T, std::void_t<decltype(Person<T>{std::declval<Eigen::Matrix<T, 2, 1>>(), {}, std::declval<T>()})>>
+struct takes_empty_velocity<T, std::void_t<decltype(Person<T>{
+                                   std::declval<Eigen::Matrix<T, 2, 1>>(), {}, std::declval<T>()})>>
     : std::true_type {};
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("a person's members are all set, whichever constructor", "[social][person]", float, double) {
+TEMPLATE_TEST_CASE("a person's members are all set, whichever constructor", "[social][person]",
+                   float, double) {
   using T = TestType;
   using V = Eigen::Matrix<T, 2, 1>;
   SECTION("default: standing at the origin, facing +x") {

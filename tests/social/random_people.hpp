@@ -19,9 +19,11 @@ struct PeopleRanges {
 
 // n people; the draws per person, in order: x, y, vx, vy, facing, [relationship], sigma_si.
 template <class T>
-std::vector<proxemics::social::Person<T>> random_people(std::mt19937& rng, int n, const PeopleRanges& r) {
-  std::uniform_real_distribution<double> pos(r.position_min, r.position_max), vel(-r.speed, r.speed),
-      angle(-r.facing, r.facing), spread(r.spread_min, r.spread_max), unit(0, 1);
+std::vector<proxemics::social::Person<T>> random_people(std::mt19937& rng, int n,
+                                                        const PeopleRanges& r) {
+  std::uniform_real_distribution<double> pos(r.position_min, r.position_max),
+      vel(-r.speed, r.speed), angle(-r.facing, r.facing), spread(r.spread_min, r.spread_max),
+      unit(0, 1);
   std::vector<proxemics::social::Person<T>> people;
   for (int i = 0; i < n; ++i) {
     proxemics::social::Person<T> p;

@@ -44,13 +44,15 @@ TEMPLATE_TEST_CASE("sigma_si with other means equals with_means(m).sigma_si bit 
     const RelationshipModel<T> base(parameters);
     std::size_t checked = 0, fallbacks = 0, differ = 0;
     std::string first;  // the first point that differs, if any
-    sweep(base, [&](const RelationshipModel<T>& rebuilt, const RelationshipMeans<T>& m, Gender g, T d, T r) {
+    sweep(base, [&](const RelationshipModel<T>& rebuilt, const RelationshipMeans<T>& m, Gender g,
+                    T d, T r) {
       const T sigma = base.sigma_si(g, d, r, m), expected = rebuilt.sigma_si(g, d, r);
       if (sigma != expected || base.rule_strengths(g, d, r, m) != rebuilt.rule_strengths(g, d, r)) {
         if (differ++ == 0)
-          first = "means " + std::to_string(m.familiar) + " " + std::to_string(m.acquaintance) + " " +
-                  std::to_string(m.stranger) + ", distance " + std::to_string(d) + ", relationship " +
-                  std::to_string(r) + ": " + std::to_string(sigma) + " vs " + std::to_string(expected);
+          first = "means " + std::to_string(m.familiar) + " " + std::to_string(m.acquaintance) +
+                  " " + std::to_string(m.stranger) + ", distance " + std::to_string(d) +
+                  ", relationship " + std::to_string(r) + ": " + std::to_string(sigma) + " vs " +
+                  std::to_string(expected);
       }
       fallbacks += rebuilt.output(g, d, r) == parameters.fallback_output ? 1 : 0;
       ++checked;
@@ -66,7 +68,8 @@ TEST_CASE("sigma_si with other means: the base model's own means give its own si
           "[social][relationship_model]") {
   const RelationshipModeld model(RelationshipModeld::Parameters{});
   const RelationshipModeld truth = model.with_means(paper_ground_truth_means());
-  CHECK(model.sigma_si(Gender::female, 450, 0.8, model.means()) == model.sigma_si(Gender::female, 450, 0.8));
+  CHECK(model.sigma_si(Gender::female, 450, 0.8, model.means()) ==
+        model.sigma_si(Gender::female, 450, 0.8));
   CHECK(truth.sigma_si(Gender::male, 120, 0.3, paper_initial_means()) ==
         model.sigma_si(Gender::male, 120, 0.3));
   // The means do matter (so the equality above is not that of a constant).
@@ -74,11 +77,12 @@ TEST_CASE("sigma_si with other means: the base model's own means give its own si
         model.sigma_si(Gender::male, 500, 0.8));
 }
 
-TEST_CASE("sigma_si with other means rejects the means with_means rejects", "[social][relationship_model]") {
+TEST_CASE("sigma_si with other means rejects the means with_means rejects",
+          "[social][relationship_model]") {
   const RelationshipModeld model;
-  for (const RelationshipMeans<double>& bad : {RelationshipMeans<double>{-0.1, 0.5, 1.0},
-                                               RelationshipMeans<double>{0.0, 1.5, 1.0},
-                                               RelationshipMeans<double>{0.0, 0.5, std::nan("")}}) {
+  for (const RelationshipMeans<double>& bad :
+       {RelationshipMeans<double>{-0.1, 0.5, 1.0}, RelationshipMeans<double>{0.0, 1.5, 1.0},
+        RelationshipMeans<double>{0.0, 0.5, std::nan("")}}) {
     CHECK_THROWS_AS(model.with_means(bad), std::invalid_argument);
     CHECK_THROWS_AS(model.sigma_si(Gender::male, 100, 0.5, bad), std::invalid_argument);
     CHECK_THROWS_AS(model.rule_strengths(Gender::male, 100, 0.5, bad), std::invalid_argument);
@@ -112,8 +116,9 @@ TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for b
       }
   CHECK(differ == 0);
   CHECK(base.sigma_si_for_each(Gender::male, 100, 0.5, {}).empty());
-  CHECK_THROWS_WITH(base.sigma_si_for_each(Gender::male, 100, 0.5, {{0.0, 0.5, 1.0}, {0.0, -0.5, 1.0}}),
-                    Catch::Contains("means.acquaintance must be in [0, 1]"));
+  CHECK_THROWS_WITH(
+      base.sigma_si_for_each(Gender::male, 100, 0.5, {{0.0, 0.5, 1.0}, {0.0, -0.5, 1.0}}),
+      Catch::Contains("means.acquaintance must be in [0, 1]"));
   CHECK_THROWS_AS(base.sigma_si_for_each(Gender::male, 100, 0.5, {{std::nan(""), 0.5, 1.0}}),
                   std::invalid_argument);
 }

@@ -40,7 +40,8 @@ T infinity() {
 template <class T, class = void>
 struct is_streamable : std::false_type {};
 template <class T>
-struct is_streamable<T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
+struct is_streamable<
+    T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
     : std::true_type {};
 
 /// Formats a value for an error message ("-1", "0.15", "inf", "nan").
@@ -59,7 +60,8 @@ std::string format_value(const T& x) {
 }
 
 /// "proxemics::<area>::<name>: <what>" (the prefix of every library message).
-inline std::string error_message(std::string_view area, std::string_view name, std::string_view what) {
+inline std::string error_message(std::string_view area, std::string_view name,
+                                 std::string_view what) {
   std::string msg = "proxemics::";
   msg.append(area).append("::").append(name).append(": ").append(what);
   return msg;
@@ -67,13 +69,15 @@ inline std::string error_message(std::string_view area, std::string_view name, s
 
 /// "proxemics::<area>::<name>: <what>, got <value>".
 template <class T>
-std::string error_message(std::string_view area, std::string_view name, std::string_view what, const T& value) {
+std::string error_message(std::string_view area, std::string_view name, std::string_view what,
+                          const T& value) {
   return error_message(area, name, what).append(", got ").append(format_value(value));
 }
 
 /// Throws `std::invalid_argument("proxemics::<area>::<name>: <what>, got <value>")`.
 template <class T>
-[[noreturn]] void fail(std::string_view area, std::string_view name, std::string_view what, const T& value) {
+[[noreturn]] void fail(std::string_view area, std::string_view name, std::string_view what,
+                       const T& value) {
   throw std::invalid_argument(error_message(area, name, what, value));
 }
 

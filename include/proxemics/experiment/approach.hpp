@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// @brief Where the robot goes to interact with a person (docs/model.md, Experiment protocol): a goal on the ray
+/// @brief Where the robot goes to interact with a person (docs/model.md, Experiment protocol): a
+///              goal on the ray
 /// θ_i ± side angle at the distance where the robot's ESTIMATED f_i falls to the private level.
 
 #include <proxemics/constants.hpp>
@@ -31,15 +32,16 @@ inline Point approach_direction(double facing, ApproachSide side, const VisitPar
 /// pre-approach point on the ray θ_i ± side angle at the visit distance, and the goal where the
 /// estimated f_i falls to `private_level` on that ray (closed form, social::level_set_distance),
 /// never beyond the pre-approach point.
-inline Approach make_approach(const social::SocialField<double>& f_est, std::size_t person, ApproachSide side,
-                              const VisitParameters& v, double private_level) {
+inline Approach make_approach(const social::SocialField<double>& f_est, std::size_t person,
+                              ApproachSide side, const VisitParameters& v, double private_level) {
   const social::Person<double>& p = f_est.people().at(person);
   const Point u = approach_direction(p.facing, side, v);
   Approach a;
   a.person = person;
   a.side = side;
   a.pre_approach = p.position + u * v.pre_approach_distance;
-  const double d = social::level_set_distance(f_est, person, approach_angle(side, v), private_level);
+  const double d =
+      social::level_set_distance(f_est, person, approach_angle(side, v), private_level);
   a.goal = p.position + u * std::min(d, v.pre_approach_distance);
   return a;
 }

@@ -36,12 +36,14 @@ struct has_with_means<M, std::void_t<decltype(std::declval<const M&>().with_mean
 template <class L, class = void>
 struct is_leg_planner : std::false_type {};
 template <class L>
-struct is_leg_planner<L, std::void_t<decltype(std::declval<const L&>()(
-                             std::declval<const social::SocialField<double>&>(), std::declval<const Point&>(),
-                             std::declval<const Point&>(), std::declval<std::uint64_t>()))>>
+struct is_leg_planner<
+    L, std::void_t<decltype(std::declval<const L&>()(
+           std::declval<const social::SocialField<double>&>(), std::declval<const Point&>(),
+           std::declval<const Point&>(), std::declval<std::uint64_t>()))>>
     : std::is_convertible<decltype(std::declval<const L&>()(
-                              std::declval<const social::SocialField<double>&>(), std::declval<const Point&>(),
-                              std::declval<const Point&>(), std::declval<std::uint64_t>())),
+                              std::declval<const social::SocialField<double>&>(),
+                              std::declval<const Point&>(), std::declval<const Point&>(),
+                              std::declval<std::uint64_t>())),
                           LegResult> {};
 
 template <class L, class Rng, class = void>
@@ -55,25 +57,29 @@ struct is_means_learner<L, Rng,
                                     decltype(std::declval<L&>().set_rho(std::declval<double>()))>>
     : std::bool_constant<
           std::is_convertible_v<decltype(std::declval<const L&>().state()), MeansIndex> &&
-          std::is_convertible_v<decltype(std::declval<L&>().propose(std::declval<Rng&>())), MeansIndex> &&
+          std::is_convertible_v<decltype(std::declval<L&>().propose(std::declval<Rng&>())),
+                                MeansIndex> &&
           std::is_convertible_v<decltype(std::declval<const L&>().greedy_state()), MeansIndex>> {};
 
 template <class F, class = void>
 struct is_person_field : std::false_type {};
 template <class F>
-struct is_person_field<F, std::void_t<decltype(std::declval<const F&>()(std::declval<const Point&>()))>>
-    : std::is_convertible<decltype(std::declval<const F&>()(std::declval<const Point&>())), double> {};
+struct is_person_field<
+    F, std::void_t<decltype(std::declval<const F&>()(std::declval<const Point&>()))>>
+    : std::is_convertible<decltype(std::declval<const F&>()(std::declval<const Point&>())),
+                          double> {};
 
 }  // namespace detail
 
-/// @brief True if `M` is copy-constructible, has `with_means(const social::RelationshipMeans<double>&)
+/// @brief True if `M` is copy-constructible, has `with_means(const
+///             social::RelationshipMeans<double>&)
 /// const` returning something convertible to `M` (the model with its three membership means
 /// replaced) and `sigma_si(social::Gender, double distance_cm, double relationship) const`
 /// returning something convertible to `double` (metres; social::is_sigma_si_model_v)
 /// (MeansModel, docs/concepts.md).
 template <class M>
-inline constexpr bool is_means_model_v = std::is_copy_constructible_v<M> && detail::has_with_means<M>::value &&
-                                         social::is_sigma_si_model_v<M, double>;
+inline constexpr bool is_means_model_v = std::is_copy_constructible_v<M>&&
+    detail::has_with_means<M>::value&& social::is_sigma_si_model_v<M, double>;
 
 /// @brief True if a const `L` is callable as `legs(estimated, from, to, seed)` with a
 /// `const social::SocialField<double>&`, two `const Point&` and a `std::uint64_t`, returning

@@ -43,8 +43,8 @@ struct PersonTerm {
 
 /// @brief Legs as straight segments (ignores the map): a baseline and a test double.
 struct StraightLegs {
-  LegResult operator()(const social::SocialField<double>& /*estimated*/, const Point& from, const Point& to,
-                       std::uint64_t /*seed*/) const {
+  LegResult operator()(const social::SocialField<double>& /*estimated*/, const Point& from,
+                       const Point& to, std::uint64_t /*seed*/) const {
     return LegResult{{from, to}, true};
   }
 };
@@ -74,18 +74,19 @@ social::SocialField<double> make_field(const std::vector<social::Person<double>>
 /// @tparam Legs a LegPlanner (is_leg_planner_v, docs/concepts.md)
 template <class Model, class Legs>
 class Robot {
-  static_assert(is_means_model_v<Model>,
-                "the relationship model must be copyable and have `Model with_means(const "
-                "social::RelationshipMeans<double>&) const` and `double sigma_si(social::Gender, "
-                "double distance_cm, double relationship) const` (see docs/concepts.md, MeansModel)");
+  static_assert(
+      is_means_model_v<Model>,
+      "the relationship model must be copyable and have `Model with_means(const "
+      "social::RelationshipMeans<double>&) const` and `double sigma_si(social::Gender, "
+      "double distance_cm, double relationship) const` (see docs/concepts.md, MeansModel)");
   static_assert(is_leg_planner_v<Legs>,
                 "the leg planner must be callable as `LegResult legs(const "
                 "social::SocialField<double>& estimated, const Point& from, const Point& to, "
                 "std::uint64_t seed) const` (see docs/concepts.md, LegPlanner)");
 
  public:
-  Robot(std::vector<social::Person<double>> people, social::FieldParameters<double> field, FrontalLaw law,
-        Point start, Protocol protocol, Model base_model, Legs legs, VisitPlan plan)
+  Robot(std::vector<social::Person<double>> people, social::FieldParameters<double> field,
+        FrontalLaw law, Point start, Protocol protocol, Model base_model, Legs legs, VisitPlan plan)
       : people_(std::move(people)),
         field_(field),
         law_(law),
@@ -98,20 +99,23 @@ class Robot {
   /// @brief The estimated social map for the means at grid indices `s` (Eq. 1–9 with the model's
   /// membership means replaced).
   social::SocialField<double> estimate(const MeansIndex& s) const {
-    return detail::make_field(people_, field_, law_, start_,
-                              social::PaperLateralSpread<double, Model>(model_.with_means(protocol_.means.means_of(s))));
+    return detail::make_field(
+        people_, field_, law_, start_,
+        social::PaperLateralSpread<double, Model>(model_.with_means(protocol_.means.means_of(s))));
   }
 
   /// @brief The tour over an estimated map: start → (leg) → pre-approach → straight approach to
   /// the goal on the estimated boundary → straight back → (leg) → … (open tour). Legs are planned
   /// with seeds derived from `seed`.
-  Tour tour(const std::shared_ptr<const social::SocialField<double>>& est, std::uint64_t seed) const {
+  Tour tour(const std::shared_ptr<const social::SocialField<double>>& est,
+            std::uint64_t seed) const {
     Tour t;
     t.path.push_back(start_);
     Point at = start_;
     for (std::size_t k = 0; k < plan_.order.size(); ++k) {
       const std::size_t i = plan_.order[k];
-      const Approach a = make_approach(*est, i, plan_.sides[k], protocol_.visit, protocol_.feedback.private_level());
+      const Approach a = make_approach(*est, i, plan_.sides[k], protocol_.visit,
+                                       protocol_.feedback.private_level());
       const LegResult leg = legs_(*est, at, a.pre_approach, detail::mix(seed + k));
       t.legs_reached = t.legs_reached && leg.reached;
       for (std::size_t q = 1; q < leg.path.size(); ++q) t.path.push_back(leg.path[q]);
@@ -151,15 +155,18 @@ class Experiment {
 
   /// @param s the scenario (validated)
   /// @param base_model the relationship model with its initial parameters (its means are replaced
-  ///   by the learner's; the ground-truth model is `base_model.with_means(s.truth.relationship_means())`)
+  ///   by the learner's; the ground-truth model is
+  ///   `base_model.with_means(s.truth.relationship_means())`)
   /// @param legs the leg planner
   /// @param plan the visit order and sides (see `visit_plan_for`)
   Experiment(const Scenario& s, const Model& base_model, Legs legs, VisitPlan plan)
       : scenario_(validated(s)),
-        robot_(s.people, s.field, s.frontal_law, s.robot_start, s.protocol, base_model, std::move(legs), plan),
+        robot_(s.people, s.field, s.frontal_law, s.robot_start, s.protocol, base_model,
+               std::move(legs), plan),
         human_(make_human(s, base_model)),
-        grid_(social::Grid<double>::covering(Eigen::Vector2d(0, 0), Eigen::Vector2d(s.protocol.room.width, s.protocol.room.height),
-                                             s.protocol.room.cell)),
+        grid_(social::Grid<double>::covering(
+            Eigen::Vector2d(0, 0), Eigen::Vector2d(s.protocol.room.width, s.protocol.room.height),
+            s.protocol.room.cell)),
         gt_map_(social::rasterize(*gt_field_, grid_, raster_options())),
         store_(std::make_shared<OutcomeStore>(means_space_.num_states())),
         initial_(s.protocol.means.initial_index()),
@@ -194,7 +201,8 @@ class Experiment {
   /// @brief A learning run: the default protocol (band reading, factored learners), the literal
   /// one (literal reading, joint learner), or, with learn = false, the fixed-parameter model.
   /// `seed` seeds the learner's exploration; the tours come from `outcome` (see there).
-  RunRecord run(Reading reading, bool learn, std::uint64_t seed, std::optional<std::size_t> iterations = {}) const {
+  RunRecord run(Reading reading, bool learn, std::uint64_t seed,
+                std::optional<std::size_t> iterations = {}) const {
     const Protocol& p = robot_.protocol();
     RunOptions opts;
     opts.reading = reading;
@@ -216,7 +224,8 @@ class Experiment {
   /// The tour the robot runs with means `s` (the one `outcome(s)` judges; for figures).
   Tour tour(const MeansIndex& s) const {
     auto est = std::make_shared<const social::SocialField<double>>(robot_.estimate(s));
-    return robot_.tour(est, detail::mix(robot_.protocol().planner.seed ^ detail::mix(flat_index(s))));
+    return robot_.tour(est,
+                       detail::mix(robot_.protocol().planner.seed ^ detail::mix(flat_index(s))));
   }
 
   const RobotType& robot() const { return robot_; }
@@ -252,7 +261,6 @@ class Experiment {
 
   std::size_t flat_index(const MeansIndex& s) const { return means_space_.encode(s); }
 
-
   static social::RasterOptions<double> raster_options() {
     social::RasterOptions<double> o;
     o.cutoff = true;
@@ -261,9 +269,9 @@ class Experiment {
   }
 
   SimulatedHuman<PersonTerm> make_human(const Scenario& s, const Model& base) {
-    gt_field_ = std::make_shared<const social::SocialField<double>>(
-        detail::make_field(s.people, s.field, s.frontal_law, s.robot_start,
-                           social::PaperLateralSpread<double, Model>(base.with_means(s.truth.relationship_means()))));
+    gt_field_ = std::make_shared<const social::SocialField<double>>(detail::make_field(
+        s.people, s.field, s.frontal_law, s.robot_start,
+        social::PaperLateralSpread<double, Model>(base.with_means(s.truth.relationship_means()))));
     std::vector<PersonTerm> terms;
     std::vector<Point> positions;
     for (std::size_t i = 0; i < s.people.size(); ++i) {
@@ -297,9 +305,13 @@ inline SideCandidates side_candidates_for(const Scenario& s) {
 }
 
 /// @brief The exact visit plan (order and sides, shortest open tour) of a scenario.
-inline VisitPlan exact_visit_plan_for(const Scenario& s) { return exact_visit_plan(s.robot_start, side_candidates_for(s)); }
+inline VisitPlan exact_visit_plan_for(const Scenario& s) {
+  return exact_visit_plan(s.robot_start, side_candidates_for(s));
+}
 
 /// @brief The GA's visit plan of a scenario (what the robot uses; Fig. 4).
-inline VisitPlan ga_visit_plan_for(const Scenario& s) { return ga_visit_plan(s.robot_start, side_candidates_for(s)); }
+inline VisitPlan ga_visit_plan_for(const Scenario& s) {
+  return ga_visit_plan(s.robot_start, side_candidates_for(s));
+}
 
 }  // namespace proxemics::experiment

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// @brief The simulated human feedback: interaction degree ID (Eq. 12), unacceptable degree UD
-/// (Eq. 13) and the reward R (Eq. 11), in the band reading (docs/reproduction.md) and the paper-literal one.
+/// (Eq. 13) and the reward R (Eq. 11), in the band reading (docs/reproduction.md) and the
+/// paper-literal one.
 ///
 /// Every function here is generic over a callable `f(const Point&) -> double`: one person's
 /// ground-truth field f_i^gt. Only `SimulatedHuman` holds those callables, and it hands out
@@ -66,7 +67,8 @@ inline Degrees band_point(double f, const FeedbackParameters& p) {
 namespace detail {
 /// Σ band_point over `from` → `to` cut into equal pieces of at most p.spacing, both ends included.
 template <class Field>
-Degrees band_points(const Field& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+Degrees band_points(const Field& f_gt, const Point& from, const Point& to,
+                    const FeedbackParameters& p) {
   const double len = (to - from).norm();
   const auto steps = static_cast<std::size_t>(std::ceil(len / p.spacing));
   Degrees total;
@@ -82,12 +84,15 @@ Degrees band_points(const Field& f_gt, const Point& from, const Point& to, const
 template <class Field>
 Degrees band_gauss(const Field& f_gt, const Point& from, const Point& u, double a, double b,
                    const FeedbackParameters& p) {
-  static constexpr double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
-  static constexpr double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+  static constexpr double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                  0.8611363115940526};
+  static constexpr double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                  0.3478548451374538};
   const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
   Degrees d;
   for (int k = 0; k < 4; ++k) {
-    const Degrees q = band_point(static_cast<double>(f_gt(Point(from + u * (mid + half * x[k])))), p);
+    const Degrees q =
+        band_point(static_cast<double>(f_gt(Point(from + u * (mid + half * x[k])))), p);
     d.interaction_degree += w[k] * half * q.interaction_degree;
     d.unacceptable_degree += w[k] * half * q.unacceptable_degree;
   }
@@ -96,7 +101,8 @@ Degrees band_gauss(const Field& f_gt, const Point& from, const Point& u, double 
 
 /// The band region at arclength s along from + u·s.
 template <class Field>
-BandRegion region_at(const Field& f_gt, const Point& from, const Point& u, double s, const FeedbackParameters& p) {
+BandRegion region_at(const Field& f_gt, const Point& from, const Point& u, double s,
+                     const FeedbackParameters& p) {
   return band_region(static_cast<double>(f_gt(Point(from + u * s))), p);
 }
 
@@ -104,14 +110,17 @@ BandRegion region_at(const Field& f_gt, const Point& from, const Point& u, doubl
 /// region changes (bisection to 1e-13 m, at most 4 changes per cell — a cell is one spacing, far
 /// below the width of the band), then Gauss–Legendre on each piece.
 template <class Field>
-Degrees band_cell(const Field& f_gt, const Point& from, const Point& u, double a, double b, BandRegion ra,
-                  BandRegion rb, const FeedbackParameters& p) {
+Degrees band_cell(const Field& f_gt, const Point& from, const Point& u, double a, double b,
+                  BandRegion ra, BandRegion rb, const FeedbackParameters& p) {
   Degrees d;
   for (int change = 0; change < 4 && ra != rb; ++change) {
     double lo = a, hi = b;  // region(lo) = ra ≠ region(hi)
     for (int it = 0; it < 64 && hi - lo > 1e-13; ++it) {
       const double m = 0.5 * (lo + hi);
-      if (region_at(f_gt, from, u, m, p) == ra) lo = m; else hi = m;
+      if (region_at(f_gt, from, u, m, p) == ra)
+        lo = m;
+      else
+        hi = m;
     }
     d += band_gauss(f_gt, from, u, a, lo, p);
     a = hi;
@@ -123,13 +132,15 @@ Degrees band_cell(const Field& f_gt, const Point& from, const Point& u, double a
 
 /// (1 / p.spacing) ∫ band_point ds from `from` to `to`, over cells of at most p.spacing.
 template <class Field>
-Degrees band_integral(const Field& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+Degrees band_integral(const Field& f_gt, const Point& from, const Point& to,
+                      const FeedbackParameters& p) {
   const double len = (to - from).norm();
   Degrees total;
   if (len == 0.0) return total;
   const Point u = (to - from) / len;
   const auto cells = static_cast<std::size_t>(std::ceil(len / p.spacing));
-  BandRegion ra = region_at(f_gt, from, u, 0.0, p);  // each cell's far end is the next cell's near end: evaluated once
+  BandRegion ra = region_at(f_gt, from, u, 0.0,
+                            p);  // each cell's far end is the next cell's near end: evaluated once
   for (std::size_t k = 0; k < cells; ++k) {
     const double a = len * static_cast<double>(k) / static_cast<double>(cells);
     const double b = len * static_cast<double>(k + 1) / static_cast<double>(cells);
@@ -143,7 +154,8 @@ Degrees band_integral(const Field& f_gt, const Point& from, const Point& to, con
 }
 }  // namespace detail
 
-/// @brief Band reading (docs/model.md, Experiment protocol) on one straight approach from `from` to `to` against one
+/// @brief Band reading (docs/model.md, Experiment protocol) on one straight approach from `from` to
+///             `to` against one
 /// person's ground-truth field, by `p.band_quadrature`:
 /// - `integral` (default): ID = (1/spacing) ∫ (1 − f) ds over the band, UD = (1/spacing) ∫ f ds
 ///   inside the private area — what a sample every `spacing` metres tends to as the samples get
@@ -153,13 +165,15 @@ Degrees band_integral(const Field& f_gt, const Point& from, const Point& to, con
 ///   samples move with the goal, so the reward jitters by about one sample.
 /// @tparam Field a PersonField (docs/concepts.md): f_i^gt.
 template <class Field>
-Degrees band_degrees(const Field& f_gt, const Point& from, const Point& to, const FeedbackParameters& p) {
+Degrees band_degrees(const Field& f_gt, const Point& from, const Point& to,
+                     const FeedbackParameters& p) {
   if (p.band_quadrature == BandQuadrature::points) return detail::band_points(f_gt, from, to, p);
   return detail::band_integral(f_gt, from, to, p);
 }
 
 /// @brief Paper-literal Eq. 12/13 for one person: ID = Σ (1 − f_i(p)), UD = Σ f_i(p) over the
-/// points p of `points` (an already resampled path) within `p.literal_distance_limit` of the person.
+/// points p of `points` (an already resampled path) within `p.literal_distance_limit` of the
+/// person.
 template <class Field>
 Degrees literal_degrees(const Field& f_gt, const Point& person_position, const Polyline& points,
                         const FeedbackParameters& p) {
@@ -176,8 +190,8 @@ Degrees literal_degrees(const Field& f_gt, const Point& person_position, const P
 
 /// @brief What the simulated people answer about one tour, in both readings.
 struct Feedback {
-  Degrees band;            ///< band reading (docs/reproduction.md), summed over people
-  Degrees literal;         ///< paper-literal reading, summed over people
+  Degrees band;                 ///< band reading (docs/reproduction.md), summed over people
+  Degrees literal;              ///< paper-literal reading, summed over people
   double band_reward = 0.0;     ///< Eq. 11 on `band`, c = c_per_person · n
   double literal_reward = 0.0;  ///< Eq. 11 on `literal`, c = c_per_person · n
 };
@@ -199,12 +213,15 @@ class SimulatedHuman {
   /// @param fields one ground-truth field f_i^gt per person (in the scenario's order)
   /// @param positions the people's positions (metres), same order
   /// @param parameters the feedback parameters (validated here)
-  SimulatedHuman(std::vector<Field> fields, std::vector<Point> positions, FeedbackParameters parameters)
+  SimulatedHuman(std::vector<Field> fields, std::vector<Point> positions,
+                 FeedbackParameters parameters)
       : fields_(std::move(fields)), positions_(std::move(positions)), parameters_(parameters) {
     parameters_.validate();
-    if (fields_.empty()) throw std::invalid_argument("proxemics::experiment::SimulatedHuman: no people");
+    if (fields_.empty())
+      throw std::invalid_argument("proxemics::experiment::SimulatedHuman: no people");
     if (fields_.size() != positions_.size())
-      throw std::invalid_argument("proxemics::experiment::SimulatedHuman: fields and positions differ in size");
+      throw std::invalid_argument(
+          "proxemics::experiment::SimulatedHuman: fields and positions differ in size");
   }
 
   std::size_t people() const { return fields_.size(); }

@@ -32,7 +32,8 @@ inline learning::GridConstraint means_constraint(bool order, bool strict) {
 }
 }  // namespace detail
 
-/// @brief The default learner (docs/model.md, Experiment protocol): one R-learner per membership mean (each over that mean's
+/// @brief The default learner (docs/model.md, Experiment protocol): one R-learner per membership
+///            mean (each over that mean's
 /// grid values × {stay, +step, −step}), all three learning from the same reward; ε_t decays;
 /// moves breaking μ_Fam < μ_Acq < μ_Str (or ≤, see LearningParameters) are no-ops (parameter by
 /// parameter); greedy ties stay (or are broken at random).
@@ -45,7 +46,8 @@ class FactoredMeansLearner {
       : moves_(means.space(), detail::means_constraint(p.order_constraint, p.strict_order),
                learning::ConstraintMode::per_parameter),
         state_(means.initial_index()),
-        schedule_(learning::EpsilonSchedule::exponential(p.epsilon_start, p.epsilon_decay, p.epsilon_min)),
+        schedule_(learning::EpsilonSchedule::exponential(p.epsilon_start, p.epsilon_decay,
+                                                         p.epsilon_min)),
         ties_stay_(p.ties_stay) {
     p.validate();
     learning::RLearningParameters<double> rp;
@@ -103,7 +105,8 @@ class FactoredMeansLearner {
     MeansIndex s = state_;
     for (std::size_t t = 0; t < max_steps; ++t) {
       std::vector<learning::Move> m(3);
-      for (std::size_t k = 0; k < 3; ++k) m[k] = static_cast<learning::Move>(learners_[k].q().first_greedy_action(s[k]));
+      for (std::size_t k = 0; k < 3; ++k)
+        m[k] = static_cast<learning::Move>(learners_[k].q().first_greedy_action(s[k]));
       const MeansIndex n = moves_.apply(s, m);
       if (n == s) break;
       s = n;
@@ -128,8 +131,9 @@ class FactoredMeansLearner {
 
  private:
   learning::JointMoves moves_;
-  std::array<learning::RLearner<double>, 3> learners_{
-      {learning::RLearner<double>(1, 1), learning::RLearner<double>(1, 1), learning::RLearner<double>(1, 1)}};
+  std::array<learning::RLearner<double>, 3> learners_{{learning::RLearner<double>(1, 1),
+                                                       learning::RLearner<double>(1, 1),
+                                                       learning::RLearner<double>(1, 1)}};
   MeansIndex state_;
   MeansIndex next_;
   std::array<std::size_t, 3> actions_{{0, 0, 0}};
@@ -139,7 +143,8 @@ class FactoredMeansLearner {
   learning::GreedyPolicy greedy_;
 };
 
-/// @brief The paper-literal learner (Sec. 3.2.2 read literally): one R-learner over all 11³ means × 27 joint
+/// @brief The paper-literal learner (Sec. 3.2.2 read literally): one R-learner over all 11³ means ×
+///            27 joint
 /// actions, constant ε, zero initial values, off-grid moves clamp, no order constraint.
 class JointMeansLearner {
  public:
@@ -189,7 +194,8 @@ class JointMeansLearner {
   }
 
  private:
-  static learning::RLearningParameters<double> parameters(const LiteralLearningParameters& p, double rho0) {
+  static learning::RLearningParameters<double> parameters(const LiteralLearningParameters& p,
+                                                          double rho0) {
     p.validate();
     learning::RLearningParameters<double> rp;
     rp.alpha = p.alpha;

@@ -23,9 +23,11 @@ namespace proxemics::experiment {
 
 /// @brief What a personal run is asked to do.
 struct PersonalRunOptions {
-  std::size_t tours = 300;      ///< tours (each visits everyone once), ≥ 1
-  std::size_t map_stride = 10;  ///< the map error is measured every map_stride tours (and at the first), ≥ 1
-  double tolerance = 0.005;     ///< a best state: reward tie or approach within this of a best one, metres
+  std::size_t tours = 300;  ///< tours (each visits everyone once), ≥ 1
+  std::size_t map_stride =
+      10;  ///< the map error is measured every map_stride tours (and at the first), ≥ 1
+  double tolerance =
+      0.005;  ///< a best state: reward tie or approach within this of a best one, metres
 };
 
 /// @brief The scenario's people with an id each ("p1", "p2", … where a person has none).
@@ -37,7 +39,8 @@ inline std::vector<social::Person<double>> people_with_ids(const Scenario& s) {
 }
 
 /// @brief One referee per person of the scenario (ids as people_with_ids).
-inline std::vector<PersonReferee> referees_for(const Scenario& s, const personal::MemoryParameters& mp) {
+inline std::vector<PersonReferee> referees_for(const Scenario& s,
+                                               const personal::MemoryParameters& mp) {
   Scenario c = s;
   c.people = people_with_ids(s);
   std::vector<PersonReferee> r;
@@ -48,12 +51,14 @@ inline std::vector<PersonReferee> referees_for(const Scenario& s, const personal
 /// @brief The robot's estimated field with person i's means at grid indices means[i] (the
 /// experiment's relationship model and field).
 template <class Model, class Legs>
-social::SocialField<double> personal_estimate(const Experiment<Model, Legs>& e, const std::vector<MeansIndex>& means,
+social::SocialField<double> personal_estimate(const Experiment<Model, Legs>& e,
+                                              const std::vector<MeansIndex>& means,
                                               const personal::MemoryParameters& mp) {
   const Scenario& s = e.scenario();
   const std::vector<social::Person<double>> people = people_with_ids(s);
   if (means.size() != people.size())
-    throw std::invalid_argument("proxemics::experiment::personal_estimate: one means triple per person is needed");
+    throw std::invalid_argument(
+        "proxemics::experiment::personal_estimate: one means triple per person is needed");
   const auto spread = [&](const social::Person<double>& p, const Eigen::Vector2d& robot) {
     std::size_t i = 0;
     while (i < people.size() && people[i].id != p.id) ++i;
@@ -70,22 +75,29 @@ social::SocialField<double> personal_estimate(const Experiment<Model, Legs>& e, 
 /// proposal was a best state; the final means are each person's `best_state`.
 template <class Model, class Legs>
 RunRecord run_personal(const Experiment<Model, Legs>& e, const std::vector<PersonReferee>& referees,
-                       const personal::MemoryParameters& mp, std::uint64_t seed, const PersonalRunOptions& o) {
+                       const personal::MemoryParameters& mp, std::uint64_t seed,
+                       const PersonalRunOptions& o) {
   const Scenario& s = e.scenario();
   const std::vector<social::Person<double>> people = people_with_ids(s);
   if (referees.size() != people.size())
-    throw std::invalid_argument("proxemics::experiment::run_personal: one referee per person is needed");
+    throw std::invalid_argument(
+        "proxemics::experiment::run_personal: one referee per person is needed");
   if (o.tours < 1 || o.map_stride < 1)
-    throw std::invalid_argument("proxemics::experiment::run_personal: tours and map_stride must be >= 1");
+    throw std::invalid_argument(
+        "proxemics::experiment::run_personal: tours and map_stride must be >= 1");
   const FeedbackParameters& fb = s.protocol.feedback;
   const auto estimate_error = [&](const personal::PersonalMemory& m) {
-    return e.map_error(detail::make_field(people, s.field, s.frontal_law, s.robot_start, m.lateral_spread()));
+    return e.map_error(
+        detail::make_field(people, s.field, s.frontal_law, s.robot_start, m.lateral_spread()));
   };
   // ID, UD and the scene reward of every person at `states`; the map error of the memory's field.
-  const auto outcome_of = [&](const std::vector<std::size_t>& states, const personal::PersonalMemory& m) {
+  const auto outcome_of = [&](const std::vector<std::size_t>& states,
+                              const personal::PersonalMemory& m) {
     Outcome out;
-    for (std::size_t i = 0; i < people.size(); ++i) out.feedback.band += referees[i].state_degrees(states[i]);
-    out.feedback.band_reward = reward(out.feedback.band, fb.k1, fb.k2, fb.c_per_person * static_cast<double>(people.size()));
+    for (std::size_t i = 0; i < people.size(); ++i)
+      out.feedback.band += referees[i].state_degrees(states[i]);
+    out.feedback.band_reward = reward(out.feedback.band, fb.k1, fb.k2,
+                                      fb.c_per_person * static_cast<double>(people.size()));
     out.map_error = estimate_error(m);
     return out;
   };
@@ -94,8 +106,10 @@ RunRecord run_personal(const Experiment<Model, Legs>& e, const std::vector<Perso
   {
     const learning::GridSpace space = mp.geometry.space();
     const std::vector<std::size_t> initial(
-        people.size(), space.encode(space.point_of({mp.initial.familiar, mp.initial.acquaintance, mp.initial.stranger})));
-    rec.initial = outcome_of(initial, memory);  // the memory knows nobody yet: the initial means for all
+        people.size(), space.encode(space.point_of(
+                           {mp.initial.familiar, mp.initial.acquaintance, mp.initial.stranger})));
+    rec.initial =
+        outcome_of(initial, memory);  // the memory knows nobody yet: the initial means for all
   }
   rec.iterations.reserve(o.tours);
   const std::vector<std::size_t>& order = e.robot().visit_plan().order;

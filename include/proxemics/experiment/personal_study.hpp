@@ -53,9 +53,12 @@ struct CastOptions {
 /// three distinct values of the 0.1 grid, sorted.
 inline Scenario random_cast(std::uint64_t seed, const CastOptions& o = {}) {
   if (o.min_people < 1 || o.max_people < o.min_people || o.max_people > 12)
-    throw std::invalid_argument("proxemics::experiment::random_cast: need 1 <= min_people <= max_people <= 12");
+    throw std::invalid_argument(
+        "proxemics::experiment::random_cast: need 1 <= min_people <= max_people <= 12");
   std::mt19937_64 rng(seed);
-  const auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  const auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
   Scenario s;
   s.name = "cast " + std::to_string(seed);
   s.robot_start = o.robot_start;
@@ -68,14 +71,18 @@ inline Scenario random_cast(std::uint64_t seed, const CastOptions& o = {}) {
   for (std::size_t i = 0; i < n; ++i) {
     social::Person<double> p;
     for (int attempt = 0;; ++attempt) {
-      if (attempt > 10000) throw std::runtime_error("proxemics::experiment::random_cast: no room for the cast");
-      p.position = Point(uniform(o.margin, o.room - o.margin), uniform(o.margin, o.room - o.margin));
+      if (attempt > 10000)
+        throw std::runtime_error("proxemics::experiment::random_cast: no room for the cast");
+      p.position =
+          Point(uniform(o.margin, o.room - o.margin), uniform(o.margin, o.room - o.margin));
       bool ok = (p.position - o.robot_start).norm() >= o.min_robot_distance;
-      for (const auto& q : s.people) ok = ok && (p.position - q.position).norm() >= o.min_separation;
+      for (const auto& q : s.people)
+        ok = ok && (p.position - q.position).norm() >= o.min_separation;
       if (ok) break;
     }
     p.facing = uniform(-pi, pi);
-    p.gender = std::bernoulli_distribution(0.5)(rng) ? social::Gender::female : social::Gender::male;
+    p.gender =
+        std::bernoulli_distribution(0.5)(rng) ? social::Gender::female : social::Gender::male;
     const int third = thirds[i % 3];
     p.relationship = uniform(third / 3.0, (third + 1) / 3.0);
     p.id = "p" + std::to_string(i + 1);
@@ -93,11 +100,13 @@ inline Scenario random_cast(std::uint64_t seed, const CastOptions& o = {}) {
 /// @brief The memory parameters that match a scenario's robot: its relationship model (default:
 /// relationship_model_for(s)), field, B_p level, approach ray (visit.side_angle_deg), means grid
 /// and initial means.
-inline personal::MemoryParameters memory_parameters_for(const Scenario& s, const social::RelationshipModel<double>& model) {
+inline personal::MemoryParameters memory_parameters_for(
+    const Scenario& s, const social::RelationshipModel<double>& model) {
   for (const auto& q : s.people)
     if (s.frontal_law != FrontalLaw::paper && q.velocity.norm() > 0.0)
       throw std::invalid_argument(
-          "proxemics::experiment::memory_parameters_for: the personal memory uses the paper's frontal law; "
+          "proxemics::experiment::memory_parameters_for: the personal memory uses the paper's "
+          "frontal law; "
           "this scenario has walking people and frontal_law 'growing'");
   personal::MemoryParameters p;
   p.geometry.model = model;
@@ -137,9 +146,13 @@ class PersonReferee {
   /// @param memory the memory's parameters (the robot's model and geometry: the referee ranks the
   ///   states the robot can propose)
   PersonReferee(const Scenario& s, std::size_t i, const personal::MemoryParameters& memory)
-      : person_(s.people.at(i)), robot_(s.robot_start), feedback_(s.protocol.feedback),
-        pre_approach_(s.protocol.visit.pre_approach_distance), angle_(memory.geometry.approach_angle) {
-    const social::RelationshipModel<double> truth = memory.geometry.model.with_means(s.truth.relationship_means());
+      : person_(s.people.at(i)),
+        robot_(s.robot_start),
+        feedback_(s.protocol.feedback),
+        pre_approach_(s.protocol.visit.pre_approach_distance),
+        angle_(memory.geometry.approach_angle) {
+    const social::RelationshipModel<double> truth =
+        memory.geometry.model.with_means(s.truth.relationship_means());
     social::Person<double> p = person_;
     p.sigma_si = truth.sigma_si(p.gender, 100.0 * (p.position - robot_).norm(), p.relationship);
     truth_ = social::SocialField<double>({p}, memory.geometry.field);
@@ -216,11 +229,13 @@ class PersonReferee {
 
   /// @brief Answers an approach to `distance` into `memory`'s pending proposal for this person.
   template <class Rng>
-  void answer(personal::PersonalMemory& memory, double distance, Answer kind, const AnswerNoise& noise, Rng& rng) const {
+  void answer(personal::PersonalMemory& memory, double distance, Answer kind,
+              const AnswerNoise& noise, Rng& rng) const {
     switch (kind) {
       case Answer::reward: {
         double r = band_reward(distance);
-        if (noise.reward_sd > 0.0) r += std::normal_distribution<double>(0.0, noise.reward_sd * reward_range())(rng);
+        if (noise.reward_sd > 0.0)
+          r += std::normal_distribution<double>(0.0, noise.reward_sd * reward_range())(rng);
         memory.feedback(person_.id, personal::Reward{r});
         return;
       }
@@ -254,15 +269,18 @@ class PersonReferee {
 
 /// @brief One seed of a personal run on a cast.
 struct PersonalRun {
-  std::vector<std::size_t> final_state;              ///< per person: best_state() at the end
-  std::vector<std::optional<std::size_t>> first_best; ///< per person: first tour (1-based) proposing a best state
-  std::optional<std::size_t> first_all_best;          ///< first tour in which every person's proposal was best
+  std::vector<std::size_t> final_state;  ///< per person: best_state() at the end
+  std::vector<std::optional<std::size_t>>
+      first_best;  ///< per person: first tour (1-based) proposing a best state
+  std::optional<std::size_t>
+      first_all_best;  ///< first tour in which every person's proposal was best
 };
 
 /// @brief What a personal run is judged by.
 struct PersonalJudge {
   Answer kind = Answer::reward;
-  double tolerance = 0.005;  ///< metres: a state within this of a best state's approach distance is best
+  double tolerance =
+      0.005;  ///< metres: a state within this of a best state's approach distance is best
   bool best(const PersonReferee& r, std::size_t state) const {
     return kind == Answer::reward ? r.is_best(state, tolerance) : r.in_band(state);
   }
@@ -270,8 +288,9 @@ struct PersonalJudge {
 
 /// @brief Runs a memory over `tours` tours of the cast (each person once per tour, in order),
 /// the simulated people answering with `kind` and `noise`, seeded by `seed`.
-inline PersonalRun run_personal(const std::vector<PersonReferee>& people, const personal::MemoryParameters& mp,
-                                std::size_t tours, const PersonalJudge& judge, const AnswerNoise& noise,
+inline PersonalRun run_personal(const std::vector<PersonReferee>& people,
+                                const personal::MemoryParameters& mp, std::size_t tours,
+                                const PersonalJudge& judge, const AnswerNoise& noise,
                                 std::uint64_t seed) {
   personal::PersonalMemory memory(mp, seed);
   std::mt19937_64 rng(seed ^ 0x5DEECE66Dull);

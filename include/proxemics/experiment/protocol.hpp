@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// @brief The experiment's protocol parameters (defaults: docs/model.md, Experiment protocol), with validation.
+/// @brief The experiment's protocol parameters (defaults: docs/model.md, Experiment protocol), with
+///            validation.
 ///
 /// Every number the paper leaves open is a named member here, with the default we use and a
 /// check that names the parameter when it is out of range. Lengths are in metres.
@@ -26,7 +27,9 @@ inline void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("proxemics::experiment: " + what);
 }
 inline bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
-inline social::RelationshipMeans<double> as_means(const std::array<double, 3>& m) { return {m[0], m[1], m[2]}; }
+inline social::RelationshipMeans<double> as_means(const std::array<double, 3>& m) {
+  return {m[0], m[1], m[2]};
+}
 }  // namespace detail
 
 /// Grid indices of (μ_Fam, μ_Acq, μ_Str) on the learner's grid (MeansGrid); their values are a
@@ -83,9 +86,11 @@ enum class BandQuadrature {
 struct FeedbackParameters {
   /// Private-area boundary B_p: the level set f_i = exp(−private_exponent) (default e⁻²).
   double private_exponent = social::private_area_exponent;
-  /// Quality-interaction boundary B_i: f_i = exp(−interaction_exponent) (default e⁻³); > private_exponent.
+  /// Quality-interaction boundary B_i: f_i = exp(−interaction_exponent) (default e⁻³); >
+  /// private_exponent.
   double interaction_exponent = social::interaction_exponent;
-  /// Band reading: the length of one sample, metres (ID and UD count one unit per `spacing` metres).
+  /// Band reading: the length of one sample, metres (ID and UD count one unit per `spacing`
+  /// metres).
   double spacing = 0.005;
   /// Band reading: exact integral (default) or the resampled points.
   BandQuadrature band_quadrature = BandQuadrature::integral;
@@ -105,27 +110,31 @@ struct FeedbackParameters {
   double interaction_level() const { return social::boundary_level(interaction_exponent); }
 
   void validate() const {
-    detail::require(detail::finite_positive(private_exponent), "feedback.private_exponent must be > 0");
+    detail::require(detail::finite_positive(private_exponent),
+                    "feedback.private_exponent must be > 0");
     detail::require(std::isfinite(interaction_exponent) && interaction_exponent > private_exponent,
                     "feedback.interaction_exponent must be > feedback.private_exponent");
     detail::require(detail::finite_positive(spacing), "feedback.spacing must be > 0");
     detail::require(detail::finite_positive(k1), "feedback.k1 must be > 0");
     detail::require(std::isfinite(k2) && k2 >= 0.0, "feedback.k2 must be >= 0");
     detail::require(detail::finite_positive(c_per_person), "feedback.c_per_person must be > 0");
-    detail::require(std::isfinite(boundary_tolerance) && boundary_tolerance >= 0.0 && boundary_tolerance < 1e-3,
-                    "feedback.boundary_tolerance must be in [0, 1e-3)");
+    detail::require(
+        std::isfinite(boundary_tolerance) && boundary_tolerance >= 0.0 && boundary_tolerance < 1e-3,
+        "feedback.boundary_tolerance must be in [0, 1e-3)");
     detail::require(detail::finite_positive(literal_distance_limit),
                     "feedback.literal_distance_limit must be > 0");
-    detail::require(detail::finite_positive(literal_spacing), "feedback.literal_spacing must be > 0");
+    detail::require(detail::finite_positive(literal_spacing),
+                    "feedback.literal_spacing must be > 0");
   }
 };
 
-/// @brief The learner of the default protocol (docs/model.md, Experiment protocol): one R-learner per membership mean.
+/// @brief The learner of the default protocol (docs/model.md, Experiment protocol): one R-learner
+///            per membership mean.
 struct LearningParameters {
   std::size_t iterations = 20000;  ///< learning iterations (one tour each), ≥ 1
   double alpha = 0.5;              ///< Q step size, (0, 1]
-  /// Average-reward step size, (0, 1]. 0.001 (0.01 was tried first): ρ on a slower time scale than Q
-  /// (β/α = 0.002), so ρ averages over the other learners' exploration instead of chasing it; at
+  /// Average-reward step size, (0, 1]. 0.001 (0.01 was tried first): ρ on a slower time scale than
+  /// Q (β/α = 0.002), so ρ averages over the other learners' exploration instead of chasing it; at
   /// 0.01 the learners locked into a neighbour of the optimum (docs/reproduction.md).
   double beta = 0.001;
   double epsilon_start = 0.1;      ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t)
@@ -146,19 +155,23 @@ struct LearningParameters {
 
   void validate() const {
     detail::require(iterations >= 1, "learning.iterations must be >= 1");
-    detail::require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "learning.alpha must be in (0, 1]");
-    detail::require(std::isfinite(beta) && beta > 0.0 && beta <= 1.0, "learning.beta must be in (0, 1]");
+    detail::require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0,
+                    "learning.alpha must be in (0, 1]");
+    detail::require(std::isfinite(beta) && beta > 0.0 && beta <= 1.0,
+                    "learning.beta must be in (0, 1]");
     detail::require(std::isfinite(epsilon_start) && epsilon_start >= 0.0 && epsilon_start <= 1.0,
                     "learning.epsilon_start must be in [0, 1]");
     detail::require(std::isfinite(epsilon_decay) && epsilon_decay > 0.0 && epsilon_decay <= 1.0,
                     "learning.epsilon_decay must be in (0, 1]");
-    detail::require(std::isfinite(epsilon_min) && epsilon_min >= 0.0 && epsilon_min <= epsilon_start,
-                    "learning.epsilon_min must be in [0, learning.epsilon_start]");
+    detail::require(
+        std::isfinite(epsilon_min) && epsilon_min >= 0.0 && epsilon_min <= epsilon_start,
+        "learning.epsilon_min must be in [0, learning.epsilon_start]");
     detail::require(std::isfinite(rho0_value), "learning.rho0 must be finite");
   }
 };
 
-/// @brief The learner of the paper-literal protocol (Sec. 3.2.2 read literally): 27 joint actions, constant ε.
+/// @brief The learner of the paper-literal protocol (Sec. 3.2.2 read literally): 27 joint actions,
+///            constant ε.
 struct LiteralLearningParameters {
   double alpha = 0.1;    ///< (0, 1]
   double beta = 0.01;    ///< (0, 1]
@@ -167,7 +180,8 @@ struct LiteralLearningParameters {
   void validate() const {
     detail::require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0,
                     "literal_learning.alpha must be in (0, 1]");
-    detail::require(std::isfinite(beta) && beta > 0.0 && beta <= 1.0, "literal_learning.beta must be in (0, 1]");
+    detail::require(std::isfinite(beta) && beta > 0.0 && beta <= 1.0,
+                    "literal_learning.beta must be in (0, 1]");
     detail::require(std::isfinite(epsilon) && epsilon >= 0.0 && epsilon <= 1.0,
                     "literal_learning.epsilon must be in [0, 1]");
   }
@@ -176,15 +190,17 @@ struct LiteralLearningParameters {
 /// @brief The robot's side of the membership means: the initial estimate, the Gaussians' common
 /// spread and the learner's grid. (The ground truth is not here: see GroundTruth.)
 struct MeansGrid {
-  std::array<double, 3> initial{{0.0, 0.5, 1.0}};  ///< μ_Fam, μ_Acq, μ_Str to start from (on the grid)
-  double spread = 0.15;                             ///< s of every relationship Gaussian (Eq. 7), > 0
-  double grid_step = 0.1;                           ///< learner grid step on [0, 1]; 1/grid_step integral
+  std::array<double, 3> initial{
+      {0.0, 0.5, 1.0}};    ///< μ_Fam, μ_Acq, μ_Str to start from (on the grid)
+  double spread = 0.15;    ///< s of every relationship Gaussian (Eq. 7), > 0
+  double grid_step = 0.1;  ///< learner grid step on [0, 1]; 1/grid_step integral
 
   /// Number of grid values per mean (11 for a step of 0.1).
   int grid_size() const { return static_cast<int>(std::lround(1.0 / grid_step)) + 1; }
   /// The learner's state space: three axes of grid_size() values from 0 by grid_step.
   learning::GridSpace space() const {
-    return learning::GridSpace::uniform(3, learning::GridAxis{0.0, grid_step, static_cast<std::size_t>(grid_size())});
+    return learning::GridSpace::uniform(
+        3, learning::GridAxis{0.0, grid_step, static_cast<std::size_t>(grid_size())});
   }
   /// The value of grid index i: grid_step · i.
   double value_of(std::size_t index) const { return grid_step * static_cast<double>(index); }
@@ -213,7 +229,8 @@ struct MeansGrid {
   /// The initial means as grid indices. @throws std::invalid_argument when they are off the grid.
   MeansIndex initial_index() const {
     const std::optional<MeansIndex> s = index_of(initial_means());
-    detail::require(s.has_value(), "means.initial values must lie on the learner's grid (means.grid_step)");
+    detail::require(s.has_value(),
+                    "means.initial values must lie on the learner's grid (means.grid_step)");
     return *s;
   }
 
@@ -223,8 +240,10 @@ struct MeansGrid {
                         std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9,
                     "means.grid_step must divide 1 (e.g. 0.1)");
     for (double v : initial) {
-      detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0, "means.initial values must be in [0, 1]");
-      detail::require(on_grid(v), "means.initial values must lie on the learner's grid (means.grid_step)");
+      detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0,
+                      "means.initial values must be in [0, 1]");
+      detail::require(on_grid(v),
+                      "means.initial values must lie on the learner's grid (means.grid_step)");
     }
   }
 };
@@ -239,7 +258,8 @@ struct GroundTruth {
 
   void validate() const {
     for (double v : means)
-      detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0, "means.ground_truth values must be in [0, 1]");
+      detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0,
+                      "means.ground_truth values must be in [0, 1]");
   }
 };
 
@@ -253,7 +273,8 @@ struct PlannerParameters {
   double goal_tolerance = 0.1;        ///< metres, > 0
   /// The transition test: Devaurs/OMPL's (default) or Jaillet's (planning/trrt_settings.hpp).
   planning::TransitionTest transition = planning::TransitionTest::devaurs;
-  std::size_t shortcut_attempts = 20;  ///< random shortcuts per leg (mechanical work never increases)
+  std::size_t shortcut_attempts =
+      20;  ///< random shortcuts per leg (mechanical work never increases)
   /// The legs of the tour with means s are planned with seeds derived from (seed, s): a state's
   /// outcome is a pure function of the state, shared by every learning run of the scenario.
   std::uint64_t seed = 1;
@@ -299,7 +320,8 @@ struct Protocol {
     planner.validate();
     if (learning.order_constraint) {
       const auto& m = means.initial;
-      const bool ok = learning.strict_order ? (m[0] < m[1] && m[1] < m[2]) : (m[0] <= m[1] && m[1] <= m[2]);
+      const bool ok =
+          learning.strict_order ? (m[0] < m[1] && m[1] < m[2]) : (m[0] <= m[1] && m[1] <= m[2]);
       detail::require(ok, learning.strict_order
                               ? "means.initial must be strictly increasing (learning.strict_order)"
                               : "means.initial must be non-decreasing (learning.order_constraint)");

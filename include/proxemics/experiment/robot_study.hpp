@@ -32,7 +32,8 @@ class StudySubject {
  public:
   explicit StudySubject(HiddenBoundaries b) : b_(b) {
     detail::require(std::isfinite(b.private_distance) && b.private_distance > 0.0 &&
-                        std::isfinite(b.interaction_distance) && b.interaction_distance > b.private_distance,
+                        std::isfinite(b.interaction_distance) &&
+                        b.interaction_distance > b.private_distance,
                     "study subject: need 0 < B_p < B_i");
   }
   /// +1 inside [B_p, B_i], −1 inside B_p or beyond B_i.
@@ -46,14 +47,14 @@ class StudySubject {
 
 /// @brief The study's parameters.
 struct StudyParameters {
-  std::size_t trials = 150;            ///< approaches per subject, ≥ 1
+  std::size_t trials = 150;             ///< approaches per subject, ≥ 1
   personal::MemoryParameters memory{};  ///< the robot's model, approach ray (45°) and learner
 };
 
 /// @brief One subject's run: the interaction distance per trial and the feedback.
 struct StudyRecord {
-  std::vector<double> distance;  ///< metres, per trial
-  std::vector<double> answer;    ///< ±1, per trial
+  std::vector<double> distance;    ///< metres, per trial
+  std::vector<double> answer;      ///< ±1, per trial
   std::vector<std::size_t> state;  ///< the proposed means (flat grid index), per trial
   /// The first trial (1-based) from which every later distance lies inside [B_p, B_i].
   std::optional<std::size_t> stays_from;
@@ -63,8 +64,9 @@ struct StudyRecord {
 /// the robot approaches to the proposal's distance (where its estimated f_i falls to e⁻² on the
 /// approach ray), the subject answers yes or no, the memory learns from the answer alone
 /// (personal::Acceptable): the same learner a robot runs.
-inline StudyRecord run_study(const social::Person<double>& person, const Point& robot, const StudySubject& subject,
-                             const StudyParameters& p, std::uint64_t seed) {
+inline StudyRecord run_study(const social::Person<double>& person, const Point& robot,
+                             const StudySubject& subject, const StudyParameters& p,
+                             std::uint64_t seed) {
   detail::require(p.trials >= 1, "study.trials must be >= 1");
   personal::PersonalMemory memory(p.memory, seed);
   personal::Observation o = personal::observation_of(person);

@@ -23,17 +23,19 @@ namespace proxemics::experiment {
 
 /// @brief Everything that happens when the robot runs one tour with given means.
 struct Outcome {
-  Feedback feedback;        ///< the people's answers (the only part that reaches the learner: a reward)
-  double map_error = 0.0;   ///< mean |F_est − F_gt| over the room grid: reported, never learned from
-  bool legs_reached = true; ///< every planned leg reached its pre-approach point
+  Feedback feedback;  ///< the people's answers (the only part that reaches the learner: a reward)
+  double map_error = 0.0;  ///< mean |F_est − F_gt| over the room grid: reported, never learned from
+  bool legs_reached = true;  ///< every planned leg reached its pre-approach point
 };
 
 namespace detail {
 template <class E, class = void>
 struct is_means_evaluator : std::false_type {};
 template <class E>
-struct is_means_evaluator<E, std::void_t<decltype(std::declval<E&>()(std::declval<const MeansIndex&>()))>>
-    : std::is_convertible<decltype(std::declval<E&>()(std::declval<const MeansIndex&>())), Outcome> {};
+struct is_means_evaluator<
+    E, std::void_t<decltype(std::declval<E&>()(std::declval<const MeansIndex&>()))>>
+    : std::is_convertible<decltype(std::declval<E&>()(std::declval<const MeansIndex&>())),
+                          Outcome> {};
 }  // namespace detail
 
 /// @brief True if an `E&` is callable as `evaluate(s)` with a `const MeansIndex&`, returning
@@ -58,25 +60,26 @@ struct IterationRecord {
 
 /// @brief A whole learning run.
 struct RunRecord {
-  Outcome initial;                        ///< the tour with the initial means (iteration 0)
+  Outcome initial;  ///< the tour with the initial means (iteration 0)
   std::vector<IterationRecord> iterations;
-  MeansIndex final_greedy;                ///< greedy fixed point of the learner at the end
-  Outcome final_outcome;                  ///< the tour with final_greedy
-  std::optional<std::size_t> first_hit;   ///< first iteration whose means equal the target
-  std::size_t distinct_states = 0;        ///< tours actually planned (the rest came from the cache)
+  MeansIndex final_greedy;               ///< greedy fixed point of the learner at the end
+  Outcome final_outcome;                 ///< the tour with final_greedy
+  std::optional<std::size_t> first_hit;  ///< first iteration whose means equal the target
+  std::size_t distinct_states = 0;       ///< tours actually planned (the rest came from the cache)
   /// Personal protocol (personal_run.hpp): each person's final means and whether it is a best one.
   std::vector<MeansIndex> final_personal;
-  std::size_t people_best = 0;            ///< people whose final means are a best state
-  bool all_best = false;                  ///< every person's final means are a best state
+  std::size_t people_best = 0;  ///< people whose final means are a best state
+  bool all_best = false;        ///< every person's final means are a best state
 };
 
 /// @brief What a run is asked to do.
 struct RunOptions {
-  Reading reading = Reading::band;   ///< which reward the learner receives
-  bool learn = true;                 ///< false: the fixed-parameter model (means never change)
+  Reading reading = Reading::band;  ///< which reward the learner receives
+  bool learn = true;                ///< false: the fixed-parameter model (means never change)
   std::size_t iterations = 20000;
   std::optional<MeansIndex> target;  ///< for first_hit (the ground truth, if on the grid)
-  bool rho0_from_initial_reward = true;  ///< ρ0 = the reward of the initial means (docs/model.md, Experiment protocol)
+  bool rho0_from_initial_reward =
+      true;  ///< ρ0 = the reward of the initial means (docs/model.md, Experiment protocol)
 };
 
 /// @brief Caches a pure function of the means state (see `run`).
@@ -106,13 +109,15 @@ class OutcomeCache {
 /// the outcome of a tour with them, and the learner learns from the reward of `opts.reading`.
 ///
 /// `evaluate` must be a pure function of the means (the planner seeded from the run seed and the
-/// means, docs/reproduction.md), so outcomes are cached per state and each state is planned once per run.
+/// means, docs/reproduction.md), so outcomes are cached per state and each state is planned once
+/// per run.
 /// @tparam Learner a MeansLearner, e.g. FactoredMeansLearner or JointMeansLearner (constructed by
 ///   the caller; docs/concepts.md)
 /// @tparam Evaluate a MeansEvaluator: callable `Outcome(const MeansIndex&)` (docs/concepts.md)
 /// @tparam Rng UniformRandomBitGenerator, the learner's exploration
 template <class Learner, class Evaluate, class Rng>
-RunRecord run(Learner& learner, Evaluate evaluate, const RunOptions& opts, std::size_t states_per_axis, Rng& rng) {
+RunRecord run(Learner& learner, Evaluate evaluate, const RunOptions& opts,
+              std::size_t states_per_axis, Rng& rng) {
   static_assert(is_means_learner_v<Learner, Rng>,
                 "the learner must have `MeansIndex state() const`, `MeansIndex propose(Rng&)`, "
                 "`learn(double reward)`, `MeansIndex greedy_state() const` and `set_rho(double)` "

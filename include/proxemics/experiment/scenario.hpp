@@ -25,9 +25,9 @@ struct Scenario {
   std::vector<social::Person<double>> people;  ///< observable: pose, velocity, gender, r_i
   social::FieldParameters<double> field;       ///< A, σ_f0, γ_f (Eq. 2, 4)
   FrontalLaw frontal_law = FrontalLaw::paper;
-  Point robot_start = Point(3.75, 0.5);        ///< metres
-  Protocol protocol;                           ///< what the robot knows and does
-  GroundTruth truth;                           ///< what only the simulated people know
+  Point robot_start = Point(3.75, 0.5);  ///< metres
+  Protocol protocol;                     ///< what the robot knows and does
+  GroundTruth truth;                     ///< what only the simulated people know
 
   /// @brief Throws std::invalid_argument naming the part that is wrong: no people, a person or
   /// the robot outside the room, a person with a σ_si override (the experiment learns σ_si), or
@@ -38,18 +38,21 @@ struct Scenario {
     detail::require(!people.empty(), "people must not be empty");
     const Room& r = protocol.room;
     const auto inside = [&](const Point& p) {
-      return std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= 0.0 && p.y() >= 0.0 && p.x() <= r.width &&
-             p.y() <= r.height;
+      return std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= 0.0 && p.y() >= 0.0 &&
+             p.x() <= r.width && p.y() <= r.height;
     };
     detail::require(inside(robot_start), "robot.position must lie inside the room");
     for (std::size_t i = 0; i < people.size(); ++i) {
-      detail::require(inside(people[i].position), "people[" + std::to_string(i) + "].position must lie inside the room");
+      detail::require(inside(people[i].position),
+                      "people[" + std::to_string(i) + "].position must lie inside the room");
       detail::require(std::isfinite(people[i].relationship) && people[i].relationship >= 0.0 &&
                           people[i].relationship <= 1.0,
                       "people[" + std::to_string(i) + "].relationship must be in [0, 1]");
-      detail::require(std::isfinite(people[i].facing), "people[" + std::to_string(i) + "].facing must be finite");
+      detail::require(std::isfinite(people[i].facing),
+                      "people[" + std::to_string(i) + "].facing must be finite");
       detail::require(!people[i].sigma_si,
-                      "people[" + std::to_string(i) + "].sigma_si must not be set: the experiment learns sigma_si");
+                      "people[" + std::to_string(i) +
+                          "].sigma_si must not be set: the experiment learns sigma_si");
     }
   }
 };

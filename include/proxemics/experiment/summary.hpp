@@ -42,7 +42,9 @@ struct ModelSummary {
 };
 
 /// @brief Which reading's ID/UD a summary reports.
-inline Degrees degrees_of(const Outcome& o, Reading r) { return r == Reading::band ? o.feedback.band : o.feedback.literal; }
+inline Degrees degrees_of(const Outcome& o, Reading r) {
+  return r == Reading::band ? o.feedback.band : o.feedback.literal;
+}
 
 /// @brief Summarizes runs; ID and UD per person, in reading `r`.
 inline ModelSummary summarize(const std::vector<RunRecord>& runs, Reading r, std::size_t people) {
@@ -61,7 +63,8 @@ inline ModelSummary summarize(const std::vector<RunRecord>& runs, Reading r, std
 }
 
 /// @brief Fraction of runs whose final greedy state equals `target` (0 without a target).
-inline double converged_fraction(const std::vector<RunRecord>& runs, const std::optional<MeansIndex>& target) {
+inline double converged_fraction(const std::vector<RunRecord>& runs,
+                                 const std::optional<MeansIndex>& target) {
   if (!target || runs.empty()) return 0.0;
   std::size_t k = 0;
   for (const RunRecord& r : runs) k += r.final_greedy == *target ? 1 : 0;
@@ -88,7 +91,8 @@ struct Curves {
 
 /// @brief Mean over runs, and over each window of `stride` iterations, of the per-iteration map
 /// error, per-person ID/UD (reading `r`) and reward; the first iteration is its own window.
-inline Curves mean_curves(const std::vector<RunRecord>& runs, Reading r, std::size_t people, std::size_t stride) {
+inline Curves mean_curves(const std::vector<RunRecord>& runs, Reading r, std::size_t people,
+                          std::size_t stride) {
   Curves c;
   if (runs.empty()) return c;
   const std::size_t len = runs.front().iterations.size();

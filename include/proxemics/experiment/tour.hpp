@@ -21,13 +21,17 @@ using Polyline = std::vector<Point>;
 enum class ApproachSide : std::uint8_t { left = 0, right = 1 };
 
 /// @brief The sign of the side angle: +1 for left, −1 for right.
-constexpr double side_sign(ApproachSide side) noexcept { return side == ApproachSide::left ? 1.0 : -1.0; }
+constexpr double side_sign(ApproachSide side) noexcept {
+  return side == ApproachSide::left ? 1.0 : -1.0;
+}
 /// @brief The slot of a side in a pair indexed by side (left 0, right 1).
-constexpr std::size_t side_index(ApproachSide side) noexcept { return static_cast<std::size_t>(side); }
+constexpr std::size_t side_index(ApproachSide side) noexcept {
+  return static_cast<std::size_t>(side);
+}
 
 /// @brief One visit: the straight final approach from the pre-approach point to the goal.
 struct Approach {
-  std::size_t person = 0;  ///< index into the scenario's people
+  std::size_t person = 0;                  ///< index into the scenario's people
   ApproachSide side = ApproachSide::left;  ///< the ray the robot comes in on
   Point pre_approach = Point::Zero();
   Point goal = Point::Zero();  ///< on the robot's estimated private-area boundary
@@ -42,8 +46,8 @@ struct LegResult {
 /// @brief A tour: the visits in order and the executed path (legs, approaches and departures).
 struct Tour {
   std::vector<Approach> approaches;  ///< in visiting order
-  Polyline path;                     ///< start → pre-approach → goal → pre-approach → … (metres)
-  bool legs_reached = true;          ///< false if a planned leg ended short of its pre-approach point
+  Polyline path;             ///< start → pre-approach → goal → pre-approach → … (metres)
+  bool legs_reached = true;  ///< false if a planned leg ended short of its pre-approach point
 };
 
 }  // namespace proxemics::experiment

@@ -19,15 +19,16 @@ class TrrtLegs {
  public:
   /// @param room the sampling box [0, width] × [0, height]
   /// @param p the planner parameters (validated)
-  TrrtLegs(const Room& room, const PlannerParameters& p) : settings_(p.settings()), shortcut_attempts_(p.shortcut_attempts) {
+  TrrtLegs(const Room& room, const PlannerParameters& p)
+      : settings_(p.settings()), shortcut_attempts_(p.shortcut_attempts) {
     room.validate();
     p.validate();
     box_.lower = Eigen::Vector2d(0.0, 0.0);
     box_.upper = Eigen::Vector2d(room.width, room.height);
   }
 
-  LegResult operator()(const social::SocialField<double>& estimated, const Point& from, const Point& to,
-                       std::uint64_t seed) const {
+  LegResult operator()(const social::SocialField<double>& estimated, const Point& from,
+                       const Point& to, std::uint64_t seed) const {
     planning::TrrtSettings s = settings_;
     s.seed = seed;
     const planning::Trrt<const social::SocialField<double>&> planner(estimated, box_, s);

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// @brief The visit order and the side each person is approached from (Fig. 4; docs/reproduction.md).
+/// @brief The visit order and the side each person is approached from (Fig. 4;
+///            docs/reproduction.md).
 ///
 /// Each person i can be approached from two pre-approach points (on the rays θ_i ± side angle).
 /// For a given order, the best sides follow exactly by dynamic programming over the two choices
@@ -26,14 +27,15 @@ using SideCandidates = std::vector<std::array<Point, 2>>;
 
 /// @brief An order of visits with the side of each.
 struct VisitPlan {
-  std::vector<std::size_t> order;  ///< person indices in visiting order
+  std::vector<std::size_t> order;   ///< person indices in visiting order
   std::vector<ApproachSide> sides;  ///< the side of each visit, same order
-  double cost = 0.0;               ///< open-tour length from the start through the chosen points, metres
+  double cost = 0.0;  ///< open-tour length from the start through the chosen points, metres
 };
 
 /// @brief The best sides for a fixed order (exact, O(n)): minimizes the open tour length from
 /// `start` through one candidate per person.
-inline VisitPlan best_sides(const Point& start, const SideCandidates& c, const std::vector<std::size_t>& order) {
+inline VisitPlan best_sides(const Point& start, const SideCandidates& c,
+                            const std::vector<std::size_t>& order) {
   VisitPlan plan;
   plan.order = order;
   if (order.empty()) return plan;
@@ -67,7 +69,8 @@ inline VisitPlan best_sides(const Point& start, const SideCandidates& c, const s
 /// @brief The exact best order and sides (the generalized open tour: one of two points per person)
 /// by enumerating orders with exact sides for each (n ≤ 9): the check for the GA.
 inline VisitPlan exact_visit_plan(const Point& start, const SideCandidates& c) {
-  if (c.size() > 9) throw std::invalid_argument("proxemics::experiment::exact_visit_plan: more than 9 people");
+  if (c.size() > 9)
+    throw std::invalid_argument("proxemics::experiment::exact_visit_plan: more than 9 people");
   std::vector<std::size_t> order(c.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   VisitPlan best;
@@ -81,9 +84,12 @@ inline VisitPlan exact_visit_plan(const Point& start, const SideCandidates& c) {
 
 /// @brief The visit plan of the paper's Fig. 4: the visit-order GA over the people, each stop
 /// represented by the mid-point of its two candidates, then the exact sides for the GA's order.
-inline VisitPlan ga_visit_plan(const Point& start, const SideCandidates& c,
-                               const planning::VisitOrderParameters& p = planning::VisitOrderParameters{}) {
-  const auto node = [&](std::size_t k) -> Point { return k == 0 ? start : Point(0.5 * (c.at(k - 1)[0] + c.at(k - 1)[1])); };
+inline VisitPlan ga_visit_plan(
+    const Point& start, const SideCandidates& c,
+    const planning::VisitOrderParameters& p = planning::VisitOrderParameters{}) {
+  const auto node = [&](std::size_t k) -> Point {
+    return k == 0 ? start : Point(0.5 * (c.at(k - 1)[0] + c.at(k - 1)[1]));
+  };
   const auto cost = [&](std::size_t a, std::size_t b) { return (node(a) - node(b)).norm(); };
   const planning::VisitOrderResult ga = planning::visit_order_genetic(cost, c.size() + 1, p);
   std::vector<std::size_t> order;
@@ -92,12 +98,14 @@ inline VisitPlan ga_visit_plan(const Point& start, const SideCandidates& c,
 }
 
 /// @brief The candidate pre-approach points of people at `positions` facing `facings`.
-inline SideCandidates side_candidates(const std::vector<Point>& positions, const std::vector<double>& facings,
+inline SideCandidates side_candidates(const std::vector<Point>& positions,
+                                      const std::vector<double>& facings,
                                       const VisitParameters& v) {
   SideCandidates c(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
     for (const ApproachSide side : {ApproachSide::left, ApproachSide::right})
-      c[i][side_index(side)] = positions[i] + approach_direction(facings.at(i), side, v) * v.pre_approach_distance;
+      c[i][side_index(side)] =
+          positions[i] + approach_direction(facings.at(i), side, v) * v.pre_approach_distance;
   }
   return c;
 }

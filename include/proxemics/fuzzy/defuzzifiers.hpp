@@ -3,23 +3,24 @@
 /// @brief Defuzzifiers with the algorithms of fuzzylite 6, and the `IntegralDefuzzifier` /
 /// `WeightedDefuzzifier` concepts.
 ///
-/// **Integral defuzzifiers** (Mamdani outputs: Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum,
-/// LargestOfMaximum) look at a membership function only at the `resolution` midpoints of
-/// [minimum, maximum], as fuzzylite does:
+/// **Integral defuzzifiers** (Mamdani outputs: Centroid, Bisector, MeanOfMaximum,
+/// SmallestOfMaximum, LargestOfMaximum) look at a membership function only at the `resolution`
+/// midpoints of [minimum, maximum], as fuzzylite does:
 ///
-///     dx = (maximum − minimum) / resolution,   x_i = minimum + (i + 0.5) dx,   i = 0 … resolution − 1.
+///     dx = (maximum − minimum) / resolution,
+///     x_i = minimum + (i + 0.5) dx,   i = 0 … resolution − 1.
 ///
 /// Each offers two entry points that give identical results:
 /// - `d(f, minimum, maximum, resolution)` samples a callable `f` (any `MembershipFunction`);
 /// - `d.from_samples(mu, resolution, minimum, maximum)` takes the samples `mu[i] = f(x_i)` already
 ///   computed, e.g. by an engine that keeps its aggregated output as an array of samples (see
 ///   `sample_points`). This is the fast path.
-/// A membership that is 0 at every sample has no centroid: Centroid and Bisector return NaN (0/0, as
-/// fuzzylite); the maximum-based ones then see a plateau of zeros covering the whole range.
+/// A membership that is 0 at every sample has no centroid: Centroid and Bisector return NaN (0/0,
+/// as fuzzylite); the maximum-based ones then see a plateau of zeros covering the whole range.
 ///
-/// **Weighted defuzzifiers** (Takagi–Sugeno outputs: WeightedAverage, WeightedSum) combine fired rules'
-/// (degree w_k, term value z_k) pairs: Σ w z / Σ w and Σ w z; `from_weights(w, z, n)`. With no pair
-/// the result is NaN (the engine then uses the output's default).
+/// **Weighted defuzzifiers** (Takagi–Sugeno outputs: WeightedAverage, WeightedSum) combine fired
+/// rules' (degree w_k, term value z_k) pairs: Σ w z / Σ w and Σ w z; `from_weights(w, z, n)`. With
+/// no pair the result is NaN (the engine then uses the output's default).
 
 #include <proxemics/fuzzy/detail/scalar.hpp>
 #include <proxemics/fuzzy/membership.hpp>
@@ -44,7 +45,8 @@ T sample_point(T minimum, T maximum, std::size_t resolution, std::size_t i) {
 /// @brief Writes the `resolution` sampling midpoints of [minimum, maximum] to `out`.
 template <class T>
 void sample_points(T minimum, T maximum, std::size_t resolution, T* out) {
-  for (std::size_t i = 0; i < resolution; ++i) out[i] = sample_point(minimum, maximum, resolution, i);
+  for (std::size_t i = 0; i < resolution; ++i)
+    out[i] = sample_point(minimum, maximum, resolution, i);
 }
 
 /// @brief Base of the integral defuzzifiers (CRTP), written once against an accessor `mu(i)`: the
@@ -52,18 +54,25 @@ void sample_points(T minimum, T maximum, std::size_t resolution, T* out) {
 /// `operator()` over a membership function and `from_samples` (docs/concepts.md, "Defuzzifier").
 template <class Derived>
 struct IntegralDefuzzifier {
-  /// @brief Defuzzifies the membership `f` sampled at the `resolution` midpoints of [minimum, maximum].
+  /// @brief Defuzzifies the membership `f` sampled at the `resolution` midpoints of [minimum,
+  ///                    maximum].
   /// @pre `resolution ≥ 1`, minimum < maximum, both finite.
   template <class T, class F>
-  T operator()(const F& f, T minimum, T maximum, std::size_t resolution = default_resolution) const {
-    static_assert(is_membership_function_v<F, T>,
-                  "proxemics::fuzzy: a defuzzifier needs a membership function: `T operator()(T x) const` "
-                  "(see docs/concepts.md, \"Membership function\")");
+  T operator()(const F& f, T minimum, T maximum,
+               std::size_t resolution = default_resolution) const {
+    static_assert(
+        is_membership_function_v<F, T>,
+        "proxemics::fuzzy: a defuzzifier needs a membership function: `T operator()(T x) const` "
+        "(see docs/concepts.md, \"Membership function\")");
     const T dx = (maximum - minimum) / static_cast<T>(resolution);
-    return Derived::run([&](std::size_t i) { return static_cast<T>(f(minimum + (static_cast<T>(i) + T(0.5)) * dx)); },
-                        resolution, minimum, maximum);
+    return Derived::run(
+        [&](std::size_t i) {
+          return static_cast<T>(f(minimum + (static_cast<T>(i) + T(0.5)) * dx));
+        },
+        resolution, minimum, maximum);
   }
-  /// @brief Defuzzifies precomputed samples `mu[i]` = membership at `sample_point(minimum, maximum, resolution, i)`.
+  /// @brief Defuzzifies precomputed samples `mu[i]` = membership at `sample_point(minimum, maximum,
+  ///                    resolution, i)`.
   /// @pre `mu` holds `resolution ≥ 1` values.
   template <class T>
   T from_samples(const T* mu, std::size_t resolution, T minimum, T maximum) const {
@@ -126,9 +135,10 @@ struct Centroid : IntegralDefuzzifier<Centroid> {
   }
 };
 
-/// @brief Bisector: the x splitting the sampled area in two halves, found as fuzzylite does (samples
-/// taken alternately from the left and the right end, whichever side has the smaller area so far, then
-/// the last left and right sampling points averaged inversely weighted by their side's area).
+/// @brief Bisector: the x splitting the sampled area in two halves, found as fuzzylite does
+///        (samples
+/// taken alternately from the left and the right end, whichever side has the smaller area so far,
+/// then the last left and right sampling points averaged inversely weighted by their side's area).
 struct Bisector : IntegralDefuzzifier<Bisector> {
   static constexpr const char* fll_name = "Bisector";
   template <class Mu, class T>
@@ -172,7 +182,8 @@ struct LargestOfMaximum : IntegralDefuzzifier<LargestOfMaximum> {
   }
 };
 
-/// @brief Mean of the first and last sampling points of the first plateau at the maximum (fuzzylite's
+/// @brief Mean of the first and last sampling points of the first plateau at the maximum
+///             (fuzzylite's
 /// MeanOfMaximum: a later, separate plateau of the same height is not included).
 struct MeanOfMaximum : IntegralDefuzzifier<MeanOfMaximum> {
   static constexpr const char* fll_name = "MeanOfMaximum";
@@ -232,32 +243,37 @@ struct WeightedSum {
 template <class D, class T, class = void>
 struct is_integral_defuzzifier : std::false_type {};
 template <class D, class T>
-struct is_integral_defuzzifier<D, T,
-                               std::void_t<decltype(std::declval<const D&>().from_samples(
-                                   std::declval<const T*>(), std::size_t{}, std::declval<T>(), std::declval<T>()))>>
-    : std::is_convertible<decltype(std::declval<const D&>().from_samples(std::declval<const T*>(), std::size_t{},
-                                                                        std::declval<T>(), std::declval<T>())),
+struct is_integral_defuzzifier<
+    D, T,
+    std::void_t<decltype(std::declval<const D&>().from_samples(
+        std::declval<const T*>(), std::size_t{}, std::declval<T>(), std::declval<T>()))>>
+    : std::is_convertible<decltype(std::declval<const D&>().from_samples(
+                              std::declval<const T*>(), std::size_t{}, std::declval<T>(),
+                              std::declval<T>())),
                           T> {};
 template <class D, class T = double>
 inline constexpr bool is_integral_defuzzifier_v = is_integral_defuzzifier<D, T>::value;
 
-/// @brief Detection trait: `D` combines Takagi–Sugeno (degree, value) pairs (`d.from_weights(const T*,
+/// @brief Detection trait: `D` combines Takagi–Sugeno (degree, value) pairs (`d.from_weights(const
+///                  T*,
 /// const T*, std::size_t)` returning a `T`).
 template <class D, class T, class = void>
 struct is_weighted_defuzzifier : std::false_type {};
 template <class D, class T>
-struct is_weighted_defuzzifier<D, T,
-                               std::void_t<decltype(std::declval<const D&>().from_weights(
-                                   std::declval<const T*>(), std::declval<const T*>(), std::size_t{}))>>
-    : std::is_convertible<decltype(std::declval<const D&>().from_weights(std::declval<const T*>(),
-                                                                        std::declval<const T*>(), std::size_t{})),
+struct is_weighted_defuzzifier<
+    D, T,
+    std::void_t<decltype(std::declval<const D&>().from_weights(
+        std::declval<const T*>(), std::declval<const T*>(), std::size_t{}))>>
+    : std::is_convertible<decltype(std::declval<const D&>().from_weights(
+                              std::declval<const T*>(), std::declval<const T*>(), std::size_t{})),
                           T> {};
 template <class D, class T = double>
 inline constexpr bool is_weighted_defuzzifier_v = is_weighted_defuzzifier<D, T>::value;
 
 /// @brief Either kind of defuzzifier.
 template <class D, class T = double>
-inline constexpr bool is_defuzzifier_v = is_integral_defuzzifier_v<D, T> || is_weighted_defuzzifier_v<D, T>;
+inline constexpr bool is_defuzzifier_v =
+    is_integral_defuzzifier_v<D, T> || is_weighted_defuzzifier_v<D, T>;
 
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
 /// @brief C++20 spelling of `is_integral_defuzzifier_v`.

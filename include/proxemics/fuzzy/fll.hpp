@@ -3,7 +3,8 @@
 /// @brief Reader for fuzzylite's FLL text format into a RuntimeEngine (see docs/fll.md for the
 /// subset read and the differences from fuzzylite).
 ///
-///     auto engine = proxemics::fuzzy::read_fll_file("examples/data/paper_social_relationship.fll");
+///     auto engine =
+///         proxemics::fuzzy::read_fll_file("examples/data/paper_social_relationship.fll");
 ///     auto ws = engine.make_workspace();
 ///     engine.evaluate(inputs, outputs, ws);
 
@@ -27,8 +28,8 @@ namespace proxemics::fuzzy {
 namespace detail {
 
 template <class T>
-std::vector<typename RuntimeEngine<T>::NamedTerm> fll_terms(const FllVariableDescription& v, std::size_t input_count,
-                                                            bool input) {
+std::vector<typename RuntimeEngine<T>::NamedTerm> fll_terms(const FllVariableDescription& v,
+                                                            std::size_t input_count, bool input) {
   std::vector<typename RuntimeEngine<T>::NamedTerm> terms;
   for (const FllTermDescription& t : v.terms) {
     for (const auto& previous : terms)
@@ -60,11 +61,13 @@ void fll_common(const FllVariableDescription& v, Variable& out) {
   out.lock_range = v.lock_range;
 }
 
-inline RuntimeDefuzzifier fll_defuzzifier(const FllVariableDescription& v, std::size_t max_resolution) {
+inline RuntimeDefuzzifier fll_defuzzifier(const FllVariableDescription& v,
+                                          std::size_t max_resolution) {
   const std::size_t line = v.defuzzifier_line ? v.defuzzifier_line : v.line;
   if (v.defuzzifier.empty())
-    throw FllError(line, "output variable '" + v.name +
-                             "' needs a defuzzifier (expected 'defuzzifier: NAME [RESOLUTION]', not none)");
+    throw FllError(
+        line, "output variable '" + v.name +
+                  "' needs a defuzzifier (expected 'defuzzifier: NAME [RESOLUTION]', not none)");
   const auto kind = defuzzifier_by_name(v.defuzzifier);
   if (!kind)
     throw FllError(line, "unknown defuzzifier '" + v.defuzzifier +
@@ -77,17 +80,21 @@ inline RuntimeDefuzzifier fll_defuzzifier(const FllVariableDescription& v, std::
   if (is_integral(d.kind)) {
     unsigned long long r = 0;
     const auto res = std::from_chars(arg.data(), arg.data() + arg.size(), r);
-    if (res.ec == std::errc::result_out_of_range || (res.ec == std::errc() && res.ptr == arg.data() + arg.size() &&
-                                                     (r < 1 || r > max_resolution)))
-      throw FllError(line, "defuzzifier resolution must be an integer in [1, " + std::to_string(max_resolution) +
-                               "], got '" + arg + "'");
+    if (res.ec == std::errc::result_out_of_range ||
+        (res.ec == std::errc() && res.ptr == arg.data() + arg.size() &&
+         (r < 1 || r > max_resolution)))
+      throw FllError(line, "defuzzifier resolution must be an integer in [1, " +
+                               std::to_string(max_resolution) + "], got '" + arg + "'");
     if (res.ec != std::errc() || res.ptr != arg.data() + arg.size())
-      throw FllError(line, "expected an integer resolution after '" + v.defuzzifier + "', got '" + arg + "'");
+      throw FllError(
+          line, "expected an integer resolution after '" + v.defuzzifier + "', got '" + arg + "'");
     d.resolution = static_cast<std::size_t>(r);
   } else if (arg == "Tsukamoto") {
-    throw FllError(line, "defuzzifier '" + v.defuzzifier + " Tsukamoto' is not supported (only TakagiSugeno)");
+    throw FllError(
+        line, "defuzzifier '" + v.defuzzifier + " Tsukamoto' is not supported (only TakagiSugeno)");
   } else if (arg != "TakagiSugeno" && arg != "Automatic") {
-    throw FllError(line, "expected 'TakagiSugeno' or 'Automatic' after '" + v.defuzzifier + "', got '" + arg + "'");
+    throw FllError(line, "expected 'TakagiSugeno' or 'Automatic' after '" + v.defuzzifier +
+                             "', got '" + arg + "'");
   }
   return d;
 }
@@ -101,7 +108,8 @@ template <class T = double>
 [[nodiscard]] RuntimeEngine<T> make_engine(const FllDescription& fll) {
   RuntimeEngine<T> engine;
   auto check_unique = [&](const FllVariableDescription& v) {
-    if (engine.find_input(v.name) != RuntimeEngine<T>::npos || engine.find_output(v.name) != RuntimeEngine<T>::npos)
+    if (engine.find_input(v.name) != RuntimeEngine<T>::npos ||
+        engine.find_output(v.name) != RuntimeEngine<T>::npos)
       throw FllError(v.line, "duplicate variable name '" + v.name + "'");
   };
   for (const FllVariableDescription& v : fll.inputs) {
@@ -143,7 +151,8 @@ template <class T = double>
     typename RuntimeEngine<T>::RuleBlock block;
     block.name = b.name;
     block.enabled = b.enabled;
-    auto tnorm = [&](const std::string& name, std::size_t line, const char* role) -> std::optional<RuntimeTNorm> {
+    auto tnorm = [&](const std::string& name, std::size_t line,
+                     const char* role) -> std::optional<RuntimeTNorm> {
       if (name.empty()) return std::nullopt;
       auto n = make_tnorm(name);
       if (!n)
@@ -160,7 +169,8 @@ template <class T = double>
                                                "' (expected an s-norm such as Maximum, or none)");
     }
     if (!b.activation.empty() && b.activation != "General")
-      throw FllError(b.activation_line, "unsupported activation '" + b.activation + "' (expected General)");
+      throw FllError(b.activation_line,
+                     "unsupported activation '" + b.activation + "' (expected General)");
     const std::size_t index = engine.add_rule_block(std::move(block));
     for (const FllRuleDescription& r : b.rules) {
       try {
@@ -207,7 +217,8 @@ template <class T = double>
   } catch (const std::ios_base::failure&) {  // libstdc++ throws on read errors
     in.setstate(std::ios::badbit);
   }
-  if (in.bad()) throw std::runtime_error("cannot read FLL file '" + path + "': " + std::strerror(errno));
+  if (in.bad())
+    throw std::runtime_error("cannot read FLL file '" + path + "': " + std::strerror(errno));
   try {
     return read_fll<T>(text);
   } catch (const FllError& e) {

@@ -8,16 +8,17 @@
 /// - `T height() const`: the degree at the top of the term (last optional constructor argument,
 ///   default 1, validated to [0, 1]);
 /// - `static constexpr const char* fll_name`: the term's name in fuzzylite's FLL format;
-/// - `static constexpr std::size_t parameter_count`: how many FLL parameters it takes (height excluded;
-///   Discrete takes any even number, see there);
-/// - `static X from_parameters(const std::vector<T>& p, std::string_view term_name = {})`: builds the
-///   term from its FLL parameter list, in FLL order, optionally followed by the height (exactly
+/// - `static constexpr std::size_t parameter_count`: how many FLL parameters it takes (height
+///   excluded; Discrete takes any even number, see there);
+/// - `static X from_parameters(const std::vector<T>& p, std::string_view term_name = {})`: builds
+///   the term from its FLL parameter list, in FLL order, optionally followed by the height (exactly
 ///   `parameter_count` or `parameter_count + 1` values, as fuzzylite). When `term_name` is given,
 ///   error messages are prefixed with "term '<name>': ".
 /// - `std::vector<T> parameters() const`: the FLL parameter list back (height appended when not 1).
 ///
-/// Constructors validate their parameters and throw `std::invalid_argument` with a message naming the
-/// term type, the parameter and its value, e.g. "proxemics::fuzzy::Gaussian: standard deviation must be > 0, got -1".
+/// Constructors validate their parameters and throw `std::invalid_argument` with a message naming
+/// the term type, the parameter and its value, e.g. "proxemics::fuzzy::Gaussian: standard deviation
+/// must be > 0, got -1".
 
 #include <proxemics/constants.hpp>
 #include <proxemics/fuzzy/detail/scalar.hpp>
@@ -107,11 +108,13 @@ class FixedArityTerm {
   using scalar_type = T;
   static constexpr std::size_t parameter_count = N;
 
-  /// @brief Builds the term from its FLL parameters (`N` values, optionally followed by the height).
+  /// @brief Builds the term from its FLL parameters (`N` values, optionally followed by the
+  ///               height).
   /// @param p FLL parameters in FLL order.
   /// @param term_name when not empty, prefixes error messages with "term '<name>': ".
   static Derived from_parameters(const std::vector<T>& p, std::string_view term_name = {}) {
-    return detail::with_term_name(term_name, [&] { return make(p, std::make_index_sequence<N>{}); });
+    return detail::with_term_name(term_name,
+                                  [&] { return make(p, std::make_index_sequence<N>{}); });
   }
 
   /// @brief Degree at the top of the term, in [0, 1].
@@ -127,14 +130,16 @@ class FixedArityTerm {
  protected:
   /// Checks the height, then each parameter against its rule in order, then (Order::ascending)
   /// each consecutive pair: the first failure throws std::invalid_argument naming the parameter.
-  FixedArityTerm(const std::array<T, N>& values, T height, const std::array<detail::ParameterRule, N>& rules,
+  FixedArityTerm(const std::array<T, N>& values, T height,
+                 const std::array<detail::ParameterRule, N>& rules,
                  detail::Order order = detail::Order::any)
       : values_(values), height_(height) {
     detail::require_height(Derived::fll_name, height_);
     for (std::size_t i = 0; i < N; ++i) detail::require(Derived::fll_name, rules[i], values_[i]);
     if (order == detail::Order::ascending) {
       for (std::size_t i = 1; i < N; ++i)
-        detail::require_ordered(Derived::fll_name, rules[i - 1].name, values_[i - 1], rules[i].name, values_[i]);
+        detail::require_ordered(Derived::fll_name, rules[i - 1].name, values_[i - 1], rules[i].name,
+                                values_[i]);
     }
   }
 
@@ -146,7 +151,8 @@ class FixedArityTerm {
   static Derived make(const std::vector<T>& p, std::index_sequence<I...>) {
     if (p.size() != N && p.size() != N + 1) {
       detail::fail_message(Derived::fll_name, "expected " + std::to_string(N) +
-                                                  " parameters (+ optional height), got " + std::to_string(p.size()));
+                                                  " parameters (+ optional height), got " +
+                                                  std::to_string(p.size()));
     }
     const T h = p.size() > N ? p[N] : T(1);
     return Derived(p[I]..., h);
@@ -156,8 +162,8 @@ class FixedArityTerm {
 /// @brief Triangle with vertices a ≤ b ≤ c: 0 outside [a, c], 1 at b, linear in between.
 /// @tparam T scalar type.
 ///
-/// fuzzylite edges: at x == b the degree is the height even when a == b or b == c; a = -inf (c = +inf)
-/// makes the left (right) side flat at the height.
+/// fuzzylite edges: at x == b the degree is the height even when a == b or b == c; a = -inf (c =
+/// +inf) makes the left (right) side flat at the height.
 template <class T = double>
 class Triangle : public FixedArityTerm<Triangle<T>, T, 3> {
   using Base = FixedArityTerm<Triangle<T>, T, 3>;
@@ -184,7 +190,8 @@ class Triangle : public FixedArityTerm<Triangle<T>, T, 3> {
 
 /// @brief Trapezoid a ≤ b ≤ c ≤ d: rises on [a, b], flat on [b, c], falls on [c, d].
 ///
-/// fuzzylite edges: 0 at x == d (finite d) and at x == a (finite a < b); infinite a or d make that side flat.
+/// fuzzylite edges: 0 at x == d (finite d) and at x == a (finite a < b); infinite a or d make that
+/// side flat.
 template <class T = double>
 class Trapezoid : public FixedArityTerm<Trapezoid<T>, T, 4> {
   using Base = FixedArityTerm<Trapezoid<T>, T, 4>;
@@ -223,7 +230,8 @@ class Rectangle : public FixedArityTerm<Rectangle<T>, T, 2> {
   static constexpr const char* fll_name = "Rectangle";
   /// @pre start ≤ end, none NaN.
   Rectangle(T start, T end, T height = T(1))
-      : Base({start, end}, height, {detail::number("start"), detail::number("end")}, detail::Order::ascending) {}
+      : Base({start, end}, height, {detail::number("start"), detail::number("end")},
+             detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     return (x < start() || x > end()) ? T(0) : this->height_;
@@ -241,7 +249,8 @@ class Gaussian : public FixedArityTerm<Gaussian<T>, T, 2> {
   static constexpr const char* fll_name = "Gaussian";
   /// @pre mean finite, standard_deviation > 0 and finite.
   Gaussian(T mean, T standard_deviation, T height = T(1))
-      : Base({mean, standard_deviation}, height, {detail::finite("mean"), detail::positive("standard deviation")}) {}
+      : Base({mean, standard_deviation}, height,
+             {detail::finite("mean"), detail::positive("standard deviation")}) {}
   T operator()(T x) const {
     using std::exp;
     const T mu = mean(), sd = standard_deviation();
@@ -252,7 +261,8 @@ class Gaussian : public FixedArityTerm<Gaussian<T>, T, 2> {
   T standard_deviation() const { return this->values_[1]; }
 };
 
-/// @brief Product of a left Gaussian flank (for x < mean a) and a right one (for x > mean b); 1 between.
+/// @brief Product of a left Gaussian flank (for x < mean a) and a right one (for x > mean b); 1
+///                between.
 template <class T = double>
 class GaussianProduct : public FixedArityTerm<GaussianProduct<T>, T, 4> {
   using Base = FixedArityTerm<GaussianProduct<T>, T, 4>;
@@ -260,13 +270,15 @@ class GaussianProduct : public FixedArityTerm<GaussianProduct<T>, T, 4> {
  public:
   static constexpr const char* fll_name = "GaussianProduct";
   /// @pre means finite, standard deviations > 0 and finite.
-  GaussianProduct(T mean_a, T standard_deviation_a, T mean_b, T standard_deviation_b, T height = T(1))
+  GaussianProduct(T mean_a, T standard_deviation_a, T mean_b, T standard_deviation_b,
+                  T height = T(1))
       : Base({mean_a, standard_deviation_a, mean_b, standard_deviation_b}, height,
-             {detail::finite("mean a"), detail::positive("standard deviation a"), detail::finite("mean b"),
-              detail::positive("standard deviation b")}) {}
+             {detail::finite("mean a"), detail::positive("standard deviation a"),
+              detail::finite("mean b"), detail::positive("standard deviation b")}) {}
   T operator()(T x) const {
     using std::exp;
-    const T mu_a = mean_a(), sd_a = standard_deviation_a(), mu_b = mean_b(), sd_b = standard_deviation_b();
+    const T mu_a = mean_a(), sd_a = standard_deviation_a(), mu_b = mean_b(),
+            sd_b = standard_deviation_b();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     T a = T(1);
     if (x < mu_a) a = exp(-(x - mu_a) * (x - mu_a) / (T(2) * sd_a * sd_a));
@@ -302,7 +314,8 @@ class Bell : public FixedArityTerm<Bell<T>, T, 3> {
   T slope() const { return this->values_[2]; }
 };
 
-/// @brief Raised cosine h·(1 + cos(2π (x − center) / width)) / 2 on [center − width/2, center + width/2], 0 outside.
+/// @brief Raised cosine h·(1 + cos(2π (x − center) / width)) / 2 on [center − width/2, center +
+///               width/2], 0 outside.
 template <class T = double>
 class Cosine : public FixedArityTerm<Cosine<T>, T, 2> {
   using Base = FixedArityTerm<Cosine<T>, T, 2>;
@@ -343,7 +356,8 @@ class Spike : public FixedArityTerm<Spike<T>, T, 2> {
   T width() const { return this->values_[1]; }
 };
 
-/// @brief Pi-shape: an S-spline from bottom left to top left times a Z-spline from top right to bottom right.
+/// @brief Pi-shape: an S-spline from bottom left to top left times a Z-spline from top right to
+///        bottom right.
 template <class T = double>
 class PiShape : public FixedArityTerm<PiShape<T>, T, 4> {
   using Base = FixedArityTerm<PiShape<T>, T, 4>;
@@ -353,8 +367,8 @@ class PiShape : public FixedArityTerm<PiShape<T>, T, 4> {
   /// @pre bottom_left ≤ top_left ≤ top_right ≤ bottom_right, all finite.
   PiShape(T bottom_left, T top_left, T top_right, T bottom_right, T height = T(1))
       : Base({bottom_left, top_left, top_right, bottom_right}, height,
-             {detail::finite("bottom left"), detail::finite("top left"), detail::finite("top right"),
-              detail::finite("bottom right")},
+             {detail::finite("bottom left"), detail::finite("top left"),
+              detail::finite("top right"), detail::finite("bottom right")},
              detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
@@ -378,7 +392,8 @@ class Sigmoid : public FixedArityTerm<Sigmoid<T>, T, 2> {
   static constexpr const char* fll_name = "Sigmoid";
   /// @pre inflection and slope finite.
   Sigmoid(T inflection, T slope, T height = T(1))
-      : Base({inflection, slope}, height, {detail::finite("inflection"), detail::finite("slope")}) {}
+      : Base({inflection, slope}, height, {detail::finite("inflection"), detail::finite("slope")}) {
+  }
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     return this->height_ * detail::logistic(x, inflection(), slope());
@@ -403,7 +418,8 @@ class SigmoidPair : public FixedArityTerm<Derived, T, 4> {
  protected:
   SigmoidPair(T left, T rising, T falling, T right, T height)
       : Base({left, rising, falling, right}, height,
-             {detail::finite("left"), detail::finite("rising"), detail::finite("falling"), detail::finite("right")}) {}
+             {detail::finite("left"), detail::finite("rising"), detail::finite("falling"),
+              detail::finite("right")}) {}
   /// The two sigmoids at `x`.
   std::pair<T, T> sigmoids(T x) const {
     return {detail::logistic(x, left(), rising()), detail::logistic(x, right(), falling())};
@@ -426,7 +442,8 @@ class SigmoidDifference : public SigmoidPair<SigmoidDifference<T>, T> {
   }
 };
 
-/// @brief sigmoid(left, rising) · sigmoid(right, falling) times the height (falling is usually negative).
+/// @brief sigmoid(left, rising) · sigmoid(right, falling) times the height (falling is usually
+///        negative).
 template <class T = double>
 class SigmoidProduct : public SigmoidPair<SigmoidProduct<T>, T> {
  public:
@@ -450,7 +467,8 @@ class SShape : public FixedArityTerm<SShape<T>, T, 2> {
   static constexpr const char* fll_name = "SShape";
   /// @pre start ≤ end, both finite.
   SShape(T start, T end, T height = T(1))
-      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")}, detail::Order::ascending) {}
+      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")},
+             detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     return this->height_ * detail::s_spline(x, start(), end());
@@ -468,7 +486,8 @@ class ZShape : public FixedArityTerm<ZShape<T>, T, 2> {
   static constexpr const char* fll_name = "ZShape";
   /// @pre start ≤ end, both finite.
   ZShape(T start, T end, T height = T(1))
-      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")}, detail::Order::ascending) {}
+      : Base({start, end}, height, {detail::finite("start"), detail::finite("end")},
+             detail::Order::ascending) {}
   T operator()(T x) const {
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
     return this->height_ * detail::z_spline(x, start(), end());
@@ -507,7 +526,8 @@ class Ramp : public FixedArityTerm<Ramp<T>, T, 2> {
   T end() const { return this->values_[1]; }
 };
 
-/// @brief Concave: reaches the height at end and 0.5 · height at inflection; flat at the height past end.
+/// @brief Concave: reaches the height at end and 0.5 · height at inflection; flat at the height
+///        past end.
 ///
 /// inflection ≤ end increases: h (e − i) / (2e − i − x) for x < end; inflection > end decreases:
 /// h (i − e) / (i − 2e + x) for x > end (fuzzylite's formulas).
@@ -534,7 +554,8 @@ class Concave : public FixedArityTerm<Concave<T>, T, 2> {
   T end() const { return this->values_[1]; }
 };
 
-/// @brief Binary (crisp) term: the height on the side of start that direction points to, start included.
+/// @brief Binary (crisp) term: the height on the side of start that direction points to, start
+///               included.
 ///
 /// direction > start: x ≥ start; direction < start: x ≤ start (±inf are the usual directions). The
 /// paper's gender input (Eq. 5, M → 0, Fe → 1) uses Binary terms.
@@ -573,7 +594,8 @@ class Constant {
   /// @brief Builds the term from exactly one FLL parameter.
   static Constant from_parameters(const std::vector<T>& p, std::string_view term_name = {}) {
     return detail::with_term_name(term_name, [&] {
-      if (p.size() != 1) detail::fail_message(fll_name, "expected 1 parameter, got " + std::to_string(p.size()));
+      if (p.size() != 1)
+        detail::fail_message(fll_name, "expected 1 parameter, got " + std::to_string(p.size()));
       return Constant(p[0]);
     });
   }
@@ -590,7 +612,8 @@ class Constant {
 /// @brief Piecewise linear term through (x, y) pairs with strictly increasing x; constant (first or
 /// last y) outside [x_first, x_last], as fuzzylite.
 ///
-/// FLL parameters: x1 y1 x2 y2 … (an even count ≥ 2), optionally followed by the height (an odd count).
+/// FLL parameters: x1 y1 x2 y2 … (an even count ≥ 2), optionally followed by the height (an odd
+/// count).
 template <class T = double>
 class Discrete {
  public:
@@ -601,7 +624,8 @@ class Discrete {
   using Point = std::pair<T, T>;
 
   /// @pre at least one point; x finite and strictly increasing; y in [0, 1].
-  explicit Discrete(std::vector<Point> points, T height = T(1)) : points_(std::move(points)), height_(height) {
+  explicit Discrete(std::vector<Point> points, T height = T(1))
+      : points_(std::move(points)), height_(height) {
     detail::require_height(fll_name, height_);
     if (points_.empty()) detail::fail_message(fll_name, "needs at least one (x, y) point");
     for (std::size_t i = 0; i < points_.size(); ++i) {
@@ -610,14 +634,18 @@ class Discrete {
       if (!(points_[i].second >= T(0) && points_[i].second <= T(1)))
         detail::fail(fll_name, "y" + at + " must be in [0, 1]", points_[i].second);
       if (i > 0 && !(points_[i - 1].first < points_[i].first))
-        detail::fail(fll_name, "x" + at + " must be > the previous x (" + detail::format_value(points_[i - 1].first) + ")",
+        detail::fail(fll_name,
+                     "x" + at + " must be > the previous x (" +
+                         detail::format_value(points_[i - 1].first) + ")",
                      points_[i].first);
     }
   }
   /// @brief Builds the term from x1 y1 x2 y2 … [height].
   static Discrete from_parameters(const std::vector<T>& p, std::string_view term_name = {}) {
     return detail::with_term_name(term_name, [&] {
-      if (p.size() < 2) detail::fail_message(fll_name, "expected x y pairs (+ optional height), got " + std::to_string(p.size()) + " parameters");
+      if (p.size() < 2)
+        detail::fail_message(fll_name, "expected x y pairs (+ optional height), got " +
+                                           std::to_string(p.size()) + " parameters");
       std::vector<Point> pts;
       pts.reserve(p.size() / 2);
       for (std::size_t i = 0; i + 1 < p.size(); i += 2) pts.emplace_back(p[i], p[i + 1]);
@@ -631,7 +659,10 @@ class Discrete {
     std::size_t lo = 0, hi = points_.size() - 1;  // invariant: x_lo < x < x_hi
     while (hi - lo > 1) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (points_[mid].first <= x) lo = mid; else hi = mid;
+      if (points_[mid].first <= x)
+        lo = mid;
+      else
+        hi = mid;
     }
     const Point& a = points_[lo];
     const Point& b = points_[hi];
@@ -641,7 +672,10 @@ class Discrete {
   const std::vector<Point>& points() const { return points_; }
   std::vector<T> parameters() const {
     std::vector<T> p;
-    for (const Point& q : points_) { p.push_back(q.first); p.push_back(q.second); }
+    for (const Point& q : points_) {
+      p.push_back(q.first);
+      p.push_back(q.second);
+    }
     if (height_ != T(1)) p.push_back(height_);
     return p;
   }
@@ -653,16 +687,19 @@ class Discrete {
 
 /// @brief Every built-in term type for scalar `T`, e.g. to dispatch on `fll_name` when reading FLL.
 template <class T = double>
-using BuiltinTerms = std::tuple<Triangle<T>, Trapezoid<T>, Rectangle<T>, Gaussian<T>, GaussianProduct<T>, Bell<T>,
-                                Cosine<T>, Spike<T>, PiShape<T>, Sigmoid<T>, SigmoidDifference<T>, SigmoidProduct<T>,
-                                SShape<T>, ZShape<T>, Ramp<T>, Concave<T>, Binary<T>, Constant<T>, Discrete<T>>;
+using BuiltinTerms =
+    std::tuple<Triangle<T>, Trapezoid<T>, Rectangle<T>, Gaussian<T>, GaussianProduct<T>, Bell<T>,
+               Cosine<T>, Spike<T>, PiShape<T>, Sigmoid<T>, SigmoidDifference<T>, SigmoidProduct<T>,
+               SShape<T>, ZShape<T>, Ramp<T>, Concave<T>, Binary<T>, Constant<T>, Discrete<T>>;
 
-/// @brief Detection trait: `F` is a membership function over `T` when `const F` is callable with a `T`
+/// @brief Detection trait: `F` is a membership function over `T` when `const F` is callable with a
+///                  `T`
 /// and the result converts to `T` (see docs/concepts.md, "Membership function").
 template <class F, class T, class = void>
 struct is_membership_function : std::false_type {};
 template <class F, class T>
-struct is_membership_function<F, T, std::void_t<decltype(std::declval<const F&>()(std::declval<T>()))>>
+struct is_membership_function<F, T,
+                              std::void_t<decltype(std::declval<const F&>()(std::declval<T>()))>>
     : std::is_convertible<decltype(std::declval<const F&>()(std::declval<T>())), T> {};
 template <class F, class T>
 inline constexpr bool is_membership_function_v = is_membership_function<F, T>::value;
@@ -677,9 +714,10 @@ concept MembershipFunction = is_membership_function_v<F, T>;
 /// readable message.
 template <class T, class F>
 T membership(const F& f, T x) {
-  static_assert(is_membership_function_v<F, T>,
-                "proxemics::fuzzy: the type is not a membership function: it needs `T operator()(T x) const` "
-                "returning a value convertible to T (see docs/concepts.md, \"Membership function\")");
+  static_assert(
+      is_membership_function_v<F, T>,
+      "proxemics::fuzzy: the type is not a membership function: it needs `T operator()(T x) const` "
+      "returning a value convertible to T (see docs/concepts.md, \"Membership function\")");
   return static_cast<T>(f(x));
 }
 

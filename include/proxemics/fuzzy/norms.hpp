@@ -208,13 +208,16 @@ struct UnboundedSum : SNormTag {
 
 // ---------------------------------------------------------------------------------------- traits
 
-/// @brief Detection trait: `N` is a norm over `T` when `const N` is callable as `n(a, b)` with two `T`
+/// @brief Detection trait: `N` is a norm over `T` when `const N` is callable as `n(a, b)` with two
+///                  `T`
 /// and the result converts to `T` (see docs/concepts.md, "Norm (t-norm, s-norm)").
 template <class N, class T, class = void>
 struct is_norm : std::false_type {};
 template <class N, class T>
-struct is_norm<N, T, std::void_t<decltype(std::declval<const N&>()(std::declval<T>(), std::declval<T>()))>>
-    : std::is_convertible<decltype(std::declval<const N&>()(std::declval<T>(), std::declval<T>())), T> {};
+struct is_norm<
+    N, T, std::void_t<decltype(std::declval<const N&>()(std::declval<T>(), std::declval<T>()))>>
+    : std::is_convertible<decltype(std::declval<const N&>()(std::declval<T>(), std::declval<T>())),
+                          T> {};
 template <class N, class T = double>
 inline constexpr bool is_norm_v = is_norm<N, T>::value;
 
@@ -231,7 +234,7 @@ inline constexpr bool is_tnorm_v = is_norm_v<N, T> && !declares_snorm<N>::value;
 /// @brief Detection trait for s-norms (disjunction, aggregation): a norm deriving from the built-in
 /// s-norm tag or declaring `static constexpr bool is_snorm = true`.
 template <class N, class T = double>
-inline constexpr bool is_snorm_v = declares_snorm<N>::value && is_norm_v<N, T>;
+inline constexpr bool is_snorm_v = declares_snorm<N>::value&& is_norm_v<N, T>;
 
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
 /// @brief C++20 spelling of `is_norm_v`.

@@ -10,7 +10,8 @@
 ///     primary     := proposition | "(" antecedent ")"
 ///     proposition := VARIABLE "is" HEDGE* TERM  |  VARIABLE "is" HEDGE* "any"
 ///     consequent  := VARIABLE "is" HEDGE* TERM ("and" VARIABLE "is" HEDGE* TERM)*
-///     HEDGE       := "not" | "very" | "somewhat" | "extremely" | "seldom"   ("any" ends a proposition)
+///     HEDGE       := "not" | "very" | "somewhat" | "extremely" | "seldom"
+///                    ("any" ends a proposition)
 ///
 /// Hedges apply right to left: `not very Near` is not(very(Near)). Chains of one operator
 /// associate to the left, `a or b or c` = (a or b) or c, as in fuzzylite. Names (variables, terms)
@@ -31,14 +32,14 @@ namespace proxemics::fuzzy {
 /// @brief A syntax or name error in a rule's text; `what()` names the position, the token and
 /// what was expected.
 class RuleError : public std::invalid_argument {
-public:
+ public:
   /// @param message full message; @param position 0-based character offset of the bad token.
   RuleError(const std::string& message, std::size_t position)
       : std::invalid_argument(message), position_(position) {}
   /// @brief 0-based character offset of the offending token in the rule text.
   [[nodiscard]] std::size_t position() const noexcept { return position_; }
 
-private:
+ private:
   std::size_t position_;
 };
 
@@ -88,8 +89,8 @@ struct RuleSyntax {
 
 /// @brief Limits that keep parsing bounded on hostile input.
 struct RuleParserLimits {
-  std::size_t max_nesting = 64;           ///< maximum depth of parentheses
-  std::size_t max_tokens = 100000;        ///< maximum tokens in one rule
+  std::size_t max_nesting = 64;     ///< maximum depth of parentheses
+  std::size_t max_tokens = 100000;  ///< maximum tokens in one rule
 };
 
 namespace detail {
@@ -105,12 +106,30 @@ inline bool is_rule_keyword(std::string_view t) noexcept {
 }
 
 inline bool parse_hedge(std::string_view t, HedgeKind& out) noexcept {
-  if (t == "not") { out = HedgeKind::Not; return true; }
-  if (t == "very") { out = HedgeKind::Very; return true; }
-  if (t == "somewhat") { out = HedgeKind::Somewhat; return true; }
-  if (t == "extremely") { out = HedgeKind::Extremely; return true; }
-  if (t == "seldom") { out = HedgeKind::Seldom; return true; }
-  if (t == "any") { out = HedgeKind::Any; return true; }
+  if (t == "not") {
+    out = HedgeKind::Not;
+    return true;
+  }
+  if (t == "very") {
+    out = HedgeKind::Very;
+    return true;
+  }
+  if (t == "somewhat") {
+    out = HedgeKind::Somewhat;
+    return true;
+  }
+  if (t == "extremely") {
+    out = HedgeKind::Extremely;
+    return true;
+  }
+  if (t == "seldom") {
+    out = HedgeKind::Seldom;
+    return true;
+  }
+  if (t == "any") {
+    out = HedgeKind::Any;
+    return true;
+  }
   return false;
 }
 
@@ -125,7 +144,7 @@ inline bool parse_number(std::string_view t, double& out) noexcept {
 }
 
 class RuleParser {
-public:
+ public:
   RuleParser(std::string_view text, const RuleParserLimits& limits) : text_(text), limits_(limits) {
     tokenize();
   }
@@ -139,7 +158,10 @@ public:
     for (;;) {
       rule.consequents.push_back(parse_proposition(false));
       if (at_end()) break;
-      if (peek().text == "and") { ++pos_; continue; }
+      if (peek().text == "and") {
+        ++pos_;
+        continue;
+      }
       if (peek().text == "with") {
         ++pos_;
         if (at_end()) fail("a rule weight after 'with'");
@@ -157,12 +179,15 @@ public:
     return rule;
   }
 
-private:
+ private:
   void tokenize() {
     std::size_t i = 0;
     while (i < text_.size()) {
       const char c = text_[i];
-      if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+      if (std::isspace(static_cast<unsigned char>(c))) {
+        ++i;
+        continue;
+      }
       if (tokens_.size() >= limits_.max_tokens)
         throw RuleError("rule at position " + std::to_string(i) + ": more than " +
                             std::to_string(limits_.max_tokens) + " tokens",
@@ -208,8 +233,8 @@ private:
 
   /// A left-associative chain of `next`'s operands joined by `keyword` (nodes of `kind`).
   template <class Next>
-  std::size_t parse_chain(RuleSyntax& rule, std::size_t depth, std::string_view keyword, AntecedentNode::Kind kind,
-                          Next next) {
+  std::size_t parse_chain(RuleSyntax& rule, std::size_t depth, std::string_view keyword,
+                          AntecedentNode::Kind kind, Next next) {
     std::size_t left = next(rule, depth);
     while (!at_end() && peek().text == keyword) {
       ++pos_;
@@ -254,7 +279,8 @@ private:
     if (at_end()) fail(antecedent ? what : "a consequent 'VARIABLE is [HEDGE...] TERM'");
     const RuleToken& var = next();
     HedgeKind h{};
-    if (is_rule_keyword(var.text) || parse_hedge(var.text, h)) fail_at(var, std::string("a variable name in ") + what);
+    if (is_rule_keyword(var.text) || parse_hedge(var.text, h))
+      fail_at(var, std::string("a variable name in ") + what);
     p.variable = std::string(var.text);
     p.variable_position = var.position;
     expect_keyword("is", "'is' after the variable '" + p.variable + "'");
@@ -290,7 +316,8 @@ private:
 /// @param text e.g. `if gender is Fe and distance is very Near then area is FPA with 0.5`.
 /// @param limits bounds on nesting depth and length.
 /// @throws RuleError naming the position, the token and what was expected.
-[[nodiscard]] inline RuleSyntax parse_rule(std::string_view text, const RuleParserLimits& limits = {}) {
+[[nodiscard]] inline RuleSyntax parse_rule(std::string_view text,
+                                           const RuleParserLimits& limits = {}) {
   return detail::RuleParser(text, limits).parse();
 }
 

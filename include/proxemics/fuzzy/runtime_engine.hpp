@@ -45,7 +45,7 @@ namespace proxemics::fuzzy {
 /// input variables in order (n + 1 coefficients, the last one the constant), as fuzzylite's Linear.
 template <class T = double>
 class Linear {
-public:
+ public:
   using scalar_type = T;
   static constexpr const char* fll_name = "Linear";
   /// @pre every coefficient finite.
@@ -60,11 +60,12 @@ public:
   /// @pre `inputs.size() + 1 == coefficients().size()`.
   [[nodiscard]] T value(const T* inputs) const {
     T result = coefficients_.back();
-    for (std::size_t i = 0; i + 1 < coefficients_.size(); ++i) result += coefficients_[i] * inputs[i];
+    for (std::size_t i = 0; i + 1 < coefficients_.size(); ++i)
+      result += coefficients_[i] * inputs[i];
     return result;
   }
 
-private:
+ private:
   std::vector<T> coefficients_;
 };
 
@@ -83,12 +84,15 @@ using RuntimeTerm = typename detail::tuple_to_variant<BuiltinTerms<T>, Linear<T>
 
 namespace detail {
 template <class T, std::size_t... I>
-std::optional<RuntimeTerm<T>> make_builtin_term(std::string_view type, const std::vector<T>& parameters,
-                                                std::string_view term_name, std::index_sequence<I...>) {
+std::optional<RuntimeTerm<T>> make_builtin_term(std::string_view type,
+                                                const std::vector<T>& parameters,
+                                                std::string_view term_name,
+                                                std::index_sequence<I...>) {
   std::optional<RuntimeTerm<T>> out;
   (void)((std::string_view(std::tuple_element_t<I, BuiltinTerms<T>>::fll_name) == type &&
-          (out.emplace(std::in_place_index<I>,
-                       std::tuple_element_t<I, BuiltinTerms<T>>::from_parameters(parameters, term_name)),
+          (out.emplace(
+               std::in_place_index<I>,
+               std::tuple_element_t<I, BuiltinTerms<T>>::from_parameters(parameters, term_name)),
            true)) ||
          ...);
   return out;
@@ -100,8 +104,10 @@ std::optional<RuntimeTerm<T>> make_builtin_term(std::string_view type, const std
 /// @param input_count number of input variables (the arity of Linear is input_count + 1).
 /// @throws std::invalid_argument for an unknown type or bad parameters.
 template <class T = double>
-[[nodiscard]] RuntimeTerm<T> make_runtime_term(std::string_view type, const std::vector<T>& parameters,
-                                               std::string_view term_name, std::size_t input_count) {
+[[nodiscard]] RuntimeTerm<T> make_runtime_term(std::string_view type,
+                                               const std::vector<T>& parameters,
+                                               std::string_view term_name,
+                                               std::size_t input_count) {
   if (type == Linear<T>::fll_name) {
     if (parameters.size() != input_count + 1)
       throw std::invalid_argument("term '" + std::string(term_name) + "': Linear: expected " +
@@ -110,8 +116,8 @@ template <class T = double>
                                   std::to_string(parameters.size()));
     return Linear<T>(parameters);
   }
-  auto out = detail::make_builtin_term<T>(type, parameters, term_name,
-                                          std::make_index_sequence<std::tuple_size_v<BuiltinTerms<T>>>{});
+  auto out = detail::make_builtin_term<T>(
+      type, parameters, term_name, std::make_index_sequence<std::tuple_size_v<BuiltinTerms<T>>>{});
   if (!out)
     throw std::invalid_argument("term '" + std::string(term_name) + "': unknown term type '" +
                                 std::string(type) + "'");
@@ -126,7 +132,7 @@ template <class T = double>
 /// `RuleError` for a rule) naming the offending variable, term or token.
 template <class T = double>
 class RuntimeEngine {
-public:
+ public:
   using scalar_type = T;
   using Term = RuntimeTerm<T>;
   using TNorm = RuntimeTNorm;
@@ -154,11 +160,11 @@ public:
     T minimum = T(0);
     T maximum = T(1);
     bool enabled = true;
-    bool lock_range = false;            ///< bound the defuzzified value to [minimum, maximum]
-    std::optional<SNorm> aggregation;   ///< required by integral defuzzifiers
-    RuntimeDefuzzifier defuzzifier{};   ///< kind and resolution
+    bool lock_range = false;           ///< bound the defuzzified value to [minimum, maximum]
+    std::optional<SNorm> aggregation;  ///< required by integral defuzzifiers
+    RuntimeDefuzzifier defuzzifier{};  ///< kind and resolution
     T default_value = std::numeric_limits<T>::quiet_NaN();  ///< when no rule fires
-    bool lock_previous = false;         ///< when no rule fires, keep the last finite value
+    bool lock_previous = false;  ///< when no rule fires, keep the last finite value
     std::vector<NamedTerm> terms;
   };
 
@@ -166,23 +172,25 @@ public:
   struct RuleBlock {
     std::string name;
     bool enabled = true;
-    std::optional<TNorm> conjunction;   ///< required by rules using `and`
-    std::optional<SNorm> disjunction;   ///< required by rules using `or`
-    std::optional<TNorm> implication;   ///< required by consequents on integral outputs
+    std::optional<TNorm> conjunction;  ///< required by rules using `and`
+    std::optional<SNorm> disjunction;  ///< required by rules using `or`
+    std::optional<TNorm> implication;  ///< required by consequents on integral outputs
   };
 
   /// @brief Mutable state of one evaluation: rule strengths, aggregates, previous values.
   /// One per thread; reusable across evaluations (no allocation after the first).
   class Workspace {
-  public:
+   public:
     Workspace() = default;
     /// @brief Strength (weight × antecedent) of every rule, in the order added, after the last
     /// evaluation; 0 for rules of disabled blocks.
     [[nodiscard]] const std::vector<T>& firing_strengths() const noexcept { return strengths_; }
     /// @brief Forgets the previous values kept for `lock_previous` outputs.
-    void reset_previous() { std::fill(previous_.begin(), previous_.end(), std::numeric_limits<T>::quiet_NaN()); }
+    void reset_previous() {
+      std::fill(previous_.begin(), previous_.end(), std::numeric_limits<T>::quiet_NaN());
+    }
 
-  private:
+   private:
     friend class RuntimeEngine;
     std::vector<T> inputs_, degrees_, stack_, strengths_, aggregate_, weights_, values_, previous_;
     std::vector<std::size_t> fired_;
@@ -221,15 +229,17 @@ public:
             std::isfinite(static_cast<double>(variable.maximum))))
         throw std::invalid_argument(where + ": an integral defuzzifier needs a finite range");
       if (variable.defuzzifier.resolution < 1 || variable.defuzzifier.resolution > max_resolution)
-        throw std::invalid_argument(where + ": resolution must be in [1, " + std::to_string(max_resolution) +
-                                    "], got " + std::to_string(variable.defuzzifier.resolution));
+        throw std::invalid_argument(where + ": resolution must be in [1, " +
+                                    std::to_string(max_resolution) + "], got " +
+                                    std::to_string(variable.defuzzifier.resolution));
       if (!variable.aggregation)
         throw std::invalid_argument(where + ": the defuzzifier " +
                                     std::string(defuzzifier_name(variable.defuzzifier.kind)) +
                                     " needs an aggregation operator (not none)");
       const std::size_t n = variable.defuzzifier.resolution;
       if (variable.terms.size() * n > max_samples - std::min(max_samples, samples_.size()))
-        throw std::invalid_argument(where + ": too many samples (terms x resolution over all outputs > " +
+        throw std::invalid_argument(where +
+                                    ": too many samples (terms x resolution over all outputs > " +
                                     std::to_string(max_samples) + "); lower the resolution");
       c.sample_offset = samples_.size();
       c.aggregate_offset = aggregate_count_;
@@ -237,15 +247,19 @@ public:
       const T dx = (variable.maximum - variable.minimum) / static_cast<T>(n);
       for (const NamedTerm& t : variable.terms) {
         if (std::holds_alternative<Linear<T>>(t.term))
-          throw std::invalid_argument(where + ", term '" + t.name + "': Linear needs WeightedAverage or WeightedSum");
+          throw std::invalid_argument(where + ", term '" + t.name +
+                                      "': Linear needs WeightedAverage or WeightedSum");
         for (std::size_t i = 0; i < n; ++i) {
-          const T x = variable.minimum + (static_cast<T>(i) + T(0.5)) * dx;  // fuzzylite's midpoints
-          samples_.push_back(std::visit([&](const auto& f) { return term_value(f, x, nullptr); }, t.term));
+          const T x =
+              variable.minimum + (static_cast<T>(i) + T(0.5)) * dx;  // fuzzylite's midpoints
+          samples_.push_back(
+              std::visit([&](const auto& f) { return term_value(f, x, nullptr); }, t.term));
         }
       }
     } else {
       for (const NamedTerm& t : variable.terms)
-        if (!std::holds_alternative<Linear<T>>(t.term) && !std::holds_alternative<Constant<T>>(t.term))
+        if (!std::holds_alternative<Linear<T>>(t.term) &&
+            !std::holds_alternative<Constant<T>>(t.term))
           throw std::invalid_argument(where + ", term '" + t.name + "': " +
                                       std::string(defuzzifier_name(variable.defuzzifier.kind)) +
                                       " supports Constant and Linear terms only (Takagi-Sugeno)");
@@ -265,22 +279,27 @@ public:
 
   /// @brief Parses a rule and adds it to block `block`.
   /// @throws RuleError for syntax errors, unknown variables/terms, or an operator the block lacks.
-  std::size_t add_rule(std::size_t block, std::string_view text, const RuleParserLimits& limits = {}) {
+  std::size_t add_rule(std::size_t block, std::string_view text,
+                       const RuleParserLimits& limits = {}) {
     if (block >= blocks_.size())
-      detail::fail("RuntimeEngine::add_rule", "block must be below " + std::to_string(blocks_.size()), block);
+      detail::fail("RuntimeEngine::add_rule",
+                   "block must be below " + std::to_string(blocks_.size()), block);
     RuleSyntax syntax = parse_rule(text, limits);
     CompiledRule rule;
     rule.block = block;
     rule.weight = static_cast<T>(syntax.weight);
     const RuleBlock& b = blocks_[block];
     auto fail = [&](std::size_t position, const std::string& message) -> void {
-      throw RuleError("rule '" + syntax.text + "': at position " + std::to_string(position) + ": " + message, position);
+      throw RuleError(
+          "rule '" + syntax.text + "': at position " + std::to_string(position) + ": " + message,
+          position);
     };
     for (const PropositionSyntax& p : syntax.propositions) {
       const std::size_t v = find_input(p.variable);
       if (v == npos) {
         if (find_output(p.variable) != npos)
-          fail(p.variable_position, "output variable '" + p.variable + "' in an antecedent is not supported");
+          fail(p.variable_position,
+               "output variable '" + p.variable + "' in an antecedent is not supported");
         fail(p.variable_position, "unknown input variable '" + p.variable + "'");
       }
       CompiledProposition cp;
@@ -289,7 +308,9 @@ public:
       cp.any = !p.hedges.empty() && p.hedges.back() == HedgeKind::Any;
       if (!cp.any) {
         const std::size_t t = find_term(inputs_[v].terms, p.term);
-        if (t == npos) fail(p.term_position, "unknown term '" + p.term + "' of input variable '" + p.variable + "'");
+        if (t == npos)
+          fail(p.term_position,
+               "unknown term '" + p.term + "' of input variable '" + p.variable + "'");
         cp.degree = input_degree_offset_[v] + t;
         rule.uses_degree.push_back(cp.degree);
       }
@@ -314,10 +335,13 @@ public:
       const std::size_t o = find_output(p.variable);
       if (o == npos) fail(p.variable_position, "unknown output variable '" + p.variable + "'");
       const std::size_t t = find_term(outputs_[o].terms, p.term);
-      if (t == npos) fail(p.term_position, "unknown term '" + p.term + "' of output variable '" + p.variable + "'");
+      if (t == npos)
+        fail(p.term_position,
+             "unknown term '" + p.term + "' of output variable '" + p.variable + "'");
       if (compiled_outputs_[o].integral && !b.implication)
-        fail(p.variable_position, "output variable '" + p.variable + "' needs an implication operator but rule block '" +
-                                      b.name + "' has none");
+        fail(p.variable_position, "output variable '" + p.variable +
+                                      "' needs an implication operator but rule block '" + b.name +
+                                      "' has none");
       rule.consequents.push_back({o, t, p.hedges});
     }
     for (const CompiledConsequent& c : rule.consequents)
@@ -352,15 +376,17 @@ public:
     prepare(ws);
     for (std::size_t v = 0; v < inputs_.size(); ++v) {
       const InputVariable& var = inputs_[v];
-      ws.inputs_[v] = var.lock_range ? detail::fl_bound(inputs[v], var.minimum, var.maximum) : inputs[v];
+      ws.inputs_[v] =
+          var.lock_range ? detail::fl_bound(inputs[v], var.minimum, var.maximum) : inputs[v];
     }
     // Memberships of the input terms some rule uses, once per evaluation.
     for (std::size_t v = 0; v < inputs_.size(); ++v) {
       const std::size_t base = input_degree_offset_[v];
       for (std::size_t t = 0; t < inputs_[v].terms.size(); ++t)
         if (base + t < degree_used_.size() && degree_used_[base + t])
-          ws.degrees_[base + t] = std::visit([&](const auto& f) { return term_value(f, ws.inputs_[v], nullptr); },
-                                             inputs_[v].terms[t].term);
+          ws.degrees_[base + t] =
+              std::visit([&](const auto& f) { return term_value(f, ws.inputs_[v], nullptr); },
+                         inputs_[v].terms[t].term);
     }
     std::fill(ws.aggregate_.begin(), ws.aggregate_.end(), T(0));
     std::fill(ws.fired_.begin(), ws.fired_.end(), std::size_t(0));
@@ -377,7 +403,8 @@ public:
       T degree = strength;
       for (const CompiledConsequent& c : rule.consequents) {
         // The hedged degree carries over to the following consequents, as in fuzzylite.
-        for (auto h = c.hedges.rbegin(); h != c.hedges.rend(); ++h) degree = apply_hedge<T>(*h, degree);
+        for (auto h = c.hedges.rbegin(); h != c.hedges.rend(); ++h)
+          degree = apply_hedge<T>(*h, degree);
         if (!outputs_[c.output].enabled) continue;
         activate(c, degree, b.implication ? &*b.implication : nullptr, ws);
       }
@@ -388,8 +415,8 @@ public:
   /// @brief Evaluates one row given as a vector; allocates the result and a workspace.
   [[nodiscard]] std::vector<T> evaluate(const std::vector<T>& inputs) const {
     if (inputs.size() != inputs_.size())
-      detail::fail("RuntimeEngine::evaluate", "expected " + std::to_string(inputs_.size()) + " input values",
-                   inputs.size());
+      detail::fail("RuntimeEngine::evaluate",
+                   "expected " + std::to_string(inputs_.size()) + " input values", inputs.size());
     Workspace ws = make_workspace();
     std::vector<T> out(outputs_.size());
     evaluate(inputs.data(), out.data(), ws);
@@ -400,15 +427,18 @@ public:
   /// workspace (so `lock_previous` carries from row to row, as fuzzylite's FLD export).
   /// @return rows × output-variable matrix.
   template <class Derived>
-  [[nodiscard]] Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> evaluate_batch(const Eigen::MatrixBase<Derived>& rows) const {
+  [[nodiscard]] Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> evaluate_batch(
+      const Eigen::MatrixBase<Derived>& rows) const {
     if (static_cast<std::size_t>(rows.cols()) != inputs_.size())
-      detail::fail("RuntimeEngine::evaluate_batch", "expected " + std::to_string(inputs_.size()) + " columns",
-                   rows.cols());
-    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> result(rows.rows(), static_cast<Eigen::Index>(outputs_.size()));
+      detail::fail("RuntimeEngine::evaluate_batch",
+                   "expected " + std::to_string(inputs_.size()) + " columns", rows.cols());
+    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> result(
+        rows.rows(), static_cast<Eigen::Index>(outputs_.size()));
     Workspace ws = make_workspace();
     std::vector<T> in(inputs_.size()), out(outputs_.size());
     for (Eigen::Index r = 0; r < rows.rows(); ++r) {
-      for (std::size_t c = 0; c < in.size(); ++c) in[c] = static_cast<T>(rows(r, static_cast<Eigen::Index>(c)));
+      for (std::size_t c = 0; c < in.size(); ++c)
+        in[c] = static_cast<T>(rows(r, static_cast<Eigen::Index>(c)));
       evaluate(in.data(), out.data(), ws);
       for (std::size_t c = 0; c < out.size(); ++c) result(r, static_cast<Eigen::Index>(c)) = out[c];
     }
@@ -426,9 +456,13 @@ public:
   /// @brief The text of rule `r`.
   [[nodiscard]] const std::string& rule_text(std::size_t r) const { return rules_.at(r).text; }
   /// @brief Index of the input variable `name`, or npos.
-  [[nodiscard]] std::size_t find_input(std::string_view name) const noexcept { return find_named(inputs_, name); }
+  [[nodiscard]] std::size_t find_input(std::string_view name) const noexcept {
+    return find_named(inputs_, name);
+  }
   /// @brief Index of the output variable `name`, or npos.
-  [[nodiscard]] std::size_t find_output(std::string_view name) const noexcept { return find_named(outputs_, name); }
+  [[nodiscard]] std::size_t find_output(std::string_view name) const noexcept {
+    return find_named(outputs_, name);
+  }
 
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   /// @brief Largest accepted resolution of an integral defuzzifier.
@@ -436,7 +470,7 @@ public:
   /// @brief Largest accepted total of precomputed output samples (terms × resolution, all outputs).
   static constexpr std::size_t max_samples = 10000000;
 
-private:
+ private:
   enum class Op { Push, And, Or };
   struct Instruction {
     Op op;
@@ -485,11 +519,13 @@ private:
       if (v[i].name == name) return i;
     return npos;
   }
-  static std::size_t find_term(const std::vector<NamedTerm>& terms, std::string_view name) noexcept {
+  static std::size_t find_term(const std::vector<NamedTerm>& terms,
+                               std::string_view name) noexcept {
     return find_named(terms, name);
   }
 
-  void check_variable(const std::string& name, T minimum, T maximum, const std::vector<NamedTerm>& terms) const {
+  void check_variable(const std::string& name, T minimum, T maximum,
+                      const std::vector<NamedTerm>& terms) const {
     if (name.empty()) throw std::invalid_argument("a variable needs a name");
     if (find_input(name) != npos || find_output(name) != npos)
       throw std::invalid_argument("duplicate variable name '" + name + "'");
@@ -498,13 +534,15 @@ private:
     for (std::size_t i = 0; i < terms.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (terms[i].name == terms[j].name)
-          throw std::invalid_argument("variable '" + name + "': duplicate term name '" + terms[i].name + "'");
+          throw std::invalid_argument("variable '" + name + "': duplicate term name '" +
+                                      terms[i].name + "'");
   }
 
   void prepare(Workspace& ws) const {
     if (ws.strengths_.size() == rules_.size() && ws.degrees_.size() == degree_count_ &&
         ws.aggregate_.size() == aggregate_count_ && ws.previous_.size() == outputs_.size() &&
-        ws.stack_.size() == stack_size_ && ws.inputs_.size() == inputs_.size() && ws.weights_.size() == weighted_count_)
+        ws.stack_.size() == stack_size_ && ws.inputs_.size() == inputs_.size() &&
+        ws.weights_.size() == weighted_count_)
       return;
     ws.inputs_.assign(inputs_.size(), T(0));
     ws.degrees_.assign(degree_count_, T(0));
@@ -536,7 +574,9 @@ private:
     std::size_t top = 0;
     for (const Instruction& ins : rule.program) {
       switch (ins.op) {
-        case Op::Push: stack[top++] = proposition_degree(rule.propositions[ins.proposition], ws); break;
+        case Op::Push:
+          stack[top++] = proposition_degree(rule.propositions[ins.proposition], ws);
+          break;
         case Op::And:
           --top;
           stack[top - 1] = apply_norm(*b.conjunction, stack[top - 1], stack[top]);
@@ -550,7 +590,8 @@ private:
     return stack[0];
   }
 
-  void activate(const CompiledConsequent& c, T degree, const TNorm* implication, Workspace& ws) const {
+  void activate(const CompiledConsequent& c, T degree, const TNorm* implication,
+                Workspace& ws) const {
     const OutputVariable& out = outputs_[c.output];
     const CompiledOutput& co = compiled_outputs_[c.output];
     ++ws.fired_[c.output];
@@ -574,13 +615,16 @@ private:
     T value;
     if (ws.fired_[o] == 0) {
       const T prev = ws.previous_[o];
-      value = (out.lock_previous && !std::isnan(static_cast<double>(prev))) ? prev : out.default_value;
+      value =
+          (out.lock_previous && !std::isnan(static_cast<double>(prev))) ? prev : out.default_value;
     } else if (compiled_outputs_[o].integral) {
-      value = defuzzify_samples(out.defuzzifier, ws.aggregate_.data() + compiled_outputs_[o].aggregate_offset,
+      value = defuzzify_samples(out.defuzzifier,
+                                ws.aggregate_.data() + compiled_outputs_[o].aggregate_offset,
                                 out.minimum, out.maximum);
     } else {
       const std::size_t k = weighted_offset_[o];
-      value = defuzzify_weighted(out.defuzzifier.kind, ws.weights_.data() + k, ws.values_.data() + k, ws.fired_[o]);
+      value = defuzzify_weighted(out.defuzzifier.kind, ws.weights_.data() + k,
+                                 ws.values_.data() + k, ws.fired_[o]);
     }
     if (out.lock_range) value = detail::fl_bound(value, out.minimum, out.maximum);
     if (std::isfinite(static_cast<double>(value))) ws.previous_[o] = value;

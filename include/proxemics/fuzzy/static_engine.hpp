@@ -5,11 +5,11 @@
 ///
 /// Inference, per evaluation (fuzzylite 6 semantics, activation General):
 /// 1. every input term's membership is computed once (inputs are not bounded to their ranges);
-/// 2. each rule's strength = weight × antecedent, `and` = conjunction, `or` = disjunction, hedges on
-///    the propositions; a rule fires when its strength exceeds 0 by more than fuzzylite's 1e-6;
+/// 2. each rule's strength = weight × antecedent, `and` = conjunction, `or` = disjunction, hedges
+///    on the propositions; a rule fires when its strength exceeds 0 by more than fuzzylite's 1e-6;
 /// 3. each fired consequent adds implication(term, strength) to its output's aggregate, combined by
-///    the aggregation s-norm; the output terms are sampled once, at construction, at the defuzzifier's
-///    `resolution` midpoints, so an evaluation only combines arrays of samples;
+///    the aggregation s-norm; the output terms are sampled once, at construction, at the
+///    defuzzifier's `resolution` midpoints, so an evaluation only combines arrays of samples;
 /// 4. the aggregate is defuzzified from its samples; an output with no fired rule, or whose
 ///    defuzzified value is NaN, gets its default value (NaN unless set).
 ///
@@ -17,15 +17,17 @@
 ///
 ///     using namespace proxemics::fuzzy;
 ///     StaticEngine engine(
-///         inputs(InputVariable("distance", 0.0, 1000.0, term("Near", Sigmoid<>(300, -0.35)), term("Far", Sigmoid<>(300, 0.35))),
+///         inputs(InputVariable("distance", 0.0, 1000.0, term("Near", Sigmoid<>(300, -0.35)),
+///                              term("Far", Sigmoid<>(300, 0.35))),
 ///                InputVariable("relationship", 0.0, 1.0, term("Fam", Gaussian<>(0, 0.15)))),
-///         outputs(OutputVariable("area", 0.0, 0.06, Centroid{}, term("NPA", Gaussian<>(0.0035, 0.065)))),
+///         outputs(OutputVariable("area", 0.0, 0.06, Centroid{},
+///                                term("NPA", Gaussian<>(0.0035, 0.065)))),
 ///         rules(rule(is<0, 0>() && very(is<1, 0>()), then<0, 0>()).with(0.5)));
 ///     std::array<double, 1> area = engine.evaluate({250.0, 0.1});
 ///
-/// The norms are template parameters: `StaticEngine<Norms<Minimum, Maximum, Minimum, Maximum>, ...>`
-/// (conjunction, disjunction, implication, aggregation), deduced as Mamdani min/max/min/max unless
-/// given via `make_static_engine<Norms<...>>(...)`.
+/// The norms are template parameters: `StaticEngine<Norms<Minimum, Maximum, Minimum, Maximum>,
+/// ...>` (conjunction, disjunction, implication, aggregation), deduced as Mamdani min/max/min/max
+/// unless given via `make_static_engine<Norms<...>>(...)`.
 ///
 /// Thread safety: `evaluate` is `const` and touches only the stack; one engine may be shared by
 /// several threads.
@@ -79,7 +81,10 @@ class InputVariable {
 
   /// @pre minimum < maximum (both finite); distinct, non-empty term names.
   InputVariable(std::string name, T minimum, T maximum, NamedTerm<Terms>... terms)
-      : name_(std::move(name)), minimum_(minimum), maximum_(maximum), terms_(std::move(terms.function)...),
+      : name_(std::move(name)),
+        minimum_(minimum),
+        maximum_(maximum),
+        terms_(std::move(terms.function)...),
         term_names_{std::move(terms.name)...} {
     validate_variable("InputVariable", name_, minimum_, maximum_, term_names_);
   }
@@ -99,12 +104,16 @@ class InputVariable {
     const std::string where = std::string(kind) + " '" + name + "'";
     if (name.empty()) detail::fail_message(kind, "the name must not be empty");
     if (!detail::is_finite(minimum) || !detail::is_finite(maximum) || !(minimum < maximum))
-      detail::fail(where, "range minimum must be < maximum (" + detail::format_value(maximum) + "), both finite",
-                   minimum);
+      detail::fail(
+          where,
+          "range minimum must be < maximum (" + detail::format_value(maximum) + "), both finite",
+          minimum);
     for (std::size_t i = 0; i < N; ++i) {
-      if (names[i].empty()) detail::fail_message(where, "term " + std::to_string(i) + " has an empty name");
+      if (names[i].empty())
+        detail::fail_message(where, "term " + std::to_string(i) + " has an empty name");
       for (std::size_t j = 0; j < i; ++j)
-        if (names[i] == names[j]) detail::fail_message(where, "duplicate term name '" + names[i] + "'");
+        if (names[i] == names[j])
+          detail::fail_message(where, "duplicate term name '" + names[i] + "'");
     }
   }
 
@@ -122,14 +131,17 @@ class InputVariable {
 template <class T, class... Terms>
 InputVariable(std::string, T, T, NamedTerm<Terms>...) -> InputVariable<T, Terms...>;
 
-/// @brief An output linguistic variable of a Mamdani engine: a name, a range, an integral defuzzifier
+/// @brief An output linguistic variable of a Mamdani engine: a name, a range, an integral
+///           defuzzifier
 /// with its resolution, a default value and named terms.
 template <class T, class Defuzzifier, class... Terms>
 class OutputVariable {
   static_assert(sizeof...(Terms) > 0, "proxemics::fuzzy::OutputVariable needs at least one term");
-  static_assert(is_integral_defuzzifier_v<Defuzzifier, T>,
-                "proxemics::fuzzy::OutputVariable: the defuzzifier needs `T from_samples(const T* mu, "
-                "std::size_t resolution, T minimum, T maximum) const` (see docs/concepts.md, \"Defuzzifier\")");
+  static_assert(
+      is_integral_defuzzifier_v<Defuzzifier, T>,
+      "proxemics::fuzzy::OutputVariable: the defuzzifier needs `T from_samples(const T* mu, "
+      "std::size_t resolution, T minimum, T maximum) const` (see docs/concepts.md, "
+      "\"Defuzzifier\")");
   static_assert((is_membership_function_v<Terms, T> && ...),
                 "proxemics::fuzzy::OutputVariable: every term must be a membership function with "
                 "`T operator()(T x) const` (see docs/concepts.md, \"Membership function\")");
@@ -140,18 +152,26 @@ class OutputVariable {
   static constexpr std::size_t term_count = sizeof...(Terms);
 
   /// @pre minimum < maximum (both finite); distinct, non-empty term names.
-  OutputVariable(std::string name, T minimum, T maximum, Defuzzifier defuzzifier, NamedTerm<Terms>... terms)
-      : name_(std::move(name)), minimum_(minimum), maximum_(maximum), defuzzifier_(defuzzifier),
-        terms_(std::move(terms.function)...), term_names_{std::move(terms.name)...} {
-    InputVariable<T, Terms...>::validate_variable("OutputVariable", name_, minimum_, maximum_, term_names_);
+  OutputVariable(std::string name, T minimum, T maximum, Defuzzifier defuzzifier,
+                 NamedTerm<Terms>... terms)
+      : name_(std::move(name)),
+        minimum_(minimum),
+        maximum_(maximum),
+        defuzzifier_(defuzzifier),
+        terms_(std::move(terms.function)...),
+        term_names_{std::move(terms.name)...} {
+    InputVariable<T, Terms...>::validate_variable("OutputVariable", name_, minimum_, maximum_,
+                                                  term_names_);
     resample();
   }
   /// @brief A copy with `resolution` samples (default 100).
   /// @pre 1 ≤ resolution ≤ static_engine_max_resolution.
   OutputVariable with_resolution(std::size_t resolution) const {
     if (resolution < 1 || resolution > static_engine_max_resolution)
-      detail::fail("OutputVariable '" + name_ + "'", "resolution must be in [1, " +
-                       std::to_string(static_engine_max_resolution) + "]", resolution);
+      detail::fail(
+          "OutputVariable '" + name_ + "'",
+          "resolution must be in [1, " + std::to_string(static_engine_max_resolution) + "]",
+          resolution);
     OutputVariable copy = *this;
     copy.resolution_ = resolution;
     copy.resample();
@@ -289,11 +309,13 @@ template <std::size_t Input>
 constexpr IsAny<Input> is_any() {
   return {};
 }
-template <class L, class R, class = std::enable_if_t<detail::is_expression_v<L> && detail::is_expression_v<R>>>
+template <class L, class R,
+          class = std::enable_if_t<detail::is_expression_v<L> && detail::is_expression_v<R>>>
 constexpr AndExpr<L, R> operator&&(L, R) {
   return {};
 }
-template <class L, class R, class = std::enable_if_t<detail::is_expression_v<L> && detail::is_expression_v<R>>>
+template <class L, class R,
+          class = std::enable_if_t<detail::is_expression_v<L> && detail::is_expression_v<R>>>
 constexpr OrExpr<L, R> operator||(L, R) {
   return {};
 }
@@ -334,8 +356,10 @@ constexpr Then<Output, Term> then() {
 template <class Antecedent, class... Consequents>
 class Rule {
   static_assert(detail::is_expression_v<Antecedent>,
-                "proxemics::fuzzy::rule: the antecedent must be built from is<I, K>(), is_any<I>(), hedges, !, && and ||");
-  static_assert(sizeof...(Consequents) > 0, "proxemics::fuzzy::rule needs at least one consequent then<O, K>()");
+                "proxemics::fuzzy::rule: the antecedent must be built from is<I, K>(), "
+                "is_any<I>(), hedges, !, && and ||");
+  static_assert(sizeof...(Consequents) > 0,
+                "proxemics::fuzzy::rule needs at least one consequent then<O, K>()");
 
  public:
   using antecedent_type = Antecedent;
@@ -414,14 +438,14 @@ template <>
 struct Kernel<Maximum> {
   using type = FastMax;
 };
-/// Aggregation Maximum over implication Minimum or AlgebraicProduct commutes with merging the degrees
-/// of rules that share a consequent term: max_r min(s, d_r) = min(s, max_r d_r) exactly (min/max pick
-/// one of their arguments; a product by s ≥ 0 is monotone under rounding). One pass per term then
-/// replaces one pass per rule.
+/// Aggregation Maximum over implication Minimum or AlgebraicProduct commutes with merging the
+/// degrees of rules that share a consequent term: max_r min(s, d_r) = min(s, max_r d_r) exactly
+/// (min/max pick one of their arguments; a product by s ≥ 0 is monotone under rounding). One pass
+/// per term then replaces one pass per rule.
 template <class Implication, class Aggregation>
-inline constexpr bool merges_degrees_v =
-    std::is_same_v<Aggregation, Maximum> &&
-    (std::is_same_v<Implication, Minimum> || std::is_same_v<Implication, AlgebraicProduct>);
+inline constexpr bool merges_degrees_v = std::is_same_v<Aggregation, Maximum> &&
+                                         (std::is_same_v<Implication, Minimum> ||
+                                          std::is_same_v<Implication, AlgebraicProduct>);
 
 template <class Tuple>
 struct TermCounts;
@@ -454,18 +478,23 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   using Implication = typename NormSet::implication;
   using Aggregation = typename NormSet::aggregation;
   static_assert(is_tnorm_v<Conjunction, T>,
-                "proxemics::fuzzy::StaticEngine: the conjunction must be a t-norm `T operator()(T a, T b) const` "
+                "proxemics::fuzzy::StaticEngine: the conjunction must be a t-norm `T operator()(T "
+                "a, T b) const` "
                 "(see docs/concepts.md, \"Norm (t-norm, s-norm)\")");
   static_assert(is_snorm_v<Disjunction, T>,
-                "proxemics::fuzzy::StaticEngine: the disjunction must be an s-norm `T operator()(T a, T b) const` "
+                "proxemics::fuzzy::StaticEngine: the disjunction must be an s-norm `T operator()(T "
+                "a, T b) const` "
                 "(see docs/concepts.md, \"Norm (t-norm, s-norm)\")");
   static_assert(is_tnorm_v<Implication, T>,
-                "proxemics::fuzzy::StaticEngine: the implication must be a t-norm `T operator()(T a, T b) const` "
+                "proxemics::fuzzy::StaticEngine: the implication must be a t-norm `T operator()(T "
+                "a, T b) const` "
                 "(see docs/concepts.md, \"Norm (t-norm, s-norm)\")");
   static_assert(is_snorm_v<Aggregation, T>,
-                "proxemics::fuzzy::StaticEngine: the aggregation must be an s-norm `T operator()(T a, T b) const` "
+                "proxemics::fuzzy::StaticEngine: the aggregation must be an s-norm `T operator()(T "
+                "a, T b) const` "
                 "(see docs/concepts.md, \"Norm (t-norm, s-norm)\")");
-  static_assert(sizeof...(Ins) > 0 && sizeof...(Outs) > 0, "proxemics::fuzzy::StaticEngine needs inputs and outputs");
+  static_assert(sizeof...(Ins) > 0 && sizeof...(Outs) > 0,
+                "proxemics::fuzzy::StaticEngine needs inputs and outputs");
   static_assert((std::is_same_v<typename Ins::scalar_type, T> && ...) &&
                     (std::is_same_v<typename Outs::scalar_type, T> && ...),
                 "proxemics::fuzzy::StaticEngine: every variable must use the engine's scalar type");
@@ -485,16 +514,22 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   /// Compile-time check of a proposition's indices (used by the rule expressions).
   template <std::size_t Input, std::size_t Term>
   static constexpr void check_proposition() {
-    static_assert(Input < input_count, "proxemics::fuzzy::StaticEngine: a rule names an input index >= the number of inputs");
+    static_assert(
+        Input < input_count,
+        "proxemics::fuzzy::StaticEngine: a rule names an input index >= the number of inputs");
     if constexpr (Input < input_count) {
       static_assert(Term < InputCounts::counts[Input],
-                    "proxemics::fuzzy::StaticEngine: a rule names a term index >= that input's number of terms");
+                    "proxemics::fuzzy::StaticEngine: a rule names a term index >= that input's "
+                    "number of terms");
     }
   }
 
   /// @pre distinct variable names; indices in rules valid (checked at compile time).
-  StaticEngine(std::tuple<Ins...> input_variables, std::tuple<Outs...> output_variables, std::tuple<Rs...> rule_set)
-      : inputs_(std::move(input_variables)), outputs_(std::move(output_variables)), rules_(std::move(rule_set)) {
+  StaticEngine(std::tuple<Ins...> input_variables, std::tuple<Outs...> output_variables,
+               std::tuple<Rs...> rule_set)
+      : inputs_(std::move(input_variables)),
+        outputs_(std::move(output_variables)),
+        rules_(std::move(rule_set)) {
     (Rs::antecedent_type::template check<StaticEngine>(), ...);
     (check_consequents<Rs>(typename std::tuple_size<typename Rs::consequents>::type{}), ...);
     std::vector<std::string> names;
@@ -502,7 +537,8 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     std::apply([&](const auto&... v) { (names.push_back(v.name()), ...); }, outputs_);
     for (std::size_t i = 0; i < names.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
-        if (names[i] == names[j]) detail::fail_message("StaticEngine", "duplicate variable name '" + names[i] + "'");
+        if (names[i] == names[j])
+          detail::fail_message("StaticEngine", "duplicate variable name '" + names[i] + "'");
   }
 
   /// @brief Evaluates the engine on one row of input values (one per input, declaration order).
@@ -510,7 +546,8 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     Strengths s;
     return evaluate(x, s);
   }
-  /// @brief Evaluates and writes each rule's strength (weight × antecedent; < 1e-6 means it did not fire).
+  /// @brief Evaluates and writes each rule's strength (weight × antecedent; < 1e-6 means it did not
+  ///                  fire).
   OutputRow evaluate(const InputRow& x, Strengths& strengths) const {
     Memberships mu;
     fill_memberships(x, mu, std::index_sequence_for<Ins...>{});
@@ -522,7 +559,9 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   /// input i's terms start at `membership_offset(i)`.
   using Memberships = std::array<T, InputCounts::total>;
   /// @brief Where input `input`'s terms start in Memberships.
-  static constexpr std::size_t membership_offset(std::size_t input) { return input_offsets.at(input); }
+  static constexpr std::size_t membership_offset(std::size_t input) {
+    return input_offsets.at(input);
+  }
   /// @brief Step 2 alone: each rule's strength from given memberships, so that a caller who
   /// changes one input's terms (e.g. a learner moving a term's mean) need not rebuild the engine.
   void rule_strengths(const Memberships& mu, Strengths& strengths) const {
@@ -540,13 +579,15 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   Eigen::Matrix<T, Eigen::Dynamic, static_cast<int>(output_count)> evaluate_rows(
       const Eigen::MatrixBase<Derived>& rows) const {
     if (rows.cols() != static_cast<Eigen::Index>(input_count))
-      detail::fail("StaticEngine::evaluate_rows", "rows must have one column per input (" +
-                                                      std::to_string(input_count) + ")", rows.cols());
-    Eigen::Matrix<T, Eigen::Dynamic, static_cast<int>(output_count)> result(rows.rows(),
-                                                                            static_cast<Eigen::Index>(output_count));
+      detail::fail("StaticEngine::evaluate_rows",
+                   "rows must have one column per input (" + std::to_string(input_count) + ")",
+                   rows.cols());
+    Eigen::Matrix<T, Eigen::Dynamic, static_cast<int>(output_count)> result(
+        rows.rows(), static_cast<Eigen::Index>(output_count));
     for (Eigen::Index r = 0; r < rows.rows(); ++r) {
       InputRow x;
-      for (std::size_t i = 0; i < input_count; ++i) x[i] = static_cast<T>(rows(r, static_cast<Eigen::Index>(i)));
+      for (std::size_t i = 0; i < input_count; ++i)
+        x[i] = static_cast<T>(rows(r, static_cast<Eigen::Index>(i)));
       const OutputRow y = evaluate(x);
       for (std::size_t o = 0; o < output_count; ++o) result(r, static_cast<Eigen::Index>(o)) = y[o];
     }
@@ -561,7 +602,9 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   struct Context {
     using scalar_type = T;
     const Memberships& mu;
-    T membership(std::size_t input, std::size_t term) const { return mu[input_offsets[input] + term]; }
+    T membership(std::size_t input, std::size_t term) const {
+      return mu[input_offsets[input] + term];
+    }
     T conjunction(T a, T b) const { return Conjunction{}(a, b); }
     T disjunction(T a, T b) const { return Disjunction{}(a, b); }
   };
@@ -577,21 +620,26 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   }
   template <class C>
   static constexpr void check_consequent() {
-    static_assert(C::output < output_count, "proxemics::fuzzy::StaticEngine: a rule names an output index >= the number of outputs");
+    static_assert(
+        C::output < output_count,
+        "proxemics::fuzzy::StaticEngine: a rule names an output index >= the number of outputs");
     if constexpr (C::output < output_count) {
       static_assert(C::term < OutputCounts::counts[C::output],
-                    "proxemics::fuzzy::StaticEngine: a rule names an output term index >= that output's number of terms");
+                    "proxemics::fuzzy::StaticEngine: a rule names an output term index >= that "
+                    "output's number of terms");
     }
   }
 
   template <std::size_t... I>
-  void fill_memberships(const InputRow& x, std::array<T, InputCounts::total>& mu, std::index_sequence<I...>) const {
+  void fill_memberships(const InputRow& x, std::array<T, InputCounts::total>& mu,
+                        std::index_sequence<I...>) const {
     (std::get<I>(inputs_).memberships(x[I], mu.data() + input_offsets[I]), ...);
   }
   template <std::size_t... R>
   void fill_strengths(const Context& ctx, Strengths& s, std::index_sequence<R...>) const {
-    ((s[R] = static_cast<T>(std::get<R>(rules_).weight()) *
-             static_cast<T>(std::tuple_element_t<R, std::tuple<Rs...>>::antecedent_type::eval(ctx))),
+    ((s[R] =
+          static_cast<T>(std::get<R>(rules_).weight()) *
+          static_cast<T>(std::tuple_element_t<R, std::tuple<Rs...>>::antecedent_type::eval(ctx))),
      ...);
   }
   static bool fired(T s) { return detail::fl_gt(s, T(0)); }
@@ -601,14 +649,17 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     ((out[O] = output_value<O>(s)), ...);
   }
 
-  /// Calls f(rule_index, term_index, strength) for every fired consequent of output O, in rule order.
+  /// Calls f(rule_index, term_index, strength) for every fired consequent of output O, in rule
+  /// order.
   template <std::size_t O, class F>
   static void for_fired_consequents(const Strengths& s, F&& f) {
     for_rules<O>(s, f, std::index_sequence_for<Rs...>{});
   }
   template <std::size_t O, class F, std::size_t... R>
   static void for_rules(const Strengths& s, F& f, std::index_sequence<R...>) {
-    (for_consequents<O, R>(s, f, std::make_index_sequence<std::tuple_size_v<typename Rs::consequents>>{}), ...);
+    (for_consequents<O, R>(s, f,
+                           std::make_index_sequence<std::tuple_size_v<typename Rs::consequents>>{}),
+     ...);
   }
   template <std::size_t O, std::size_t R, class F, std::size_t... C>
   static void for_consequents(const Strengths& s, F& f, std::index_sequence<C...>) {
@@ -668,7 +719,8 @@ StaticEngine(std::tuple<Ins...>, std::tuple<Outs...>, std::tuple<Rs...>)
                     std::tuple<Ins...>, std::tuple<Outs...>, std::tuple<Rs...>>;
 
 /// @brief Builds a StaticEngine with the given norms, e.g.
-/// `make_static_engine<Norms<AlgebraicProduct, AlgebraicSum, Minimum, Maximum>>(inputs(...), outputs(...), rules(...))`.
+/// `make_static_engine<Norms<AlgebraicProduct, AlgebraicSum, Minimum, Maximum>>(inputs(...),
+/// outputs(...), rules(...))`.
 template <class NormSet = MamdaniNorms, class... Ins, class... Outs, class... Rs>
 auto make_static_engine(std::tuple<Ins...> in, std::tuple<Outs...> out, std::tuple<Rs...> rs) {
   using T = typename std::tuple_element_t<0, std::tuple<Ins...>>::scalar_type;

@@ -56,14 +56,16 @@ inline planning::GridValues read_csv_grid(std::istream& in, const std::string& n
       if (stop != token.c_str() + token.size()) fail(at + 1, "'" + token + "' is not a number");
       if (errno == ERANGE) fail(at + 1, "'" + token + "' is out of the range of double");
       if (rows == 0 && count >= limits.max_side)
-        fail(at + 1, "more than " + std::to_string(limits.max_side) + " values in a row (the limit)");
+        fail(at + 1,
+             "more than " + std::to_string(limits.max_side) + " values in a row (the limit)");
       cells.push_back(value);
       ++count;
       at = end;
     }
     if (count == 0) continue;
     if (rows == 0) cols = count;
-    if (count != cols) fail(0, "has " + std::to_string(count) + " values, the first row " + std::to_string(cols));
+    if (count != cols)
+      fail(0, "has " + std::to_string(count) + " values, the first row " + std::to_string(cols));
     ++rows;
     if (rows > limits.max_side || rows * cols > limits.max_cells)
       fail(0, "the grid exceeds the limit of " + std::to_string(limits.max_side) + " rows and " +
@@ -78,7 +80,8 @@ inline planning::GridValues read_csv_grid(std::istream& in, const std::string& n
 
 /// @brief Reads a CSV grid file (see read_csv_grid()); the file is read whole, at most the size
 /// of `limits.max_cells` values of 24 characters. @throws Error naming the file (and the place).
-inline planning::GridValues read_csv_grid_file(const std::string& path, const MapLimits& limits = {}) {
+inline planning::GridValues read_csv_grid_file(const std::string& path,
+                                               const MapLimits& limits = {}) {
   std::istringstream in(detail::read_text(path, 24 * limits.max_cells + (std::size_t(1) << 20)));
   return read_csv_grid(in, path, limits);
 }
@@ -86,7 +89,8 @@ inline planning::GridValues read_csv_grid_file(const std::string& path, const Ma
 /// @brief The cost field of an occupancy map: each cell costs its occupancy p, obstacles
 /// (p > occupied_thresh) are NaN; the grid's origin is the map's (its yaw is not applied).
 inline planning::GridCostField occupancy_cost_field(const OccupancyMap& map) {
-  planning::GridValues values(static_cast<Eigen::Index>(map.rows()), static_cast<Eigen::Index>(map.cols()));
+  planning::GridValues values(static_cast<Eigen::Index>(map.rows()),
+                              static_cast<Eigen::Index>(map.cols()));
   map.write_costs(values.data());
   return planning::GridCostField(std::move(values), map.metadata.resolution,
                                  Eigen::Vector2d(map.metadata.origin_x, map.metadata.origin_y));

@@ -21,13 +21,15 @@ class Error : public std::runtime_error {
 
   /// The file (as given by the caller).
   const std::string& file() const noexcept { return file_; }
-  /// The key path inside the document (e.g. "people[3].answers"), or a line ("line 12"); may be empty.
+  /// The key path inside the document (e.g. "people[3].answers"), or a line ("line 12"); may be
+  /// empty.
   const std::string& key() const noexcept { return key_; }
   /// What is wrong.
   const std::string& reason() const noexcept { return reason_; }
 
  private:
-  static std::string compose(const std::string& file, const std::string& key, const std::string& reason) {
+  static std::string compose(const std::string& file, const std::string& key,
+                             const std::string& reason) {
     return file + ": " + (key.empty() ? std::string() : key + ": ") + reason;
   }
   std::string file_, key_, reason_;

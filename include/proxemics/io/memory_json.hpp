@@ -33,7 +33,9 @@ inline constexpr std::size_t memory_people_limit = 1000000;
 
 namespace detail {
 
-inline json gaussian_json(const social::GaussianParameters<double>& g) { return {g.mean, g.standard_deviation}; }
+inline json gaussian_json(const social::GaussianParameters<double>& g) {
+  return {g.mean, g.standard_deviation};
+}
 
 inline json parameters_json(const personal::MemoryParameters& p) {
   const auto& m = p.geometry.model.parameters();
@@ -102,21 +104,23 @@ inline json person_json(const std::string& id, const personal::PersonRecord& r) 
 }
 
 inline double number_at(const Reader& rd, const json& a, const std::string& key, std::size_t i) {
-  if (!a.is_array() || i >= a.size() || !a[i].is_number()) rd.fail(key, "must be an array of numbers");
+  if (!a.is_array() || i >= a.size() || !a[i].is_number())
+    rd.fail(key, "must be an array of numbers");
   const double x = a[i].get<double>();
   if (!std::isfinite(x)) rd.fail(key, "must hold finite numbers");
   return x;
 }
 
-inline Eigen::Vector2d pair_of(const Reader& rd, const json& o, const std::string& parent, const char* key) {
+inline Eigen::Vector2d pair_of(const Reader& rd, const json& o, const std::string& parent,
+                               const char* key) {
   const json& a = rd.member(o, parent, key);
   const std::string k = Reader::join(parent, key);
   if (!a.is_array() || a.size() != 2) rd.fail(k, "must be an array of two numbers");
   return Eigen::Vector2d(number_at(rd, a, k, 0), number_at(rd, a, k, 1));
 }
 
-inline social::GaussianParameters<double> gaussian_of(const Reader& rd, const json& o, const std::string& parent,
-                                                      const char* key) {
+inline social::GaussianParameters<double> gaussian_of(const Reader& rd, const json& o,
+                                                      const std::string& parent, const char* key) {
   const json& a = rd.member(o, parent, key);
   const std::string k = Reader::join(parent, key);
   if (!a.is_array() || a.size() != 2) rd.fail(k, "must be [mean, standard_deviation]");
@@ -125,12 +129,16 @@ inline social::GaussianParameters<double> gaussian_of(const Reader& rd, const js
 
 inline personal::MemoryParameters parameters_of(const Reader& rd, const json& j) {
   const std::string P = "parameters";
-  rd.only(j, P, {"model", "field", "private_level", "approach_angle", "grid_step", "initial", "learner", "reaction_scale"});
+  rd.only(j, P,
+          {"model", "field", "private_level", "approach_angle", "grid_step", "initial", "learner",
+           "reaction_scale"});
   personal::MemoryParameters p;
   const json& m = rd.member(j, P, "model");
   const std::string M = P + ".model";
-  rd.only(m, M, {"relationship_sd", "near_slope", "far_slope", "distance_inflection_cm", "pa", "sa", "fpa", "npa",
-                 "output_minimum", "output_maximum", "resolution", "fallback_output", "output_to_metres"});
+  rd.only(m, M,
+          {"relationship_sd", "near_slope", "far_slope", "distance_inflection_cm", "pa", "sa",
+           "fpa", "npa", "output_minimum", "output_maximum", "resolution", "fallback_output",
+           "output_to_metres"});
   social::RelationshipModelParameters<double> mp;
   mp.relationship_sd = rd.number(m, M, "relationship_sd");
   mp.near_slope = rd.number(m, M, "near_slope");
@@ -157,14 +165,18 @@ inline personal::MemoryParameters parameters_of(const Reader& rd, const json& j)
   p.geometry.field.sigma_f0 = rd.number(f, F, "sigma_f0");
   p.geometry.field.gamma_f = rd.number(f, F, "gamma_f");
   const std::string c = rd.text(f, F, "combination");
-  if (c == "sum") p.geometry.field.combination = social::Combination::sum;
-  else if (c == "max") p.geometry.field.combination = social::Combination::max;
-  else rd.fail(F + ".combination", "must be \"sum\" or \"max\"");
+  if (c == "sum")
+    p.geometry.field.combination = social::Combination::sum;
+  else if (c == "max")
+    p.geometry.field.combination = social::Combination::max;
+  else
+    rd.fail(F + ".combination", "must be \"sum\" or \"max\"");
   p.geometry.private_level = rd.number(j, P, "private_level");
   p.geometry.approach_angle = rd.number(j, P, "approach_angle");
   p.geometry.grid_step = rd.number(j, P, "grid_step");
   const json& init = rd.member(j, P, "initial");
-  if (!init.is_array() || init.size() != 3) rd.fail(P + ".initial", "must be [mu_Fam, mu_Acq, mu_Str]");
+  if (!init.is_array() || init.size() != 3)
+    rd.fail(P + ".initial", "must be [mu_Fam, mu_Acq, mu_Str]");
   p.initial = {number_at(rd, init, P + ".initial", 0), number_at(rd, init, P + ".initial", 1),
                number_at(rd, init, P + ".initial", 2)};
   const json& l = rd.member(j, P, "learner");
@@ -185,17 +197,21 @@ inline personal::MemoryParameters parameters_of(const Reader& rd, const json& j)
   return p;
 }
 
-inline personal::Observation observation_of(const Reader& rd, const json& o, const std::string& parent,
-                                            const std::string& id) {
+inline personal::Observation observation_of(const Reader& rd, const json& o,
+                                            const std::string& parent, const std::string& id) {
   rd.only(o, parent, {"gender", "relationship", "position", "facing", "velocity"});
   personal::Observation ob;
   ob.id = id;
   const std::string g = rd.text(o, parent, "gender");
-  if (g == "male") ob.gender = social::Gender::male;
-  else if (g == "female") ob.gender = social::Gender::female;
-  else rd.fail(parent + ".gender", "must be \"male\" or \"female\"");
+  if (g == "male")
+    ob.gender = social::Gender::male;
+  else if (g == "female")
+    ob.gender = social::Gender::female;
+  else
+    rd.fail(parent + ".gender", "must be \"male\" or \"female\"");
   ob.relationship = rd.number(o, parent, "relationship");
-  if (!(ob.relationship >= 0.0 && ob.relationship <= 1.0)) rd.fail(parent + ".relationship", "must be in [0, 1]");
+  if (!(ob.relationship >= 0.0 && ob.relationship <= 1.0))
+    rd.fail(parent + ".relationship", "must be in [0, 1]");
   ob.position = pair_of(rd, o, parent, "position");
   ob.facing = rd.number(o, parent, "facing");
   ob.velocity = pair_of(rd, o, parent, "velocity");
@@ -236,7 +252,9 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
   for (std::size_t i = 0; i < people.size(); ++i) {
     const std::string P = "people[" + std::to_string(i) + "]";
     const nlohmann::json& pj = people[i];
-    rd.only(pj, P, {"id", "last_seen", "last_robot", "state", "trials", "rng_state", "answers", "pending"});
+    rd.only(
+        pj, P,
+        {"id", "last_seen", "last_robot", "state", "trials", "rng_state", "answers", "pending"});
     const std::string id = rd.text(pj, P, "id");
     if (id.empty()) rd.fail(P + ".id", "must not be empty");
     if (memory.contains(id)) rd.fail(P + ".id", "'" + id + "' is given twice");
@@ -252,15 +270,18 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
     for (std::size_t k = 0; k < answers.size(); ++k) {
       const std::string A = P + ".answers[" + std::to_string(k) + "]";
       const nlohmann::json& a = answers[k];
-      if (!a.is_array() || a.size() != 3 || !a[0].is_number_unsigned() || !a[1].is_number_unsigned() ||
-          !a[2].is_number())
+      if (!a.is_array() || a.size() != 3 || !a[0].is_number_unsigned() ||
+          !a[1].is_number_unsigned() || !a[2].is_number())
         rd.fail(A, "must be [state, answers, mean reward]");
       const auto s = a[0].get<std::uint64_t>();
       const auto n = a[1].get<std::uint64_t>();
       const double mean = a[2].get<double>();
-      if (s >= states) rd.fail(A, "state " + std::to_string(s) + " is outside the grid (" + std::to_string(states) + ")");
+      if (s >= states)
+        rd.fail(A, "state " + std::to_string(s) + " is outside the grid (" +
+                       std::to_string(states) + ")");
       if (r.answers[s] != 0) rd.fail(A, "state " + std::to_string(s) + " is given twice");
-      if (n < 1 || n > std::numeric_limits<std::uint32_t>::max()) rd.fail(A, "answers must be in [1, 2^32)");
+      if (n < 1 || n > std::numeric_limits<std::uint32_t>::max())
+        rd.fail(A, "answers must be in [1, 2^32)");
       if (!std::isfinite(mean)) rd.fail(A, "the mean reward must be finite");
       r.answers[s] = static_cast<std::uint32_t>(n);
       r.mean[s] = mean;
@@ -275,7 +296,8 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
       q.means = memory.means_of(q.state);
       q.sigma_si = rd.number(pending, Q, "sigma_si");
       q.approach_distance = rd.number(pending, Q, "approach_distance");
-      r.pending_action = static_cast<std::size_t>(rd.unsigned_integer(pending, Q, "action", personal::approach_moves - 1));
+      r.pending_action = static_cast<std::size_t>(
+          rd.unsigned_integer(pending, Q, "action", personal::approach_moves - 1));
       r.pending = q;
     }
     try {

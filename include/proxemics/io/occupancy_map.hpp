@@ -24,8 +24,8 @@ namespace proxemics::io {
 /// @brief Sizes checked before anything is allocated, so that a header claiming a huge image
 /// gives an error stating the limit instead of std::bad_alloc.
 struct MapLimits {
-  std::size_t max_side = 100000;      ///< largest width or height, in pixels
-  std::size_t max_cells = 25000000;   ///< largest width × height (25 M cells: 200 MB of doubles)
+  std::size_t max_side = 100000;     ///< largest width or height, in pixels
+  std::size_t max_cells = 25000000;  ///< largest width × height (25 M cells: 200 MB of doubles)
 };
 
 /// @brief A PGM image: pixels row by row, the top image row first.
@@ -40,12 +40,12 @@ struct PgmImage {
 
 /// @brief The keys of a map_server YAML file that the reader understands.
 struct MapMetadata {
-  std::string image;              ///< the PGM file, as written (relative to the YAML file's folder)
-  double resolution = 0.0;        ///< metres per pixel, finite and > 0
-  double origin_x = 0.0;          ///< the lower-left pixel's corner [m]
+  std::string image;        ///< the PGM file, as written (relative to the YAML file's folder)
+  double resolution = 0.0;  ///< metres per pixel, finite and > 0
+  double origin_x = 0.0;    ///< the lower-left pixel's corner [m]
   double origin_y = 0.0;
-  double origin_yaw = 0.0;        ///< [rad]; read, checked finite; callers decide whether to accept ≠ 0
-  bool negate = false;            ///< white is occupied instead of black
+  double origin_yaw = 0.0;  ///< [rad]; read, checked finite; callers decide whether to accept ≠ 0
+  bool negate = false;      ///< white is occupied instead of black
   double occupied_thresh = 0.65;  ///< occupancy above this is an obstacle; in [0, 1]
   double free_thresh = 0.196;     ///< occupancy below this is free; in [0, 1], < occupied_thresh
 };
@@ -80,7 +80,9 @@ inline bool parse_count(std::string_view text, unsigned long long max, unsigned 
 }
 
 /// The largest map file read: a P2 image of limits.max_cells pixels of "65535 ", and a header.
-inline std::size_t map_file_cap(const MapLimits& limits) { return 6 * limits.max_cells + (std::size_t(1) << 20); }
+inline std::size_t map_file_cap(const MapLimits& limits) {
+  return 6 * limits.max_cells + (std::size_t(1) << 20);
+}
 
 inline std::string quoted(std::string_view s) {
   constexpr std::size_t shown = 40;
@@ -117,7 +119,8 @@ class PgmTokens {
     unsigned long long v = 0;
     if (!parse_count(t, max, v) || v < min)
       map_fail(name_, line_, key,
-               "must be an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", got " + quoted(t));
+               "must be an integer from " + std::to_string(min) + " to " + std::to_string(max) +
+                   ", got " + quoted(t));
     return v;
   }
 
@@ -125,7 +128,9 @@ class PgmTokens {
   std::size_t position() const noexcept { return pos_; }
 
  private:
-  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+  static bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+  }
   std::string_view data_;
   const std::string& name_;
   std::size_t pos_ = 0;
@@ -146,23 +151,27 @@ inline std::string trim(std::string_view s) {
 /// @param name the file name, for messages.
 /// @throws io::Error (key "line L, <key>") for a malformed header, a size
 /// above `limits` (checked before allocating), truncated data or a pixel above maxval.
-inline PgmImage parse_pgm(std::string_view data, const std::string& name, const MapLimits& limits = {}) {
+inline PgmImage parse_pgm(std::string_view data, const std::string& name,
+                          const MapLimits& limits = {}) {
   detail::PgmTokens tokens(data, name);
   const std::string_view magic = tokens.next("magic number");
   if (magic != "P2" && magic != "P5")
-    detail::map_fail(name, tokens.line(), "magic number", "must be P2 or P5 (a PGM image), got " + detail::quoted(magic));
+    detail::map_fail(name, tokens.line(), "magic number",
+                     "must be P2 or P5 (a PGM image), got " + detail::quoted(magic));
   const bool binary = magic == "P5";
   PgmImage img;
   img.width = static_cast<std::size_t>(tokens.count("width", 1, limits.max_side));
   img.height = static_cast<std::size_t>(tokens.count("height", 1, limits.max_side));
   if (img.width > limits.max_cells / img.height)
     detail::map_fail(name, tokens.line(), "size",
-                     std::to_string(img.width) + " x " + std::to_string(img.height) + " pixels exceeds the limit of " +
-                         std::to_string(limits.max_cells) + " cells");
+                     std::to_string(img.width) + " x " + std::to_string(img.height) +
+                         " pixels exceeds the limit of " + std::to_string(limits.max_cells) +
+                         " cells");
   img.maxval = static_cast<unsigned>(tokens.count("maxval", 1, 65535));
   const std::size_t cells = img.width * img.height;
   const auto pixel_key = [&](std::size_t i) {
-    return "pixel (row " + std::to_string(i / img.width) + ", column " + std::to_string(i % img.width) + ")";
+    return "pixel (row " + std::to_string(i / img.width) + ", column " +
+           std::to_string(i % img.width) + ")";
   };
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster.
@@ -170,15 +179,18 @@ inline PgmImage parse_pgm(std::string_view data, const std::string& name, const 
     const std::size_t bytes = img.maxval > 255 ? 2 : 1;
     if (start > data.size() || (data.size() - start) / bytes < cells)
       detail::map_fail(name, tokens.line(), "pixels",
-                       "truncated: the header claims " + std::to_string(cells) + " pixels of " + std::to_string(bytes) +
-                           " byte(s), the file holds " + std::to_string(start > data.size() ? 0 : data.size() - start) +
+                       "truncated: the header claims " + std::to_string(cells) + " pixels of " +
+                           std::to_string(bytes) + " byte(s), the file holds " +
+                           std::to_string(start > data.size() ? 0 : data.size() - start) +
                            " bytes after it");
     img.pixels.resize(cells);
     const auto* raster = reinterpret_cast<const unsigned char*>(data.data() + start);
     for (std::size_t i = 0; i < cells; ++i) {
-      const unsigned v = bytes == 2 ? (unsigned{raster[2 * i]} << 8) | raster[2 * i + 1] : unsigned{raster[i]};
+      const unsigned v =
+          bytes == 2 ? (unsigned{raster[2 * i]} << 8) | raster[2 * i + 1] : unsigned{raster[i]};
       if (v > img.maxval)
-        detail::map_fail(name, 0, pixel_key(i), std::to_string(v) + " is above maxval " + std::to_string(img.maxval));
+        detail::map_fail(name, 0, pixel_key(i),
+                         std::to_string(v) + " is above maxval " + std::to_string(img.maxval));
       img.pixels[i] = static_cast<std::uint16_t>(v);
     }
   } else {
@@ -188,7 +200,8 @@ inline PgmImage parse_pgm(std::string_view data, const std::string& name, const 
       unsigned long long v = 0;
       if (!detail::parse_count(t, img.maxval, v))
         detail::map_fail(name, tokens.line(), pixel_key(i),
-                         "must be an integer from 0 to maxval " + std::to_string(img.maxval) + ", got " + detail::quoted(t));
+                         "must be an integer from 0 to maxval " + std::to_string(img.maxval) +
+                             ", got " + detail::quoted(t));
       img.pixels[i] = static_cast<std::uint16_t>(v);
     }
   }
@@ -232,16 +245,21 @@ inline MapMetadata parse_map_yaml(std::string_view text, const std::string& name
     if (detail::trim(line).empty()) continue;
     const auto colon = line.find(':');
     if (colon == std::string_view::npos)
-      detail::map_fail(name, line_number, "", "expected 'key: value', got " + detail::quoted(detail::trim(line)));
+      detail::map_fail(name, line_number, "",
+                       "expected 'key: value', got " + detail::quoted(detail::trim(line)));
     const std::string key = detail::trim(line.substr(0, colon));
     std::string value = detail::trim(line.substr(colon + 1));
-    if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
+    if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') &&
+        value.back() == value.front())
       value = value.substr(1, value.size() - 2);
-    const auto fail = [&](const std::string& reason) { detail::map_fail(name, line_number, key, reason); };
+    const auto fail = [&](const std::string& reason) {
+      detail::map_fail(name, line_number, key, reason);
+    };
     if (!seen.insert(key).second) fail("given twice");
     const auto number = [&](const std::string& text_value, const char* what) {
       double v = 0.0;
-      if (!detail::parse_finite(text_value, v)) fail(std::string("must be ") + what + ", got " + detail::quoted(text_value));
+      if (!detail::parse_finite(text_value, v))
+        fail(std::string("must be ") + what + ", got " + detail::quoted(text_value));
       return v;
     };
     if (key == "image") {
@@ -264,14 +282,18 @@ inline MapMetadata parse_map_yaml(std::string_view text, const std::string& name
         }
       }
       parts.push_back(detail::trim(part));
-      if (parts.size() != 3) fail("must be [x, y, yaw] (three numbers), got " + detail::quoted(value));
+      if (parts.size() != 3)
+        fail("must be [x, y, yaw] (three numbers), got " + detail::quoted(value));
       m.origin_x = number(parts[0], "[x, y, yaw] with finite numbers");
       m.origin_y = number(parts[1], "[x, y, yaw] with finite numbers");
       m.origin_yaw = number(parts[2], "[x, y, yaw] with finite numbers");
     } else if (key == "negate") {
-      if (value == "0" || value == "false") m.negate = false;
-      else if (value == "1" || value == "true") m.negate = true;
-      else fail("must be 0 or 1, got " + detail::quoted(value));
+      if (value == "0" || value == "false")
+        m.negate = false;
+      else if (value == "1" || value == "true")
+        m.negate = true;
+      else
+        fail("must be 0 or 1, got " + detail::quoted(value));
     } else if (key == "occupied_thresh" || key == "free_thresh") {
       const double v = number(value, "a number in [0, 1]");
       if (!(v >= 0.0 && v <= 1.0)) fail("must be a number in [0, 1], got " + detail::quoted(value));
@@ -281,15 +303,18 @@ inline MapMetadata parse_map_yaml(std::string_view text, const std::string& name
       if (value != "trinary" && value != "scale")
         fail("must be trinary or scale (raw is not supported), got " + detail::quoted(value));
     } else {
-      fail("unknown key (known: image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
+      fail(
+          "unknown key (known: image, resolution, origin, negate, occupied_thresh, free_thresh, "
+          "mode)");
     }
   }
   for (const char* required : {"image", "resolution", "origin"})
     if (seen.count(required) == 0) detail::map_fail(name, 0, required, "missing (required)");
   if (!(m.free_thresh < m.occupied_thresh))
     detail::map_fail(name, thresh_line, "free_thresh",
-                     "must be below occupied_thresh, got free_thresh " + std::to_string(m.free_thresh) +
-                         " and occupied_thresh " + std::to_string(m.occupied_thresh));
+                     "must be below occupied_thresh, got free_thresh " +
+                         std::to_string(m.free_thresh) + " and occupied_thresh " +
+                         std::to_string(m.occupied_thresh));
   return m;
 }
 
@@ -336,7 +361,8 @@ inline OccupancyMap read_occupancy_map(const std::string& yaml_path, const MapLi
   map.image_path = map.metadata.image;
   if (map.image_path.front() != '/') {
     const auto slash = yaml_path.find_last_of('/');
-    if (slash != std::string::npos) map.image_path = yaml_path.substr(0, slash + 1) + map.image_path;
+    if (slash != std::string::npos)
+      map.image_path = yaml_path.substr(0, slash + 1) + map.image_path;
   }
   map.image = read_pgm(map.image_path, limits);
   return map;

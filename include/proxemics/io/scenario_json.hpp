@@ -43,10 +43,10 @@ struct MapExtent {
 
 /// @brief What a social field is built from: the "field", "robot", "people" and "map" keys.
 struct Scene {
-  std::string file;                                         ///< the file it was read from, for messages
-  social::FieldParameters<double> field;                    ///< A, σ_f0, γ_f, combination (Eq. 1–4)
+  std::string file;                       ///< the file it was read from, for messages
+  social::FieldParameters<double> field;  ///< A, σ_f0, γ_f, combination (Eq. 1–4)
   experiment::FrontalLaw frontal_law = experiment::FrontalLaw::paper;  ///< Eq. 4's law
-  Eigen::Vector2d robot = Eigen::Vector2d::Zero();          ///< metres
+  Eigen::Vector2d robot = Eigen::Vector2d::Zero();                     ///< metres
   std::vector<social::Person<double>> people;
   std::optional<MapExtent> map;
 };
@@ -58,11 +58,12 @@ using Vector2 = Eigen::Vector2d;
 /// The reader's bounds on the experiment's values whose products could overflow or exhaust
 /// memory later (what the protocol's own checks let through); docs/formats.md lists them.
 struct ScenarioBounds {
-  static constexpr double room_side = 1000.0;          // metres
-  static constexpr double map_cells = 25e6;            // room cells
-  static constexpr std::int64_t iterations = 10000000;  // learning.iterations, planner.max_iterations
-  static constexpr std::int64_t shortcuts = 1000000;   // planner.shortcut_attempts
-  static constexpr double amplitude = 1e6;             // field.amplitude, in the experiment
+  static constexpr double room_side = 1000.0;  // metres
+  static constexpr double map_cells = 25e6;    // room cells
+  static constexpr std::int64_t iterations =
+      10000000;                                       // learning.iterations, planner.max_iterations
+  static constexpr std::int64_t shortcuts = 1000000;  // planner.shortcut_attempts
+  static constexpr double amplitude = 1e6;            // field.amplitude, in the experiment
 };
 
 /// The typed accessors a scenario needs beyond Reader's: optional members written into a
@@ -88,13 +89,15 @@ class ScenarioReader : public Reader {
     }
     out = x;
   }
-  void count(const json& object, const std::string& parent, const char* key, std::size_t& out, std::int64_t least,
-             std::int64_t most) const {
+  void count(const json& object, const std::string& parent, const char* key, std::size_t& out,
+             std::int64_t least, std::int64_t most) const {
     const json* v = find(object, parent, key);
     if (!v) return;
-    if (!v->is_number_integer() || (v->is_number_unsigned() && v->get<std::uint64_t>() > std::uint64_t(most)) ||
+    if (!v->is_number_integer() ||
+        (v->is_number_unsigned() && v->get<std::uint64_t>() > std::uint64_t(most)) ||
         v->get<std::int64_t>() < least || v->get<std::int64_t>() > most)
-      fail(join(parent, key), "must be an integer in [" + std::to_string(least) + ", " + std::to_string(most) + "]");
+      fail(join(parent, key),
+           "must be an integer in [" + std::to_string(least) + ", " + std::to_string(most) + "]");
     out = static_cast<std::size_t>(v->get<std::int64_t>());
   }
   void flag(const json& object, const std::string& parent, const char* key, bool& out) const {
@@ -102,20 +105,27 @@ class ScenarioReader : public Reader {
   }
   /// `out` = first.second if the value is the string first.first, second.second if second.first.
   template <class T>
-  void choice(const json& object, const std::string& parent, const char* key, const std::pair<const char*, T>& first,
-              const std::pair<const char*, T>& second, T& out) const {
+  void choice(const json& object, const std::string& parent, const char* key,
+              const std::pair<const char*, T>& first, const std::pair<const char*, T>& second,
+              T& out) const {
     const json* v = find(object, parent, key);
     if (!v) return;
-    if (*v == first.first) out = first.second;
-    else if (*v == second.first) out = second.second;
-    else fail(join(parent, key), std::string("must be \"") + first.first + "\" or \"" + second.first + "\"");
+    if (*v == first.first)
+      out = first.second;
+    else if (*v == second.first)
+      out = second.second;
+    else
+      fail(join(parent, key),
+           std::string("must be \"") + first.first + "\" or \"" + second.first + "\"");
   }
-  void triple(const json& object, const std::string& parent, const char* key, std::array<double, 3>& out) const {
+  void triple(const json& object, const std::string& parent, const char* key,
+              std::array<double, 3>& out) const {
     const json* v = find(object, parent, key);
     if (!v) return;
     if (!v->is_array() || v->size() != 3)
       fail(join(parent, key), "must be an array of three numbers [mu_Fam, mu_Acq, mu_Str]");
-    for (std::size_t k = 0; k < 3; ++k) out[k] = finite((*v)[k], join(parent, key) + "[" + std::to_string(k) + "]");
+    for (std::size_t k = 0; k < 3; ++k)
+      out[k] = finite((*v)[k], join(parent, key) + "[" + std::to_string(k) + "]");
   }
   Vector2 vector2(const json& object, const std::string& parent, const char* key) const {
     const json& v = member(object, parent, key);
@@ -174,8 +184,8 @@ inline Scene scene_of(const json& doc, const ScenarioReader& r, const char* extr
   (void)r.member(field, "field", "frontal_law");  // required
   r.choice(field, "field", "frontal_law", {"paper", experiment::FrontalLaw::paper},
            {"growing", experiment::FrontalLaw::growing}, s.frontal_law);
-  r.choice(field, "field", "combination", {"sum", social::Combination::sum}, {"max", social::Combination::max},
-           s.field.combination);
+  r.choice(field, "field", "combination", {"sum", social::Combination::sum},
+           {"max", social::Combination::max}, s.field.combination);
 
   const json& robot = r.member(doc, "", "robot");
   r.only(robot, "robot", {"position"});
@@ -193,9 +203,11 @@ inline Scene scene_of(const json& doc, const ScenarioReader& r, const char* extr
     if (r.find(p, key, "velocity")) person.velocity = r.vector2(p, key, "velocity");
     person.facing = r.number(p, key, "facing");
     (void)r.member(p, key, "gender");  // required
-    r.choice(p, key, "gender", {"M", social::Gender::male}, {"Fe", social::Gender::female}, person.gender);
+    r.choice(p, key, "gender", {"M", social::Gender::male}, {"Fe", social::Gender::female},
+             person.gender);
     person.relationship = r.number(p, key, "relationship");
-    if (!(person.relationship >= 0.0 && person.relationship <= 1.0)) r.fail(key + ".relationship", "must be in [0, 1]");
+    if (!(person.relationship >= 0.0 && person.relationship <= 1.0))
+      r.fail(key + ".relationship", "must be in [0, 1]");
     if (r.find(p, key, "sigma_si")) person.sigma_si = r.number(p, key, "sigma_si");
     s.people.push_back(std::move(person));
   }
@@ -225,16 +237,19 @@ inline void read_experiment(const json& doc, const ScenarioReader& r, experiment
   const json* e = r.find(doc, "", "experiment");
   if (!e) return;
   const std::string k = "experiment";
-  r.only(*e, k, {"name", "room", "means", "visit", "feedback", "learning", "literal_learning", "planner"});
+  r.only(*e, k,
+         {"name", "room", "means", "visit", "feedback", "learning", "literal_learning", "planner"});
   if (r.find(*e, k, "name")) s.name = r.text(*e, k, "name");
   experiment::Protocol& p = s.protocol;
   using B = ScenarioBounds;
-  r.section(*e, k, "room", {"width", "height", "cell"}, p.room, [&](const json& j, const std::string& at, auto& room) {
-    r.bounded(j, at, "width", 0.0, B::room_side, room.width);
-    r.bounded(j, at, "height", 0.0, B::room_side, room.height);
-    r.number(j, at, "cell", room.cell);
-  });
-  if (p.room.cell > 0.0 && (p.room.width / p.room.cell) * (p.room.height / p.room.cell) > B::map_cells)
+  r.section(*e, k, "room", {"width", "height", "cell"}, p.room,
+            [&](const json& j, const std::string& at, auto& room) {
+              r.bounded(j, at, "width", 0.0, B::room_side, room.width);
+              r.bounded(j, at, "height", 0.0, B::room_side, room.height);
+              r.number(j, at, "cell", room.cell);
+            });
+  if (p.room.cell > 0.0 &&
+      (p.room.width / p.room.cell) * (p.room.height / p.room.cell) > B::map_cells)
     r.fail("experiment.room.cell", "gives more than 25000000 map cells (the reader's bound)");
   MeansSection means{p.means, s.truth};
   r.section(*e, k, "means", {"ground_truth", "initial", "spread", "grid_step"}, means,
@@ -252,8 +267,8 @@ inline void read_experiment(const json& doc, const ScenarioReader& r, experiment
               r.number(j, at, "pre_approach_distance", v.pre_approach_distance);
             });
   r.section(*e, k, "feedback",
-            {"private_exponent", "interaction_exponent", "spacing", "k1", "k2", "c_per_person", "boundary_tolerance",
-             "literal_distance_limit", "literal_spacing", "band_quadrature"},
+            {"private_exponent", "interaction_exponent", "spacing", "k1", "k2", "c_per_person",
+             "boundary_tolerance", "literal_distance_limit", "literal_spacing", "band_quadrature"},
             p.feedback, [&](const json& j, const std::string& at, auto& f) {
               // k1, k2, c bounded so that R = k1 ID / (k2 UD + c n) of Eq. 11 stays finite and
               // non-zero for ID, UD below 1e9; the spacings bound the samples per path.
@@ -267,11 +282,12 @@ inline void read_experiment(const json& doc, const ScenarioReader& r, experiment
               r.number(j, at, "literal_distance_limit", f.literal_distance_limit);
               r.bounded(j, at, "literal_spacing", 1e-3, 1.0, f.literal_spacing);
               using Q = experiment::BandQuadrature;
-              r.choice(j, at, "band_quadrature", {"integral", Q::integral}, {"points", Q::points}, f.band_quadrature);
+              r.choice(j, at, "band_quadrature", {"integral", Q::integral}, {"points", Q::points},
+                       f.band_quadrature);
             });
   r.section(*e, k, "learning",
-            {"iterations", "alpha", "beta", "epsilon_start", "epsilon_decay", "epsilon_min", "order_constraint",
-             "strict_order", "ties", "rho0"},
+            {"iterations", "alpha", "beta", "epsilon_start", "epsilon_decay", "epsilon_min",
+             "order_constraint", "strict_order", "ties", "rho0"},
             p.learning, [&](const json& j, const std::string& at, auto& l) {
               r.count(j, at, "iterations", l.iterations, 1, B::iterations);
               r.number(j, at, "alpha", l.alpha);
@@ -285,7 +301,8 @@ inline void read_experiment(const json& doc, const ScenarioReader& r, experiment
               if (const json* rho0 = r.find(j, at, "rho0")) {
                 l.rho0_from_initial_reward = *rho0 == "initial_reward";
                 if (!l.rho0_from_initial_reward) {
-                  if (!rho0->is_number()) r.fail(at + ".rho0", "must be a number or \"initial_reward\"");
+                  if (!rho0->is_number())
+                    r.fail(at + ".rho0", "must be a number or \"initial_reward\"");
                   l.rho0_value = r.finite(*rho0, at + ".rho0");
                 }
               }
@@ -297,14 +314,16 @@ inline void read_experiment(const json& doc, const ScenarioReader& r, experiment
               r.number(j, at, "epsilon", l.epsilon);
             });
   r.section(*e, k, "planner",
-            {"max_iterations", "step", "goal_bias", "goal_tolerance", "transition", "shortcut_attempts", "seed"},
+            {"max_iterations", "step", "goal_bias", "goal_tolerance", "transition",
+             "shortcut_attempts", "seed"},
             p.planner, [&](const json& j, const std::string& at, auto& l) {
               r.count(j, at, "max_iterations", l.max_iterations, 1, B::iterations);
               r.number(j, at, "step", l.step);
               r.number(j, at, "goal_bias", l.goal_bias);
               r.number(j, at, "goal_tolerance", l.goal_tolerance);
               using T = planning::TransitionTest;
-              r.choice(j, at, "transition", {"devaurs", T::devaurs}, {"jaillet", T::jaillet}, l.transition);
+              r.choice(j, at, "transition", {"devaurs", T::devaurs}, {"jaillet", T::jaillet},
+                       l.transition);
               r.count(j, at, "shortcut_attempts", l.shortcut_attempts, 0, B::shortcuts);
               if (r.find(j, at, "seed")) l.seed = r.unsigned_integer(j, at, "seed");
             });
@@ -384,15 +403,16 @@ inline experiment::Scenario parse_scenario(const std::string& text, const std::s
   const experiment::Room& room = s.protocol.room;
   const auto inside = [&](const Eigen::Vector2d& p, const std::string& key) {
     if (!(p.x() >= 0.0 && p.y() >= 0.0 && p.x() <= room.width && p.y() <= room.height))
-      r.fail(key, "must lie inside the room (experiment.room: [0, " + std::to_string(room.width) + "] x [0, " +
-                      std::to_string(room.height) + "] m)");
+      r.fail(key, "must lie inside the room (experiment.room: [0, " + std::to_string(room.width) +
+                      "] x [0, " + std::to_string(room.height) + "] m)");
   };
   if (s.people.empty()) r.fail("people", "must not be empty");
   inside(s.robot_start, "robot.position");
   for (std::size_t i = 0; i < s.people.size(); ++i) {
     const std::string key = detail::index_key("people", i);
     inside(s.people[i].position, key + ".position");
-    if (s.people[i].sigma_si) r.fail(key + ".sigma_si", "must not be set: the experiment learns sigma_si");
+    if (s.people[i].sigma_si)
+      r.fail(key + ".sigma_si", "must not be set: the experiment learns sigma_si");
   }
   // Eq. 1's amplitude A against the feedback's levels: at or below the level of B_i no person
   // has an interaction area (every ID would be 0); above 1e6 the sum over people may overflow.
@@ -400,7 +420,8 @@ inline experiment::Scenario parse_scenario(const std::string& text, const std::s
   if (!(s.field.amplitude > level && s.field.amplitude <= detail::ScenarioBounds::amplitude)) {
     char what[160];
     std::snprintf(what, sizeof what,
-                  "must be in (%.6g, 1e6]: above exp(-experiment.feedback.interaction_exponent), the level of B_i",
+                  "must be in (%.6g, 1e6]: above exp(-experiment.feedback.interaction_exponent), "
+                  "the level of B_i",
                   level);
     r.fail("field.amplitude", what);
   }

@@ -57,7 +57,7 @@ struct has_step<T, std::void_t<decltype(std::declval<T&>().step(std::size_t{}, s
 /// actions, `step(state, action)` → {reward, next_state}. See docs/concepts.md "Environment".
 template <class T>
 inline constexpr bool is_environment_v =
-    detail::has_reset<T>::value && detail::has_actions<T>::value && detail::has_step<T>::value;
+    detail::has_reset<T>::value&& detail::has_actions<T>::value&& detail::has_step<T>::value;
 
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
 /// C++20 spelling of is_environment_v.
@@ -106,8 +106,9 @@ std::vector<std::size_t> action_counts(const Env& env, std::size_t states) {
 template <class Env, class Learner, class Policy, class Rng, class Observer = NoObserver>
 std::size_t run(Env& env, Learner& learner, Policy& policy, std::uint64_t steps, Rng& rng,
                 Observer&& observer = Observer{}) {
-  static_assert(detail::has_reset<Env>::value,
-                "Environment: missing `std::size_t reset()` (see docs/concepts.md \"Environment\")");
+  static_assert(
+      detail::has_reset<Env>::value,
+      "Environment: missing `std::size_t reset()` (see docs/concepts.md \"Environment\")");
   static_assert(detail::has_actions<Env>::value,
                 "Environment: missing `std::size_t actions(std::size_t state) const` "
                 "(see docs/concepts.md \"Environment\")");

@@ -87,15 +87,16 @@ class GridSpace {
   /// The flat index of a point; throws std::out_of_range for a wrong size or an index off the grid.
   std::size_t encode(const GridPoint& p) const {
     if (p.size() != axes_.size()) {
-      detail::fail<std::out_of_range>("GridSpace", "a point must have " + std::to_string(axes_.size()) + " indices",
-                                      p.size());
+      detail::fail<std::out_of_range>(
+          "GridSpace", "a point must have " + std::to_string(axes_.size()) + " indices", p.size());
     }
     std::size_t flat = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p[i] >= axes_[i].count) {
-        detail::fail<std::out_of_range>(
-            "GridSpace", "index of axis " + std::to_string(i) + " must be below " + std::to_string(axes_[i].count),
-            p[i]);
+        detail::fail<std::out_of_range>("GridSpace",
+                                        "index of axis " + std::to_string(i) + " must be below " +
+                                            std::to_string(axes_[i].count),
+                                        p[i]);
       }
       flat += p[i] * strides_[i];
     }
@@ -132,7 +133,8 @@ class GridSpace {
   /// The point nearest to the given values (see GridAxis::index_of).
   GridPoint point_of(const std::vector<double>& values) const {
     if (values.size() != axes_.size()) {
-      detail::fail("GridSpace", "expected " + std::to_string(axes_.size()) + " values", values.size());
+      detail::fail("GridSpace", "expected " + std::to_string(axes_.size()) + " values",
+                   values.size());
     }
     GridPoint p(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) {
@@ -143,7 +145,8 @@ class GridSpace {
 
   void check_state(std::size_t flat) const {
     if (flat >= states_) {
-      detail::fail<std::out_of_range>("GridSpace", "state must be below " + std::to_string(states_), flat);
+      detail::fail<std::out_of_range>("GridSpace", "state must be below " + std::to_string(states_),
+                                      flat);
     }
   }
 
@@ -194,7 +197,8 @@ class JointMoves {
     actions_ = 1;
     for (std::size_t i = 0; i < space_.dimensions(); ++i) {
       if (actions_ > std::numeric_limits<std::size_t>::max() / 3) {
-        detail::fail("JointMoves", "3^parameters actions must fit in std::size_t", space_.dimensions());
+        detail::fail("JointMoves", "3^parameters actions must fit in std::size_t",
+                     space_.dimensions());
       }
       actions_ *= 3;
     }
@@ -217,7 +221,8 @@ class JointMoves {
   /// The joint action of per-parameter moves (one per parameter).
   std::size_t compose(const std::vector<Move>& moves) const {
     if (moves.size() != space_.dimensions()) {
-      detail::fail("JointMoves", "expected " + std::to_string(space_.dimensions()) + " moves", moves.size());
+      detail::fail("JointMoves", "expected " + std::to_string(space_.dimensions()) + " moves",
+                   moves.size());
     }
     std::size_t a = 0;
     for (std::size_t i = moves.size(); i-- > 0;) {
@@ -259,7 +264,8 @@ class JointMoves {
 
   void check_action(std::size_t a) const {
     if (a >= actions_) {
-      detail::fail<std::out_of_range>("JointMoves", "action must be below " + std::to_string(actions_), a);
+      detail::fail<std::out_of_range>("JointMoves",
+                                      "action must be below " + std::to_string(actions_), a);
     }
   }
 
@@ -308,8 +314,8 @@ class SingleParameterMoves {
 
   void check_action(std::size_t a) const {
     if (a >= num_actions()) {
-      detail::fail<std::out_of_range>("SingleParameterMoves", "action must be below " + std::to_string(num_actions()),
-                                      a);
+      detail::fail<std::out_of_range>("SingleParameterMoves",
+                                      "action must be below " + std::to_string(num_actions()), a);
     }
   }
 

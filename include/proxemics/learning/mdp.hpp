@@ -39,7 +39,8 @@ class TabularMdp {
     offsets_.resize(counts_.size() + 1, 0);
     for (std::size_t s = 0; s < counts_.size(); ++s) {
       if (counts_[s] == 0) {
-        detail::fail("TabularMdp", "actions of state " + std::to_string(s) + " must be at least 1", counts_[s]);
+        detail::fail("TabularMdp", "actions of state " + std::to_string(s) + " must be at least 1",
+                     counts_[s]);
       }
       offsets_[s + 1] = offsets_[s] + counts_[s];
     }
@@ -56,8 +57,8 @@ class TabularMdp {
   void add_transition(std::size_t s, std::size_t a, std::size_t next, double p, double r = 0.0) {
     const std::size_t k = index(s, a);
     if (next >= counts_.size()) {
-      detail::fail<std::out_of_range>("TabularMdp", "next state must be below " + std::to_string(counts_.size()),
-                                      next);
+      detail::fail<std::out_of_range>(
+          "TabularMdp", "next state must be below " + std::to_string(counts_.size()), next);
     }
     if (!(p > 0.0 && p <= 1.0)) {
       detail::fail("TabularMdp", "probability must be in (0, 1]", p);
@@ -88,7 +89,8 @@ class TabularMdp {
         }
         if (std::abs(sum - 1.0) > 1e-9) {
           detail::fail("TabularMdp",
-                       "probabilities of state " + std::to_string(s) + " action " + std::to_string(a) + " must sum to 1",
+                       "probabilities of state " + std::to_string(s) + " action " +
+                           std::to_string(a) + " must sum to 1",
                        sum);
         }
       }
@@ -121,7 +123,7 @@ class TabularMdp {
 
 /// @brief Named parameters of relative_value_iteration.
 struct RelativeValueIterationParameters {
-  double tolerance = 1e-12;            ///< stop when span(v_{n+1} − v_n) < tolerance (> 0)
+  double tolerance = 1e-12;              ///< stop when span(v_{n+1} − v_n) < tolerance (> 0)
   std::size_t max_iterations = 1000000;  ///< ≥ 1
   /// Aperiodicity transform P̃ = τ P + (1 − τ) I, τ ∈ (0, 1]: same gain and optimal policies,
   /// and convergence even for periodic chains (Puterman 1994, §8.5.4).
@@ -133,7 +135,8 @@ struct RelativeValueIterationParameters {
       detail::fail("RelativeValueIterationParameters", "tolerance must be positive", tolerance);
     }
     if (max_iterations == 0) {
-      detail::fail("RelativeValueIterationParameters", "max_iterations must be at least 1", max_iterations);
+      detail::fail("RelativeValueIterationParameters", "max_iterations must be at least 1",
+                   max_iterations);
     }
     detail::require_unit_open_closed(tau, "RelativeValueIterationParameters", "tau");
   }
@@ -141,8 +144,8 @@ struct RelativeValueIterationParameters {
 
 /// The result of relative_value_iteration.
 struct RelativeValueIterationResult {
-  double rho = 0.0;               ///< the optimal average reward (gain)
-  Eigen::VectorXd bias;           ///< relative values h, h(reference_state) = 0
+  double rho = 0.0;                 ///< the optimal average reward (gain)
+  Eigen::VectorXd bias;             ///< relative values h, h(reference_state) = 0
   std::vector<std::size_t> policy;  ///< a greedy (optimal) action per state, lowest index on ties
   std::size_t iterations = 0;
   bool converged = false;
@@ -157,9 +160,10 @@ inline RelativeValueIterationResult relative_value_iteration(
   mdp.validate();
   const std::size_t n = mdp.num_states();
   if (params.reference_state >= n) {
-    detail::fail("RelativeValueIterationParameters",
-                 "reference_state must be below the number of states " + std::to_string(mdp.num_states()),
-                 params.reference_state);
+    detail::fail(
+        "RelativeValueIterationParameters",
+        "reference_state must be below the number of states " + std::to_string(mdp.num_states()),
+        params.reference_state);
   }
   const double tau = params.tau;
   // One Bellman backup of the transformed MDP at state s for action a.
@@ -217,8 +221,8 @@ inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_
   mdp.validate();
   const std::size_t n = mdp.num_states();
   if (policy.size() != n) {
-    detail::fail("average_reward", "the policy must have one action per state, " + std::to_string(n),
-                 policy.size());
+    detail::fail("average_reward",
+                 "the policy must have one action per state, " + std::to_string(n), policy.size());
   }
   const auto N = static_cast<Eigen::Index>(n);
   // A = Pᵀ − I with its last row replaced by ones; A π = e_last.
@@ -226,8 +230,9 @@ inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_
   Eigen::VectorXd r(N);
   for (std::size_t s = 0; s < n; ++s) {
     if (policy[s] >= mdp.num_actions(s)) {
-      detail::fail("average_reward", "the policy's action of state " + std::to_string(s) + " must be below " +
-                                         std::to_string(mdp.num_actions(s)),
+      detail::fail("average_reward",
+                   "the policy's action of state " + std::to_string(s) + " must be below " +
+                       std::to_string(mdp.num_actions(s)),
                    policy[s]);
     }
     r(static_cast<Eigen::Index>(s)) = mdp.expected_reward(s, policy[s]);
@@ -241,7 +246,8 @@ inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_
   Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
   lu.setThreshold(1e-10);
   if (lu.rank() < N) {
-    detail::fail<std::domain_error>("average_reward", "the policy's chain must have one recurrent class");
+    detail::fail<std::domain_error>("average_reward",
+                                    "the policy's chain must have one recurrent class");
   }
   const Eigen::VectorXd pi = lu.solve(b);
   return pi.dot(r);

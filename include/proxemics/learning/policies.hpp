@@ -81,7 +81,9 @@ class EpsilonSchedule {
     detail::require_unit_open_closed(decay, "EpsilonSchedule", "decay");
     detail::require_unit_closed(epsilon_min, "EpsilonSchedule", "epsilon_min");
     if (epsilon_min > epsilon0) {
-      detail::fail("EpsilonSchedule", "epsilon_min must not exceed epsilon0 (" + proxemics::detail::format_value(epsilon0) + ")",
+      detail::fail("EpsilonSchedule",
+                   "epsilon_min must not exceed epsilon0 (" +
+                       proxemics::detail::format_value(epsilon0) + ")",
                    epsilon_min);
     }
   }

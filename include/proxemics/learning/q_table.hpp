@@ -43,7 +43,8 @@ class QTable {
     }
     for (std::size_t s = 0; s < counts_.size(); ++s) {
       if (counts_[s] == 0) {
-        detail::fail("QTable", "actions of state " + std::to_string(s) + " must be at least 1", counts_[s]);
+        detail::fail("QTable", "actions of state " + std::to_string(s) + " must be at least 1",
+                     counts_[s]);
       }
     }
     detail::require_finite(initial, "QTable", "initial");
@@ -103,11 +104,14 @@ class QTable {
   /// Throws std::out_of_range unless s is a state and a one of its actions.
   void check(std::size_t s, std::size_t a) const {
     if (s >= counts_.size()) {
-      detail::fail<std::out_of_range>("QTable", "state must be below " + std::to_string(counts_.size()), s);
+      detail::fail<std::out_of_range>("QTable",
+                                      "state must be below " + std::to_string(counts_.size()), s);
     }
     if (a >= counts_[s]) {
       detail::fail<std::out_of_range>(
-          "QTable", "action of state " + std::to_string(s) + " must be below " + std::to_string(counts_[s]), a);
+          "QTable",
+          "action of state " + std::to_string(s) + " must be below " + std::to_string(counts_[s]),
+          a);
     }
   }
 

@@ -26,10 +26,10 @@ enum class RhoUpdate {
 /// @brief Named parameters of RLearner. Defaults: α = 0.1, β = 0.01, ρ0 = 0, Q0 = 0, gated ρ.
 template <class Scalar = double>
 struct RLearningParameters {
-  Scalar alpha = Scalar(0.1);      ///< step size of Q, in (0, 1]
-  Scalar beta = Scalar(0.01);      ///< step size of ρ, in (0, 1]
-  Scalar rho0 = Scalar(0);         ///< initial average-reward estimate (finite)
-  Scalar initial_q = Scalar(0);    ///< initial Q(s, a) when the learner creates the table (finite)
+  Scalar alpha = Scalar(0.1);    ///< step size of Q, in (0, 1]
+  Scalar beta = Scalar(0.01);    ///< step size of ρ, in (0, 1]
+  Scalar rho0 = Scalar(0);       ///< initial average-reward estimate (finite)
+  Scalar initial_q = Scalar(0);  ///< initial Q(s, a) when the learner creates the table (finite)
   RhoUpdate rho_update = RhoUpdate::greedy_gated;  ///< gated (R-learning) or differential
 
   /// Throws std::invalid_argument naming the first bad parameter.

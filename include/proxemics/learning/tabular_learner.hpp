@@ -18,11 +18,12 @@ namespace detail {
 
 /// Throws unless (s, a) and s′ are in the table and r is finite.
 template <class Scalar>
-void check_step(const QTable<Scalar>& q, std::size_t s, std::size_t a, Scalar r,
-                std::size_t s_next, const char* who) {
+void check_step(const QTable<Scalar>& q, std::size_t s, std::size_t a, Scalar r, std::size_t s_next,
+                const char* who) {
   q.check(s, a);
   if (s_next >= q.num_states()) {
-    fail<std::out_of_range>(who, "next state must be below " + std::to_string(q.num_states()), s_next);
+    fail<std::out_of_range>(who, "next state must be below " + std::to_string(q.num_states()),
+                            s_next);
   }
   require_finite(r, who, "reward");
 }
@@ -53,7 +54,6 @@ class TabularLearner {
   const Parameters& parameters() const noexcept { return params_; }
 
  protected:
-
   static const Parameters& checked(const Parameters& p) {
     p.validate();
     return p;

@@ -26,7 +26,8 @@ using Point = Eigen::Matrix<double, Dim, 1>;
 
 namespace detail {
 
-/// Throws unless `si` is a `Dim`-dimensional `RealVectorStateSpace`, the only space the adapter reads.
+/// Throws unless `si` is a `Dim`-dimensional `RealVectorStateSpace`, the only space the adapter
+/// reads.
 inline void require_real_vector_space(const ::ompl::base::SpaceInformation& si, int dim,
                                       const char* who) {
   const auto* space =
@@ -39,7 +40,8 @@ inline void require_real_vector_space(const ::ompl::base::SpaceInformation& si, 
   }
 }
 
-/// Reads an OMPL real-vector state as a point. @pre the state belongs to a `Dim`-D real-vector space.
+/// Reads an OMPL real-vector state as a point. @pre the state belongs to a `Dim`-D real-vector
+/// space.
 template <int Dim>
 Point<Dim> to_point(const ::ompl::base::State* state) {
   const double* values = state->as<::ompl::base::RealVectorStateSpace::StateType>()->values;
@@ -68,7 +70,8 @@ class CostFieldObjective final : public ::ompl::base::MechanicalWorkOptimization
   /// @brief Wraps `field` for the space of `si`.
   /// @param si the OMPL space information (a `Dim`-D `RealVectorStateSpace`).
   /// @param field the cost field, copied. Must be finite on the space's bounds.
-  /// @param path_length_weight ε, the weight of length in the mechanical work (OMPL's default 1e-5).
+  /// @param path_length_weight ε, the weight of length in the mechanical work (OMPL's default
+  ///                           1e-5).
   /// @pre `path_length_weight` ≥ 0 and finite; otherwise `std::invalid_argument`.
   CostFieldObjective(const ::ompl::base::SpaceInformationPtr& si, Field field,
                      double path_length_weight = 1e-5)
@@ -107,8 +110,7 @@ class CostFieldObjective final : public ::ompl::base::MechanicalWorkOptimization
 template <int Dim = 2, class Field>
 std::shared_ptr<CostFieldObjective<Field, Dim>> make_cost_field_objective(
     const ::ompl::base::SpaceInformationPtr& si, Field field, double path_length_weight = 1e-5) {
-  return std::make_shared<CostFieldObjective<Field, Dim>>(si, std::move(field),
-                                                          path_length_weight);
+  return std::make_shared<CostFieldObjective<Field, Dim>>(si, std::move(field), path_length_weight);
 }
 
 }  // namespace proxemics::ompl

@@ -40,8 +40,9 @@ struct BoxProblem {
   planning::Box<Dim> bounds{Point<Dim>::Zero(), Point<Dim>::Ones()};
   Point<Dim> start = Point<Dim>::Zero();  ///< Start, inside the box.
   Point<Dim> goal = Point<Dim>::Ones();   ///< Goal, inside the box.
-  double goal_tolerance = 0.1;      ///< Goal reached within this distance, > 0 [world unit].
-  double motion_check_step = 0.01;  ///< Spacing of validity checks along a motion, > 0 [world unit].
+  double goal_tolerance = 0.1;            ///< Goal reached within this distance, > 0 [world unit].
+  double motion_check_step =
+      0.01;  ///< Spacing of validity checks along a motion, > 0 [world unit].
   double path_length_weight = 1e-5;  ///< ε of the mechanical work (length weight), ≥ 0.
 };
 
@@ -57,7 +58,9 @@ void validate(const BoxProblem<Dim>& problem) {
     for (int i = 0; i < Dim; ++i) s += (i > 0 ? ", " : "") + std::to_string(p[i]);
     return s + ")";
   };
-  const auto inside = [&](const Point<Dim>& p) { return p.allFinite() && problem.bounds.contains(p); };
+  const auto inside = [&](const Point<Dim>& p) {
+    return p.allFinite() && problem.bounds.contains(p);
+  };
   if (!inside(problem.start)) fail("start must lie inside the bounds, got " + text(problem.start));
   if (!inside(problem.goal)) fail("goal must lie inside the bounds, got " + text(problem.goal));
   if (!(problem.goal_tolerance > 0.0) || !std::isfinite(problem.goal_tolerance)) {
@@ -119,10 +122,10 @@ template <int Dim = 2, class Field, class Checker = planning::AlwaysValid>
 
 /// @brief The OMPL planners the helpers can make by name.
 enum class PlannerKind {
-  trrt,     ///< ompl::geometric::TRRT (Devaurs' variant of T-RRT).
-  bitrrt,   ///< ompl::geometric::BiTRRT (bidirectional T-RRT).
-  rrt_star, ///< ompl::geometric::RRTstar (asymptotically optimal; runs until terminated).
-  rrt,      ///< ompl::geometric::RRT (ignores costs).
+  trrt,      ///< ompl::geometric::TRRT (Devaurs' variant of T-RRT).
+  bitrrt,    ///< ompl::geometric::BiTRRT (bidirectional T-RRT).
+  rrt_star,  ///< ompl::geometric::RRTstar (asymptotically optimal; runs until terminated).
+  rrt,       ///< ompl::geometric::RRT (ignores costs).
 };
 
 /// @brief Makes an OMPL planner of `kind` for `si`, with its steering range set to `range`.
@@ -134,22 +137,19 @@ inline ::ompl::base::PlannerPtr make_planner(PlannerKind kind,
                                              const ::ompl::base::SpaceInformationPtr& si,
                                              double range) {
   if (!(range > 0.0) || !std::isfinite(range)) {
-    throw std::invalid_argument("proxemics::ompl::make_planner: range must be finite and > 0, got " +
-                                std::to_string(range));
+    throw std::invalid_argument(
+        "proxemics::ompl::make_planner: range must be finite and > 0, got " +
+        std::to_string(range));
   }
   const auto with_range = [range](auto planner) -> ::ompl::base::PlannerPtr {
     planner->setRange(range);
     return planner;
   };
   switch (kind) {
-    case PlannerKind::trrt:
-      return with_range(std::make_shared<::ompl::geometric::TRRT>(si));
-    case PlannerKind::bitrrt:
-      return with_range(std::make_shared<::ompl::geometric::BiTRRT>(si));
-    case PlannerKind::rrt_star:
-      return with_range(std::make_shared<::ompl::geometric::RRTstar>(si));
-    case PlannerKind::rrt:
-      return with_range(std::make_shared<::ompl::geometric::RRT>(si));
+    case PlannerKind::trrt: return with_range(std::make_shared<::ompl::geometric::TRRT>(si));
+    case PlannerKind::bitrrt: return with_range(std::make_shared<::ompl::geometric::BiTRRT>(si));
+    case PlannerKind::rrt_star: return with_range(std::make_shared<::ompl::geometric::RRTstar>(si));
+    case PlannerKind::rrt: return with_range(std::make_shared<::ompl::geometric::RRT>(si));
   }
   throw std::invalid_argument("proxemics::ompl::make_planner: unknown PlannerKind");
 }
@@ -169,10 +169,11 @@ std::vector<Point<Dim>> to_points(const ::ompl::geometric::PathGeometric& path) 
 /// @brief The outcome of `solve_points`.
 template <int Dim = 2>
 struct OmplSolution {
-  ::ompl::base::PlannerStatus status;  ///< OMPL's status (EXACT_SOLUTION, TIMEOUT, INVALID_START, …).
-  bool exact = false;                  ///< True if the path reaches the goal region.
-  std::vector<Point<Dim>> path;        ///< Start to goal when exact; the best approximation otherwise.
-  double time_s = 0.0;                 ///< Wall-clock time of the `solve` call [s].
+  ::ompl::base::PlannerStatus
+      status;                    ///< OMPL's status (EXACT_SOLUTION, TIMEOUT, INVALID_START, …).
+  bool exact = false;            ///< True if the path reaches the goal region.
+  std::vector<Point<Dim>> path;  ///< Start to goal when exact; the best approximation otherwise.
+  double time_s = 0.0;           ///< Wall-clock time of the `solve` call [s].
 };
 
 /// @brief Solves with the setup's planner and returns the path as Eigen points.

@@ -39,7 +39,13 @@
 namespace proxemics::personal {
 
 /// @brief The actions of the approach learner (action 0 is stay, so greedy ties stay).
-enum class ApproachMove : std::size_t { stay = 0, closer = 1, farther = 2, much_closer = 3, much_farther = 4 };
+enum class ApproachMove : std::size_t {
+  stay = 0,
+  closer = 1,
+  farther = 2,
+  much_closer = 3,
+  much_farther = 4
+};
 
 /// Number of actions of the approach learner.
 inline constexpr std::size_t approach_moves = 5;
@@ -55,20 +61,24 @@ struct LearnerParameters {
   /// the mean rewards seen so far for the person); a node never tried counts above every tried one,
   /// so the chain is explored before the robot settles. ≥ 0, ≤ 100.
   double optimism = 0.25;
-  double epsilon_start = 0.05;   ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t), t = trials
-  double epsilon_decay = 0.98;   ///< (0, 1]
-  double epsilon_min = 0.0;      ///< [0, epsilon_start]
-  double jump = 0.03;            ///< length of the long moves along the approach chain, metres, > 0
+  double epsilon_start =
+      0.05;  ///< ε_t = max(epsilon_min, epsilon_start · epsilon_decay^t), t = trials
+  double epsilon_decay = 0.98;  ///< (0, 1]
+  double epsilon_min = 0.0;     ///< [0, epsilon_start]
+  double jump = 0.03;           ///< length of the long moves along the approach chain, metres, > 0
 
   /// Throws std::invalid_argument naming the parameter.
   void validate() const {
     const auto fail = [](const std::string& what, double v) {
-      throw std::invalid_argument("proxemics::personal::LearnerParameters: " + what + ", got " + std::to_string(v));
+      throw std::invalid_argument("proxemics::personal::LearnerParameters: " + what + ", got " +
+                                  std::to_string(v));
     };
     if (!(alpha_min >= 0.0 && alpha_min <= 1.0)) fail("alpha_min must be in [0, 1]", alpha_min);
     if (!(optimism >= 0.0 && optimism <= 100.0)) fail("optimism must be in [0, 100]", optimism);
-    if (!(epsilon_start >= 0.0 && epsilon_start <= 1.0)) fail("epsilon_start must be in [0, 1]", epsilon_start);
-    if (!(epsilon_decay > 0.0 && epsilon_decay <= 1.0)) fail("epsilon_decay must be in (0, 1]", epsilon_decay);
+    if (!(epsilon_start >= 0.0 && epsilon_start <= 1.0))
+      fail("epsilon_start must be in [0, 1]", epsilon_start);
+    if (!(epsilon_decay > 0.0 && epsilon_decay <= 1.0))
+      fail("epsilon_decay must be in (0, 1]", epsilon_decay);
     if (!(epsilon_min >= 0.0 && epsilon_min <= epsilon_start))
       fail("epsilon_min must be in [0, epsilon_start]", epsilon_min);
     if (!(jump > 0.0 && jump < 10.0)) fail("jump must be in (0, 10) metres", jump);
@@ -94,7 +104,9 @@ struct SplitMix64 {
   double uniform() { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
   /// Uniform in [0, n), 1 ≤ n ≤ 2^32 (53 random bits scaled: the bias, below n · 2^-53, is
   /// immaterial here).
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)); }
+  std::size_t below(std::size_t n) {
+    return static_cast<std::size_t>(uniform() * static_cast<double>(n));
+  }
 };
 
 /// FNV-1a of a person id: a seed that does not depend on the standard library's std::hash.
@@ -116,10 +128,12 @@ struct ApproachGeometry {
   social::FieldParameters<double> field;    ///< A, σ_f0, γ_f (Eq. 2, 4)
   /// The level of B_p, where the robot stops (default e⁻², social::BoundaryThresholds).
   double private_level = social::BoundaryThresholds<double>{}.private_area;
-  double approach_angle = 0.7853981633974483; ///< the approach ray, radians from the facing (45°)
-  double grid_step = 0.1;                     ///< the means grid on [0, 1]
+  double approach_angle = 0.7853981633974483;  ///< the approach ray, radians from the facing (45°)
+  double grid_step = 0.1;                      ///< the means grid on [0, 1]
 
-  std::size_t grid_size() const { return static_cast<std::size_t>(std::lround(1.0 / grid_step)) + 1; }
+  std::size_t grid_size() const {
+    return static_cast<std::size_t>(std::lround(1.0 / grid_step)) + 1;
+  }
   learning::GridSpace space() const {
     return learning::GridSpace::uniform(3, learning::GridAxis{0.0, grid_step, grid_size()});
   }
@@ -128,7 +142,8 @@ struct ApproachGeometry {
             grid_step * static_cast<double>(p.at(2))};
   }
   /// σ_si [m] of the person seen from `robot` with means `m` (Eq. 5–8, r_r in cm).
-  double sigma_si(const social::RelationshipMeans<double>& m, const Observation& o, const Eigen::Vector2d& robot) const {
+  double sigma_si(const social::RelationshipMeans<double>& m, const Observation& o,
+                  const Eigen::Vector2d& robot) const {
     return model.sigma_si(o.gender, distance_cm(o.position, robot), o.relationship, m);
   }
   /// σ_si [m] for each of `means` (what sigma_si gives, the person's terms evaluated once).
@@ -147,7 +162,8 @@ struct ApproachGeometry {
     p.relationship = o.relationship;
     p.sigma_si = sigma_si;
     // σ_si is given: a fixed lateral spread, so that building the field builds no fuzzy model.
-    const social::SocialField<double> f({p}, field, Eigen::Vector2d::Zero(), social::FixedLateralSpread<double>{sigma_si});
+    const social::SocialField<double> f({p}, field, Eigen::Vector2d::Zero(),
+                                        social::FixedLateralSpread<double>{sigma_si});
     return social::level_set_distance(f, 0, approach_angle, private_level);
   }
 
@@ -157,14 +173,19 @@ struct ApproachGeometry {
   }
 
   void validate() const {
-    if (!(grid_step > 0.0 && grid_step <= 0.25 && std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9))
-      throw std::invalid_argument("proxemics::personal::ApproachGeometry: grid_step must divide 1 into at least 4 steps, got " +
-                                  std::to_string(grid_step));
+    if (!(grid_step > 0.0 && grid_step <= 0.25 &&
+          std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9))
+      throw std::invalid_argument(
+          "proxemics::personal::ApproachGeometry: grid_step must divide 1 into at least 4 steps, "
+          "got " +
+          std::to_string(grid_step));
     if (!(private_level > 0.0 && private_level < field.amplitude))
-      throw std::invalid_argument("proxemics::personal::ApproachGeometry: private_level must be in (0, amplitude), got " +
-                                  std::to_string(private_level));
+      throw std::invalid_argument(
+          "proxemics::personal::ApproachGeometry: private_level must be in (0, amplitude), got " +
+          std::to_string(private_level));
     if (!std::isfinite(approach_angle))
-      throw std::invalid_argument("proxemics::personal::ApproachGeometry: approach_angle must be finite");
+      throw std::invalid_argument(
+          "proxemics::personal::ApproachGeometry: approach_angle must be finite");
   }
 };
 
@@ -186,7 +207,8 @@ class ApproachChain {
     std::vector<social::RelationshipMeans<double>> means;
     entries.reserve(n * (n - 1) * (n - 2) / 6);
     means.reserve(entries.capacity());
-    learning::GridPoint p(3);  // one point for all states (a GridPoint is a vector: no allocation each)
+    learning::GridPoint p(
+        3);  // one point for all states (a GridPoint is a vector: no allocation each)
     for (p[0] = 0; p[0] < n; ++p[0])
       for (p[1] = p[0] + 1; p[1] < n; ++p[1])
         for (p[2] = p[1] + 1; p[2] < n; ++p[2]) {
@@ -231,8 +253,8 @@ class ApproachChain {
   }
 
   struct Node {
-    double sigma_si;               ///< metres
-    double approach_distance;      ///< metres
+    double sigma_si;                  ///< metres
+    double approach_distance;         ///< metres
     std::vector<std::size_t> states;  ///< flat means states, ascending
   };
 
@@ -248,8 +270,8 @@ class ApproachChain {
   std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
 
   /// @brief The node an action leads to from node k: one node closer or farther, or the farthest
-  /// node within `jump` metres (at least one node) for the long moves. A move past either end of the
-  /// chain stays.
+  /// node within `jump` metres (at least one node) for the long moves. A move past either end of
+  /// the chain stays.
   std::size_t target(std::size_t k, ApproachMove m, double jump) const {
     const double d = nodes_.at(k).approach_distance;
     std::size_t t = k;
@@ -291,7 +313,9 @@ class ApproachChain {
   /// the node does not change, else the representative of the target node.
   std::size_t move(std::size_t state, ApproachMove m, double jump) const {
     const std::size_t k = node_of(state);
-    if (k == npos) throw std::invalid_argument("proxemics::personal::ApproachChain: state is not strictly increasing");
+    if (k == npos)
+      throw std::invalid_argument(
+          "proxemics::personal::ApproachChain: state is not strictly increasing");
     const std::size_t t = target(k, m, jump);
     return t == k ? state : representative(t, state);
   }
@@ -314,16 +338,17 @@ class ApproachChain {
 /// it converges in at most one sweep per node because every move is deterministic), and
 /// Q(k, a) = u(t(k, a)) − ρ + V(t(k, a)).
 struct ChainValues {
-  std::vector<double> u;                                 ///< per node
-  double gain = 0.0;                                     ///< ρ
-  std::vector<std::array<double, approach_moves>> q;     ///< per node and move
-  std::vector<double> mean;                              ///< per node, NaN if untried
-  std::vector<std::uint64_t> answers;                    ///< per node
+  std::vector<double> u;                              ///< per node
+  double gain = 0.0;                                  ///< ρ
+  std::vector<std::array<double, approach_moves>> q;  ///< per node and move
+  std::vector<double> mean;                           ///< per node, NaN if untried
+  std::vector<std::uint64_t> answers;                 ///< per node
 };
 
 /// @param mean the mean reward per flat state; @param answers the answers per flat state.
 inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<double>& mean,
-                              const std::vector<std::uint32_t>& answers, const LearnerParameters& p) {
+                              const std::vector<std::uint32_t>& answers,
+                              const LearnerParameters& p) {
   const std::size_t n = chain.nodes().size();
   ChainValues v;
   v.u.assign(n, 0.0);
@@ -359,7 +384,8 @@ inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<doub
   std::vector<double> value(n, 0.0);
   std::vector<std::array<std::size_t, approach_moves>> to(n);
   for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t a = 0; a < approach_moves; ++a) to[k][a] = chain.target(k, static_cast<ApproachMove>(a), p.jump);
+    for (std::size_t a = 0; a < approach_moves; ++a)
+      to[k][a] = chain.target(k, static_cast<ApproachMove>(a), p.jump);
   v.q.assign(n, {});
   for (std::size_t sweep = 0; sweep <= n; ++sweep) {
     bool changed = false;

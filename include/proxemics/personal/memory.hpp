@@ -15,10 +15,10 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -31,11 +31,11 @@ namespace proxemics::personal {
 
 /// @brief Everything the memory needs besides the people.
 struct MemoryParameters {
-  ApproachGeometry geometry;        ///< the robot's model, field, B_p level, approach ray, grid
+  ApproachGeometry geometry;  ///< the robot's model, field, B_p level, approach ray, grid
   /// The means a new person starts from (on the grid, strictly increasing): the paper's initial
   /// estimate (0, 0.5, 1).
   social::RelationshipMeans<double> initial{0.0, 0.5, 1.0};
-  LearnerParameters learner;        ///< exploration and step sizes
+  LearnerParameters learner;  ///< exploration and step sizes
   /// ReactedAt: an approach that ends `reaction_scale` metres or more inside the distance at which
   /// the person reacted scores −1 (metres, > 0).
   double reaction_scale = 0.1;
@@ -48,38 +48,43 @@ struct MemoryParameters {
       const double k = v / geometry.grid_step;
       return std::isfinite(v) && v >= 0.0 && v <= 1.0 && std::abs(k - std::round(k)) < 1e-9;
     };
-    if (!on_grid(initial.familiar) || !on_grid(initial.acquaintance) || !on_grid(initial.stranger) ||
+    if (!on_grid(initial.familiar) || !on_grid(initial.acquaintance) ||
+        !on_grid(initial.stranger) ||
         !(initial.familiar < initial.acquaintance && initial.acquaintance < initial.stranger))
       throw std::invalid_argument(
-          "proxemics::personal::MemoryParameters: initial means must lie on the grid and be strictly increasing");
+          "proxemics::personal::MemoryParameters: initial means must lie on the grid and be "
+          "strictly increasing");
     if (!(reaction_scale > 0.0 && reaction_scale < 100.0))
-      throw std::invalid_argument("proxemics::personal::MemoryParameters: reaction_scale must be in (0, 100) metres, got " +
-                                  std::to_string(reaction_scale));
+      throw std::invalid_argument(
+          "proxemics::personal::MemoryParameters: reaction_scale must be in (0, 100) metres, got " +
+          std::to_string(reaction_scale));
   }
 };
 
 /// @brief What the memory proposes for one person.
 struct Proposal {
   social::RelationshipMeans<double> means{0.0, 0.5, 1.0};  ///< μ_Fam, μ_Acq, μ_Str
-  std::size_t state = 0;            ///< the means as a flat grid index
-  double sigma_si = 0.0;            ///< metres (Eq. 5–9 with these means)
-  double approach_distance = 0.0;   ///< metres from the person along the approach ray, where f_i = B_p's level
-  std::uint64_t trial = 0;          ///< the person's trial number (0 = first meeting)
+  std::size_t state = 0;                                   ///< the means as a flat grid index
+  double sigma_si = 0.0;                                   ///< metres (Eq. 5–9 with these means)
+  double approach_distance =
+      0.0;  ///< metres from the person along the approach ray, where f_i = B_p's level
+  std::uint64_t trial = 0;  ///< the person's trial number (0 = first meeting)
 };
 
 /// @brief One person in the memory: their last observation, their answers per means state, their
 /// random stream and their pending proposal. Every saved member is what resuming needs;
 /// io/memory_json.hpp saves all of them.
 struct PersonRecord {
-  Observation last_seen;                       ///< the observation of the last proposal
-  Eigen::Vector2d last_robot = Eigen::Vector2d::Zero();  ///< the robot position of the last proposal
-  std::size_t state = 0;                       ///< the current means state (flat grid index)
-  std::vector<double> mean;                    ///< mean reward per flat state (0 where never answered)
-  std::vector<std::uint32_t> answers;          ///< answers per flat state
-  std::uint64_t trials = 0;                    ///< answers learned from (ε's t)
-  std::uint64_t rng_state = 0;                 ///< the person's SplitMix64 state
-  std::optional<Proposal> pending;             ///< the proposal awaiting feedback
-  std::size_t pending_action = 0;              ///< its move (ApproachMove)
+  Observation last_seen;  ///< the observation of the last proposal
+  Eigen::Vector2d last_robot =
+      Eigen::Vector2d::Zero();         ///< the robot position of the last proposal
+  std::size_t state = 0;               ///< the current means state (flat grid index)
+  std::vector<double> mean;            ///< mean reward per flat state (0 where never answered)
+  std::vector<std::uint32_t> answers;  ///< answers per flat state
+  std::uint64_t trials = 0;            ///< answers learned from (ε's t)
+  std::uint64_t rng_state = 0;         ///< the person's SplitMix64 state
+  std::optional<Proposal> pending;     ///< the proposal awaiting feedback
+  std::size_t pending_action = 0;      ///< its move (ApproachMove)
 
   /// The approach chain of `last_seen` (derived, not saved: rebuilt when the observation changes).
   std::shared_ptr<const ApproachChain> chain;
@@ -93,8 +98,9 @@ class PersonalMemory {
   explicit PersonalMemory(MemoryParameters parameters = {}, std::uint64_t seed = 1)
       : parameters_((parameters.validate(), std::move(parameters))), seed_(seed) {
     const learning::GridSpace space = parameters_.geometry.space();
-    initial_state_ = space.encode(space.point_of({parameters_.initial.familiar, parameters_.initial.acquaintance,
-                                                  parameters_.initial.stranger}));
+    initial_state_ =
+        space.encode(space.point_of({parameters_.initial.familiar, parameters_.initial.acquaintance,
+                                     parameters_.initial.stranger}));
   }
 
   /// @brief Proposes the means for the next approach to `person`, seen from `robot` (metres).
@@ -116,14 +122,16 @@ class PersonalMemory {
     }
     std::size_t a = static_cast<std::size_t>(ApproachMove::stay);
     if (r.trials > 0) a = choose(r, chain);
-    const std::size_t next = chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
+    const std::size_t next =
+        chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
     r.pending_action = a;
     r.pending = evaluate(chain, next, r.trials);
     return *r.pending;
   }
 
   /// @brief The paper's reward R for the pending approach. @throws std::invalid_argument for a
-  /// non-finite reward; std::out_of_range for an unknown id; std::logic_error with no pending proposal.
+  /// non-finite reward; std::out_of_range for an unknown id; std::logic_error with no pending
+  /// proposal.
   void feedback(const std::string& id, Reward reward) {
     if (!std::isfinite(reward.value))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the reward for '" + id +
@@ -132,15 +140,19 @@ class PersonalMemory {
   }
 
   /// @brief Yes/no: +1 / −1.
-  void feedback(const std::string& id, Acceptable answer) { learn(pending_record(id), answer.yes ? 1.0 : -1.0); }
+  void feedback(const std::string& id, Acceptable answer) {
+    learn(pending_record(id), answer.yes ? 1.0 : -1.0);
+  }
 
   /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale).
   void feedback(const std::string& id, ReactedAt d) {
     if (!(std::isfinite(d.distance) && d.distance >= 0.0))
-      throw std::invalid_argument("proxemics::personal::PersonalMemory: the reaction distance for '" + id +
-                                  "' must be finite and >= 0, got " + std::to_string(d.distance));
+      throw std::invalid_argument(
+          "proxemics::personal::PersonalMemory: the reaction distance for '" + id +
+          "' must be finite and >= 0, got " + std::to_string(d.distance));
     PersonRecord& r = pending_record(id);
-    const double off = std::abs(r.pending->approach_distance - d.distance) / parameters_.reaction_scale;
+    const double off =
+        std::abs(r.pending->approach_distance - d.distance) / parameters_.reaction_scale;
     learn(r, -std::min(1.0, off));
   }
 
@@ -164,7 +176,9 @@ class PersonalMemory {
   /// @brief The learned model without exploration: the tried means state of largest mean reward
   /// on the chain of the person's last observation (ties: the current node, else the nearest to
   /// it); the member of that node nearest the current state. The initial means for an unknown id.
-  social::RelationshipMeans<double> best_means(const std::string& id) const { return means_of(best_state(id)); }
+  social::RelationshipMeans<double> best_means(const std::string& id) const {
+    return means_of(best_state(id));
+  }
 
   /// The flat state of best_means (see there).
   std::size_t best_state(const std::string& id) const {
@@ -172,7 +186,8 @@ class PersonalMemory {
     if (it == people_.end()) return initial_state_;
     const PersonRecord& r = it->second;
     std::shared_ptr<const ApproachChain> own;
-    if (!r.chain) own = std::make_shared<const ApproachChain>(parameters_.geometry, r.last_seen, r.last_robot);
+    if (!r.chain)
+      own = std::make_shared<const ApproachChain>(parameters_.geometry, r.last_seen, r.last_robot);
     const ApproachChain& chain = r.chain ? *r.chain : *own;
     const ChainValues v = plan_chain(chain, r.mean, r.answers, parameters_.learner);
     const std::size_t here = chain.node_of(r.state);
@@ -191,7 +206,8 @@ class PersonalMemory {
   /// LateralSpread (docs/concepts.md) for social::SocialField.
   double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
     const double r_r = ApproachGeometry::distance_cm(person.position, robot);
-    return parameters_.geometry.model.sigma_si(person.gender, r_r, person.relationship, means(person.id));
+    return parameters_.geometry.model.sigma_si(person.gender, r_r, person.relationship,
+                                               means(person.id));
   }
 
   /// @brief A LateralSpread callable reading this memory (which must outlive it).
@@ -208,7 +224,8 @@ class PersonalMemory {
   /// @throws std::out_of_range naming the id.
   const PersonRecord& person(const std::string& id) const {
     const auto it = people_.find(id);
-    if (it == people_.end()) throw std::out_of_range("proxemics::personal::PersonalMemory: unknown person '" + id + "'");
+    if (it == people_.end())
+      throw std::out_of_range("proxemics::personal::PersonalMemory: unknown person '" + id + "'");
     return it->second;
   }
   const std::map<std::string, PersonRecord>& people() const { return people_; }
@@ -222,10 +239,14 @@ class PersonalMemory {
   /// record does not fit these parameters (table size, states).
   void restore(const std::string& id, PersonRecord r) {
     const std::size_t states = parameters_.geometry.space().num_states();
-    if (id.empty()) throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
+    if (id.empty())
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
     const learning::GridSpace space = parameters_.geometry.space();
-    const auto proposable = [&](std::size_t s) { return s < states && learning::increasing(space.decode(s)); };
-    if (r.mean.size() != states || r.answers.size() != states || !proposable(r.state) || !finite_record(r) ||
+    const auto proposable = [&](std::size_t s) {
+      return s < states && learning::increasing(space.decode(s));
+    };
+    if (r.mean.size() != states || r.answers.size() != states || !proposable(r.state) ||
+        !finite_record(r) ||
         (r.pending && (!proposable(r.pending->state) || r.pending_action >= approach_moves)))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the record of '" + id +
                                   "' does not fit the memory's grid");
@@ -236,9 +257,11 @@ class PersonalMemory {
  private:
   static void check(const Observation& o, const Eigen::Vector2d& robot) {
     const std::string who = "proxemics::personal::PersonalMemory: person '" + o.id + "': ";
-    if (o.id.empty()) throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
+    if (o.id.empty())
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
     if (!(o.relationship >= 0.0 && o.relationship <= 1.0))
-      throw std::invalid_argument(who + "relationship must be in [0, 1], got " + std::to_string(o.relationship));
+      throw std::invalid_argument(who + "relationship must be in [0, 1], got " +
+                                  std::to_string(o.relationship));
     if (!o.position.allFinite() || !std::isfinite(o.facing) || !o.velocity.allFinite())
       throw std::invalid_argument(who + "position, facing and velocity must be finite");
     if (!robot.allFinite()) throw std::invalid_argument(who + "the robot position must be finite");
@@ -291,11 +314,14 @@ class PersonalMemory {
     detail::SplitMix64 rng{r.rng_state};
     std::size_t a;
     const LearnerParameters& l = parameters_.learner;
-    const double eps = learning::EpsilonSchedule::exponential(l.epsilon_start, l.epsilon_decay, l.epsilon_min).at(r.trials);
+    const double eps =
+        learning::EpsilonSchedule::exponential(l.epsilon_start, l.epsilon_decay, l.epsilon_min)
+            .at(r.trials);
     if (eps > 0.0 && rng.uniform() < eps)
       a = rng.below(approach_moves);
     else
-      a = greedy_move(plan_chain(chain, r.mean, r.answers, parameters_.learner), chain.node_of(r.state));
+      a = greedy_move(plan_chain(chain, r.mean, r.answers, parameters_.learner),
+                      chain.node_of(r.state));
     r.rng_state = rng.state;
     return a;
   }
@@ -303,7 +329,8 @@ class PersonalMemory {
   PersonRecord& record(const std::string& id) {
     const auto it = people_.find(id);
     if (it == people_.end())
-      throw std::out_of_range("proxemics::personal::PersonalMemory: feedback for unknown person '" + id + "'");
+      throw std::out_of_range("proxemics::personal::PersonalMemory: feedback for unknown person '" +
+                              id + "'");
     return it->second;
   }
 

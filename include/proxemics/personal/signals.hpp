@@ -16,12 +16,12 @@ namespace proxemics::personal {
 ///
 /// Units: metres, radians (counter-clockwise from the world x axis), m/s.
 struct Observation {
-  std::string id;                                         ///< the key of the memory, not empty
-  social::Gender gender = social::Gender::male;           ///< Eq. 5
-  double relationship = 0.0;                              ///< r_i ∈ [0, 1] (Eq. 7)
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();     ///< (x_i, y_i)
-  double facing = 0.0;                                    ///< θ_i
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();     ///< (ẋ_i, ẏ_i), Eq. 3
+  std::string id;                                      ///< the key of the memory, not empty
+  social::Gender gender = social::Gender::male;        ///< Eq. 5
+  double relationship = 0.0;                           ///< r_i ∈ [0, 1] (Eq. 7)
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< (x_i, y_i)
+  double facing = 0.0;                                 ///< θ_i
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< (ẋ_i, ẏ_i), Eq. 3
 };
 
 /// @brief What the memory observes of a person of the social field (the id, pose, velocity and

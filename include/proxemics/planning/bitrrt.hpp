@@ -37,7 +37,8 @@ class BiTrrt : public TreePlanner<BiTrrt<Field, Dim, Validity, Rng>, Field, Dim,
   using typename Base::Result;
 
   /// @brief A planner over `field` inside `bounds` (see TreePlanner::TreePlanner).
-  BiTrrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
+  BiTrrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {},
+         Validity validity = {})
       : Base(std::move(field), bounds, settings, std::move(validity)) {}
 
   using Base::solve;
@@ -54,7 +55,8 @@ class BiTrrt : public TreePlanner<BiTrrt<Field, Dim, Validity, Rng>, Field, Dim,
                           from_start.control, t0, goal);
     };
     double start_cost = 0.0, goal_cost = 0.0;
-    if (!core_.check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
+    if (!core_.check_query(start, goal, result, start_cost, goal_cost))
+      return finish(result.status, result.reason);
 
     for (Tree* t : {&from_start, &from_goal}) {
       t->control.observe_cost(start_cost);
@@ -75,12 +77,14 @@ class BiTrrt : public TreePlanner<BiTrrt<Field, Dim, Validity, Rng>, Field, Dim,
       ++result.stats.iterations;
       const Point target = core_.sample_uniform(rng);
       std::size_t added = 0;
-      if (core_.extend(*a, target, rng, added, result.stats, a == &from_goal) == Core::Extension::added) {
+      if (core_.extend(*a, target, rng, added, result.stats, a == &from_goal) ==
+          Core::Extension::added) {
         const Point& bridge = a->point(added);
         std::size_t reached = 0;
         bool connected = false;
         for (;;) {
-          if (core_.extend(*b, bridge, rng, reached, result.stats, b == &from_goal) != Core::Extension::added)
+          if (core_.extend(*b, bridge, rng, reached, result.stats, b == &from_goal) !=
+              Core::Extension::added)
             break;
           if (b->point(reached) == bridge) {
             connected = true;

@@ -42,13 +42,16 @@ class GridCostField {
   /// @param origin (X0, Y0), the lower-left corner of the grid.
   /// @throws std::invalid_argument naming the argument.
   GridCostField(GridValues values, double resolution, const Point& origin = Point::Zero())
-      : values_(std::make_shared<const GridValues>(std::move(values))), resolution_(resolution), origin_(origin) {
+      : values_(std::make_shared<const GridValues>(std::move(values))),
+        resolution_(resolution),
+        origin_(origin) {
     validate();
   }
 
   /// @brief A field from any Eigen matrix or array expression (copied into row-major storage).
   template <class Derived>
-  GridCostField(const Eigen::DenseBase<Derived>& values, double resolution, const Point& origin = Point::Zero())
+  GridCostField(const Eigen::DenseBase<Derived>& values, double resolution,
+                const Point& origin = Point::Zero())
       : GridCostField(GridValues(values.derived()), resolution, origin) {}
 
   /// @brief The bilinearly interpolated cost at `p` (NaN if `p` is not finite).
@@ -62,7 +65,9 @@ class GridCostField {
     const Eigen::Index j1 = std::min<Eigen::Index>(j + 1, v.cols() - 1);
     const Eigen::Index k1 = std::min<Eigen::Index>(k + 1, v.rows() - 1);
     // Skip zero weights so that a NaN cell does not spread beyond its neighbourhood.
-    auto lerp = [](double a, double b, double t) { return t == 0.0 ? a : (t == 1.0 ? b : a + t * (b - a)); };
+    auto lerp = [](double a, double b, double t) {
+      return t == 0.0 ? a : (t == 1.0 ? b : a + t * (b - a));
+    };
     return lerp(lerp(v(k, j), v(k, j1), wj), lerp(v(k1, j), v(k1, j1), wj), wk);
   }
 
@@ -86,7 +91,8 @@ class GridCostField {
     if (!(resolution_ > 0.0) || !std::isfinite(resolution_))
       fail("resolution must be finite and > 0, got " + std::to_string(resolution_));
     if (!origin_.allFinite())
-      fail("origin must be finite, got (" + std::to_string(origin_.x()) + ", " + std::to_string(origin_.y()) + ")");
+      fail("origin must be finite, got (" + std::to_string(origin_.x()) + ", " +
+           std::to_string(origin_.y()) + ")");
   }
 
   // Lower cell index and weight of the upper neighbour for the continuous index u, clamped.
@@ -125,7 +131,8 @@ class GridObstacles {
       return;
     }
     any_ = true;
-    auto blocked = std::make_shared<std::vector<unsigned char>>(static_cast<std::size_t>((rows - 1) * (cols - 1)));
+    auto blocked = std::make_shared<std::vector<unsigned char>>(
+        static_cast<std::size_t>((rows - 1) * (cols - 1)));
     for (Eigen::Index k = 0; k + 1 < rows; ++k)
       for (Eigen::Index j = 0; j + 1 < cols; ++j)
         (*blocked)[static_cast<std::size_t>(k * (cols - 1) + j)] =
@@ -148,8 +155,7 @@ class GridObstacles {
       const auto rows = static_cast<double>(field_.values().rows() - 1);
       if (u > 0.0 && u < cols && w > 0.0 && w < rows) {
         const double fu = std::floor(u), fw = std::floor(w);
-        if (fu != u && fw != w)
-          return (*blocked_)[static_cast<std::size_t>(fw * cols + fu)] == 0;
+        if (fu != u && fw != w) return (*blocked_)[static_cast<std::size_t>(fw * cols + fu)] == 0;
       }
     }
     return std::isfinite(field_.cost(p));
@@ -159,7 +165,7 @@ class GridObstacles {
 
  private:
   GridCostField field_;
-  bool any_ = false;  // some cell is not finite
+  bool any_ = false;                                           // some cell is not finite
   std::shared_ptr<const std::vector<unsigned char>> blocked_;  // per square, row-major
 };
 

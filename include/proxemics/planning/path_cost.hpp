@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// @brief The shared path evaluator (docs/model.md, Planner): length, mechanical work, integral cost and maximum
+/// @brief The shared path evaluator (docs/model.md, Planner): length, mechanical work, integral
+///            cost and maximum
 /// cost of a polyline over any CostField, on the path resampled at a fixed spacing.
 
 #include <proxemics/planning/cost_field.hpp>
@@ -29,8 +30,9 @@ struct PathCostSettings {
   /// @brief Throws std::invalid_argument naming the setting out of range.
   void validate() const {
     if (!(spacing > 0.0) || !std::isfinite(spacing))
-      throw std::invalid_argument("proxemics::planning::PathCostSettings: spacing must be finite and > 0, got " +
-                                  std::to_string(spacing));
+      throw std::invalid_argument(
+          "proxemics::planning::PathCostSettings: spacing must be finite and > 0, got " +
+          std::to_string(spacing));
     if (!(length_weight >= 0.0) || !std::isfinite(length_weight))
       throw std::invalid_argument(
           "proxemics::planning::PathCostSettings: length_weight must be finite and >= 0, got " +

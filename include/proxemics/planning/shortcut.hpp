@@ -35,7 +35,8 @@ struct ShortcutSettings {
     evaluation.validate();
     if (!(collision_resolution > 0.0) || !std::isfinite(collision_resolution))
       throw std::invalid_argument(
-          "proxemics::planning::ShortcutSettings: collision_resolution must be finite and > 0, got " +
+          "proxemics::planning::ShortcutSettings: collision_resolution must be finite and > 0, "
+          "got " +
           std::to_string(collision_resolution));
   }
 };
@@ -51,8 +52,8 @@ struct ShortcutSettings {
 /// @param validity the obstacles the new segments must avoid.
 /// @post evaluate_path(field, result).get(f) <= evaluate_path(field, path).get(f).
 template <class Field, class Point, class Validity = AlwaysValid>
-std::vector<Point> shortcut(const Field& field, std::vector<Point> path, const ShortcutSettings& settings = {},
-                            const Validity& validity = {}) {
+std::vector<Point> shortcut(const Field& field, std::vector<Point> path,
+                            const ShortcutSettings& settings = {}, const Validity& validity = {}) {
   static_assert(assert_cost_field<Field, Point>(), "see docs/concepts.md");
   static_assert(assert_validity_checker<Validity, Point>(), "see docs/concepts.md");
   settings.validate();
@@ -60,7 +61,8 @@ std::vector<Point> shortcut(const Field& field, std::vector<Point> path, const S
   std::mt19937_64 rng(settings.seed);
   PathCosts current = evaluate_path(field, path, settings.evaluation);
   auto segment_valid = [&](const Point& a, const Point& b) {
-    const auto n = static_cast<std::size_t>(std::ceil((b - a).norm() / settings.collision_resolution));
+    const auto n =
+        static_cast<std::size_t>(std::ceil((b - a).norm() / settings.collision_resolution));
     for (std::size_t k = 1; k < n; ++k) {
       const double t = static_cast<double>(k) / static_cast<double>(n);
       if (!check_validity(validity, Point(a + t * (b - a)))) return false;

@@ -34,8 +34,12 @@ class PlannerCore {
   using Point = Eigen::Matrix<double, Dim, 1>;
 
   PlannerCore(Field field, const Box<Dim>& bounds, const TrrtSettings& settings, Validity validity)
-      : field_(std::move(field)), bounds_(bounds), settings_(settings), validity_(std::move(validity)) {
-    static_assert(Dim > 0, "proxemics::planning: the dimension must be a positive compile-time size");
+      : field_(std::move(field)),
+        bounds_(bounds),
+        settings_(settings),
+        validity_(std::move(validity)) {
+    static_assert(Dim > 0,
+                  "proxemics::planning: the dimension must be a positive compile-time size");
     static_assert(assert_cost_field<Field, Point>(), "see docs/concepts.md");
     static_assert(assert_validity_checker<Validity, Point>(), "see docs/concepts.md");
     settings_.validate();
@@ -61,11 +65,13 @@ class PlannerCore {
 
   /// @brief Empty if `p` is a valid query state, else the reason it is not.
   /// @param[out] c the field at `p`, once evaluated (the planners keep it for the root).
-  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats, double& c) const {
+  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats,
+                            double& c) const {
     const std::string w(which);
     if (!p.allFinite()) return w + " has a non-finite coordinate";
     if (!bounds_.contains(p)) return w + " lies outside the bounds";
-    if (!check_validity(validity_, p)) return w + " is in an obstacle (the validity checker rejects it)";
+    if (!check_validity(validity_, p))
+      return w + " is in an obstacle (the validity checker rejects it)";
     c = cost(p, stats);
     if (!std::isfinite(c)) return w + " has a non-finite cost";
     if (c > settings_.cost_max) return w + " has a cost above cost_max";
@@ -79,8 +85,9 @@ class PlannerCore {
       (void)b;
       return true;
     } else {
-      const double resolution =
-          settings_.collision_resolution > 0.0 ? settings_.collision_resolution : settings_.step / 10.0;
+      const double resolution = settings_.collision_resolution > 0.0
+                                    ? settings_.collision_resolution
+                                    : settings_.step / 10.0;
       const double length = (b - a).norm();
       const auto n = static_cast<std::size_t>(std::ceil(length / resolution));
       for (std::size_t k = 1; k < n; ++k) {
@@ -102,7 +109,8 @@ class PlannerCore {
   Point sample_uniform(Rng& rng) const {
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
     Point p;
-    for (int i = 0; i < Dim; ++i) p[i] = bounds_.lower[i] + uniform(rng) * (bounds_.upper[i] - bounds_.lower[i]);
+    for (int i = 0; i < Dim; ++i)
+      p[i] = bounds_.lower[i] + uniform(rng) * (bounds_.upper[i] - bounds_.lower[i]);
     return p;
   }
 
@@ -124,20 +132,23 @@ class PlannerCore {
   /// control still runs.
   struct TargetMemo {
     static constexpr std::size_t none = static_cast<std::size_t>(-1);
-    std::size_t from = none;            // the nearest node of the last extension towards the target
-    bool valid = false;                 // its state and edge passed the validity checks
-    std::optional<double> cost;         // the field at its state, once evaluated
+    std::size_t from = none;     // the nearest node of the last extension towards the target
+    bool valid = false;          // its state and edge passed the validity checks
+    std::optional<double> cost;  // the field at its state, once evaluated
   };
 
   /// @brief extend() from the known nearest node `near` of `target`.
   template <class Rng>
-  Extension extend_from(SearchTree<Dim>& tree, std::size_t near, const Point& target, Rng& rng, std::size_t& added,
-                        PlanStatistics& stats, bool reversed, TargetMemo* memo) const {
+  Extension extend_from(SearchTree<Dim>& tree, std::size_t near, const Point& target, Rng& rng,
+                        std::size_t& added, PlanStatistics& stats, bool reversed,
+                        TargetMemo* memo) const {
     const Point& from = tree.point(near);
     const double distance = (target - from).norm();
     if (!(distance > 0.0)) return Extension::degenerate;
     const double length = std::min(distance, settings_.step);
-    const Point to = distance > settings_.step ? Point(from + (target - from) * (settings_.step / distance)) : target;
+    const Point to = distance > settings_.step
+                         ? Point(from + (target - from) * (settings_.step / distance))
+                         : target;
     const bool repeat = memo != nullptr && memo->from == near;
     if (!repeat) {
       const bool valid = check_validity(validity_, to) && edge_valid(from, to);
@@ -148,7 +159,8 @@ class PlannerCore {
     }
     // Minimum-expansion control needs only the distance: it runs before the field is evaluated,
     // as in OMPL's TRRT, so that refused refinement samples cost no evaluation.
-    if (!tree.control.expansion_allowed(distance, tree.size())) return reject(stats, Extension::expansion);
+    if (!tree.control.expansion_allowed(distance, tree.size()))
+      return reject(stats, Extension::expansion);
     if (memo != nullptr && !memo->cost) memo->cost = cost(to, stats);
     const double c = memo != nullptr ? *memo->cost : cost(to, stats);
     // A NaN or infinite cost makes the state invalid; c_max bounds the cost (Jaillet 2010).
@@ -173,8 +185,8 @@ class PlannerCore {
   /// field evaluation (the ancestor candidates are those of Quick-RRT*). The transition test has
   /// already passed on the nearest node, so the tree's nodes, and the search, are classic
   /// T-RRT's; only its edges change, and no branch costs more by this count. Off for plain RRT.
-  ParentChoice choose_parent(const SearchTree<Dim>& tree, std::size_t near, const Point& to, double c,
-                             double length, bool reversed) const {
+  ParentChoice choose_parent(const SearchTree<Dim>& tree, std::size_t near, const Point& to,
+                             double c, double length, bool reversed) const {
     // W(from) + climb, in the direction of travel: motion_work() without its length term, which
     // needs a square root; it bounds a candidate's work from below before that root is taken.
     // (Summed as (W + climb) + ε·d, not W + (climb + ε·d): the two round differently, and the
@@ -213,8 +225,8 @@ class PlannerCore {
   /// @brief Shared start of a query: checks start and goal; returns false (with the status set)
   /// if the query ends before any search.
   /// @param[out] start_cost, goal_cost the field at start and goal, when both are valid.
-  bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result, double& start_cost,
-                   double& goal_cost) const {
+  bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result,
+                   double& start_cost, double& goal_cost) const {
     if (auto why = query_problem(start, "start", result.stats, start_cost); !why.empty()) {
       result.status = PlanStatus::start_invalid;
       result.reason = why;
@@ -230,7 +242,8 @@ class PlannerCore {
 
   /// @brief Appends the exact goal to a solved path when requested and the last segment is valid.
   void finish_path(std::vector<Point>& path, const Point& goal) const {
-    if (settings_.append_goal && !path.empty() && path.back() != goal && edge_valid(path.back(), goal))
+    if (settings_.append_goal && !path.empty() && path.back() != goal &&
+        edge_valid(path.back(), goal))
       path.push_back(goal);
   }
 
@@ -239,13 +252,15 @@ class PlannerCore {
   template <class Rng>
   Rng seeded_rng() const {
     static_assert(std::is_constructible_v<Rng, std::uint64_t>,
-                  "proxemics::planning: this Rng cannot be seeded from an integer; call solve(start, goal, rng)");
+                  "proxemics::planning: this Rng cannot be seeded from an integer; call "
+                  "solve(start, goal, rng)");
     return Rng(static_cast<typename Rng::result_type>(settings_.seed));
   }
 
   /// @brief Fills in status, reason and the final statistics.
-  static PlanResult<Dim> finish(PlanResult<Dim>& result, PlanStatus status, std::string reason, std::size_t nodes,
-                                const TransitionControl& control, Clock::time_point t0, const Point& goal) {
+  static PlanResult<Dim> finish(PlanResult<Dim>& result, PlanStatus status, std::string reason,
+                                std::size_t nodes, const TransitionControl& control,
+                                Clock::time_point t0, const Point& goal) {
     result.status = status;
     if (!result.path.empty()) result.goal_distance = (result.path.back() - goal).norm();
     result.reason = std::move(reason);
@@ -268,10 +283,10 @@ class PlannerCore {
     return iteration % clock_interval == 0 && out_of_time(t0);
   }
   std::string budget_reason(Clock::time_point t0, std::size_t iterations) const {
-    if (out_of_time(t0)) return "time budget of " + std::to_string(settings_.max_time) + " s exhausted";
+    if (out_of_time(t0))
+      return "time budget of " + std::to_string(settings_.max_time) + " s exhausted";
     return "iteration budget of " + std::to_string(iterations) + " iterations exhausted";
   }
-
 
  private:
   Field field_;
@@ -319,7 +334,8 @@ class TreePlanner {
 };
 
 /// @brief T-RRT: an RRT whose extensions pass a transition test on the cost field, so that the
-/// tree follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO 2010).
+/// tree follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO
+/// 2010).
 ///
 /// Each iteration samples the box (the goal with probability goal_bias), steers the nearest node
 /// by at most δ, rejects states in obstacles and checks the edge by sub-steps, applies
@@ -338,15 +354,16 @@ class TreePlanner {
 template <class Field, int Dim = 2, class Validity = AlwaysValid, class Rng = std::mt19937_64>
 class Trrt : public TreePlanner<Trrt<Field, Dim, Validity, Rng>, Field, Dim, Validity, Rng> {
   using Base = TreePlanner<Trrt, Field, Dim, Validity, Rng>;
-  using typename Base::Core;
   using Base::core_;
+  using typename Base::Core;
 
  public:
   using typename Base::Point;
   using typename Base::Result;
 
   /// @brief A planner over `field` inside `bounds` (see TreePlanner::TreePlanner).
-  Trrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {}, Validity validity = {})
+  Trrt(Field field, const Box<Dim>& bounds, const TrrtSettings& settings = {},
+       Validity validity = {})
       : Base(std::move(field), bounds, settings, std::move(validity)) {}
 
   using Base::solve;
@@ -362,7 +379,8 @@ class Trrt : public TreePlanner<Trrt<Field, Dim, Validity, Rng>, Field, Dim, Val
       return Core::finish(result, status, std::move(reason), tree.size(), tree.control, t0, goal);
     };
     double start_cost = 0.0, goal_cost = 0.0;
-    if (!core_.check_query(start, goal, result, start_cost, goal_cost)) return finish(result.status, result.reason);
+    if (!core_.check_query(start, goal, result, start_cost, goal_cost))
+      return finish(result.status, result.reason);
 
     tree.control.observe_cost(start_cost);
     tree.control.observe_cost(goal_cost);
@@ -385,7 +403,8 @@ class Trrt : public TreePlanner<Trrt<Field, Dim, Validity, Rng>, Field, Dim, Val
       std::size_t added = 0;
       const bool to_goal = core_.sample_goal(rng);
       const auto extension =
-          to_goal ? core_.extend_from(tree, nearest_goal, goal, rng, added, result.stats, false, &goal_memo)
+          to_goal ? core_.extend_from(tree, nearest_goal, goal, rng, added, result.stats, false,
+                                      &goal_memo)
                   : core_.extend(tree, core_.sample_uniform(rng), rng, added, result.stats);
       if (extension != Core::Extension::added) continue;
       const double goal_d2 = (tree.point(added) - goal).squaredNorm();

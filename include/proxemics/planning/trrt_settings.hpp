@@ -52,18 +52,20 @@ struct Box {
       for (int i = 0; i < Dim; ++i) s += (i > 0 ? ", " : "") + std::to_string(p[i]);
       return s + ")";
     };
-    throw std::invalid_argument("proxemics::planning::Box: lower and upper must be finite with upper > lower in "
-                                "every dimension, got lower " + text(lower) + ", upper " + text(upper));
+    throw std::invalid_argument(
+        "proxemics::planning::Box: lower and upper must be finite with upper > lower in "
+        "every dimension, got lower " +
+        text(lower) + ", upper " + text(upper));
   }
 };
 
 /// @brief Every setting of the T-RRT planner, with its default and valid range.
 ///
-/// Mapping to OMPL (for comparisons): `step` = TRRT "range", `goal_tolerance` = the goal
-/// region's threshold, `max_time` = a timed PlannerTerminationCondition, `goal_bias` =
-/// "goal_bias", `cost_max` ≈ "cost_threshold" (here on the state cost), `frontier_threshold` and
-/// `refinement_ratio` = "frontier_threshold" and "frontier_node_ratio", `initial_temperature_devaurs`
-/// = "init_temperature", `temp_change_factor` = "temp_change_factor",
+/// Mapping to OMPL (for comparisons): `step` = TRRT "range", `goal_tolerance` = the goal region's
+/// threshold, `max_time` = a timed PlannerTerminationCondition, `goal_bias` = "goal_bias",
+/// `cost_max` ≈ "cost_threshold" (here on the state cost), `frontier_threshold` and
+/// `refinement_ratio` = "frontier_threshold" and "frontier_node_ratio",
+/// `initial_temperature_devaurs` = "init_temperature", `temp_change_factor` = "temp_change_factor",
 /// `path_length_weight` = MechanicalWorkOptimizationObjective's pathLengthWeight;
 /// `ancestor_parents` = 0 gives OMPL's TRRT, which always connects to the nearest node.
 struct TrrtSettings {
@@ -149,12 +151,13 @@ struct TrrtSettings {
     auto fail = [](const char* name, const char* range, double value) {
       std::ostringstream got;
       got << value;
-      throw std::invalid_argument(std::string("proxemics::planning::TrrtSettings: ") + name + " must be " + range +
-                                  ", got " + got.str());
+      throw std::invalid_argument(std::string("proxemics::planning::TrrtSettings: ") + name +
+                                  " must be " + range + ", got " + got.str());
     };
     auto finite = [](double v) { return std::isfinite(v); };
     if (!(step > 0.0) || !finite(step)) fail("step", "finite and > 0", step);
-    if (!(goal_tolerance >= 0.0) || !finite(goal_tolerance)) fail("goal_tolerance", "finite and >= 0", goal_tolerance);
+    if (!(goal_tolerance >= 0.0) || !finite(goal_tolerance))
+      fail("goal_tolerance", "finite and >= 0", goal_tolerance);
     if (!(goal_bias >= 0.0 && goal_bias <= 1.0)) fail("goal_bias", "in [0, 1]", goal_bias);
     if (max_iterations < 1) fail("max_iterations", ">= 1", static_cast<double>(max_iterations));
     if (!(max_time > 0.0)) fail("max_time", "> 0 (infinity: no time budget)", max_time);
@@ -172,12 +175,13 @@ struct TrrtSettings {
     if (std::isnan(cost_max)) fail("cost_max", "a number (infinity: no limit)", cost_max);
     if (!(frontier_threshold >= 0.0) || !finite(frontier_threshold))
       fail("frontier_threshold", "finite and >= 0 (0: the variant's default)", frontier_threshold);
-    if (!(refinement_ratio >= 0.0 && refinement_ratio <= 1.0)) fail("refinement_ratio", "in [0, 1]", refinement_ratio);
-    if (!(ancestor_reach >= 1.0) || !finite(ancestor_reach)) fail("ancestor_reach", "finite and >= 1", ancestor_reach);
+    if (!(refinement_ratio >= 0.0 && refinement_ratio <= 1.0))
+      fail("refinement_ratio", "in [0, 1]", refinement_ratio);
+    if (!(ancestor_reach >= 1.0) || !finite(ancestor_reach))
+      fail("ancestor_reach", "finite and >= 1", ancestor_reach);
     if (!(collision_resolution >= 0.0) || !finite(collision_resolution))
       fail("collision_resolution", "finite and >= 0 (0: step / 10)", collision_resolution);
   }
-
 };
 
 /// @brief Outcome of a planning query.

@@ -29,7 +29,8 @@ namespace proxemics::planning {
 template <class C, class = void>
 struct is_visit_cost : std::false_type {};
 template <class C>
-struct is_visit_cost<C, std::void_t<decltype(std::declval<const C&>()(std::size_t{}, std::size_t{}))>>
+struct is_visit_cost<C,
+                     std::void_t<decltype(std::declval<const C&>()(std::size_t{}, std::size_t{}))>>
     : std::is_convertible<decltype(std::declval<const C&>()(std::size_t{}, std::size_t{})),
                           double> {};
 template <class C>
@@ -44,7 +45,7 @@ concept VisitCost = is_visit_cost_v<C>;
 /// An order of visits and its cost.
 struct VisitOrderResult {
   std::vector<std::size_t> order;  ///< the people's node indices (1 … n) in visiting order
-  double cost = 0.0;               ///< start → order[0] → … → order.back() (→ start if closed)
+  double cost = 0.0;  ///< start → order[0] → … → order.back() (→ start if closed)
 };
 
 /// @brief Named parameters of the genetic algorithm, with their defaults.
@@ -101,7 +102,8 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
                 "VisitCost: missing `double operator()(std::size_t from, std::size_t to) const` "
                 "(see docs/concepts.md \"VisitCost\")");
   if (nodes == 0) {
-    throw std::invalid_argument("proxemics::planning::visit_order: nodes must be at least 1 (the start), got 0");
+    throw std::invalid_argument(
+        "proxemics::planning::visit_order: nodes must be at least 1 (the start), got 0");
   }
   const auto n = static_cast<Eigen::Index>(nodes);
   Eigen::MatrixXd m(n, n);
@@ -109,8 +111,9 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
     for (std::size_t b = 0; b < nodes; ++b) {
       const double c = a == b ? 0.0 : static_cast<double>(cost(a, b));
       if (!std::isfinite(c)) {
-        throw std::invalid_argument("proxemics::planning::visit_order: cost(" + std::to_string(a) + ", " +
-                                    std::to_string(b) + ") must be finite, got " + std::to_string(c));
+        throw std::invalid_argument("proxemics::planning::visit_order: cost(" + std::to_string(a) +
+                                    ", " + std::to_string(b) + ") must be finite, got " +
+                                    std::to_string(c));
       }
       m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = c;
     }
@@ -120,19 +123,22 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
 
 inline void check_square(const Eigen::MatrixXd& m) {
   if (m.rows() != m.cols() || m.rows() == 0) {
-    throw std::invalid_argument("proxemics::planning::visit_order: the cost matrix must be square and non-empty, got " +
-                                std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
+    throw std::invalid_argument(
+        "proxemics::planning::visit_order: the cost matrix must be square and non-empty, got " +
+        std::to_string(m.rows()) + " x " + std::to_string(m.cols()));
   }
   if (!m.allFinite()) {
-    throw std::invalid_argument("proxemics::planning::visit_order: the cost matrix must be finite, got a non-finite entry");
+    throw std::invalid_argument(
+        "proxemics::planning::visit_order: the cost matrix must be finite, got a non-finite entry");
   }
 }
 
 /// Throws std::invalid_argument when an exact solver is asked for too many people.
 inline void check_people(std::size_t people, std::size_t most, const char* who) {
   if (people > most) {
-    throw std::invalid_argument("proxemics::planning::" + std::string(who) + ": at most " + std::to_string(most) +
-                                " people (use visit_order_genetic), got " + std::to_string(people));
+    throw std::invalid_argument("proxemics::planning::" + std::string(who) + ": at most " +
+                                std::to_string(most) + " people (use visit_order_genetic), got " +
+                                std::to_string(people));
   }
 }
 
@@ -279,7 +285,8 @@ inline VisitOrderResult brute_force(const Eigen::MatrixXd& m, bool closed) {
 /// @brief The cost of visiting `order` from node 0 (open, or closed back to node 0).
 /// @param cost a VisitCost or an Eigen cost matrix; @param order node indices
 template <class Cost>
-double visit_order_cost(const Cost& cost, const std::vector<std::size_t>& order, bool closed = false) {
+double visit_order_cost(const Cost& cost, const std::vector<std::size_t>& order,
+                        bool closed = false) {
   static_assert(is_visit_cost_v<Cost>,
                 "VisitCost: missing `double operator()(std::size_t from, std::size_t to) const` "
                 "(see docs/concepts.md \"VisitCost\")");
@@ -299,8 +306,8 @@ inline double visit_order_cost(const Eigen::MatrixXd& cost, const std::vector<st
   detail::check_square(cost);
   for (std::size_t node : order) {
     if (node >= static_cast<std::size_t>(cost.rows())) {
-      throw std::out_of_range("proxemics::planning::visit_order_cost: node " + std::to_string(node) +
-                              " is not in the cost matrix");
+      throw std::out_of_range("proxemics::planning::visit_order_cost: node " +
+                              std::to_string(node) + " is not in the cost matrix");
     }
   }
   return detail::tour_cost(cost, order, closed);

@@ -74,7 +74,8 @@ template <class T>
 T level_of(const SocialField<T>& field, T threshold, const char* who) {
   const T amplitude = field.parameters().amplitude;
   if (!(threshold > T(0) && threshold < amplitude))
-    fail(who, "'threshold' must lie in (0, amplitude = " + format_value(amplitude) + ")", threshold);
+    fail(who, "'threshold' must lie in (0, amplitude = " + format_value(amplitude) + ")",
+         threshold);
   using std::log;
   return log(amplitude / threshold);
 }
@@ -90,7 +91,7 @@ T ray_distance(const PersonTerms<T>& t, T level, T ca, T sa) {
 template <class T>
 Eigen::Matrix<T, 2, 1> to_world(const PersonTerms<T>& t, T ca, T sa, T rho) {
   return t.position + rho * Eigen::Matrix<T, 2, 1>(t.cos_facing * ca - t.sin_facing * sa,
-                                                  t.sin_facing * ca + t.cos_facing * sa);
+                                                   t.sin_facing * ca + t.cos_facing * sa);
 }
 
 }  // namespace detail
@@ -117,8 +118,7 @@ std::vector<Eigen::Matrix<T, 2, 1>> level_set_polygon(const SocialField<T>& fiel
                                                       T threshold, std::size_t vertices = 72) {
   const auto& t = field.terms(i);
   const T level = detail::level_of(field, threshold, "level_set_polygon");
-  if (vertices < 3)
-    detail::fail("level_set_polygon", "'vertices' must be at least 3", vertices);
+  if (vertices < 3) detail::fail("level_set_polygon", "'vertices' must be at least 3", vertices);
   std::vector<Eigen::Matrix<T, 2, 1>> polygon;
   polygon.reserve(vertices);
   const T step = T(2) * pi_v<T> / T(vertices);
@@ -191,7 +191,8 @@ Pose2<T> approach_pose_from(const SocialField<T>& field, std::size_t i,
   const Eigen::Matrix<T, 2, 1> d = from - t.position;
   if (!detail::is_finite_value(d.x()) || !detail::is_finite_value(d.y()) || d.isZero(T(0)))
     detail::fail("approach_pose_from",
-                 "'from' must be finite and differ from the position of " + detail::person_label(i, field.people()[i].id),
+                 "'from' must be finite and differ from the position of " +
+                     detail::person_label(i, field.people()[i].id),
                  detail::format_point(from));
   using std::atan2;
   const T u = t.cos_facing * d.x() + t.sin_facing * d.y();

@@ -63,8 +63,9 @@ std::vector<std::uint8_t> costmap_costs(const Eigen::DenseBase<Derived>& values,
 inline std::string pgm_image(const std::vector<std::uint8_t>& costs, Eigen::Index rows,
                              Eigen::Index cols) {
   if (rows < 0 || cols < 0 || costs.size() != static_cast<std::size_t>(rows * cols))
-    detail::fail("pgm_image", "'costs' must hold rows x cols = " + std::to_string(rows) + " x " +
-                                  std::to_string(cols) + " values",
+    detail::fail("pgm_image",
+                 "'costs' must hold rows x cols = " + std::to_string(rows) + " x " +
+                     std::to_string(cols) + " values",
                  costs.size());
   std::string out = "P5\n" + std::to_string(cols) + " " + std::to_string(rows) + "\n255\n";
   const std::size_t header = out.size();
@@ -103,11 +104,11 @@ template <class T>
 std::string map_yaml(const std::string& image_file, const Grid<T>& grid,
                      const CostmapOptions<T>& options = {}) {
   using detail::shortest_decimal;
-  return "image: " + image_file + "\nmode: scale\nresolution: " +
-         shortest_decimal(double(grid.resolution)) + "\norigin: [" +
+  return "image: " + image_file +
+         "\nmode: scale\nresolution: " + shortest_decimal(double(grid.resolution)) + "\norigin: [" +
          shortest_decimal(double(grid.origin.x())) + ", " +
-         shortest_decimal(double(grid.origin.y())) + ", 0.0]\nnegate: 0\noccupied_thresh: " +
-         shortest_decimal(options.occupied_thresh) +
+         shortest_decimal(double(grid.origin.y())) +
+         ", 0.0]\nnegate: 0\noccupied_thresh: " + shortest_decimal(options.occupied_thresh) +
          "\nfree_thresh: " + shortest_decimal(options.free_thresh) + "\n";
 }
 
@@ -120,7 +121,8 @@ void write_ros_map(const std::string& basename, const GridArray<T>& values, cons
                    const CostmapOptions<T>& options = {}) {
   if (values.rows() != grid.rows || values.cols() != grid.cols)
     detail::fail("write_ros_map",
-                 "'values' must have the grid's shape " + std::to_string(grid.rows) + " x " + std::to_string(grid.cols),
+                 "'values' must have the grid's shape " + std::to_string(grid.rows) + " x " +
+                     std::to_string(grid.cols),
                  std::to_string(values.rows()) + " x " + std::to_string(values.cols()));
   T lethal = T(1);
   if (options.lethal_value) {

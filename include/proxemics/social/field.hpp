@@ -49,12 +49,12 @@ struct PersonTerms {
   Eigen::Matrix<T, 2, 1> position;  ///< (x_i, y_i), metres.
   T cos_facing;                     ///< cos θ_i.
   T sin_facing;                     ///< sin θ_i.
-  T sigma_front;                    ///< σ in front (cos(θ − θ_i) > 0), metres: the frontal law.
-  T sigma_behind;                   ///< σ behind (cos(θ − θ_i) ≤ 0), metres: σ_f0.
-  T sigma_si;                       ///< lateral σ_si of Eq. 9, metres.
-  T k_front;                        ///< 1 / (2 σ_front²).
-  T k_behind;                       ///< 1 / (2 σ_behind²).
-  T k_lateral;                      ///< 1 / (2 σ_si²).
+  T sigma_front;   ///< σ in front (cos(θ − θ_i) > 0), metres: the frontal law.
+  T sigma_behind;  ///< σ behind (cos(θ − θ_i) ≤ 0), metres: σ_f0.
+  T sigma_si;      ///< lateral σ_si of Eq. 9, metres.
+  T k_front;       ///< 1 / (2 σ_front²).
+  T k_behind;      ///< 1 / (2 σ_behind²).
+  T k_lateral;     ///< 1 / (2 σ_si²).
 };
 
 namespace detail {
@@ -98,7 +98,8 @@ void check_field_parameters(const FieldParameters<T>& p) {
   if (!is_finite_value(p.gamma_f))
     fail("SocialField", "parameter 'gamma_f' must be finite, in s/m", p.gamma_f);
   if (p.combination != Combination::sum && p.combination != Combination::max)
-    fail("SocialField", "parameter 'combination' must be sum or max", static_cast<int>(p.combination));
+    fail("SocialField", "parameter 'combination' must be sum or max",
+         static_cast<int>(p.combination));
 }
 
 // A spread σ is usable if σ > 0, finite, and 1/(2σ²) is finite in T.
@@ -146,9 +147,9 @@ class SocialField {
   ///   positive and finite (e.g. 1 + γ_f v ≤ 0), bad field parameters or a non-finite robot.
   template <class LateralSpreadFn = PaperLateralSpread<T>, class FrontalLaw = PaperFrontalLaw>
   explicit SocialField(std::vector<Person<T>> people, const FieldParameters<T>& parameters = {},
-              const Vector2& robot_position = Vector2::Zero(),
-              const LateralSpreadFn& lateral_spread = LateralSpreadFn{},
-              const FrontalLaw& frontal_law = FrontalLaw{})
+                       const Vector2& robot_position = Vector2::Zero(),
+                       const LateralSpreadFn& lateral_spread = LateralSpreadFn{},
+                       const FrontalLaw& frontal_law = FrontalLaw{})
       : people_(std::move(people)), parameters_(parameters), robot_position_(robot_position) {
     static_assert(is_lateral_spread_v<LateralSpreadFn, T>,
                   "the lateral spread must be callable as `T f(const Person<T>&, const "
@@ -160,7 +161,8 @@ class SocialField {
     detail::check_field_parameters(parameters_);
     if (!detail::is_finite_value(robot_position_.x()) ||
         !detail::is_finite_value(robot_position_.y()))
-      detail::fail("SocialField", "the robot position must be finite", detail::format_point(robot_position_));
+      detail::fail("SocialField", "the robot position must be finite",
+                   detail::format_point(robot_position_));
     terms_.reserve(people_.size());
     for (std::size_t i = 0; i < people_.size(); ++i)
       terms_.push_back(resolve(i, people_[i], lateral_spread, frontal_law));
@@ -240,7 +242,8 @@ class SocialField {
   const PersonTerms<T>& at(std::size_t i) const {
     if (i >= terms_.size())
       throw std::out_of_range(proxemics::detail::error_message(
-          "social", "SocialField", "person index must be below " + std::to_string(terms_.size()), i));
+          "social", "SocialField", "person index must be below " + std::to_string(terms_.size()),
+          i));
     return terms_[i];
   }
 
@@ -256,8 +259,8 @@ class SocialField {
     const T w = t.cos_facing * dy - t.sin_facing * dx;
     const T k = u > T(0) ? t.k_front : t.k_behind;
     const T f = parameters_.amplitude * exp(-(k * u * u + t.k_lateral * w * w));
-    const T gu = T(2) * k * u;             // ∂β/∂u
-    const T gw = T(2) * t.k_lateral * w;   // ∂β/∂w
+    const T gu = T(2) * k * u;            // ∂β/∂u
+    const T gw = T(2) * t.k_lateral * w;  // ∂β/∂w
     Vector2 g;
     g.x() = -f * (gu * t.cos_facing - gw * t.sin_facing);
     g.y() = -f * (gu * t.sin_facing + gw * t.cos_facing);
@@ -271,7 +274,9 @@ class SocialField {
     using detail::format_value;
     using detail::is_finite_value;
     const std::string who = detail::person_label(i, person.id) + ": ";
-    auto fail = [&](const std::string& what, const auto& value) { detail::fail("SocialField", who + what, value); };
+    auto fail = [&](const std::string& what, const auto& value) {
+      detail::fail("SocialField", who + what, value);
+    };
     if (!is_finite_value(person.position.x()) || !is_finite_value(person.position.y()))
       fail("'position' must be finite", detail::format_point(person.position));
     if (!is_finite_value(person.velocity.x()) || !is_finite_value(person.velocity.y()))
@@ -291,9 +296,9 @@ class SocialField {
     t.sigma_front = static_cast<T>(frontal_law(parameters_.sigma_f0, parameters_.gamma_f, speed));
     if (!detail::usable_spread(t.sigma_front))
       fail("frontal spread 'sigma_front' must be positive and finite (sigma_f0 = " +
-               format_value(parameters_.sigma_f0) + " m, gamma_f = " + format_value(parameters_.gamma_f) +
-               " s/m, v = " + format_value(speed) + " m/s, 1 + gamma_f * v = " +
-               format_value(T(1) + parameters_.gamma_f * speed) + ")",
+               format_value(parameters_.sigma_f0) + " m, gamma_f = " +
+               format_value(parameters_.gamma_f) + " s/m, v = " + format_value(speed) +
+               " m/s, 1 + gamma_f * v = " + format_value(T(1) + parameters_.gamma_f * speed) + ")",
            t.sigma_front);
     t.sigma_behind = parameters_.sigma_f0;
 
@@ -304,8 +309,10 @@ class SocialField {
     } else {
       t.sigma_si = static_cast<T>(lateral_spread(person, robot_position_));
       if (!detail::usable_spread(t.sigma_si))
-        fail("lateral spread 'sigma_si' from the lateral-spread model must be positive and finite, in metres",
-             t.sigma_si);
+        fail(
+            "lateral spread 'sigma_si' from the lateral-spread model must be positive and finite, "
+            "in metres",
+            t.sigma_si);
     }
     t.k_front = T(1) / (T(2) * t.sigma_front * t.sigma_front);
     t.k_behind = T(1) / (T(2) * t.sigma_behind * t.sigma_behind);

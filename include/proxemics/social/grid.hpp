@@ -96,8 +96,7 @@ struct RasterOptions {
 /// Zero if A ≤ ε. @throws std::invalid_argument if epsilon ≤ 0.
 template <class T>
 T cutoff_radius(const PersonTerms<T>& terms, T amplitude, T epsilon) {
-  if (!(epsilon > T(0)))
-    detail::fail("cutoff_radius", "'epsilon' must be positive", epsilon);
+  if (!(epsilon > T(0))) detail::fail("cutoff_radius", "'epsilon' must be positive", epsilon);
   using std::log;
   using std::sqrt;
   if (amplitude <= epsilon) return T(0);
@@ -114,7 +113,8 @@ namespace detail {
 // alignment is turned off.
 template <class T>
 constexpr Eigen::Index row_block() {
-  constexpr Eigen::Index bytes = std::max<Eigen::Index>(Eigen::Index(EIGEN_MAX_ALIGN_BYTES), Eigen::Index(16));
+  constexpr Eigen::Index bytes =
+      std::max<Eigen::Index>(Eigen::Index(EIGEN_MAX_ALIGN_BYTES), Eigen::Index(16));
   return std::max<Eigen::Index>(Eigen::Index(1), bytes / Eigen::Index(sizeof(T)));
 }
 
@@ -146,9 +146,8 @@ void combine(T* acc, Eigen::Index length, const Expression& term) {
 // evaluated by Horner (two FMAs and a packet exp per cell, one fused Eigen expression).
 // Expanding around the person's column j_ref keeps the coefficients of the size of β itself.
 template <class T, bool IsMax>
-void accumulate_spread(T* acc, const T* column_index, Eigen::Index begin, Eigen::Index end,
-                       T j_ref, T u_ref, T du, T w_ref, T dw, T k, T kl, T log_amplitude,
-                       T exp_floor) {
+void accumulate_spread(T* acc, const T* column_index, Eigen::Index begin, Eigen::Index end, T j_ref,
+                       T u_ref, T du, T w_ref, T dw, T k, T kl, T log_amplitude, T exp_floor) {
   if (end <= begin) return;
   const T a2 = k * du * du + kl * dw * dw;
   const T a1 = T(2) * (k * u_ref * du + kl * w_ref * dw);
@@ -248,8 +247,9 @@ void rasterize_rows(const std::vector<PersonTerms<T>>& terms, T amplitude, const
         // The crossing lies inside: start from the closed-form column and fix up rounding.
         using std::ceil;
         const T guess = ceil(-u0 / du);
-        split = guess <= T(lo + 1) ? lo + 1
-                                   : (guess >= T(hi - 1) ? hi - 1 : static_cast<Eigen::Index>(guess));
+        split = guess <= T(lo + 1)
+                    ? lo + 1
+                    : (guess >= T(hi - 1) ? hi - 1 : static_cast<Eigen::Index>(guess));
         while (split > lo + 1 && front(split - 1) != first_front) --split;
         while (split < hi - 1 && front(split) == first_front) ++split;
       }
@@ -265,33 +265,34 @@ void rasterize_rows(const std::vector<PersonTerms<T>>& terms, T amplitude, const
       // The block holding the split mixes both spreads: evaluate it cell by cell.
       const Eigen::Index split_lo = split / block * block;
       const Eigen::Index split_hi = split == split_lo ? split : split_lo + block;
-      accumulate_spread<T, IsMax>(acc, jv.data(), lo, split_lo, j_ref, u_ref, du, w_ref,
-                                  dw, k1, t.k_lateral, log_amplitude, exp_floor);
+      accumulate_spread<T, IsMax>(acc, jv.data(), lo, split_lo, j_ref, u_ref, du, w_ref, dw, k1,
+                                  t.k_lateral, log_amplitude, exp_floor);
       if (split_hi > split_lo) {
         Eigen::Array<T, block, 1> exponent;
         for (Eigen::Index q = 0; q < block; ++q) {
           const Eigen::Index j = split_lo + q;
           const T u = u0 + du * T(j);
           const T w = w0 + dw * T(j);
-          exponent[q] = log_amplitude - ((front(j) ? t.k_front : t.k_behind) * u * u +
-                                         t.k_lateral * w * w);
+          exponent[q] =
+              log_amplitude - ((front(j) ? t.k_front : t.k_behind) * u * u + t.k_lateral * w * w);
         }
         combine<T, IsMax>(acc + split_lo, block, exponent.max(exp_floor).exp());
       }
-      accumulate_spread<T, IsMax>(acc, jv.data(), split_hi, hi, j_ref, u_ref, du, w_ref,
-                                  dw, k2, t.k_lateral, log_amplitude, exp_floor);
+      accumulate_spread<T, IsMax>(acc, jv.data(), split_hi, hi, j_ref, u_ref, du, w_ref, dw, k2,
+                                  t.k_lateral, log_amplitude, exp_floor);
     }
     if (!in_place) std::copy(acc, acc + cols, out.data() + r * cols);
   }
 }
 
 template <class T>
-void rasterize_terms(const std::vector<PersonTerms<T>>& terms, T amplitude,
-                     Combination combination, const Grid<T>& grid,
-                     const RasterOptions<T>& options, GridArray<T>& out) {
+void rasterize_terms(const std::vector<PersonTerms<T>>& terms, T amplitude, Combination combination,
+                     const Grid<T>& grid, const RasterOptions<T>& options, GridArray<T>& out) {
   grid.validate();
-  if (options.cutoff && (!(options.cutoff_epsilon > T(0)) || !is_finite_value(options.cutoff_epsilon)))
-    fail("rasterize", "option 'cutoff_epsilon' must be positive and finite", options.cutoff_epsilon);
+  if (options.cutoff &&
+      (!(options.cutoff_epsilon > T(0)) || !is_finite_value(options.cutoff_epsilon)))
+    fail("rasterize", "option 'cutoff_epsilon' must be positive and finite",
+         options.cutoff_epsilon);
   if (out.rows() != grid.rows || out.cols() != grid.cols) out.resize(grid.rows, grid.cols);
   if (grid.rows == 0 || grid.cols == 0) return;
   constexpr Eigen::Index block = row_block<T>();
@@ -335,9 +336,10 @@ void rasterize_into(const SocialField<T>& field, const Grid<T>& grid, GridArray<
 /// @brief F at every cell centre of the grid (Eq. 1, or max with Combination::max).
 ///
 /// Per row and person the values are one fused Eigen array expression (β is a quadratic in the
-/// column on each side of the person, one packet exp per cell and person). Terms below
-/// ≈ 6.6e-305 (double; 3.5e-35 float) come out as that value instead of a subnormal number. Equals field.cost(grid.cell_center(r, c)) up to
-/// rounding. With options.cutoff, see RasterOptions for the error bound.
+/// column on each side of the person, one packet exp per cell and person). Terms below ≈ 6.6e-305
+/// (double; 3.5e-35 float) come out as that value instead of a subnormal number. Equals
+/// field.cost(grid.cell_center(r, c)) up to rounding. With options.cutoff, see RasterOptions for
+/// the error bound.
 /// @throws std::invalid_argument for a bad grid or cut-off.
 template <class T>
 GridArray<T> rasterize(const SocialField<T>& field, const Grid<T>& grid,
@@ -372,8 +374,9 @@ MapError<typename DerivedA::Scalar> map_error(const Eigen::ArrayBase<DerivedA>& 
                                               const Eigen::ArrayBase<DerivedB>& b) {
   using T = typename DerivedA::Scalar;
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    detail::fail("map_error", "the maps must have the same shape (" + std::to_string(a.rows()) + "x" +
-                                  std::to_string(a.cols()) + ")",
+    detail::fail("map_error",
+                 "the maps must have the same shape (" + std::to_string(a.rows()) + "x" +
+                     std::to_string(a.cols()) + ")",
                  std::to_string(b.rows()) + "x" + std::to_string(b.cols()));
   if (a.size() == 0) detail::fail("map_error", "the maps must not be empty");
   const auto diff = (a.derived() - b.derived()).abs();

@@ -45,8 +45,8 @@ struct Person {
   /// @param theta θ_i, radians. @param g gender, Eq. 5. @param r r_i ∈ [0, 1].
   /// @param name optional name for error messages.
   template <class P>
-  explicit Person(const Eigen::MatrixBase<P>& p, T theta = T(0), Gender g = Gender::male, T r = T(0),
-                  std::string name = {})
+  explicit Person(const Eigen::MatrixBase<P>& p, T theta = T(0), Gender g = Gender::male,
+                  T r = T(0), std::string name = {})
       : position(p), facing(theta), gender(g), relationship(r), id(std::move(name)) {}
 
   /// @brief A walking person.
@@ -54,8 +54,8 @@ struct Person {
   /// @param theta θ_i, radians. @param g gender, Eq. 5. @param r r_i ∈ [0, 1].
   /// @param name optional name for error messages.
   template <class P, class V>
-  Person(const Eigen::MatrixBase<P>& p, const Eigen::MatrixBase<V>& v, T theta, Gender g = Gender::male,
-         T r = T(0), std::string name = {})
+  Person(const Eigen::MatrixBase<P>& p, const Eigen::MatrixBase<V>& v, T theta,
+         Gender g = Gender::male, T r = T(0), std::string name = {})
       : position(p), velocity(v), facing(theta), gender(g), relationship(r), id(std::move(name)) {}
 
   /// @brief v_i = √(ẋ_i² + ẏ_i²) (Eq. 3), m/s.

@@ -41,7 +41,8 @@ RelationshipMeans<T> paper_initial_means() {
   return {T(0), T(0.5), T(1)};
 }
 
-/// @brief Our reading of the paper's garbled ground truth: (0.2, 0.5, 0.8), on the learner's 0.1 grid
+/// @brief Our reading of the paper's garbled ground truth: (0.2, 0.5, 0.8), on the learner's 0.1
+///            grid
 /// (the literal print gives μ_Fam = 0.15; pass `{0.15, 0.5, 0.8}` to run it).
 template <class T = double>
 RelationshipMeans<T> paper_ground_truth_means() {
@@ -55,25 +56,27 @@ struct GaussianParameters {
   T standard_deviation;
 };
 
-/// @brief Every number of the model; the defaults are the paper's as printed (docs/model.md, "Fuzzy social-relationship model").
+/// @brief Every number of the model; the defaults are the paper's as printed (docs/model.md, "Fuzzy
+///              social-relationship model").
 template <class T>
 struct RelationshipModelParameters {
   RelationshipMeans<T> means = paper_initial_means<T>();  ///< μ_Fam, μ_Acq, μ_Str in [0, 1], Eq. 7
-  T relationship_sd = T(0.15);                             ///< s of the three Gaussians, Eq. 7
-  T near_slope = T(-0.35);                                 ///< a of Near [1/cm], Eq. 6
-  T far_slope = T(0.35);                                   ///< a of Far [1/cm], Eq. 6
-  T distance_inflection_cm = T(300);                       ///< c of Near and Far [cm], Eq. 6
-  GaussianParameters<T> pa{T(0.035), T(0.005)};            ///< public area, Eq. 8
-  GaussianParameters<T> sa{T(0.045), T(0.005)};            ///< social area, Eq. 8
-  GaussianParameters<T> fpa{T(0.0035), T(0.06)};           ///< far personal area, Eq. 8 (as printed)
-  GaussianParameters<T> npa{T(0.0035), T(0.065)};          ///< near personal area, Eq. 8 (as printed)
-  T output_minimum = T(0);                                 ///< output universe (not printed; our reading)
+  T relationship_sd = T(0.15);                            ///< s of the three Gaussians, Eq. 7
+  T near_slope = T(-0.35);                                ///< a of Near [1/cm], Eq. 6
+  T far_slope = T(0.35);                                  ///< a of Far [1/cm], Eq. 6
+  T distance_inflection_cm = T(300);                      ///< c of Near and Far [cm], Eq. 6
+  GaussianParameters<T> pa{T(0.035), T(0.005)};           ///< public area, Eq. 8
+  GaussianParameters<T> sa{T(0.045), T(0.005)};           ///< social area, Eq. 8
+  GaussianParameters<T> fpa{T(0.0035), T(0.06)};          ///< far personal area, Eq. 8 (as printed)
+  GaussianParameters<T> npa{T(0.0035), T(0.065)};  ///< near personal area, Eq. 8 (as printed)
+  T output_minimum = T(0);                         ///< output universe (not printed; our reading)
   T output_maximum = T(0.06);
-  std::size_t resolution = 100;                            ///< centroid samples (fuzzylite's default)
+  std::size_t resolution = 100;  ///< centroid samples (fuzzylite's default)
   /// Output when no rule fires (relationship degree far outside [0, 1]): the SA mean, the widest
-  /// printed narrow term, so that an unknown person gets a large, cautious social area (σ_si 0.45 m).
+  /// printed narrow term, so that an unknown person gets a large, cautious social area (σ_si 0.45
+  /// m).
   T fallback_output = T(0.045);
-  T output_to_metres = T(10);                              ///< σ_si [m] = output_to_metres × output (docs/model.md, "Units")
+  T output_to_metres = T(10);  ///< σ_si [m] = output_to_metres × output (docs/model.md, "Units")
 
   /// @brief The other reading of Eq. 8, with FPA's and NPA's means and spreads swapped:
   /// FPA (0.06, 0.0035), NPA (0.065, 0.0035).
@@ -120,7 +123,8 @@ void validate(const RelationshipModelParameters<T>& p) {
   require_in("near_slope", p.near_slope, -inf, T(0));
   if (p.near_slope == T(0)) fail_model("near_slope must be < 0", p.near_slope);
   require_in("far_slope", p.far_slope, T(0), inf);
-  if (p.far_slope == T(0) || p.far_slope == inf) fail_model("far_slope must be > 0 and finite", p.far_slope);
+  if (p.far_slope == T(0) || p.far_slope == inf)
+    fail_model("far_slope must be > 0 and finite", p.far_slope);
   if (p.near_slope == -inf) fail_model("near_slope must be finite", p.near_slope);
   if (!proxemics::detail::is_finite(p.distance_inflection_cm))
     fail_model("distance_inflection_cm must be finite", p.distance_inflection_cm);
@@ -128,17 +132,19 @@ void validate(const RelationshipModelParameters<T>& p) {
   positive("sa.standard_deviation", p.sa.standard_deviation);
   positive("fpa.standard_deviation", p.fpa.standard_deviation);
   positive("npa.standard_deviation", p.npa.standard_deviation);
-  for (const auto& [name, g] : {std::pair{"pa.mean", p.pa}, std::pair{"sa.mean", p.sa}, std::pair{"fpa.mean", p.fpa},
-                                std::pair{"npa.mean", p.npa}})
-    if (!proxemics::detail::is_finite(g.mean)) fail_model(std::string(name) + " must be finite", g.mean);
-  if (!proxemics::detail::is_finite(p.output_minimum) || !proxemics::detail::is_finite(p.output_maximum) ||
-      !(p.output_minimum < p.output_maximum))
-    fail_model("output_minimum must be < output_maximum (" + proxemics::detail::format_value(p.output_maximum) +
-                   "), both finite",
+  for (const auto& [name, g] : {std::pair{"pa.mean", p.pa}, std::pair{"sa.mean", p.sa},
+                                std::pair{"fpa.mean", p.fpa}, std::pair{"npa.mean", p.npa}})
+    if (!proxemics::detail::is_finite(g.mean))
+      fail_model(std::string(name) + " must be finite", g.mean);
+  if (!proxemics::detail::is_finite(p.output_minimum) ||
+      !proxemics::detail::is_finite(p.output_maximum) || !(p.output_minimum < p.output_maximum))
+    fail_model("output_minimum must be < output_maximum (" +
+                   proxemics::detail::format_value(p.output_maximum) + "), both finite",
                p.output_minimum);
   if (p.resolution < 1 || p.resolution > fuzzy::static_engine_max_resolution)
-    fail_model("resolution must be in [1, " + std::to_string(fuzzy::static_engine_max_resolution) + "]",
-               p.resolution);
+    fail_model(
+        "resolution must be in [1, " + std::to_string(fuzzy::static_engine_max_resolution) + "]",
+        p.resolution);
   if (!proxemics::detail::is_finite(p.fallback_output))
     fail_model("fallback_output must be finite", p.fallback_output);
   positive("output_to_metres", p.output_to_metres);
@@ -156,7 +162,8 @@ auto make_relationship_engine(const RelationshipModelParameters<T>& p) {
   enum : std::size_t { Fam = 0, Acq = 1, Str = 2 };
   enum : std::size_t { PA = 0, SA = 1, FPA = 2, NPA = 3 };
   return StaticEngine(
-      inputs(InputVariable(std::string("gender"), T(0), T(1), term("M", Binary<T>(T(0), -inf)),  // Eq. 5
+      inputs(InputVariable(std::string("gender"), T(0), T(1),
+                           term("M", Binary<T>(T(0), -inf)),  // Eq. 5
                            term("Fe", Binary<T>(T(1), inf))),
              InputVariable(std::string("distance"), T(0), T(1000),  // Eq. 6, cm
                            term("Near", Sigmoid<T>(p.distance_inflection_cm, p.near_slope)),
@@ -165,25 +172,27 @@ auto make_relationship_engine(const RelationshipModelParameters<T>& p) {
                            term("Fam", Gaussian<T>(p.means.familiar, p.relationship_sd)),
                            term("Acq", Gaussian<T>(p.means.acquaintance, p.relationship_sd)),
                            term("Str", Gaussian<T>(p.means.stranger, p.relationship_sd)))),
-      outputs(OutputVariable(std::string("area"), p.output_minimum, p.output_maximum, Centroid{},  // Eq. 8
+      outputs(OutputVariable(std::string("area"), p.output_minimum, p.output_maximum,
+                             Centroid{},  // Eq. 8
                              term("PA", Gaussian<T>(p.pa.mean, p.pa.standard_deviation)),
                              term("SA", Gaussian<T>(p.sa.mean, p.sa.standard_deviation)),
                              term("FPA", Gaussian<T>(p.fpa.mean, p.fpa.standard_deviation)),
                              term("NPA", Gaussian<T>(p.npa.mean, p.npa.standard_deviation)))
                   .with_resolution(p.resolution)
                   .with_default(p.fallback_output)),
-      rules(rule(is<gender, M>() && is<distance, Near>() && is<relationship, Fam>(), then<0, NPA>()),
-            rule(is<gender, M>() && is<distance, Near>() && is<relationship, Acq>(), then<0, FPA>()),
-            rule(is<gender, M>() && is<distance, Near>() && is<relationship, Str>(), then<0, SA>()),
-            rule(is<gender, M>() && is<distance, Far>() && is<relationship, Fam>(), then<0, NPA>()),
-            rule(is<gender, M>() && is<distance, Far>() && is<relationship, Acq>(), then<0, FPA>()),
-            rule(is<gender, M>() && is<distance, Far>() && is<relationship, Str>(), then<0, PA>()),
-            rule(is<gender, Fe>() && is<distance, Near>() && is<relationship, Fam>(), then<0, FPA>()),
-            rule(is<gender, Fe>() && is<distance, Near>() && is<relationship, Acq>(), then<0, SA>()),
-            rule(is<gender, Fe>() && is<distance, Near>() && is<relationship, Str>(), then<0, SA>()),
-            rule(is<gender, Fe>() && is<distance, Far>() && is<relationship, Fam>(), then<0, FPA>()),
-            rule(is<gender, Fe>() && is<distance, Far>() && is<relationship, Acq>(), then<0, PA>()),
-            rule(is<gender, Fe>() && is<distance, Far>() && is<relationship, Str>(), then<0, PA>())));
+      rules(
+          rule(is<gender, M>() && is<distance, Near>() && is<relationship, Fam>(), then<0, NPA>()),
+          rule(is<gender, M>() && is<distance, Near>() && is<relationship, Acq>(), then<0, FPA>()),
+          rule(is<gender, M>() && is<distance, Near>() && is<relationship, Str>(), then<0, SA>()),
+          rule(is<gender, M>() && is<distance, Far>() && is<relationship, Fam>(), then<0, NPA>()),
+          rule(is<gender, M>() && is<distance, Far>() && is<relationship, Acq>(), then<0, FPA>()),
+          rule(is<gender, M>() && is<distance, Far>() && is<relationship, Str>(), then<0, PA>()),
+          rule(is<gender, Fe>() && is<distance, Near>() && is<relationship, Fam>(), then<0, FPA>()),
+          rule(is<gender, Fe>() && is<distance, Near>() && is<relationship, Acq>(), then<0, SA>()),
+          rule(is<gender, Fe>() && is<distance, Near>() && is<relationship, Str>(), then<0, SA>()),
+          rule(is<gender, Fe>() && is<distance, Far>() && is<relationship, Fam>(), then<0, FPA>()),
+          rule(is<gender, Fe>() && is<distance, Far>() && is<relationship, Acq>(), then<0, PA>()),
+          rule(is<gender, Fe>() && is<distance, Far>() && is<relationship, Str>(), then<0, PA>())));
 }
 
 }  // namespace detail
@@ -203,7 +212,8 @@ class RelationshipModel {
   RelationshipModel() : RelationshipModel(Parameters{}) {}
   /// @brief Validates `parameters`; throws `std::invalid_argument` naming the bad parameter.
   explicit RelationshipModel(const Parameters& parameters)
-      : parameters_((detail::validate(parameters), parameters)), engine_(detail::make_relationship_engine(parameters_)) {}
+      : parameters_((detail::validate(parameters), parameters)),
+        engine_(detail::make_relationship_engine(parameters_)) {}
 
   /// @brief The fuzzy output (the social-area spread in the output universe, default [0, 0.06]).
   /// @param g gender (Eq. 5); @param distance_cm relative distance r_r [cm] (Eq. 6);
@@ -216,14 +226,16 @@ class RelationshipModel {
   T sigma_si(Gender g, T distance_cm, T relationship) const {
     return parameters_.output_to_metres * output(g, distance_cm, relationship);
   }
-  /// @brief Each of the 12 Table 1 rules' firing strength for these inputs (rule order as in Table 1:
+  /// @brief Each of the 12 Table 1 rules' firing strength for these inputs (rule order as in Table
+  ///             1:
   /// M Near Fam/Acq/Str, M Far …, Fe Near …, Fe Far …).
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship) const {
     typename Engine::Strengths s;
     engine_.evaluate({gender_input(g), distance_cm, relationship}, s);
     return s;
   }
-  /// @brief The rule strengths `with_means(means).rule_strengths(g, distance_cm, relationship)` gives,
+  /// @brief The rule strengths `with_means(means).rule_strengths(g, distance_cm, relationship)`
+  ///            gives,
   /// without building a model: only the three relationship Gaussians (Eq. 7) depend on the means,
   /// so they alone are evaluated with `means`, the other terms and the rules are this engine's.
   /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
@@ -247,8 +259,8 @@ class RelationshipModel {
     return sigma_si_of(rule_strengths(g, distance_cm, relationship, means));
   }
   /// @brief σ_si [m] of one person for each of `means`: `sigma_si(g, distance_cm, relationship,
-  /// means[k])` bit for bit, with the gender and distance terms evaluated once and each relationship
-  /// Gaussian once per distinct mean value (a learner's grid of means has few).
+  /// means[k])` bit for bit, with the gender and distance terms evaluated once and each
+  /// relationship Gaussian once per distinct mean value (a learner's grid of means has few).
   /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
   std::vector<T> sigma_si_for_each(Gender g, T distance_cm, T relationship,
                                    const std::vector<RelationshipMeans<T>>& means) const {
@@ -283,21 +295,28 @@ class RelationshipModel {
   const Engine& engine() const { return engine_; }
 
  private:
-  static T gender_input(Gender g) { return g == Gender::male ? T(0) : T(1); }  // Eq. 5's M = 0, Fe = 1
+  static T gender_input(Gender g) {
+    return g == Gender::male ? T(0) : T(1);
+  }  // Eq. 5's M = 0, Fe = 1
 
-  // The memberships of Eq. 5 and 6 (gender, r_r); the relationship terms are left to strengths_with.
+  // The memberships of Eq. 5 and 6 (gender, r_r); the relationship terms are left to
+  // strengths_with.
   typename Engine::Memberships person_memberships(Gender g, T distance_cm) const {
     typename Engine::Memberships mu{};
-    std::get<0>(engine_.inputs()).memberships(gender_input(g), mu.data() + Engine::membership_offset(0));
-    std::get<1>(engine_.inputs()).memberships(distance_cm, mu.data() + Engine::membership_offset(1));
+    std::get<0>(engine_.inputs())
+        .memberships(gender_input(g), mu.data() + Engine::membership_offset(0));
+    std::get<1>(engine_.inputs())
+        .memberships(distance_cm, mu.data() + Engine::membership_offset(1));
     return mu;
   }
   // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds.
   T relationship_membership(T mean, T relationship) const {
     return fuzzy::Gaussian<T>(mean, parameters_.relationship_sd)(relationship);
   }
-  // The rule strengths with the relationship terms Fam, Acq, Str (input 2) at the given memberships.
-  typename Engine::Strengths strengths_with(typename Engine::Memberships mu, T fam, T acq, T str) const {
+  // The rule strengths with the relationship terms Fam, Acq, Str (input 2) at the given
+  // memberships.
+  typename Engine::Strengths strengths_with(typename Engine::Memberships mu, T fam, T acq,
+                                            T str) const {
     T* rel = mu.data() + Engine::membership_offset(2);
     rel[0] = fam;
     rel[1] = acq;

@@ -81,7 +81,8 @@ class PaperLateralSpread {
                 "(see docs/concepts.md, LateralSpread)");
 
  public:
-  /// @brief The model default-constructed (RelationshipModel: the paper's initial means (0, 0.5, 1)).
+  /// @brief The model default-constructed (RelationshipModel: the paper's initial means (0, 0.5,
+  ///            1)).
   PaperLateralSpread() = default;
   /// @brief A given model, e.g. `RelationshipModel<T>().with_means(learned)`.
   explicit PaperLateralSpread(Model model) : model_(std::move(model)) {}
@@ -114,10 +115,10 @@ struct is_frontal_spread_law<L, T,
 template <class F, class T, class = void>
 struct is_lateral_spread : std::false_type {};
 template <class F, class T>
-struct is_lateral_spread<F, T,
-                         std::void_t<decltype(std::declval<const F&>()(
-                             std::declval<const Person<T>&>(),
-                             std::declval<const Eigen::Matrix<T, 2, 1>&>()))>>
+struct is_lateral_spread<
+    F, T,
+    std::void_t<decltype(std::declval<const F&>()(std::declval<const Person<T>&>(),
+                                                  std::declval<const Eigen::Matrix<T, 2, 1>&>()))>>
     : std::is_convertible<decltype(std::declval<const F&>()(
                               std::declval<const Person<T>&>(),
                               std::declval<const Eigen::Matrix<T, 2, 1>&>())),

@@ -6,10 +6,9 @@
 /// The file is the library's (io/memory_json.hpp): versioned JSON holding the memory's
 /// parameters too.
 
+#include <proxemics/io/memory_json.hpp>
 #include <proxemics/personal/memory.hpp>
 #include <proxemics/social/person.hpp>
-
-#include <proxemics/io/memory_json.hpp>
 
 #include <Eigen/Core>
 
@@ -45,7 +44,8 @@ inline void save_memory_file(const personal::PersonalMemory& memory, const std::
 /// @brief Reads a memory written by save_memory_file; the file holds its parameters, so
 /// `parameters` is not used.
 /// @throws MemoryFileError naming the file and the key.
-inline personal::PersonalMemory load_memory_file(const std::string& path, const personal::MemoryParameters& parameters) {
+inline personal::PersonalMemory load_memory_file(const std::string& path,
+                                                 const personal::MemoryParameters& parameters) {
   (void)parameters;
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw MemoryFileError("memory file '" + path + "': cannot be opened");
@@ -55,6 +55,5 @@ inline personal::PersonalMemory load_memory_file(const std::string& path, const 
     throw MemoryFileError(std::string("memory file ") + e.what());
   }
 }
-
 
 }  // namespace proxemics_ros

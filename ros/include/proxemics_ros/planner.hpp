@@ -6,11 +6,10 @@
 #include <proxemics/planning/trrt.hpp>
 #include <proxemics/social/field.hpp>
 
+#include <Eigen/Core>
+#include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
-#include <geometry_msgs/PoseStamped.h>
-
-#include <Eigen/Core>
 
 #include <cmath>
 #include <cstdint>
@@ -36,10 +35,12 @@ class MapObstacles {
     const auto& info = map.info;
     if (!(info.resolution > 0.0f) || !std::isfinite(info.resolution))
       throw std::invalid_argument("map: 'info.resolution' must be positive and finite");
-    if (info.width == 0 || info.height == 0) throw std::invalid_argument("map: 'info.width' and 'info.height' must be positive");
+    if (info.width == 0 || info.height == 0)
+      throw std::invalid_argument("map: 'info.width' and 'info.height' must be positive");
     if (map.data.size() != std::size_t(info.width) * std::size_t(info.height))
-      throw std::invalid_argument("map: 'data' holds " + std::to_string(map.data.size()) + " cells, not width x height = " +
-                                  std::to_string(std::size_t(info.width) * std::size_t(info.height)));
+      throw std::invalid_argument(
+          "map: 'data' holds " + std::to_string(map.data.size()) + " cells, not width x height = " +
+          std::to_string(std::size_t(info.width) * std::size_t(info.height)));
     const auto& q = info.origin.orientation;
     if (std::abs(q.x) > 1e-9 || std::abs(q.y) > 1e-9 || std::abs(q.z) > 1e-9)
       throw std::invalid_argument("map: a rotated 'info.origin' is not supported (yaw must be 0)");
@@ -62,7 +63,8 @@ class MapObstacles {
             if (dr * dr + dc * dc > reach * reach) continue;
             const long rr = r + dr;
             const long cc = c + dc;
-            if (rr >= 0 && rr < height_ && cc >= 0 && cc < width_) (*blocked)[std::size_t(rr * width_ + cc)] = 1;
+            if (rr >= 0 && rr < height_ && cc >= 0 && cc < width_)
+              (*blocked)[std::size_t(rr * width_ + cc)] = 1;
           }
       }
     blocked_ = std::move(blocked);
@@ -81,7 +83,8 @@ class MapObstacles {
 
   /// @brief The map's extent (meaningful only with a map).
   proxemics::planning::Box<2> bounds() const {
-    return {origin_, Eigen::Vector2d(origin_.x() + double(width_) * resolution_, origin_.y() + double(height_) * resolution_)};
+    return {origin_, Eigen::Vector2d(origin_.x() + double(width_) * resolution_,
+                                     origin_.y() + double(height_) * resolution_)};
   }
 
  private:
@@ -108,18 +111,19 @@ inline geometry_msgs::Quaternion quaternion_of(double yaw) {
 /// @brief One GetPlan query: T-RRT from `start` to `goal` over `field`, avoiding `obstacles`,
 /// inside `bounds`. `path` gets the poses (each heading along its segment, the last the goal's
 /// heading), or nothing; the returned PlanResult says why (status and reason).
-inline proxemics::planning::PlanResult<2> plan_path(const proxemics::social::SocialField<double>& field,
-                                                   const MapObstacles& obstacles,
-                                                   const proxemics::planning::Box<2>& bounds,
-                                                   const proxemics::planning::TrrtSettings& settings,
-                                                   const geometry_msgs::PoseStamped& start,
-                                                   const geometry_msgs::PoseStamped& goal, nav_msgs::Path& path) {
+inline proxemics::planning::PlanResult<2> plan_path(
+    const proxemics::social::SocialField<double>& field, const MapObstacles& obstacles,
+    const proxemics::planning::Box<2>& bounds, const proxemics::planning::TrrtSettings& settings,
+    const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
+    nav_msgs::Path& path) {
   using namespace proxemics::planning;
   path.poses.clear();
   path.header.frame_id = goal.header.frame_id;
-  const Trrt<proxemics::social::SocialField<double>, 2, MapObstacles> planner(field, bounds, settings, obstacles);
-  PlanResult<2> result = planner.solve(Eigen::Vector2d(start.pose.position.x, start.pose.position.y),
-                                       Eigen::Vector2d(goal.pose.position.x, goal.pose.position.y));
+  const Trrt<proxemics::social::SocialField<double>, 2, MapObstacles> planner(field, bounds,
+                                                                              settings, obstacles);
+  PlanResult<2> result =
+      planner.solve(Eigen::Vector2d(start.pose.position.x, start.pose.position.y),
+                    Eigen::Vector2d(goal.pose.position.x, goal.pose.position.y));
   if (!result.solved()) return result;
   for (std::size_t k = 0; k < result.path.size(); ++k) {
     geometry_msgs::PoseStamped pose;

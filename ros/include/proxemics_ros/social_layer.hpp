@@ -9,13 +9,11 @@
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/grid.hpp>
 
-#include <number.hpp>  // examples/common: whole-text numbers
-
+#include <Eigen/Core>
 #include <nav_msgs/OccupancyGrid.h>
+#include <number.hpp>  // examples/common: whole-text numbers
 #include <people_msgs/People.h>
 #include <visualization_msgs/MarkerArray.h>
-
-#include <Eigen/Core>
 
 #include <algorithm>
 #include <cctype>
@@ -41,14 +39,14 @@ struct PersonAttributes {
 
 /// @brief Everything the layer needs from the node's parameters (docs/ros.md lists them).
 struct LayerParameters {
-  std::string frame_id = "map";         ///< the grid's frame; people must arrive in it
+  std::string frame_id = "map";  ///< the grid's frame; people must arrive in it
   social::Grid<double> grid = default_grid();
   social::FieldParameters<double> field{};
-  double lethal_value = 1.0;            ///< F at or above it is occupancy 100; > 0
-  double cutoff_epsilon = 1e-6;         ///< RasterOptions::cutoff_epsilon (0: no cut-off)
+  double lethal_value = 1.0;     ///< F at or above it is occupancy 100; > 0
+  double cutoff_epsilon = 1e-6;  ///< RasterOptions::cutoff_epsilon (0: no cut-off)
   social::Gender default_gender = social::Gender::male;
-  double default_relationship = 0.0;    ///< r_i of a person nobody described (a stranger)
-  double facing_speed = 0.05;           ///< m/s: faster people face where they walk
+  double default_relationship = 0.0;  ///< r_i of a person nobody described (a stranger)
+  double facing_speed = 0.05;         ///< m/s: faster people face where they walk
   std::map<std::string, PersonAttributes> attributes;  ///< by person id
 
   /// @brief 400 × 400 cells of 5 cm centred on the frame's origin (20 m × 20 m).
@@ -85,7 +83,8 @@ inline std::int8_t occupancy(double f, double lethal_value) {
 class SocialLayer {
  public:
   /// σ_si [m] of a person seen from the robot.
-  using LateralSpread = std::function<double(const social::Person<double>&, const Eigen::Vector2d&)>;
+  using LateralSpread =
+      std::function<double(const social::Person<double>&, const Eigen::Vector2d&)>;
 
   explicit SocialLayer(LayerParameters parameters) : parameters_(std::move(parameters)) {
     parameters_.grid.validate();
@@ -107,7 +106,8 @@ class SocialLayer {
       social::Person<double> p;
       if (std::string why = to_person(message.people[i], p); !why.empty())
         return "person " + std::to_string(i) + label(message.people[i].name) + ": " + why;
-      if (!names.insert(p.id).second) return "person " + std::to_string(i) + label(p.id) + ": the name repeats";
+      if (!names.insert(p.id).second)
+        return "person " + std::to_string(i) + label(p.id) + ": the name repeats";
       people.push_back(std::move(p));
     }
     // The field checks what the message cannot (e.g. 1 + γ_f v ≤ 0): build it before accepting.
@@ -163,7 +163,8 @@ class SocialLayer {
     // Both row-major with row 0 at the lowest y: the layouts agree cell for cell.
     grid.data.resize(static_cast<std::size_t>(values_.size()));
     const double* v = values_.data();
-    for (std::size_t k = 0; k < grid.data.size(); ++k) grid.data[k] = occupancy(v[k], parameters_.lethal_value);
+    for (std::size_t k = 0; k < grid.data.size(); ++k)
+      grid.data[k] = occupancy(v[k], parameters_.lethal_value);
   }
 
   /// @brief B_p and B_i of every person as closed LINE_STRIPs (namespaces "private_area" and
@@ -177,10 +178,10 @@ class SocialLayer {
     out.markers.push_back(clear);
     const auto& f = field();
     for (std::size_t i = 0; i < f.size(); ++i) {
-      out.markers.push_back(boundary_marker(social::private_area_boundary(f, i, vertices), "private_area",
-                                            i, stamp, 0.9f, 0.1f, 0.1f));
-      out.markers.push_back(boundary_marker(social::interaction_boundary(f, i, vertices), "interaction_area",
-                                            i, stamp, 1.0f, 0.6f, 0.0f));
+      out.markers.push_back(boundary_marker(social::private_area_boundary(f, i, vertices),
+                                            "private_area", i, stamp, 0.9f, 0.1f, 0.1f));
+      out.markers.push_back(boundary_marker(social::interaction_boundary(f, i, vertices),
+                                            "interaction_area", i, stamp, 1.0f, 0.6f, 0.0f));
     }
     return out;
   }
@@ -190,7 +191,9 @@ class SocialLayer {
   const Eigen::Vector2d& robot() const { return robot_; }
 
  private:
-  static std::string label(const std::string& name) { return name.empty() ? "" : " ('" + name + "')"; }
+  static std::string label(const std::string& name) {
+    return name.empty() ? "" : " ('" + name + "')";
+  }
 
   static geometry_msgs::Quaternion identity() {
     geometry_msgs::Quaternion q;
@@ -208,14 +211,17 @@ class SocialLayer {
     if (!finite(m.position)) return "the position is not finite";
     if (!finite(m.velocity)) return "the velocity is not finite";
     if (m.tagnames.size() != m.tags.size())
-      return std::to_string(m.tagnames.size()) + " tag names but " + std::to_string(m.tags.size()) + " tags";
+      return std::to_string(m.tagnames.size()) + " tag names but " + std::to_string(m.tags.size()) +
+             " tags";
     p.id = m.name;
     p.position = Eigen::Vector2d(m.position.x, m.position.y);
     p.velocity = Eigen::Vector2d(m.velocity.x, m.velocity.y);
     const auto known = parameters_.attributes.find(m.name);
-    const PersonAttributes* given = known == parameters_.attributes.end() ? nullptr : &known->second;
+    const PersonAttributes* given =
+        known == parameters_.attributes.end() ? nullptr : &known->second;
     p.gender = given && given->gender ? *given->gender : parameters_.default_gender;
-    p.relationship = given && given->relationship ? *given->relationship : parameters_.default_relationship;
+    p.relationship =
+        given && given->relationship ? *given->relationship : parameters_.default_relationship;
     std::optional<double> facing;
     for (std::size_t k = 0; k < m.tagnames.size(); ++k) {
       const std::string& name = m.tagnames[k];
@@ -231,7 +237,8 @@ class SocialLayer {
         p.relationship = *r;
       } else if (name == "facing") {
         facing = proxemics::examples::whole_number(value);
-        if (!facing) return "facing '" + value + "' is not a finite angle in radians (tag 'facing')";
+        if (!facing)
+          return "facing '" + value + "' is not a finite angle in radians (tag 'facing')";
       }
     }
     // Facing: the tag, else the walking direction, else the last one seen, else the x axis.
@@ -245,8 +252,9 @@ class SocialLayer {
     return {};
   }
 
-  visualization_msgs::Marker boundary_marker(const std::vector<Eigen::Vector2d>& polygon, const char* ns,
-                                             std::size_t index, const ros::Time& stamp, float r, float g,
+  visualization_msgs::Marker boundary_marker(const std::vector<Eigen::Vector2d>& polygon,
+                                             const char* ns, std::size_t index,
+                                             const ros::Time& stamp, float r, float g,
                                              float b) const {
     visualization_msgs::Marker m;
     m.header.frame_id = parameters_.frame_id;

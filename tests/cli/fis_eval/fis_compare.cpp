@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   std::ifstream out(argv[1]), ref(argv[2]);
   std::string a, b;
   if (!out || !ref || !std::getline(ref, b) || b.rfind("# tolerance", 0) != 0) {
-    std::cerr << "fis_compare: cannot read " << argv[1] << " or the tolerance line of " << argv[2] << "\n";
+    std::cerr << "fis_compare: cannot read " << argv[1] << " or the tolerance line of " << argv[2]
+              << "\n";
     return 1;
   }
   const std::vector<double> tolerance = values(b.substr(11));
@@ -40,13 +41,16 @@ int main(int argc, char** argv) {
     }
     const std::vector<double> x = values(a), y = values(b);
     if (x.size() != y.size() || y.size() != tolerance.size()) {
-      std::cerr << "fis_compare: row " << row << ": " << x.size() << " values, reference " << y.size() << "\n";
+      std::cerr << "fis_compare: row " << row << ": " << x.size() << " values, reference "
+                << y.size() << "\n";
       return 1;
     }
     for (std::size_t o = 0; o < x.size(); ++o) {
-      const bool same = (std::isnan(x[o]) && std::isnan(y[o])) || x[o] == y[o] || std::fabs(x[o] - y[o]) <= tolerance[o];
+      const bool same = (std::isnan(x[o]) && std::isnan(y[o])) || x[o] == y[o] ||
+                        std::fabs(x[o] - y[o]) <= tolerance[o];
       if (!same && ++bad <= 10)
-        std::fprintf(stderr, "fis_compare: row %zu output %zu: fis_eval %.17g, fuzzylite %.17g\n", row, o, x[o], y[o]);
+        std::fprintf(stderr, "fis_compare: row %zu output %zu: fis_eval %.17g, fuzzylite %.17g\n",
+                     row, o, x[o], y[o]);
     }
   }
   if (std::getline(out, a)) {

@@ -19,22 +19,26 @@ namespace proxemics::fuzzy {
 
 /// @brief A malformed FLL file; `what()` starts with "FLL line N:" and says what was expected.
 class FllError : public std::invalid_argument {
-public:
+ public:
   /// @param line 1-based line number (0 when the error concerns the whole file).
   FllError(std::size_t line, const std::string& message)
       : std::invalid_argument(line == 0 ? "FLL: " + message
                                         : "FLL line " + std::to_string(line) + ": " + message),
-        line_(line), message_(message) {}
-  /// @brief The same error in a named file: `what()` is "FILE:N: message" ("FILE: message" for line 0).
+        line_(line),
+        message_(message) {}
+  /// @brief The same error in a named file: `what()` is "FILE:N: message" ("FILE: message" for line
+  ///            0).
   FllError(const std::string& file, std::size_t line, const std::string& message)
-      : std::invalid_argument(file + (line == 0 ? std::string() : ":" + std::to_string(line)) + ": " + message),
-        line_(line), message_(message) {}
+      : std::invalid_argument(file + (line == 0 ? std::string() : ":" + std::to_string(line)) +
+                              ": " + message),
+        line_(line),
+        message_(message) {}
   /// @brief 1-based line number of the error (0: the whole file).
   [[nodiscard]] std::size_t line() const noexcept { return line_; }
   /// @brief What was expected, without the file and line.
   [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
-private:
+ private:
   std::size_t line_;
   std::string message_;
 };
@@ -56,9 +60,9 @@ struct FllVariableDescription {
   double maximum = std::numeric_limits<double>::infinity();
   bool lock_range = false;
   // Output variables only.
-  std::string aggregation;        ///< empty or "none": no aggregation
+  std::string aggregation;  ///< empty or "none": no aggregation
   std::size_t aggregation_line = 0;
-  std::string defuzzifier;        ///< empty or "none": no defuzzifier
+  std::string defuzzifier;                         ///< empty or "none": no defuzzifier
   std::vector<std::string> defuzzifier_arguments;  ///< resolution or weighted type
   std::size_t defuzzifier_line = 0;
   double default_value = std::numeric_limits<double>::quiet_NaN();
@@ -122,7 +126,7 @@ inline bool fll_valid_name(std::string_view s) noexcept {
 }
 
 class FllSyntaxReader {
-public:
+ public:
   explicit FllSyntaxReader(std::string_view text) : text_(text) {}
 
   FllDescription read() {
@@ -139,7 +143,7 @@ public:
     return std::move(fll_);
   }
 
-private:
+ private:
   enum class Section { None, Engine, Input, Output, RuleBlock };
 
   [[noreturn]] void fail(const std::string& message) const { throw FllError(line_, message); }
@@ -147,7 +151,8 @@ private:
   bool parse_bool(std::string_view key, std::string_view v) const {
     if (v == "true") return true;
     if (v == "false") return false;
-    fail("expected 'true' or 'false' after '" + std::string(key) + ":', got '" + std::string(v) + "'");
+    fail("expected 'true' or 'false' after '" + std::string(key) + ":', got '" + std::string(v) +
+         "'");
   }
 
   double parse_number(std::string_view what, std::string_view v) const {
@@ -160,7 +165,8 @@ private:
   std::string parse_name(std::string_view what, std::string_view v) const {
     if (!fll_valid_name(v))
       fail("expected " + std::string(what) +
-           " (letters, digits, '_' or '.', not starting with a digit), got '" + std::string(v) + "'");
+           " (letters, digits, '_' or '.', not starting with a digit), got '" + std::string(v) +
+           "'");
     return std::string(v);
   }
 
@@ -222,10 +228,13 @@ private:
     }
     switch (section_) {
       case Section::None:
-        fail("expected a section ('Engine:', 'InputVariable:', 'OutputVariable:' or 'RuleBlock:') "
-             "before '" + std::string(key) + ":'");
+        fail(
+            "expected a section ('Engine:', 'InputVariable:', 'OutputVariable:' or 'RuleBlock:') "
+            "before '" +
+            std::string(key) + ":'");
       case Section::Engine:
-        fail("unknown key '" + std::string(key) + "' in 'Engine:' (expected 'description:' or a section)");
+        fail("unknown key '" + std::string(key) +
+             "' in 'Engine:' (expected 'description:' or a section)");
       case Section::Input:
       case Section::Output: handle_variable(key, value); return;
       case Section::RuleBlock: handle_rule_block(key, value); return;
@@ -246,12 +255,21 @@ private:
     FllVariableDescription& v = variable();
     const bool output = section_ == Section::Output;
     if (key != "term") {
-      if (key == "accumulation") once("aggregation", key);
-      else if (key == "lock-valid") once("lock-previous", key);
-      else once(key, key);
+      if (key == "accumulation")
+        once("aggregation", key);
+      else if (key == "lock-valid")
+        once("lock-previous", key);
+      else
+        once(key, key);
     }
-    if (key == "enabled") { v.enabled = parse_bool(key, value); return; }
-    if (key == "lock-range") { v.lock_range = parse_bool(key, value); return; }
+    if (key == "enabled") {
+      v.enabled = parse_bool(key, value);
+      return;
+    }
+    if (key == "lock-range") {
+      v.lock_range = parse_bool(key, value);
+      return;
+    }
     if (key == "range") {
       const auto w = fll_split(value);
       if (w.size() != 2) fail("expected two numbers 'MINIMUM MAXIMUM' after 'range:'");
@@ -303,25 +321,46 @@ private:
         return;
       }
     }
-    fail("unknown key '" + std::string(key) + "' in '" + (output ? "OutputVariable" : "InputVariable") +
-         ": " + v.name + "' (expected enabled, range, lock-range, term" +
+    fail("unknown key '" + std::string(key) + "' in '" +
+         (output ? "OutputVariable" : "InputVariable") + ": " + v.name +
+         "' (expected enabled, range, lock-range, term" +
          (output ? ", aggregation, defuzzifier, default, lock-previous)" : ")"));
   }
 
   void handle_rule_block(std::string_view key, std::string_view value) {
     FllRuleBlockDescription& b = fll_.rule_blocks.back();
     if (key != "rule") once(key, key);
-    if (key == "enabled") { b.enabled = parse_bool(key, value); return; }
-    if (key == "conjunction") { b.conjunction = parse_operator(key, value); b.conjunction_line = line_; return; }
-    if (key == "disjunction") { b.disjunction = parse_operator(key, value); b.disjunction_line = line_; return; }
-    if (key == "implication") { b.implication = parse_operator(key, value); b.implication_line = line_; return; }
-    if (key == "activation") { b.activation = parse_operator(key, value); b.activation_line = line_; return; }
+    if (key == "enabled") {
+      b.enabled = parse_bool(key, value);
+      return;
+    }
+    if (key == "conjunction") {
+      b.conjunction = parse_operator(key, value);
+      b.conjunction_line = line_;
+      return;
+    }
+    if (key == "disjunction") {
+      b.disjunction = parse_operator(key, value);
+      b.disjunction_line = line_;
+      return;
+    }
+    if (key == "implication") {
+      b.implication = parse_operator(key, value);
+      b.implication_line = line_;
+      return;
+    }
+    if (key == "activation") {
+      b.activation = parse_operator(key, value);
+      b.activation_line = line_;
+      return;
+    }
     if (key == "rule") {
       if (value.empty()) fail("expected the rule text after 'rule:'");
       b.rules.push_back({std::string(value), line_});
       return;
     }
-    fail("unknown key '" + std::string(key) + "' in 'RuleBlock:' (expected enabled, conjunction, "
+    fail("unknown key '" + std::string(key) +
+         "' in 'RuleBlock:' (expected enabled, conjunction, "
          "disjunction, implication, activation or rule)");
   }
 

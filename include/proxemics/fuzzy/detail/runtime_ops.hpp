@@ -10,21 +10,21 @@
 
 #include <cstddef>
 #include <limits>
-#include <type_traits>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 namespace proxemics::fuzzy {
 
 /// @brief A t-norm chosen at run time (conjunction, implication).
-using RuntimeTNorm = std::variant<Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct,
-                                  HamacherProduct, NilpotentMinimum>;
+using RuntimeTNorm = std::variant<Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct,
+                                  EinsteinProduct, HamacherProduct, NilpotentMinimum>;
 
 /// @brief An s-norm chosen at run time (disjunction, aggregation).
-using RuntimeSNorm = std::variant<Maximum, AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum,
-                                  NilpotentMaximum, NormalizedSum, UnboundedSum>;
+using RuntimeSNorm = std::variant<Maximum, AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum,
+                                  HamacherSum, NilpotentMaximum, NormalizedSum, UnboundedSum>;
 
 namespace detail {
 template <class V, std::size_t... I>
@@ -39,12 +39,14 @@ std::optional<V> norm_by_name(std::string_view name, std::index_sequence<I...>) 
 
 /// @brief The t-norm named `name` in FLL ("Minimum", "AlgebraicProduct", …), or nullopt.
 [[nodiscard]] inline std::optional<RuntimeTNorm> make_tnorm(std::string_view name) {
-  return detail::norm_by_name<RuntimeTNorm>(name, std::make_index_sequence<std::variant_size_v<RuntimeTNorm>>{});
+  return detail::norm_by_name<RuntimeTNorm>(
+      name, std::make_index_sequence<std::variant_size_v<RuntimeTNorm>>{});
 }
 
 /// @brief The s-norm named `name` in FLL ("Maximum", "AlgebraicSum", …), or nullopt.
 [[nodiscard]] inline std::optional<RuntimeSNorm> make_snorm(std::string_view name) {
-  return detail::norm_by_name<RuntimeSNorm>(name, std::make_index_sequence<std::variant_size_v<RuntimeSNorm>>{});
+  return detail::norm_by_name<RuntimeSNorm>(
+      name, std::make_index_sequence<std::variant_size_v<RuntimeSNorm>>{});
 }
 
 /// @brief The FLL name of a run-time norm.
@@ -110,10 +112,12 @@ struct RuntimeDefuzzifier {
 }
 
 /// @brief The defuzzifier kind named `name` in FLL, or nullopt.
-[[nodiscard]] inline std::optional<DefuzzifierKind> defuzzifier_by_name(std::string_view name) noexcept {
-  for (DefuzzifierKind k : {DefuzzifierKind::Centroid, DefuzzifierKind::Bisector, DefuzzifierKind::MeanOfMaximum,
-                            DefuzzifierKind::SmallestOfMaximum, DefuzzifierKind::LargestOfMaximum,
-                            DefuzzifierKind::WeightedAverage, DefuzzifierKind::WeightedSum})
+[[nodiscard]] inline std::optional<DefuzzifierKind> defuzzifier_by_name(
+    std::string_view name) noexcept {
+  for (DefuzzifierKind k :
+       {DefuzzifierKind::Centroid, DefuzzifierKind::Bisector, DefuzzifierKind::MeanOfMaximum,
+        DefuzzifierKind::SmallestOfMaximum, DefuzzifierKind::LargestOfMaximum,
+        DefuzzifierKind::WeightedAverage, DefuzzifierKind::WeightedSum})
     if (name == defuzzifier_name(k)) return k;
   return std::nullopt;
 }
@@ -122,14 +126,18 @@ struct RuntimeDefuzzifier {
 /// with the integral defuzzifier `d.kind` (defuzzifiers.hpp).
 /// @pre `is_integral(d.kind)`.
 template <class T>
-[[nodiscard]] T defuzzify_samples(const RuntimeDefuzzifier& d, const T* samples, T minimum, T maximum) {
+[[nodiscard]] T defuzzify_samples(const RuntimeDefuzzifier& d, const T* samples, T minimum,
+                                  T maximum) {
   const std::size_t n = d.resolution;
   switch (d.kind) {
     case DefuzzifierKind::Centroid: return Centroid{}.from_samples(samples, n, minimum, maximum);
     case DefuzzifierKind::Bisector: return Bisector{}.from_samples(samples, n, minimum, maximum);
-    case DefuzzifierKind::MeanOfMaximum: return MeanOfMaximum{}.from_samples(samples, n, minimum, maximum);
-    case DefuzzifierKind::SmallestOfMaximum: return SmallestOfMaximum{}.from_samples(samples, n, minimum, maximum);
-    case DefuzzifierKind::LargestOfMaximum: return LargestOfMaximum{}.from_samples(samples, n, minimum, maximum);
+    case DefuzzifierKind::MeanOfMaximum:
+      return MeanOfMaximum{}.from_samples(samples, n, minimum, maximum);
+    case DefuzzifierKind::SmallestOfMaximum:
+      return SmallestOfMaximum{}.from_samples(samples, n, minimum, maximum);
+    case DefuzzifierKind::LargestOfMaximum:
+      return LargestOfMaximum{}.from_samples(samples, n, minimum, maximum);
     case DefuzzifierKind::WeightedAverage:
     case DefuzzifierKind::WeightedSum: break;
   }
@@ -148,8 +156,8 @@ template <class T>
 /// i < n: one fired consequent added to an output's sampled aggregate, in firing order (as
 /// fuzzylite's Aggregated term). The norms are resolved once, outside the loop.
 template <class T>
-void aggregate_clipped(const RuntimeTNorm& implication, const RuntimeSNorm& aggregation, const T* term_samples,
-                       T degree, T* aggregate, std::size_t n) {
+void aggregate_clipped(const RuntimeTNorm& implication, const RuntimeSNorm& aggregation,
+                       const T* term_samples, T degree, T* aggregate, std::size_t n) {
   std::visit(
       [&](const auto& imp, const auto& agg) {
         using I = std::decay_t<decltype(imp)>;
@@ -162,7 +170,8 @@ void aggregate_clipped(const RuntimeTNorm& implication, const RuntimeSNorm& aggr
             aggregate[i] = aggregate[i] < clipped ? clipped : aggregate[i];
           }
         } else {
-          for (std::size_t i = 0; i < n; ++i) aggregate[i] = agg(aggregate[i], imp(term_samples[i], degree));
+          for (std::size_t i = 0; i < n; ++i)
+            aggregate[i] = agg(aggregate[i], imp(term_samples[i], degree));
         }
       },
       implication, aggregation);

@@ -52,11 +52,16 @@ void require_height(std::string_view type, const T& height) {
 
 /// Requires `lo <= hi` for two named parameters (both already checked against NaN).
 template <class T>
-void require_ordered(std::string_view type, std::string_view lo_name, const T& lo, std::string_view hi_name,
-                     const T& hi) {
+void require_ordered(std::string_view type, std::string_view lo_name, const T& lo,
+                     std::string_view hi_name, const T& hi) {
   if (!(lo <= hi)) {
     std::string what;
-    what.append(lo_name).append(" must be <= ").append(hi_name).append(" (").append(format_value(hi)).append(")");
+    what.append(lo_name)
+        .append(" must be <= ")
+        .append(hi_name)
+        .append(" (")
+        .append(format_value(hi))
+        .append(")");
     fail(type, what, lo);
   }
 }

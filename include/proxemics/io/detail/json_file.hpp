@@ -16,12 +16,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <system_error>
 #include <initializer_list>
 #include <limits>
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #if defined(__has_include)
@@ -53,7 +53,8 @@ inline std::string position_of(const std::string& text, std::size_t byte) {
 inline std::string json_reason(const json::exception& e) {
   std::string what = e.what();
   const auto tag = what.find("] ");
-  if (what.rfind("[json.exception.", 0) == 0 && tag != std::string::npos) what = what.substr(tag + 2);
+  if (what.rfind("[json.exception.", 0) == 0 && tag != std::string::npos)
+    what = what.substr(tag + 2);
   const auto syntax = what.find("syntax error");
   return syntax == std::string::npos ? what : what.substr(syntax);
 }
@@ -96,7 +97,8 @@ class DuplicateKeys {
   }
   std::string path() const {
     std::string out;
-    for (const Frame& f : frames_) out += f.array ? "[" + std::to_string(f.index) + "]" : (out.empty() ? "" : ".") + f.key;
+    for (const Frame& f : frames_)
+      out += f.array ? "[" + std::to_string(f.index) + "]" : (out.empty() ? "" : ".") + f.key;
     return out;
   }
   std::vector<Frame> frames_;
@@ -126,7 +128,9 @@ class Reader {
   explicit Reader(const std::string& file) : file_(file) {}
   const std::string& file() const { return file_; }
 
-  [[noreturn]] void fail(const std::string& key, const std::string& reason) const { throw Error(file_, key, reason); }
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    throw Error(file_, key, reason);
+  }
 
   const json& member(const json& object, const std::string& parent, const char* key) const {
     if (!object.is_object()) fail(parent, "must be an object");
@@ -141,7 +145,8 @@ class Reader {
     return it == object.end() ? nullptr : &*it;
   }
   /// Every key of `object` must be among `allowed` (unknown keys are usually typos).
-  void only(const json& object, const std::string& parent, std::initializer_list<const char*> allowed) const {
+  void only(const json& object, const std::string& parent,
+            std::initializer_list<const char*> allowed) const {
     if (!object.is_object()) fail(parent, "must be an object");
     const std::set<std::string> ok(allowed.begin(), allowed.end());
     for (auto it = object.begin(); it != object.end(); ++it) {
@@ -161,8 +166,9 @@ class Reader {
   double number(const json& object, const std::string& parent, const char* key) const {
     return finite(member(object, parent, key), join(parent, key));
   }
-  std::uint64_t unsigned_integer(const json& object, const std::string& parent, const char* key,
-                                 std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) const {
+  std::uint64_t unsigned_integer(
+      const json& object, const std::string& parent, const char* key,
+      std::uint64_t max = std::numeric_limits<std::uint64_t>::max()) const {
     const json& v = member(object, parent, key);
     if (!v.is_number_unsigned()) fail(join(parent, key), "must be an integer >= 0");
     const auto x = v.get<std::uint64_t>();
@@ -179,7 +185,8 @@ class Reader {
     unsigned long long x = 0;
     for (char c : s) {
       const unsigned d = static_cast<unsigned>(c - '0');
-      if (x > (std::numeric_limits<unsigned long long>::max() - d) / 10) fail(join(parent, key), "is above 2^64 - 1");
+      if (x > (std::numeric_limits<unsigned long long>::max() - d) / 10)
+        fail(join(parent, key), "is above 2^64 - 1");
       x = x * 10 + d;
     }
     return x;
@@ -194,10 +201,12 @@ class Reader {
     if (!v.is_string()) fail(join(parent, key), "must be a string");
     return v.get<std::string>();
   }
-  const json& array(const json& object, const std::string& parent, const char* key, std::size_t max_size) const {
+  const json& array(const json& object, const std::string& parent, const char* key,
+                    std::size_t max_size) const {
     const json& v = member(object, parent, key);
     if (!v.is_array()) fail(join(parent, key), "must be an array");
-    if (v.size() > max_size) fail(join(parent, key), "has more than " + std::to_string(max_size) + " entries");
+    if (v.size() > max_size)
+      fail(join(parent, key), "has more than " + std::to_string(max_size) + " entries");
     return v;
   }
 
@@ -222,7 +231,8 @@ inline void write_atomically(const std::string& path, const std::string& content
     std::remove(tmp.c_str());
     throw Error(path, "", std::string(what) + " " + tmp + ": " + std::strerror(e));
   };
-  if (!content.empty() && std::fwrite(content.data(), 1, content.size(), f) != content.size()) fail("cannot write");
+  if (!content.empty() && std::fwrite(content.data(), 1, content.size(), f) != content.size())
+    fail("cannot write");
   if (std::fflush(f) != 0) fail("cannot write");
 #ifdef PROXEMICS_IO_HAVE_FSYNC
   if (::fsync(fileno(f)) != 0) fail("cannot sync");

@@ -28,7 +28,8 @@ inline std::string read_text(const std::string& path, std::size_t cap) {
     throw Error(path, "", "larger than the limit of " + std::to_string(cap) + " bytes");
   in.seekg(0, std::ios::beg);
   std::string text(static_cast<std::size_t>(size), '\0');
-  if (size > 0 && !in.read(&text[0], size)) throw Error(path, "", "cannot read (is it a directory?)");
+  if (size > 0 && !in.read(&text[0], size))
+    throw Error(path, "", "cannot read (is it a directory?)");
   return text;
 }
 

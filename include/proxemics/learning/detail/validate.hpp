@@ -27,7 +27,8 @@ template <class Error = std::invalid_argument>
 /// Throws std::invalid_argument unless `value` is finite.
 template <class Scalar>
 void require_finite(Scalar value, const char* what, const char* name) {
-  if (!std::isfinite(static_cast<double>(value))) fail(what, std::string(name) + " must be finite", value);
+  if (!std::isfinite(static_cast<double>(value)))
+    fail(what, std::string(name) + " must be finite", value);
 }
 
 /// Throws std::invalid_argument unless `value` lies in (0, 1].

@@ -162,11 +162,11 @@ class KdTree {
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
   struct Node {
-    Point lower, upper;                  // exact bounding box of the points below
-    std::uint32_t count = 0;             // points below
+    Point lower, upper;       // exact bounding box of the points below
+    std::uint32_t count = 0;  // points below
     std::uint32_t left = none, right = none;
-    std::uint32_t leaf = none;           // bucket of a leaf node; none for an inner node
-    int dim = 0;                         // inner node: p[dim] < split goes left
+    std::uint32_t leaf = none;  // bucket of a leaf node; none for an inner node
+    int dim = 0;                // inner node: p[dim] < split goes left
     double split = 0.0;
   };
   // A bucket, coordinates by dimension so that the distance pass vectorizes; the slots past
@@ -202,7 +202,8 @@ class KdTree {
   // scalarized, twice as slow).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12's AVX-512 intrinsics (_mm512_undefined_pd)
+#pragma GCC diagnostic ignored \
+    "-Wmaybe-uninitialized"  // GCC 12's AVX-512 intrinsics (_mm512_undefined_pd)
 #endif
   template <std::size_t N>
   static double smallest(const std::array<double, N>& v) {
@@ -215,7 +216,8 @@ class KdTree {
   // Slots [0, N) of a bucket (empty ones sit at infinity) in a branch-free pass, then the first
   // slot at the minimum: slots are in id order, so it holds the smallest index among the
   // bucket's ties; across buckets the smaller index wins a tie.
-  static void scan_leaf(const Leaf& leaf, const Point& q, std::size_t& best_index, double& best_d2) {
+  static void scan_leaf(const Leaf& leaf, const Point& q, std::size_t& best_index,
+                        double& best_d2) {
     constexpr std::size_t N = leaf_capacity;
     std::array<double, N> d2{};
     for (int i = 0; i < Dim; ++i)
@@ -359,7 +361,8 @@ class KdTree {
     Node& node = nodes_[n];
     if (node.leaf != none) {
       const Leaf& leaf = leaves_[node.leaf];
-      for (std::size_t k = 0; k < leaf.size; ++k) scratch_.push_back(Entry{leaf.point(k), leaf.ids[k]});
+      for (std::size_t k = 0; k < leaf.size; ++k)
+        scratch_.push_back(Entry{leaf.point(k), leaf.ids[k]});
       free_leaves_.push_back(node.leaf);
     } else {
       const std::uint32_t left = node.left, right = node.right;
@@ -400,7 +403,8 @@ class KdTree {
       leaf.reset();  // a recycled bucket
       leaf.size = hi - lo;
       // Slots in id order (insert() appends ever larger ids), which nearest() relies on for ties.
-      std::sort(scratch_.begin() + static_cast<std::ptrdiff_t>(lo), scratch_.begin() + static_cast<std::ptrdiff_t>(hi),
+      std::sort(scratch_.begin() + static_cast<std::ptrdiff_t>(lo),
+                scratch_.begin() + static_cast<std::ptrdiff_t>(hi),
                 [](const Entry& a, const Entry& b) { return a.id < b.id; });
       for (std::size_t k = lo; k < hi; ++k) leaf.set(k - lo, scratch_[k].point, scratch_[k].id);
     } else {
@@ -409,9 +413,10 @@ class KdTree {
       const int dim = node.dim;
       const std::size_t mid = lo + (hi - lo) / 2;
       const auto first = scratch_.begin();
-      std::nth_element(first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(mid),
-                       first + static_cast<std::ptrdiff_t>(hi),
-                       [dim](const Entry& a, const Entry& b) { return a.point[dim] < b.point[dim]; });
+      std::nth_element(
+          first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(mid),
+          first + static_cast<std::ptrdiff_t>(hi),
+          [dim](const Entry& a, const Entry& b) { return a.point[dim] < b.point[dim]; });
       node.split = scratch_[mid].point[dim];
       node.left = build(lo, mid, none);
       node.right = build(mid, hi, none);

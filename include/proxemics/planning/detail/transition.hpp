@@ -61,7 +61,9 @@ class TransitionControl {
     worst_cost_ = std::max(worst_cost_, c);
   }
   /// @brief The devaurs test's cost range: costliest minus cheapest node (0 before any node).
-  double cost_range() const noexcept { return worst_cost_ >= best_cost_ ? worst_cost_ - best_cost_ : 0.0; }
+  double cost_range() const noexcept {
+    return worst_cost_ >= best_cost_ ? worst_cost_ - best_cost_ : 0.0;
+  }
 
   /// @brief K: the mean absolute sampled cost; 1 if that is 0 (a flat zero field), so that the
   /// test never divides by zero.
@@ -94,8 +96,9 @@ class TransitionControl {
       ++refinement_count_;
       return true;
     }
-    return frontier || static_cast<double>(refinement_count_ + 1) / static_cast<double>(nodes + 1) <=
-                           settings_.refinement_ratio;
+    return frontier ||
+           static_cast<double>(refinement_count_ + 1) / static_cast<double>(nodes + 1) <=
+               settings_.refinement_ratio;
   }
 
   /// @brief Counts an added node: its cost for the devaurs range, and for the jaillet control
