@@ -5,8 +5,8 @@ is off: it breaks a long line without joining the rest of its paragraph).
     scripts/reflow_comments.py FILE...   (then clang-format-14 -i FILE...)
 
 A paragraph is a run of full-line comments with the same indentation and marker (/// or //); a list
-item ('- ', '* ', '1. ', '@param x ') starts one, and its continuation lines are indented to its
-text. Blank comment lines, code (4 or more extra spaces), tables ('|'), ``` fences and marker lines
+item ('- ', '* ', '1. ') or a Doxygen command ('@brief ', '@param x ') starts one; its continuation
+lines keep their indent (by default a list item hangs, a command does not). Blank comment lines, code (4 or more extra spaces), tables ('|'), ``` fences and marker lines
 ('// PROXEMICS_FAIL_EXPECT: …') end a paragraph and are never changed. Columns are characters."""
 import re
 import sys
@@ -14,7 +14,7 @@ import textwrap
 
 LIMIT = 100
 COMMENT = re.compile(r'^(\s*)(///|//)( ?)(.*)$')
-ITEM = re.compile(r'^(\s*)([-*] |\d+[.)] |@\w+(?: \w+)? )')
+ITEM = re.compile(r'^(\s*)([-*] |\d+[.)] |@(?:t?param(?:\[\w+\])? \w+|\w+) )')
 MARKER = re.compile(r'^[A-Z][A-Z0-9_]{3,}:')
 
 
@@ -46,7 +46,15 @@ def rewrap(lines):
             continue
         item = ITEM.match(text)
         lead = len(text) - len(text.lstrip())
-        cont = lead + (len(item.group(2)) if item else 0)
+        # Continuation lines keep the indent the next line has, if it is one a continuation can
+        # have (the paragraph's, or up to the item's text); a list item hangs by default, a
+        # Doxygen command (@brief …) does not.
+        cont = lead + (len(item.group(2)) if item and not item.group(2).startswith('@') else 0)
+        nxt = comment(lines[i + 1]) if i + 1 < len(lines) else None
+        if item and nxt and nxt[:2] == (ws, marker) and not fixed(nxt[2]) and not ITEM.match(nxt[2]):
+            indent = len(nxt[2]) - len(nxt[2].lstrip())
+            if lead <= indent <= lead + len(item.group(2)):
+                cont = indent
         words = [text.strip()]
         j = i + 1
         while j < len(lines):

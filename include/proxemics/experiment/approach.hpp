@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// @brief Where the robot goes to interact with a person (docs/model.md, Experiment protocol): a
-///              goal on the ray
-/// θ_i ± side angle at the distance where the robot's ESTIMATED f_i falls to the private level.
+/// goal on the ray θ_i ± side angle at the distance where the robot's ESTIMATED f_i falls to the
+/// private level.
 
 #include <proxemics/constants.hpp>
 #include <proxemics/experiment/protocol.hpp>

@@ -72,11 +72,10 @@ struct is_person_field<
 }  // namespace detail
 
 /// @brief True if `M` is copy-constructible, has `with_means(const
-///             social::RelationshipMeans<double>&)
-/// const` returning something convertible to `M` (the model with its three membership means
-/// replaced) and `sigma_si(social::Gender, double distance_cm, double relationship) const`
-/// returning something convertible to `double` (metres; social::is_sigma_si_model_v)
-/// (MeansModel, docs/concepts.md).
+/// social::RelationshipMeans<double>&) const` returning something convertible to `M` (the model
+/// with its three membership means replaced) and `sigma_si(social::Gender, double distance_cm,
+/// double relationship) const` returning something convertible to `double` (metres;
+/// social::is_sigma_si_model_v) (MeansModel, docs/concepts.md).
 template <class M>
 inline constexpr bool is_means_model_v = std::is_copy_constructible_v<M>&&
     detail::has_with_means<M>::value&& social::is_sigma_si_model_v<M, double>;

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// @brief The simulated human feedback: interaction degree ID (Eq. 12), unacceptable degree UD
-/// (Eq. 13) and the reward R (Eq. 11), in the band reading (docs/reproduction.md) and the
-/// paper-literal one.
+/// @brief The simulated human feedback: interaction degree ID (Eq. 12), unacceptable degree UD (Eq.
+/// 13) and the reward R (Eq. 11), in the band reading (docs/reproduction.md) and the paper-literal
+/// one.
 ///
 /// Every function here is generic over a callable `f(const Point&) -> double`: one person's
 /// ground-truth field f_i^gt. Only `SimulatedHuman` holds those callables, and it hands out
@@ -155,8 +155,7 @@ Degrees band_integral(const Field& f_gt, const Point& from, const Point& to,
 }  // namespace detail
 
 /// @brief Band reading (docs/model.md, Experiment protocol) on one straight approach from `from` to
-///             `to` against one
-/// person's ground-truth field, by `p.band_quadrature`:
+/// `to` against one person's ground-truth field, by `p.band_quadrature`:
 /// - `integral` (default): ID = (1/spacing) ∫ (1 − f) ds over the band, UD = (1/spacing) ∫ f ds
 ///   inside the private area — what a sample every `spacing` metres tends to as the samples get
 ///   finer. Continuous and monotone in the goal's position along the approach, so the reward does

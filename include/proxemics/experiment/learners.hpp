@@ -33,10 +33,9 @@ inline learning::GridConstraint means_constraint(bool order, bool strict) {
 }  // namespace detail
 
 /// @brief The default learner (docs/model.md, Experiment protocol): one R-learner per membership
-///            mean (each over that mean's
-/// grid values × {stay, +step, −step}), all three learning from the same reward; ε_t decays;
-/// moves breaking μ_Fam < μ_Acq < μ_Str (or ≤, see LearningParameters) are no-ops (parameter by
-/// parameter); greedy ties stay (or are broken at random).
+/// mean (each over that mean's grid values × {stay, +step, −step}), all three learning from the
+/// same reward; ε_t decays; moves breaking μ_Fam < μ_Acq < μ_Str (or ≤, see LearningParameters) are
+/// no-ops (parameter by parameter); greedy ties stay (or are broken at random).
 class FactoredMeansLearner {
  public:
   /// @param means the grid and the initial means
@@ -144,8 +143,7 @@ class FactoredMeansLearner {
 };
 
 /// @brief The paper-literal learner (Sec. 3.2.2 read literally): one R-learner over all 11³ means ×
-///            27 joint
-/// actions, constant ε, zero initial values, off-grid moves clamp, no order constraint.
+/// 27 joint actions, constant ε, zero initial values, off-grid moves clamp, no order constraint.
 class JointMeansLearner {
  public:
   JointMeansLearner(const MeansGrid& means, const LiteralLearningParameters& p, double rho0 = 0.0)

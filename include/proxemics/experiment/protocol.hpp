@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief The experiment's protocol parameters (defaults: docs/model.md, Experiment protocol), with
-///            validation.
+/// validation.
 ///
 /// Every number the paper leaves open is a named member here, with the default we use and a
 /// check that names the parameter when it is out of range. Lengths are in metres.
@@ -129,7 +129,7 @@ struct FeedbackParameters {
 };
 
 /// @brief The learner of the default protocol (docs/model.md, Experiment protocol): one R-learner
-///            per membership mean.
+/// per membership mean.
 struct LearningParameters {
   std::size_t iterations = 20000;  ///< learning iterations (one tour each), ≥ 1
   double alpha = 0.5;              ///< Q step size, (0, 1]
@@ -171,7 +171,7 @@ struct LearningParameters {
 };
 
 /// @brief The learner of the paper-literal protocol (Sec. 3.2.2 read literally): 27 joint actions,
-///            constant ε.
+/// constant ε.
 struct LiteralLearningParameters {
   double alpha = 0.1;    ///< (0, 1]
   double beta = 0.01;    ///< (0, 1]

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief The visit order and the side each person is approached from (Fig. 4;
-///            docs/reproduction.md).
+/// docs/reproduction.md).
 ///
 /// Each person i can be approached from two pre-approach points (on the rays θ_i ± side angle).
 /// For a given order, the best sides follow exactly by dynamic programming over the two choices

@@ -55,7 +55,7 @@ void sample_points(T minimum, T maximum, std::size_t resolution, T* out) {
 template <class Derived>
 struct IntegralDefuzzifier {
   /// @brief Defuzzifies the membership `f` sampled at the `resolution` midpoints of [minimum,
-  ///                    maximum].
+  /// maximum].
   /// @pre `resolution ≥ 1`, minimum < maximum, both finite.
   template <class T, class F>
   T operator()(const F& f, T minimum, T maximum,
@@ -72,7 +72,7 @@ struct IntegralDefuzzifier {
         resolution, minimum, maximum);
   }
   /// @brief Defuzzifies precomputed samples `mu[i]` = membership at `sample_point(minimum, maximum,
-  ///                    resolution, i)`.
+  /// resolution, i)`.
   /// @pre `mu` holds `resolution ≥ 1` values.
   template <class T>
   T from_samples(const T* mu, std::size_t resolution, T minimum, T maximum) const {
@@ -136,9 +136,9 @@ struct Centroid : IntegralDefuzzifier<Centroid> {
 };
 
 /// @brief Bisector: the x splitting the sampled area in two halves, found as fuzzylite does
-///        (samples
-/// taken alternately from the left and the right end, whichever side has the smaller area so far,
-/// then the last left and right sampling points averaged inversely weighted by their side's area).
+/// (samples taken alternately from the left and the right end, whichever side has the smaller area
+/// so far, then the last left and right sampling points averaged inversely weighted by their side's
+/// area).
 struct Bisector : IntegralDefuzzifier<Bisector> {
   static constexpr const char* fll_name = "Bisector";
   template <class Mu, class T>
@@ -183,8 +183,7 @@ struct LargestOfMaximum : IntegralDefuzzifier<LargestOfMaximum> {
 };
 
 /// @brief Mean of the first and last sampling points of the first plateau at the maximum
-///             (fuzzylite's
-/// MeanOfMaximum: a later, separate plateau of the same height is not included).
+/// (fuzzylite's MeanOfMaximum: a later, separate plateau of the same height is not included).
 struct MeanOfMaximum : IntegralDefuzzifier<MeanOfMaximum> {
   static constexpr const char* fll_name = "MeanOfMaximum";
   template <class Mu, class T>
@@ -255,8 +254,7 @@ template <class D, class T = double>
 inline constexpr bool is_integral_defuzzifier_v = is_integral_defuzzifier<D, T>::value;
 
 /// @brief Detection trait: `D` combines Takagi–Sugeno (degree, value) pairs (`d.from_weights(const
-///                  T*,
-/// const T*, std::size_t)` returning a `T`).
+/// T*, const T*, std::size_t)` returning a `T`).
 template <class D, class T, class = void>
 struct is_weighted_defuzzifier : std::false_type {};
 template <class D, class T>

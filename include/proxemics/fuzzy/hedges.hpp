@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief Linguistic hedges with the formulas of fuzzylite 6: Not, Very, Somewhat, Extremely,
-///                   Seldom, Any.
+/// Seldom, Any.
 ///
 /// A hedge is an empty functor `template <class T> T operator()(T mu) const` applied to a
 /// membership degree, with `static constexpr const char* fll_name` (the keyword in rule text).

@@ -109,7 +109,7 @@ class FixedArityTerm {
   static constexpr std::size_t parameter_count = N;
 
   /// @brief Builds the term from its FLL parameters (`N` values, optionally followed by the
-  ///               height).
+  /// height).
   /// @param p FLL parameters in FLL order.
   /// @param term_name when not empty, prefixes error messages with "term '<name>': ".
   static Derived from_parameters(const std::vector<T>& p, std::string_view term_name = {}) {
@@ -262,7 +262,7 @@ class Gaussian : public FixedArityTerm<Gaussian<T>, T, 2> {
 };
 
 /// @brief Product of a left Gaussian flank (for x < mean a) and a right one (for x > mean b); 1
-///                between.
+/// between.
 template <class T = double>
 class GaussianProduct : public FixedArityTerm<GaussianProduct<T>, T, 4> {
   using Base = FixedArityTerm<GaussianProduct<T>, T, 4>;
@@ -315,7 +315,7 @@ class Bell : public FixedArityTerm<Bell<T>, T, 3> {
 };
 
 /// @brief Raised cosine h·(1 + cos(2π (x − center) / width)) / 2 on [center − width/2, center +
-///               width/2], 0 outside.
+/// width/2], 0 outside.
 template <class T = double>
 class Cosine : public FixedArityTerm<Cosine<T>, T, 2> {
   using Base = FixedArityTerm<Cosine<T>, T, 2>;
@@ -357,7 +357,7 @@ class Spike : public FixedArityTerm<Spike<T>, T, 2> {
 };
 
 /// @brief Pi-shape: an S-spline from bottom left to top left times a Z-spline from top right to
-///        bottom right.
+/// bottom right.
 template <class T = double>
 class PiShape : public FixedArityTerm<PiShape<T>, T, 4> {
   using Base = FixedArityTerm<PiShape<T>, T, 4>;
@@ -443,7 +443,7 @@ class SigmoidDifference : public SigmoidPair<SigmoidDifference<T>, T> {
 };
 
 /// @brief sigmoid(left, rising) · sigmoid(right, falling) times the height (falling is usually
-///        negative).
+/// negative).
 template <class T = double>
 class SigmoidProduct : public SigmoidPair<SigmoidProduct<T>, T> {
  public:
@@ -527,7 +527,7 @@ class Ramp : public FixedArityTerm<Ramp<T>, T, 2> {
 };
 
 /// @brief Concave: reaches the height at end and 0.5 · height at inflection; flat at the height
-///        past end.
+/// past end.
 ///
 /// inflection ≤ end increases: h (e − i) / (2e − i − x) for x < end; inflection > end decreases:
 /// h (i − e) / (i − 2e + x) for x > end (fuzzylite's formulas).
@@ -555,7 +555,7 @@ class Concave : public FixedArityTerm<Concave<T>, T, 2> {
 };
 
 /// @brief Binary (crisp) term: the height on the side of start that direction points to, start
-///               included.
+/// included.
 ///
 /// direction > start: x ≥ start; direction < start: x ≤ start (±inf are the usual directions). The
 /// paper's gender input (Eq. 5, M → 0, Fe → 1) uses Binary terms.
@@ -693,8 +693,7 @@ using BuiltinTerms =
                SShape<T>, ZShape<T>, Ramp<T>, Concave<T>, Binary<T>, Constant<T>, Discrete<T>>;
 
 /// @brief Detection trait: `F` is a membership function over `T` when `const F` is callable with a
-///                  `T`
-/// and the result converts to `T` (see docs/concepts.md, "Membership function").
+/// `T` and the result converts to `T` (see docs/concepts.md, "Membership function").
 template <class F, class T, class = void>
 struct is_membership_function : std::false_type {};
 template <class F, class T>

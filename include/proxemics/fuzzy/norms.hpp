@@ -209,8 +209,7 @@ struct UnboundedSum : SNormTag {
 // ---------------------------------------------------------------------------------------- traits
 
 /// @brief Detection trait: `N` is a norm over `T` when `const N` is callable as `n(a, b)` with two
-///                  `T`
-/// and the result converts to `T` (see docs/concepts.md, "Norm (t-norm, s-norm)").
+/// `T` and the result converts to `T` (see docs/concepts.md, "Norm (t-norm, s-norm)").
 template <class N, class T, class = void>
 struct is_norm : std::false_type {};
 template <class N, class T>

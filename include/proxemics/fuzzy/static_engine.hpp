@@ -132,8 +132,7 @@ template <class T, class... Terms>
 InputVariable(std::string, T, T, NamedTerm<Terms>...) -> InputVariable<T, Terms...>;
 
 /// @brief An output linguistic variable of a Mamdani engine: a name, a range, an integral
-///           defuzzifier
-/// with its resolution, a default value and named terms.
+/// defuzzifier with its resolution, a default value and named terms.
 template <class T, class Defuzzifier, class... Terms>
 class OutputVariable {
   static_assert(sizeof...(Terms) > 0, "proxemics::fuzzy::OutputVariable needs at least one term");
@@ -547,7 +546,7 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     return evaluate(x, s);
   }
   /// @brief Evaluates and writes each rule's strength (weight × antecedent; < 1e-6 means it did not
-  ///                  fire).
+  /// fire).
   OutputRow evaluate(const InputRow& x, Strengths& strengths) const {
     Memberships mu;
     fill_memberships(x, mu, std::index_sequence_for<Ins...>{});

@@ -71,7 +71,7 @@ class CostFieldObjective final : public ::ompl::base::MechanicalWorkOptimization
   /// @param si the OMPL space information (a `Dim`-D `RealVectorStateSpace`).
   /// @param field the cost field, copied. Must be finite on the space's bounds.
   /// @param path_length_weight ε, the weight of length in the mechanical work (OMPL's default
-  ///                           1e-5).
+  /// 1e-5).
   /// @pre `path_length_weight` ≥ 0 and finite; otherwise `std::invalid_argument`.
   CostFieldObjective(const ::ompl::base::SpaceInformationPtr& si, Field field,
                      double path_length_weight = 1e-5)

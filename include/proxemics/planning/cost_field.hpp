@@ -62,13 +62,13 @@ inline constexpr bool has_cost_member_v =
     detail::is_arithmetic_result<detail::cost_member_result<F, Point>>::value;
 
 /// @brief True if a const `F` is callable as `f(p)` with a `const Point&`, returning an arithmetic
-///             type.
+/// type.
 template <class F, class Point>
 inline constexpr bool is_cost_callable_v =
     detail::is_arithmetic_result<detail::cost_call_result<F, Point>>::value;
 
 /// @brief True if `F` models CostField over `Point` (member `cost` or callable; see
-///             docs/concepts.md).
+/// docs/concepts.md).
 template <class F, class Point>
 inline constexpr bool is_cost_field_v = has_cost_member_v<F, Point> || is_cost_callable_v<F, Point>;
 
@@ -113,7 +113,7 @@ constexpr bool assert_validity_checker() {
 }
 
 /// @brief The cost type a field returns at a `Point` (the member `cost` wins over the call
-///            operator).
+/// operator).
 template <class F, class Point>
 using cost_result_t =
     typename std::conditional_t<has_cost_member_v<F, Point>, detail::cost_member_result<F, Point>,
@@ -137,7 +137,7 @@ constexpr auto evaluate_cost(const F& f, const Point& p) {
 }
 
 /// @brief Checks a point with a validity checker: `v.is_valid(p)` if that member exists, else
-///               `v(p)`.
+/// `v(p)`.
 /// @pre `is_validity_checker_v<V, Point>` (checked at compile time with a readable message).
 template <class V, class Point>
 constexpr bool check_validity(const V& v, const Point& p) {

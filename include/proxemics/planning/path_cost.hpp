@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// @brief The shared path evaluator (docs/model.md, Planner): length, mechanical work, integral
-///            cost and maximum
-/// cost of a polyline over any CostField, on the path resampled at a fixed spacing.
+/// cost and maximum cost of a polyline over any CostField, on the path resampled at a fixed
+/// spacing.
 
 #include <proxemics/planning/cost_field.hpp>
 

@@ -333,9 +333,8 @@ class TreePlanner {
   Core core_;
 };
 
-/// @brief T-RRT: an RRT whose extensions pass a transition test on the cost field, so that the
-/// tree follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO
-/// 2010).
+/// @brief T-RRT: an RRT whose extensions pass a transition test on the cost field, so that the tree
+/// follows low-cost valleys and crosses cost saddles (Jaillet, Cortés, Siméon, IEEE T-RO 2010).
 ///
 /// Each iteration samples the box (the goal with probability goal_bias), steers the nearest node
 /// by at most δ, rejects states in obstacles and checks the edge by sub-steps, applies

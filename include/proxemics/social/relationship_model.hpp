@@ -42,8 +42,7 @@ RelationshipMeans<T> paper_initial_means() {
 }
 
 /// @brief Our reading of the paper's garbled ground truth: (0.2, 0.5, 0.8), on the learner's 0.1
-///            grid
-/// (the literal print gives μ_Fam = 0.15; pass `{0.15, 0.5, 0.8}` to run it).
+/// grid (the literal print gives μ_Fam = 0.15; pass `{0.15, 0.5, 0.8}` to run it).
 template <class T = double>
 RelationshipMeans<T> paper_ground_truth_means() {
   return {T(0.2), T(0.5), T(0.8)};
@@ -57,7 +56,7 @@ struct GaussianParameters {
 };
 
 /// @brief Every number of the model; the defaults are the paper's as printed (docs/model.md, "Fuzzy
-///              social-relationship model").
+/// social-relationship model").
 template <class T>
 struct RelationshipModelParameters {
   RelationshipMeans<T> means = paper_initial_means<T>();  ///< μ_Fam, μ_Acq, μ_Str in [0, 1], Eq. 7
@@ -227,17 +226,16 @@ class RelationshipModel {
     return parameters_.output_to_metres * output(g, distance_cm, relationship);
   }
   /// @brief Each of the 12 Table 1 rules' firing strength for these inputs (rule order as in Table
-  ///             1:
-  /// M Near Fam/Acq/Str, M Far …, Fe Near …, Fe Far …).
+  /// 1: M Near Fam/Acq/Str, M Far …, Fe Near …, Fe Far …).
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship) const {
     typename Engine::Strengths s;
     engine_.evaluate({gender_input(g), distance_cm, relationship}, s);
     return s;
   }
   /// @brief The rule strengths `with_means(means).rule_strengths(g, distance_cm, relationship)`
-  ///            gives,
-  /// without building a model: only the three relationship Gaussians (Eq. 7) depend on the means,
-  /// so they alone are evaluated with `means`, the other terms and the rules are this engine's.
+  /// gives, without building a model: only the three relationship Gaussians (Eq. 7) depend on the
+  /// means, so they alone are evaluated with `means`, the other terms and the rules are this
+  /// engine's.
   /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
   typename Engine::Strengths rule_strengths(Gender g, T distance_cm, T relationship,
                                             const RelationshipMeans<T>& means) const {

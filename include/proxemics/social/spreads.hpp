@@ -82,7 +82,7 @@ class PaperLateralSpread {
 
  public:
   /// @brief The model default-constructed (RelationshipModel: the paper's initial means (0, 0.5,
-  ///            1)).
+  /// 1)).
   PaperLateralSpread() = default;
   /// @brief A given model, e.g. `RelationshipModel<T>().with_means(learned)`.
   explicit PaperLateralSpread(Model model) : model_(std::move(model)) {}

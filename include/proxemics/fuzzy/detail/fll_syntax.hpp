@@ -27,7 +27,7 @@ class FllError : public std::invalid_argument {
         line_(line),
         message_(message) {}
   /// @brief The same error in a named file: `what()` is "FILE:N: message" ("FILE: message" for line
-  ///            0).
+  /// 0).
   FllError(const std::string& file, std::size_t line, const std::string& message)
       : std::invalid_argument(file + (line == 0 ? std::string() : ":" + std::to_string(line)) +
                               ": " + message),
