@@ -7,6 +7,7 @@
 /// check that names the parameter when it is out of range. Lengths are in metres.
 
 #include <proxemics/learning/grid_space.hpp>
+#include <proxemics/personal/means_lattice.hpp>
 #include <proxemics/planning/trrt_settings.hpp>
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/relationship_model.hpp>
@@ -195,15 +196,14 @@ struct MeansGrid {
   double spread = 0.15;    ///< s of every relationship Gaussian (Eq. 7), > 0
   double grid_step = 0.1;  ///< learner grid step on [0, 1]; 1/grid_step integral
 
+  /// The means lattice of `grid_step`, the one grid the personal memory uses too.
+  personal::MeansLattice lattice() const { return personal::MeansLattice{grid_step}; }
   /// Number of grid values per mean (11 for a step of 0.1).
-  int grid_size() const { return static_cast<int>(std::lround(1.0 / grid_step)) + 1; }
+  int grid_size() const { return static_cast<int>(lattice().size()); }
   /// The learner's state space: three axes of grid_size() values from 0 by grid_step.
-  learning::GridSpace space() const {
-    return learning::GridSpace::uniform(
-        3, learning::GridAxis{0.0, grid_step, static_cast<std::size_t>(grid_size())});
-  }
+  learning::GridSpace space() const { return lattice().space(); }
   /// The value of grid index i: grid_step · i.
-  double value_of(std::size_t index) const { return grid_step * static_cast<double>(index); }
+  double value_of(std::size_t index) const { return lattice().value_of(index); }
   /// A value of the grid (within 1e-9) in [0, 1].
   bool on_grid(double v) const {
     const double k = std::round(v / grid_step);
@@ -212,7 +212,7 @@ struct MeansGrid {
 
   /// @brief The means at grid indices `s`: the one conversion from indices to values.
   social::RelationshipMeans<double> means_of(const MeansIndex& s) const {
-    return {value_of(s.at(0)), value_of(s.at(1)), value_of(s.at(2))};
+    return lattice().means_of(s);
   }
   /// @brief The grid indices of `m`, if all three means lie on the grid: the one conversion from
   /// values to indices.

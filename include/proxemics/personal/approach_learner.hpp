@@ -20,6 +20,7 @@
 
 #include <proxemics/learning/grid_space.hpp>
 #include <proxemics/learning/policies.hpp>
+#include <proxemics/personal/means_lattice.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/field.hpp>
@@ -131,15 +132,12 @@ struct ApproachGeometry {
   double approach_angle = 0.7853981633974483;  ///< the approach ray, radians from the facing (45°)
   double grid_step = 0.1;                      ///< the means grid on [0, 1]
 
-  std::size_t grid_size() const {
-    return static_cast<std::size_t>(std::lround(1.0 / grid_step)) + 1;
-  }
-  learning::GridSpace space() const {
-    return learning::GridSpace::uniform(3, learning::GridAxis{0.0, grid_step, grid_size()});
-  }
+  /// The means lattice of `grid_step` (MeansLattice: its size, state space and values).
+  MeansLattice lattice() const { return MeansLattice{grid_step}; }
+  std::size_t grid_size() const { return lattice().size(); }
+  learning::GridSpace space() const { return lattice().space(); }
   social::RelationshipMeans<double> means_of(const learning::GridPoint& p) const {
-    return {grid_step * static_cast<double>(p.at(0)), grid_step * static_cast<double>(p.at(1)),
-            grid_step * static_cast<double>(p.at(2))};
+    return lattice().means_of(p);
   }
   /// σ_si [m] of the person seen from `robot` with means `m` (Eq. 5–8, r_r in cm).
   double sigma_si(const social::RelationshipMeans<double>& m, const Observation& o,
