@@ -17,14 +17,17 @@ foreach(_src IN LISTS _fail_sources)
     if(_name MATCHES "^ompl_" AND PROXEMICS_HAVE_OMPL)
       target_link_libraries(${_t} PRIVATE proxemics::ompl)
     endif()
-    set_target_properties(${_t} PROPERTIES EXCLUDE_FROM_ALL ON)
     target_compile_options(${_t} PRIVATE ${PROXEMICS_WARNING_FLAGS})
     if(_variant STREQUAL "bad")
+      # The misuse: built only by its test, which must fail with the expected message.
+      set_target_properties(${_t} PROPERTIES EXCLUDE_FROM_ALL ON)
       target_compile_definitions(${_t} PRIVATE PROXEMICS_FAIL_TEST)
+      add_test(NAME "fail: ${_name}"
+        COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target ${_t})
+      set_tests_properties("fail: ${_name}" PROPERTIES RESOURCE_LOCK proxemics_build_tree
+        PASS_REGULAR_EXPRESSION "${_expect}")
     endif()
-    add_test(NAME "fail: ${_name} (${_variant})"
-      COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target ${_t})
-    set_tests_properties("fail: ${_name} (${_variant})" PROPERTIES RESOURCE_LOCK proxemics_build_tree)
+    # The correct use ("ok") is part of the normal build (warnings as errors), so it compiles in
+    # parallel with the rest instead of one at a time under the test's build lock.
   endforeach()
-  set_tests_properties("fail: ${_name} (bad)" PROPERTIES PASS_REGULAR_EXPRESSION "${_expect}")
 endforeach()
