@@ -18,6 +18,7 @@
 /// chain from them (relative value iteration, `plan_chain`): model-based R-learning in the manner
 /// of Tadepalli and Ok's H-learning (1998), with optimism for untried and rarely tried nodes.
 
+#include <proxemics/constants.hpp>
 #include <proxemics/learning/grid_space.hpp>
 #include <proxemics/learning/policies.hpp>
 #include <proxemics/personal/means_lattice.hpp>
@@ -129,8 +130,8 @@ struct ApproachGeometry {
   social::FieldParameters<double> field;    ///< A, σ_f0, γ_f (Eq. 2, 4)
   /// The level of B_p, where the robot stops (default e⁻², social::BoundaryThresholds).
   double private_level = social::BoundaryThresholds<double>{}.private_area;
-  double approach_angle = 0.7853981633974483;  ///< the approach ray, radians from the facing (45°)
-  double grid_step = 0.1;                      ///< the means grid on [0, 1]
+  double approach_angle = proxemics::pi / 4;  ///< the approach ray, radians from the facing (45°)
+  double grid_step = 0.1;                     ///< the means grid on [0, 1]
 
   /// The means lattice of `grid_step` (MeansLattice: its size, state space and values).
   MeansLattice lattice() const { return MeansLattice{grid_step}; }
