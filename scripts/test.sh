@@ -4,7 +4,7 @@
 # AddressSanitizer + UBSan build and a bounded libFuzzer run, in under 15 minutes on 2 cores
 # (978 s with the ThreadSanitizer step, the examples, the ROS node and the OMPL adapter in the
 # sanitizer build: those now run elsewhere, see below). Installs missing Debian packages first.
-# The ThreadSanitizer build of the concurrent paths is scripts/tsan.sh (about 45 s), run by CI
+# The ThreadSanitizer build of the concurrent paths is scripts/tsan.sh (52–53 s on a clean clone), run by CI
 # after this script (.ci/run).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
