@@ -170,9 +170,9 @@ void BM_part_chain_build(benchmark::State& state) {
 void BM_part_plan_chain(benchmark::State& state) {
   const pe::PersonalMemory memory = cast_20().trained(false);
   const pe::PersonRecord& r = memory.person(cast_20().referees[0].observation().id);
+  const pe::ApproachChain chain(memory.parameters().geometry, r.last_observation, r.last_robot);
   for (auto _ : state) {
-    const pe::ChainValues v =
-        pe::plan_chain(*r.chain, r.mean, r.answers, memory.parameters().learner);
+    const pe::ChainValues v = pe::plan_chain(chain, r.mean, r.answers, memory.parameters().learner);
     benchmark::DoNotOptimize(v.gain);
   }
 }

@@ -135,7 +135,7 @@ int tour(int argc, char** argv) {
   // differ.
   for (const auto& person : s.people)
     if (memory.contains(person.id)) {
-      const pe::Observation& seen = memory.person(person.id).last_seen;
+      const pe::Observation& seen = memory.person(person.id).last_observation;
       if (seen.gender != person.gender || seen.relationship != person.relationship)
         std::fprintf(stderr,
                      "%s: warning: '%s' in %s had another gender or relationship degree (%g) than "

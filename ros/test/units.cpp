@@ -274,7 +274,7 @@ TEST_CASE("memory file: what is saved loads back and goes on the same way") {
     CHECK(a.trials == b.trials);
     CHECK(a.rng_state == b.rng_state);
     CHECK(bool(a.pending) == bool(b.pending));
-    CHECK(a.last_seen.position == b.last_seen.position);
+    CHECK(a.last_observation.position == b.last_observation.position);
   }
   REQUIRE(loaded.pending("alice"));
   CHECK(loaded.pending("alice")->sigma_si == memory.pending("alice")->sigma_si);

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -254,4 +256,155 @@ TEST_CASE("memory: the lateral spread reads each person's current means", "[pers
   const proxemics::social::RelationshipModel<double> model;
   CHECK(m.sigma_si(p, robot) ==
         model.sigma_si(Gender::female, 100.0 * (p.position - robot).norm(), 0.58));
+}
+
+TEST_CASE("memory: a person's tables hold only the strictly increasing states", "[personal]") {
+  PersonalMemory m;
+  m.propose(ann(), robot);
+  const auto& r = m.person("ann");
+  CHECK(r.mean.size() == 165);
+  CHECK(r.answers.size() == 165);
+  m.feedback("ann", Reward{0.5});
+  const std::size_t s = m.person("ann").state;
+  CHECK(m.person("ann").answers_at(m.lattice(), s) == 1);
+  CHECK(m.person("ann").mean_at(m.lattice(), s) == 0.5);
+  CHECK(m.person("ann").answers_at(m.lattice(), 0) == 0);  // (0, 0, 0): not a state of the tables
+}
+
+TEST_CASE("memory: ids, contains, size, erase, last_seen and forget_unseen_since", "[personal]") {
+  PersonalMemory m;
+  Observation o = ann();
+  for (const char* id : {"cy", "ann", "bob"}) {
+    o.id = id;
+    o.time = id[0] == 'a' ? 10.0 : (id[0] == 'b' ? 20.0 : 30.0);
+    m.propose(o, robot);
+  }
+  CHECK(m.ids() == std::vector<std::string>{"ann", "bob", "cy"});
+  CHECK(m.size() == 3);
+  CHECK(m.last_seen("bob") == 20.0);
+  CHECK_FALSE(m.last_seen("zoe").has_value());
+  o.id = "ann";
+  o.time = 25.0;  // seen again: the latest observation's time
+  m.propose(o, robot);
+  CHECK(m.last_seen("ann") == 25.0);
+  CHECK(m.erase("bob"));
+  CHECK_FALSE(m.erase("bob"));
+  CHECK_FALSE(m.contains("bob"));
+  CHECK(m.pending("bob") == nullptr);
+  CHECK(m.forget_unseen_since(25.0) == 0);  // "before": strictly
+  CHECK(m.forget_unseen_since(26.0) == 1);  // ann
+  CHECK(m.ids() == std::vector<std::string>{"cy"});
+  CHECK_THROWS_AS(m.forget_unseen_since(std::nan("")), std::invalid_argument);
+  o.time = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(m.propose(o, robot), Contains("time must be finite"));
+  // An erased person seen again starts anew: their first trial, the initial means.
+  o.id = "bob";
+  o.time = 40.0;
+  const auto& again = m.propose(o, robot);
+  CHECK(again.trial == 0);
+  CHECK(again.means.acquaintance == 0.5);
+  CHECK(m.person("bob").trials == 0);
+}
+
+TEST_CASE("memory: trial numbers strictly increase, withdrawn trials included", "[personal]") {
+  using proxemics::personal::FeedbackStatus;
+  PersonalMemory m;
+  CHECK(m.feedback("ann", 0, Reward{1.0}) == FeedbackStatus::unknown_person);
+  CHECK(m.propose(ann(), robot).trial == 0);
+  CHECK(m.propose(ann(), robot).trial == 0);  // still pending: the same trial
+  m.withdraw("ann");
+  CHECK(m.feedback("ann", 0, Reward{1.0}) == FeedbackStatus::no_pending_trial);
+  CHECK(m.propose(ann(), robot).trial == 1);
+  // A late answer to the withdrawn trial 0 does not match trial 1, and learns nothing.
+  CHECK(m.feedback("ann", 0, Acceptable{true}) == FeedbackStatus::other_trial);
+  CHECK(m.person("ann").trials == 0);
+  CHECK(m.pending("ann") != nullptr);
+  // Bad values still throw, whatever the trial.
+  CHECK_THROWS_AS(m.feedback("ann", 1, Reward{std::nan("")}), std::invalid_argument);
+  CHECK_THROWS_AS(m.feedback("ann", 7, ReactedAt{-1.0}), std::invalid_argument);
+  CHECK(m.feedback("ann", 1, ReactedAt{0.5}) == FeedbackStatus::learned);
+  CHECK(m.person("ann").trials == 1);
+  CHECK(m.pending("ann") == nullptr);
+  CHECK(m.feedback("ann", 1, Reward{1.0}) == FeedbackStatus::no_pending_trial);
+  CHECK(m.person("ann").trials == 1);
+  CHECK(m.propose(ann(), robot).trial == 2);
+  m.feedback("ann", Reward{0.25});  // the two-argument form answers the pending trial
+  CHECK(m.propose(ann(), robot).trial == 3);
+  CHECK(std::string(to_string(FeedbackStatus::learned)) == "learned");
+  CHECK(std::string(to_string(FeedbackStatus::unknown_person)) == "unknown person");
+  CHECK(std::string(to_string(FeedbackStatus::no_pending_trial)) == "no pending trial");
+  CHECK(std::string(to_string(FeedbackStatus::other_trial)) == "other trial");
+}
+
+TEST_CASE("memory: the trial-bound and the plain feedback learn the same", "[personal]") {
+  PersonalMemory a(MemoryParameters{}, 5), b(MemoryParameters{}, 5);
+  for (int t = 0; t < 40; ++t) {
+    const auto pa = a.propose(ann(), robot);
+    const auto pb = b.propose(ann(), robot);
+    REQUIRE(pa.state == pb.state);
+    const double r = satisfaction(pa.approach_distance, 0.8);
+    a.feedback("ann", Reward{r});
+    CHECK(b.feedback("ann", pb.trial, Reward{r}) == proxemics::personal::FeedbackStatus::learned);
+  }
+  CHECK(a.best_state("ann") == b.best_state("ann"));
+}
+
+TEST_CASE("memory: a chain that cannot be built leaves no half-made person", "[personal]") {
+  MemoryParameters p;
+  p.geometry.field.gamma_f = -1.0;  // σ_front = σ_f0 (1 + γ_f v) < 0 for a walking person
+  PersonalMemory m(p);
+  Observation walking = ann();
+  walking.velocity = Eigen::Vector2d(1.0, 0.0);
+  CHECK_THROWS(m.propose(walking, robot));
+  CHECK_FALSE(m.contains("ann"));
+  CHECK(m.size() == 0);
+  CHECK(m.means("ann").acquaintance == 0.5);  // unknown: the initial means
+  // Standing still, the chain builds; walking again throws and leaves ann as she was.
+  const auto first = m.propose(ann(), robot);
+  m.feedback("ann", Reward{1.0});
+  const auto before = m.person("ann");
+  CHECK_THROWS(m.propose(walking, robot));
+  const auto& after = m.person("ann");
+  CHECK(after.rng_state == before.rng_state);
+  CHECK(after.next_trial == before.next_trial);
+  CHECK(after.last_observation.velocity == before.last_observation.velocity);
+  CHECK(m.pending("ann") == nullptr);
+  CHECK(m.best_state("ann") == first.state);
+}
+
+TEST_CASE("memory: the lateral spread never dangles (copies, moves, destruction)", "[personal]") {
+  proxemics::social::Person<double> p;
+  p.id = "ann";
+  p.gender = Gender::female;
+  p.relationship = 0.58;
+  p.position = ann().position;
+  const proxemics::social::RelationshipModel<double> model;
+  const double initial = model.sigma_si(Gender::female, 100.0 * (p.position - robot).norm(), 0.58);
+  // Ann learned towards other means than the initial ones.
+  PersonalMemory trained(MemoryParameters{}, 3);
+  for (int t = 0; t < 30; ++t) {
+    const auto& q = trained.propose(ann(), robot);
+    trained.feedback("ann", Reward{satisfaction(q.approach_distance, 0.5)});
+  }
+  const double learned = trained.sigma_si(p, robot);
+  REQUIRE(learned != initial);
+
+  std::optional<PersonalMemory> m(trained);
+  const auto spread = m->lateral_spread();
+  CHECK(spread(p, robot) == learned);
+  const PersonalMemory copy = *m;  // a copy: the spread still reads m
+  m->erase("ann");
+  CHECK(spread(p, robot) == initial);
+  CHECK(copy.lateral_spread()(p, robot) == learned);
+  *m = copy;  // assigned: the spread reads m's new content
+  CHECK(spread(p, robot) == learned);
+  PersonalMemory moved(std::move(*m));  // moved: the spread follows the people
+  CHECK(spread(p, robot) == learned);
+  moved.erase("ann");
+  CHECK(spread(p, robot) == initial);
+  CHECK(m->size() == 0);  // the moved-from memory is empty, and usable
+  m->propose(ann(), robot);
+  const auto from_m = m->lateral_spread();
+  m.reset();  // destroyed: its spread keeps its last state
+  CHECK(from_m(p, robot) == initial);
 }

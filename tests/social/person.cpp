@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -62,4 +63,20 @@ TEMPLATE_TEST_CASE("a person's members are all set, whichever constructor", "[so
   }
   STATIC_REQUIRE_FALSE(takes_empty_velocity<T>::value);
   STATIC_REQUIRE(std::is_default_constructible_v<Person<T>>);
+}
+
+TEST_CASE("gender: one parser for every spelling the project reads, one printer",
+          "[social][person]") {
+  using proxemics::social::gender_name;
+  using proxemics::social::parse_gender;
+  for (const char* m : {"male", "M", "m", "Male", "MALE"})
+    CHECK(parse_gender(m) == proxemics::social::Gender::male);
+  for (const char* f : {"female", "Fe", "f", "F", "FE", "Female"})
+    CHECK(parse_gender(f) == proxemics::social::Gender::female);
+  for (const char* bad : {"", "x", "ma", "fem", "males", " male", "mále"})
+    CHECK_FALSE(parse_gender(bad).has_value());
+  CHECK(std::string(gender_name(proxemics::social::Gender::male)) == "male");
+  CHECK(std::string(gender_name(proxemics::social::Gender::female)) == "female");
+  for (const auto g : {proxemics::social::Gender::male, proxemics::social::Gender::female})
+    CHECK(parse_gender(gender_name(g)) == g);
 }

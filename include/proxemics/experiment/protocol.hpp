@@ -204,11 +204,8 @@ struct MeansGrid {
   learning::GridSpace space() const { return lattice().space(); }
   /// The value of grid index i: grid_step · i.
   double value_of(std::size_t index) const { return lattice().value_of(index); }
-  /// A value of the grid (within 1e-9) in [0, 1].
-  bool on_grid(double v) const {
-    const double k = std::round(v / grid_step);
-    return k >= 0.0 && k < grid_size() && std::abs(v - grid_step * k) < 1e-9;
-  }
+  /// A value of the grid (within 1e-9) in [0, 1] (MeansLattice::index_of).
+  bool on_grid(double v) const { return lattice().index_of(v) != personal::MeansLattice::npos; }
 
   /// @brief The means at grid indices `s`: the one conversion from indices to values.
   social::RelationshipMeans<double> means_of(const MeansIndex& s) const {
@@ -220,7 +217,7 @@ struct MeansGrid {
     MeansIndex s;
     for (double v : {m.familiar, m.acquaintance, m.stranger}) {
       if (!on_grid(v)) return std::nullopt;
-      s.push_back(static_cast<std::size_t>(std::round(v / grid_step)));
+      s.push_back(lattice().index_of(v));
     }
     return s;
   }
@@ -236,9 +233,9 @@ struct MeansGrid {
 
   void validate() const {
     detail::require(detail::finite_positive(spread), "means.spread must be > 0");
-    detail::require(detail::finite_positive(grid_step) && grid_step <= 0.5 &&
-                        std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9,
-                    "means.grid_step must divide 1 (e.g. 0.1)");
+    detail::require(personal::MeansLattice::valid_step(grid_step),
+                    "means.grid_step must divide 1 into an integer number of steps between 2 and "
+                    "50 (e.g. 0.1)");
     for (double v : initial) {
       detail::require(std::isfinite(v) && v >= 0.0 && v <= 1.0,
                       "means.initial values must be in [0, 1]");

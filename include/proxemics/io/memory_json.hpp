@@ -75,17 +75,18 @@ inline json parameters_json(const personal::MemoryParameters& p) {
 }
 
 inline json observation_json(const personal::Observation& o) {
-  return {{"gender", o.gender == social::Gender::male ? "male" : "female"},
+  return {{"gender", social::gender_name(o.gender)},
           {"relationship", o.relationship},
           {"position", {o.position.x(), o.position.y()}},
           {"facing", o.facing},
           {"velocity", {o.velocity.x(), o.velocity.y()}}};
 }
 
-inline json person_json(const std::string& id, const personal::PersonRecord& r) {
+inline json person_json(const personal::MeansLattice& lattice, const std::string& id,
+                        const personal::PersonRecord& r) {
   json answers = json::array();
-  for (std::size_t s = 0; s < r.answers.size(); ++s)
-    if (r.answers[s] > 0) answers.push_back({s, r.answers[s], r.mean[s]});
+  for (std::size_t k = 0; k < r.answers.size(); ++k)
+    if (r.answers[k] > 0) answers.push_back({lattice.valid_state(k), r.answers[k], r.mean[k]});
   json pending = nullptr;
   if (r.pending)
     pending = {{"state", r.pending->state},
@@ -94,7 +95,7 @@ inline json person_json(const std::string& id, const personal::PersonRecord& r) 
                {"sigma_si", r.pending->sigma_si},
                {"approach_distance", r.pending->approach_distance}};
   return {{"id", id},
-          {"last_seen", observation_json(r.last_seen)},
+          {"last_seen", observation_json(r.last_observation)},
           {"last_robot", {r.last_robot.x(), r.last_robot.y()}},
           {"state", r.state},
           {"trials", r.trials},
@@ -202,13 +203,9 @@ inline personal::Observation observation_of(const Reader& rd, const json& o,
   rd.only(o, parent, {"gender", "relationship", "position", "facing", "velocity"});
   personal::Observation ob;
   ob.id = id;
-  const std::string g = rd.text(o, parent, "gender");
-  if (g == "male")
-    ob.gender = social::Gender::male;
-  else if (g == "female")
-    ob.gender = social::Gender::female;
-  else
-    rd.fail(parent + ".gender", "must be \"male\" or \"female\"");
+  const std::optional<social::Gender> g = social::parse_gender(rd.text(o, parent, "gender"));
+  if (!g) rd.fail(parent + ".gender", "must be \"male\" or \"female\"");
+  ob.gender = *g;
   ob.relationship = rd.number(o, parent, "relationship");
   if (!(ob.relationship >= 0.0 && ob.relationship <= 1.0))
     rd.fail(parent + ".relationship", "must be in [0, 1]");
@@ -223,7 +220,8 @@ inline personal::Observation observation_of(const Reader& rd, const json& o,
 /// @brief The memory as a JSON document (format `memory_format`, version `memory_version`).
 inline nlohmann::json memory_to_json(const personal::PersonalMemory& memory) {
   nlohmann::json people = nlohmann::json::array();
-  for (const auto& [id, r] : memory.people()) people.push_back(detail::person_json(id, r));
+  for (const auto& [id, r] : memory.people())
+    people.push_back(detail::person_json(memory.lattice(), id, r));
   return {{"format", memory_format},
           {"version", memory_version},
           {"seed", std::to_string(memory.seed())},
@@ -259,13 +257,15 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
     if (id.empty()) rd.fail(P + ".id", "must not be empty");
     if (memory.contains(id)) rd.fail(P + ".id", "'" + id + "' is given twice");
     personal::PersonRecord r;
-    r.last_seen = detail::observation_of(rd, rd.member(pj, P, "last_seen"), P + ".last_seen", id);
+    r.last_observation =
+        detail::observation_of(rd, rd.member(pj, P, "last_seen"), P + ".last_seen", id);
     r.last_robot = detail::pair_of(rd, pj, P, "last_robot");
     r.state = static_cast<std::size_t>(rd.unsigned_integer(pj, P, "state", states - 1));
     r.trials = rd.unsigned_integer(pj, P, "trials");
     r.rng_state = rd.big_integer(pj, P, "rng_state");
-    r.mean.assign(states, 0.0);
-    r.answers.assign(states, 0);
+    const personal::MeansLattice& lattice = memory.lattice();
+    r.mean.assign(lattice.valid_states(), 0.0);
+    r.answers.assign(lattice.valid_states(), 0);
     const nlohmann::json& answers = rd.array(pj, P, "answers", states);
     for (std::size_t k = 0; k < answers.size(); ++k) {
       const std::string A = P + ".answers[" + std::to_string(k) + "]";
@@ -279,12 +279,15 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
       if (s >= states)
         rd.fail(A, "state " + std::to_string(s) + " is outside the grid (" +
                        std::to_string(states) + ")");
-      if (r.answers[s] != 0) rd.fail(A, "state " + std::to_string(s) + " is given twice");
+      const std::size_t v = lattice.valid_index(static_cast<std::size_t>(s));
+      if (v == personal::MeansLattice::npos)
+        rd.fail(A, "state " + std::to_string(s) + " is not strictly increasing");
+      if (r.answers[v] != 0) rd.fail(A, "state " + std::to_string(s) + " is given twice");
       if (n < 1 || n > std::numeric_limits<std::uint32_t>::max())
         rd.fail(A, "answers must be in [1, 2^32)");
       if (!std::isfinite(mean)) rd.fail(A, "the mean reward must be finite");
-      r.answers[s] = static_cast<std::uint32_t>(n);
-      r.mean[s] = mean;
+      r.answers[v] = static_cast<std::uint32_t>(n);
+      r.mean[v] = mean;
     }
     const nlohmann::json& pending = rd.member(pj, P, "pending");
     if (!pending.is_null()) {
@@ -300,6 +303,8 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
           rd.unsigned_integer(pending, Q, "action", personal::approach_moves - 1));
       r.pending = q;
     }
+    // Version 1 numbered a trial by the answers before it: the next new trial is past both.
+    r.next_trial = std::max(r.trials, r.pending ? r.pending->trial + 1 : 0);
     try {
       memory.restore(id, std::move(r));
     } catch (const std::exception& e) {

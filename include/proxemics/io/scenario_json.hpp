@@ -12,6 +12,7 @@
 #include <proxemics/experiment/scenario.hpp>
 #include <proxemics/io/detail/json_file.hpp>
 #include <proxemics/io/error.hpp>
+#include <proxemics/personal/means_lattice.hpp>
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/person.hpp>
 
@@ -202,9 +203,11 @@ inline Scene scene_of(const json& doc, const ScenarioReader& r, const char* extr
     // A person standing still needs no velocity (Eq. 3 then gives sigma_front = sigma_f0).
     if (r.find(p, key, "velocity")) person.velocity = r.vector2(p, key, "velocity");
     person.facing = r.number(p, key, "facing");
-    (void)r.member(p, key, "gender");  // required
-    r.choice(p, key, "gender", {"M", social::Gender::male}, {"Fe", social::Gender::female},
-             person.gender);
+    const std::optional<social::Gender> gender =
+        social::parse_gender(r.text(p, key, "gender"));  // required
+    if (!gender)
+      r.fail(key + ".gender", "must be \"M\" or \"Fe\" (or male, female, m, f in any case)");
+    person.gender = *gender;
     person.relationship = r.number(p, key, "relationship");
     if (!(person.relationship >= 0.0 && person.relationship <= 1.0))
       r.fail(key + ".relationship", "must be in [0, 1]");
@@ -257,7 +260,8 @@ inline void read_experiment(const json& doc, const ScenarioReader& r, experiment
               r.triple(j, at, "ground_truth", m.truth.means);
               r.triple(j, at, "initial", m.grid.initial);
               r.number(j, at, "spread", m.grid.spread);
-              r.bounded(j, at, "grid_step", 0.01, 0.5, m.grid.grid_step);
+              r.bounded(j, at, "grid_step", personal::MeansLattice::min_step,
+                        personal::MeansLattice::max_step, m.grid.grid_step);
             });
   p.means = means.grid;
   s.truth = means.truth;

@@ -171,13 +171,9 @@ struct ApproachGeometry {
     return 100.0 * (person - robot).norm();
   }
 
+  /// Throws std::invalid_argument naming the parameter (the grid: MeansLattice::validate).
   void validate() const {
-    if (!(grid_step > 0.0 && grid_step <= 0.25 &&
-          std::abs(1.0 / grid_step - std::round(1.0 / grid_step)) < 1e-9))
-      throw std::invalid_argument(
-          "proxemics::personal::ApproachGeometry: grid_step must divide 1 into at least 4 steps, "
-          "got " +
-          std::to_string(grid_step));
+    lattice().validate("proxemics::personal::ApproachGeometry: grid_step");
     if (!(private_level > 0.0 && private_level < field.amplitude))
       throw std::invalid_argument(
           "proxemics::personal::ApproachGeometry: private_level must be in (0, amplitude), got " +
@@ -249,6 +245,7 @@ class ApproachChain {
       node.approach_distance = distance_of_[entries[first[k]].state];
     }
     space_ = space;
+    lattice_ = g.lattice();
   }
 
   struct Node {
@@ -267,6 +264,9 @@ class ApproachChain {
 
   /// The node of a flat state, npos for a state that is not strictly increasing.
   std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
+  /// The number of a strictly increasing flat state in a person's answer tables
+  /// (MeansLattice::valid_index).
+  std::size_t valid_index(std::size_t state) const { return lattice_.valid_index(state); }
 
   /// @brief The node an action leads to from node k: one node closer or farther, or the farthest
   /// node within `jump` metres (at least one node) for the long moves. A move past either end of
@@ -321,6 +321,7 @@ class ApproachChain {
 
  private:
   learning::GridSpace space_ = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
+  MeansLattice lattice_;
   std::vector<Node> nodes_;
   std::vector<std::size_t> node_of_;
   std::vector<double> sigma_of_, distance_of_;
@@ -344,7 +345,9 @@ struct ChainValues {
   std::vector<std::uint64_t> answers;                 ///< per node
 };
 
-/// @param mean the mean reward per flat state; @param answers the answers per flat state.
+/// @param mean the mean reward per strictly increasing state; @param answers the answers per
+/// strictly increasing state (both numbered by ApproachChain::valid_index, as PersonRecord keeps
+/// them).
 inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<double>& mean,
                               const std::vector<std::uint32_t>& answers,
                               const LearnerParameters& p) {
@@ -358,8 +361,9 @@ inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<doub
     double sum = 0.0;
     std::uint64_t count = 0;
     for (std::size_t s : chain.nodes()[k].states) {
-      sum += mean.at(s) * answers.at(s);
-      count += answers[s];
+      const std::size_t i = chain.valid_index(s);
+      sum += mean.at(i) * answers.at(i);
+      count += answers[i];
     }
     if (count > 0) {
       v.mean[k] = sum / static_cast<double>(count);

@@ -10,15 +10,18 @@
 
 #include <proxemics/learning/grid_space.hpp>
 #include <proxemics/personal/approach_learner.hpp>
+#include <proxemics/personal/means_lattice.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -44,10 +47,8 @@ struct MemoryParameters {
   void validate() const {
     geometry.validate();
     learner.validate();
-    const auto on_grid = [&](double v) {
-      const double k = v / geometry.grid_step;
-      return std::isfinite(v) && v >= 0.0 && v <= 1.0 && std::abs(k - std::round(k)) < 1e-9;
-    };
+    const MeansLattice lattice = geometry.lattice();
+    const auto on_grid = [&](double v) { return lattice.index_of(v) != MeansLattice::npos; };
     if (!on_grid(initial.familiar) || !on_grid(initial.acquaintance) ||
         !on_grid(initial.stranger) ||
         !(initial.familiar < initial.acquaintance && initial.acquaintance < initial.stranger))
@@ -71,107 +72,196 @@ struct Proposal {
   std::uint64_t trial = 0;  ///< the person's trial number (0 = first meeting)
 };
 
-/// @brief One person in the memory: their last observation, their answers per means state, their
-/// random stream and their pending proposal. Every saved member is what resuming needs;
-/// io/memory_json.hpp saves all of them.
-struct PersonRecord {
-  Observation last_seen;  ///< the observation of the last proposal
-  Eigen::Vector2d last_robot =
-      Eigen::Vector2d::Zero();         ///< the robot position of the last proposal
-  std::size_t state = 0;               ///< the current means state (flat grid index)
-  std::vector<double> mean;            ///< mean reward per flat state (0 where never answered)
-  std::vector<std::uint32_t> answers;  ///< answers per flat state
-  std::uint64_t trials = 0;            ///< answers learned from (ε's t)
-  std::uint64_t rng_state = 0;         ///< the person's SplitMix64 state
-  std::optional<Proposal> pending;     ///< the proposal awaiting feedback
-  std::size_t pending_action = 0;      ///< its move (ApproachMove)
+/// @brief What `feedback(id, trial, answer)` did: learned only when `learned`.
+enum class FeedbackStatus {
+  learned,           ///< the answer was for the pending trial: learned, the trial closed
+  unknown_person,    ///< no person with this id (never seen, or erased)
+  no_pending_trial,  ///< the person has no pending proposal (answered or withdrawn already)
+  other_trial        ///< the pending proposal has another trial number (a late or early answer)
+};
 
-  /// The approach chain of `last_seen` (derived, not saved: rebuilt when the observation changes).
-  std::shared_ptr<const ApproachChain> chain;
-  std::array<double, 4> chain_key{{-1.0, -1.0, -1.0, -1.0}};
+/// The status as a word: "learned", "unknown person", "no pending trial", "other trial".
+inline const char* to_string(FeedbackStatus s) {
+  switch (s) {
+    case FeedbackStatus::learned: return "learned";
+    case FeedbackStatus::unknown_person: return "unknown person";
+    case FeedbackStatus::no_pending_trial: return "no pending trial";
+    case FeedbackStatus::other_trial: return "other trial";
+  }
+  return "unknown status";
+}
+
+/// @brief One person in the memory: what resuming needs and nothing derived (io/memory_json.hpp
+/// saves all of it; the approach chain is a cache of the memory, rebuilt when needed).
+///
+/// The answer tables hold one entry per strictly increasing means state, numbered by
+/// MeansLattice::valid_index (165 at a step of 0.1): use `answers_at` / `mean_at` with a flat state.
+struct PersonRecord {
+  /// The observation of the last proposal; its `time` is when the person was last seen.
+  Observation last_observation;
+  Eigen::Vector2d last_robot = Eigen::Vector2d::Zero();  ///< the robot position then
+  std::size_t state = 0;     ///< the current means state (flat grid index, strictly increasing)
+  std::vector<double> mean;  ///< mean reward per valid state (0 where never answered)
+  std::vector<std::uint32_t> answers;  ///< answers per valid state
+  std::uint64_t trials = 0;            ///< answers learned from (ε's t)
+  std::uint64_t next_trial = 0;     ///< the trial number of the next new proposal (withdrawn count)
+  std::uint64_t rng_state = 0;      ///< the person's SplitMix64 state
+  std::optional<Proposal> pending;  ///< the proposal awaiting feedback
+  std::size_t pending_action = 0;   ///< its move (ApproachMove)
+
+  /// Answers at flat state `state` (0 for a state that is not strictly increasing).
+  std::uint32_t answers_at(const MeansLattice& lattice, std::size_t flat) const {
+    const std::size_t k = lattice.valid_index(flat);
+    return k < answers.size() ? answers[k] : 0;
+  }
+  /// Mean reward at flat state `state` (0 where never answered).
+  double mean_at(const MeansLattice& lattice, std::size_t flat) const {
+    const std::size_t k = lattice.valid_index(flat);
+    return k < mean.size() ? mean[k] : 0.0;
+  }
 };
 
 /// @brief A memory of people keyed by id. A copyable value; const members are safe to call from
-/// several threads, `propose` and `feedback` need exclusive access.
+/// several threads, `propose`, `feedback`, `withdraw`, `erase`, `forget_unseen_since` and
+/// `restore` need exclusive access.
+///
+/// The approach chains (about 33 KB a person at a step of 0.1) are a cache, not part of a person:
+/// kept for the `chain_cache_size` people proposed to most recently, rebuilt from the last
+/// observation otherwise, never saved. A person at rest costs their answer tables (12 bytes per
+/// valid state) and their observation.
 class PersonalMemory {
  public:
+  /// The most approach chains kept (the people proposed to most recently).
+  static constexpr std::size_t chain_cache_size = 64;
+
   explicit PersonalMemory(MemoryParameters parameters = {}, std::uint64_t seed = 1)
-      : parameters_((parameters.validate(), std::move(parameters))), seed_(seed) {
-    const learning::GridSpace space = parameters_.geometry.space();
-    initial_state_ =
-        space.encode(space.point_of({parameters_.initial.familiar, parameters_.initial.acquaintance,
-                                     parameters_.initial.stranger}));
+      : d_(std::make_shared<Data>(std::move(parameters), seed)) {}
+
+  /// A deep copy: the copy and the original learn independently.
+  PersonalMemory(const PersonalMemory& o) : d_(std::make_shared<Data>(*o.d_)) {}
+  /// @brief Takes over `o`'s people; `o` is left an empty memory of the same parameters and seed.
+  /// A lateral_spread() made from `o` now reads this memory.
+  PersonalMemory(PersonalMemory&& o) : d_(std::move(o.d_)) {
+    o.d_ = std::make_shared<Data>(d_->parameters, d_->seed);
   }
+  /// Copies `o`'s content into this memory (a lateral_spread() made from this memory reads it).
+  PersonalMemory& operator=(const PersonalMemory& o) {
+    if (this != &o) {
+      Data copy = *o.d_;
+      *d_ = std::move(copy);
+    }
+    return *this;
+  }
+  /// Moves `o`'s content into this memory; `o` keeps its parameters and is left empty.
+  PersonalMemory& operator=(PersonalMemory&& o) {
+    if (this != &o) {
+      Data empty(o.d_->parameters, o.d_->seed);
+      *d_ = std::move(*o.d_);
+      *o.d_ = std::move(empty);
+    }
+    return *this;
+  }
+  ~PersonalMemory() = default;
 
   /// @brief Proposes the means for the next approach to `person`, seen from `robot` (metres).
   /// A new id is added. If the person already has a pending proposal, the same means are
-  /// returned, re-evaluated for this observation (no new decision).
+  /// returned, re-evaluated for this observation (no new decision, the same trial number).
+  /// `person.time` becomes the person's last-seen time.
   /// @throws std::invalid_argument for an empty id, a relationship outside [0, 1], non-finite
-  ///   position, facing, velocity or robot.
+  ///   time, position, facing, velocity or robot; whatever building the approach chain throws
+  ///   (e.g. a walking person with a negative γ_f). On any exception the memory is unchanged.
   const Proposal& propose(const Observation& person, const Eigen::Vector2d& robot) {
     check(person, robot);
-    auto it = people_.find(person.id);
-    if (it == people_.end()) it = people_.emplace(person.id, new_record(person.id)).first;
-    PersonRecord& r = it->second;
-    r.last_seen = person;
-    r.last_robot = robot;
-    const ApproachChain& chain = chain_of(r);
+    Data& d = *d_;
+    const auto it = d.people.find(person.id);
+    const PersonRecord* known = it == d.people.end() ? nullptr : &it->second;
+    // Everything that can throw comes before the first change: the chain, the decision (on a copy
+    // of the random stream) and the copies of the observation and of a new record.
+    const ChainKey key = key_of(person, robot);
+    std::shared_ptr<const ApproachChain> chain = d.cached_chain(person.id, key);
+    if (!chain) chain = std::make_shared<const ApproachChain>(d.parameters.geometry, person, robot);
+    Observation seen = person;
+    std::optional<PersonRecord> fresh;
+    if (!known) fresh = d.new_record(person.id);
+    const PersonRecord& r = known ? *known : *fresh;
+    std::uint64_t rng = r.rng_state;
+    std::size_t action = r.pending_action;
+    Proposal next;
     if (r.pending) {
-      *r.pending = evaluate(chain, r.pending->state, r.pending->trial);
-      return *r.pending;
+      next = evaluate(*chain, r.pending->state, r.pending->trial);
+    } else {
+      action = static_cast<std::size_t>(ApproachMove::stay);
+      if (r.trials > 0) action = choose(r, *chain, rng);
+      const std::size_t to =
+          chain->move(r.state, static_cast<ApproachMove>(action), d.parameters.learner.jump);
+      next = evaluate(*chain, to, r.next_trial);
     }
-    std::size_t a = static_cast<std::size_t>(ApproachMove::stay);
-    if (r.trials > 0) a = choose(r, chain);
-    const std::size_t next =
-        chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
-    r.pending_action = a;
-    r.pending = evaluate(chain, next, r.trials);
-    return *r.pending;
+    d.keep_chain(person.id, key, chain);  // a cache: harmless if what follows throws
+    PersonRecord& w =
+        known ? it->second : d.people.emplace(person.id, std::move(*fresh)).first->second;
+    // From here nothing throws.
+    w.last_observation = std::move(seen);
+    w.last_robot = robot;
+    w.rng_state = rng;
+    if (!w.pending) {
+      w.pending_action = action;
+      ++w.next_trial;
+    }
+    w.pending = next;
+    return *w.pending;
   }
 
   /// @brief The paper's reward R for the pending approach. @throws std::invalid_argument for a
   /// non-finite reward; std::out_of_range for an unknown id; std::logic_error with no pending
   /// proposal.
   void feedback(const std::string& id, Reward reward) {
-    if (!std::isfinite(reward.value))
-      throw std::invalid_argument("proxemics::personal::PersonalMemory: the reward for '" + id +
-                                  "' must be finite, got " + std::to_string(reward.value));
-    learn(pending_record(id), reward.value);
+    learn(pending_record(id), signal(id, reward));
   }
 
   /// @brief Yes/no: +1 / −1.
   void feedback(const std::string& id, Acceptable answer) {
-    learn(pending_record(id), answer.yes ? 1.0 : -1.0);
+    learn(pending_record(id), signal(answer));
   }
 
   /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale).
   void feedback(const std::string& id, ReactedAt d) {
-    if (!(std::isfinite(d.distance) && d.distance >= 0.0))
-      throw std::invalid_argument(
-          "proxemics::personal::PersonalMemory: the reaction distance for '" + id +
-          "' must be finite and >= 0, got " + std::to_string(d.distance));
+    check_reaction(id, d);
     PersonRecord& r = pending_record(id);
-    const double off =
-        std::abs(r.pending->approach_distance - d.distance) / parameters_.reaction_scale;
-    learn(r, -std::min(1.0, off));
+    learn(r, signal(r, d));
   }
 
-  /// @brief Drops the person's pending proposal without learning (the approach did not happen).
+  /// @brief The reward R for trial `trial` of `id`: learned only if that trial is the pending one
+  /// (FeedbackStatus::learned); a late answer to an answered or withdrawn trial, an unknown id or
+  /// no pending proposal change nothing and say so. @throws std::invalid_argument for a
+  /// non-finite reward.
+  FeedbackStatus feedback(const std::string& id, std::uint64_t trial, Reward reward) {
+    const double r = signal(id, reward);
+    return learn_if(id, trial, [&](const PersonRecord&) { return r; });
+  }
+  /// @brief Yes/no for trial `trial` of `id` (see the Reward overload).
+  FeedbackStatus feedback(const std::string& id, std::uint64_t trial, Acceptable answer) {
+    return learn_if(id, trial, [&](const PersonRecord&) { return signal(answer); });
+  }
+  /// @brief A reaction for trial `trial` of `id` (see the Reward overload). @throws
+  /// std::invalid_argument for a negative or non-finite distance.
+  FeedbackStatus feedback(const std::string& id, std::uint64_t trial, ReactedAt d) {
+    check_reaction(id, d);
+    return learn_if(id, trial, [&](const PersonRecord& r) { return signal(r, d); });
+  }
+
+  /// @brief Drops the person's pending proposal without learning (the approach did not happen);
+  /// its trial number is not given again. @throws std::out_of_range for an unknown id.
   void withdraw(const std::string& id) { record(id).pending.reset(); }
 
   /// The pending proposal of `id`, nullptr if none (or unknown id).
   const Proposal* pending(const std::string& id) const {
-    const auto it = people_.find(id);
-    return it == people_.end() || !it->second.pending ? nullptr : &*it->second.pending;
+    const auto it = d_->people.find(id);
+    return it == d_->people.end() || !it->second.pending ? nullptr : &*it->second.pending;
   }
 
   /// @brief The means the robot should use now for `id`: the pending proposal's, else the current
   /// state's; the initial means for an unknown id.
-  social::RelationshipMeans<double> means(const std::string& id) const {
-    const auto it = people_.find(id);
-    if (it == people_.end()) return parameters_.initial;
-    return means_of(it->second.pending ? it->second.pending->state : it->second.state);
-  }
+  social::RelationshipMeans<double> means(const std::string& id) const { return d_->means(id); }
 
   /// @brief The learned model without exploration: the tried means state of largest mean reward
   /// on the chain of the person's last observation (ties: the current node, else the nearest to
@@ -182,15 +272,17 @@ class PersonalMemory {
 
   /// The flat state of best_means (see there).
   std::size_t best_state(const std::string& id) const {
-    const auto it = people_.find(id);
-    if (it == people_.end()) return initial_state_;
+    const Data& d = *d_;
+    const auto it = d.people.find(id);
+    if (it == d.people.end()) return d.initial_state;
     const PersonRecord& r = it->second;
-    std::shared_ptr<const ApproachChain> own;
-    if (!r.chain)
-      own = std::make_shared<const ApproachChain>(parameters_.geometry, r.last_seen, r.last_robot);
-    const ApproachChain& chain = r.chain ? *r.chain : *own;
-    const ChainValues v = plan_chain(chain, r.mean, r.answers, parameters_.learner);
-    const std::size_t here = chain.node_of(r.state);
+    std::shared_ptr<const ApproachChain> chain =
+        d.cached_chain(id, key_of(r.last_observation, r.last_robot));
+    if (!chain)
+      chain = std::make_shared<const ApproachChain>(d.parameters.geometry, r.last_observation,
+                                                    r.last_robot);
+    const ChainValues v = plan_chain(*chain, r.mean, r.answers, d.parameters.learner);
+    const std::size_t here = chain->node_of(r.state);
     std::size_t best = here;
     for (std::size_t k = 0; k < v.mean.size(); ++k) {
       if (v.answers[k] == 0) continue;
@@ -199,62 +291,190 @@ class PersonalMemory {
            (k > here ? k - here : here - k) < (best > here ? best - here : here - best)))
         best = k;
     }
-    return best == here ? r.state : chain.representative(best, r.state);
+    return best == here ? r.state : chain->representative(best, r.state);
   }
 
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
   /// LateralSpread (docs/concepts.md) for social::SocialField.
   double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
-    const double r_r = ApproachGeometry::distance_cm(person.position, robot);
-    return parameters_.geometry.model.sigma_si(person.gender, r_r, person.relationship,
-                                               means(person.id));
+    return d_->sigma_si(person, robot);
   }
 
-  /// @brief A LateralSpread callable reading this memory (which must outlive it).
-  struct Spread {
-    const PersonalMemory* memory;
-    double operator()(const social::Person<double>& p, const Eigen::Vector2d& robot) const {
-      return memory->sigma_si(p, robot);
-    }
-  };
-  Spread lateral_spread() const { return Spread{this}; }
+  class Spread;
+  /// @brief A LateralSpread reading this memory's current means. It shares the memory's state
+  /// (it never dangles): it reads this memory as it learns and as it is assigned; after this
+  /// memory is moved from, the memory it was moved to; after this memory is destroyed, its last
+  /// state. Reading it while the memory is changed needs the same exclusion as the memory.
+  Spread lateral_spread() const;
 
-  bool contains(const std::string& id) const { return people_.count(id) != 0; }
-  std::size_t size() const { return people_.size(); }
+  /// The ids of everyone in the memory, sorted.
+  std::vector<std::string> ids() const {
+    std::vector<std::string> out;
+    out.reserve(d_->people.size());
+    for (const auto& entry : d_->people) out.push_back(entry.first);
+    return out;
+  }
+  bool contains(const std::string& id) const { return d_->people.count(id) != 0; }
+  std::size_t size() const { return d_->people.size(); }
+  /// @brief The time (the Observation::time of the latest proposal) `id` was last seen; nothing
+  /// for an unknown id.
+  std::optional<double> last_seen(const std::string& id) const {
+    const auto it = d_->people.find(id);
+    if (it == d_->people.end()) return std::nullopt;
+    return it->second.last_observation.time;
+  }
+  /// @brief Forgets `id` (their answers, pending proposal and cache): true if they were there.
+  /// They are gone from the next save; seen again, they start anew.
+  bool erase(const std::string& id) {
+    d_->drop_chain(id);
+    return d_->people.erase(id) != 0;
+  }
+  /// @brief Forgets everyone last seen before `time` (strictly); returns how many.
+  /// @throws std::invalid_argument for a NaN time.
+  std::size_t forget_unseen_since(double time) {
+    if (std::isnan(time))
+      throw std::invalid_argument(
+          "proxemics::personal::PersonalMemory: forget_unseen_since needs a time, got NaN");
+    std::size_t n = 0;
+    for (auto it = d_->people.begin(); it != d_->people.end();) {
+      if (it->second.last_observation.time < time) {
+        d_->drop_chain(it->first);
+        it = d_->people.erase(it);
+        ++n;
+      } else {
+        ++it;
+      }
+    }
+    return n;
+  }
+
   /// @throws std::out_of_range naming the id.
   const PersonRecord& person(const std::string& id) const {
-    const auto it = people_.find(id);
-    if (it == people_.end())
+    const auto it = d_->people.find(id);
+    if (it == d_->people.end())
       throw std::out_of_range("proxemics::personal::PersonalMemory: unknown person '" + id + "'");
     return it->second;
   }
-  const std::map<std::string, PersonRecord>& people() const { return people_; }
-  const MemoryParameters& parameters() const { return parameters_; }
-  std::uint64_t seed() const { return seed_; }
+  /// Everyone, by id (what is saved; no caches).
+  const std::map<std::string, PersonRecord>& people() const { return d_->people; }
+  const MemoryParameters& parameters() const { return d_->parameters; }
+  std::uint64_t seed() const { return d_->seed; }
+  /// The means lattice of the parameters' grid.
+  const MeansLattice& lattice() const { return d_->lattice; }
   social::RelationshipMeans<double> means_of(std::size_t state) const {
-    return parameters_.geometry.means_of(parameters_.geometry.space().decode(state));
+    return d_->means_of(state);
   }
 
-  /// @brief Puts a saved person back (io/memory_json.hpp). @throws std::invalid_argument if the
-  /// record does not fit these parameters (table size, states).
+  /// @brief Puts a saved person back (io/memory_json.hpp), replacing one of the same id.
+  /// @throws std::invalid_argument if the record does not fit these parameters (table sizes,
+  ///   states, trial numbers) or holds a non-finite number or a bad observation; the memory is
+  ///   then unchanged.
   void restore(const std::string& id, PersonRecord r) {
-    const std::size_t states = parameters_.geometry.space().num_states();
+    Data& d = *d_;
     if (id.empty())
       throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
-    const learning::GridSpace space = parameters_.geometry.space();
+    r.last_observation.id = id;
+    check(r.last_observation, r.last_robot);
+    const std::size_t valid = d.lattice.valid_states();
     const auto proposable = [&](std::size_t s) {
-      return s < states && learning::increasing(space.decode(s));
+      return d.lattice.valid_index(s) != MeansLattice::npos;
     };
-    if (r.mean.size() != states || r.answers.size() != states || !proposable(r.state) ||
-        !finite_record(r) ||
+    const std::string who = "proxemics::personal::PersonalMemory: the record of '" + id + "' ";
+    if (r.mean.size() != valid || r.answers.size() != valid || !proposable(r.state) ||
         (r.pending && (!proposable(r.pending->state) || r.pending_action >= approach_moves)))
-      throw std::invalid_argument("proxemics::personal::PersonalMemory: the record of '" + id +
-                                  "' does not fit the memory's grid");
-    r.chain.reset();
-    people_[id] = std::move(r);
+      throw std::invalid_argument(who + "does not fit the memory's grid");
+    for (double m : r.mean)
+      if (!std::isfinite(m)) throw std::invalid_argument(who + "holds a non-finite mean reward");
+    if (r.pending &&
+        (!std::isfinite(r.pending->sigma_si) || !std::isfinite(r.pending->approach_distance)))
+      throw std::invalid_argument(who + "has a non-finite pending proposal");
+    if (r.pending && r.pending->trial >= r.next_trial)
+      throw std::invalid_argument(who + "has a pending trial number not below its next one");
+    if (r.pending) r.pending->means = means_of(r.pending->state);
+    d.drop_chain(id);
+    d.people[id] = std::move(r);
   }
 
  private:
+  using ChainKey = std::array<double, 4>;
+
+  struct CachedChain {
+    std::string id;
+    ChainKey key;
+    std::shared_ptr<const ApproachChain> chain;
+  };
+
+  // All of a memory, shared with the lateral spreads made from it.
+  struct Data {
+    MemoryParameters parameters;
+    std::uint64_t seed;
+    MeansLattice lattice;
+    std::size_t initial_state = 0;
+    std::map<std::string, PersonRecord> people;
+    std::vector<CachedChain> chains;  // least recently used first
+
+    Data(MemoryParameters p, std::uint64_t s)
+        : parameters((p.validate(), std::move(p))),
+          seed(s),
+          lattice(parameters.geometry.lattice()) {
+      const learning::GridSpace space = lattice.space();
+      initial_state =
+          space.encode(space.point_of({parameters.initial.familiar, parameters.initial.acquaintance,
+                                       parameters.initial.stranger}));
+    }
+
+    social::RelationshipMeans<double> means_of(std::size_t state) const {
+      return lattice.means_of(lattice.space().decode(state));
+    }
+    social::RelationshipMeans<double> means(const std::string& id) const {
+      const auto it = people.find(id);
+      if (it == people.end()) return parameters.initial;
+      return means_of(it->second.pending ? it->second.pending->state : it->second.state);
+    }
+    double sigma_si(const social::Person<double>& person, const Eigen::Vector2d& robot) const {
+      const double r_r = ApproachGeometry::distance_cm(person.position, robot);
+      return parameters.geometry.model.sigma_si(person.gender, r_r, person.relationship,
+                                                means(person.id));
+    }
+
+    PersonRecord new_record(const std::string& id) const {
+      PersonRecord r;
+      r.state = initial_state;
+      r.mean.assign(lattice.valid_states(), 0.0);
+      r.answers.assign(lattice.valid_states(), 0);
+      r.rng_state = seed ^ detail::hash_id(id);
+      return r;
+    }
+
+    std::shared_ptr<const ApproachChain> cached_chain(const std::string& id,
+                                                      const ChainKey& key) const {
+      for (const CachedChain& c : chains)
+        if (c.id == id) return c.key == key ? c.chain : nullptr;
+      return nullptr;
+    }
+    // Makes `chain` the most recent entry of `id`, dropping the least recent beyond the limit.
+    void keep_chain(const std::string& id, const ChainKey& key,
+                    std::shared_ptr<const ApproachChain> chain) {
+      auto it = chains.begin();
+      while (it != chains.end() && it->id != id) ++it;
+      if (it == chains.end()) {
+        if (chains.size() >= chain_cache_size) chains.erase(chains.begin());
+        chains.push_back({id, key, std::move(chain)});
+      } else {
+        it->key = key;
+        it->chain = std::move(chain);
+        std::rotate(it, it + 1, chains.end());
+      }
+    }
+    void drop_chain(const std::string& id) {
+      for (auto it = chains.begin(); it != chains.end(); ++it)
+        if (it->id == id) {
+          chains.erase(it);
+          return;
+        }
+    }
+  };
+
   static void check(const Observation& o, const Eigen::Vector2d& robot) {
     const std::string who = "proxemics::personal::PersonalMemory: person '" + o.id + "': ";
     if (o.id.empty())
@@ -264,36 +484,15 @@ class PersonalMemory {
                                   std::to_string(o.relationship));
     if (!o.position.allFinite() || !std::isfinite(o.facing) || !o.velocity.allFinite())
       throw std::invalid_argument(who + "position, facing and velocity must be finite");
+    if (!std::isfinite(o.time)) throw std::invalid_argument(who + "the time must be finite");
     if (!robot.allFinite()) throw std::invalid_argument(who + "the robot position must be finite");
-  }
-
-  static bool finite_record(const PersonRecord& r) {
-    for (double m : r.mean)
-      if (!std::isfinite(m)) return false;
-    return true;
-  }
-
-  PersonRecord new_record(const std::string& id) const {
-    PersonRecord r;
-    const std::size_t states = parameters_.geometry.space().num_states();
-    r.state = initial_state_;
-    r.mean.assign(states, 0.0);
-    r.answers.assign(states, 0);
-    r.rng_state = seed_ ^ detail::hash_id(id);
-    return r;
   }
 
   // The chain depends on the observation through gender, r_i, r_r and the speed (σ_front): it is
   // rebuilt only when one of them changes.
-  const ApproachChain& chain_of(PersonRecord& r) const {
-    const Observation& o = r.last_seen;
-    const std::array<double, 4> key{{o.gender == social::Gender::male ? 0.0 : 1.0, o.relationship,
-                                     (o.position - r.last_robot).norm(), o.velocity.norm()}};
-    if (!r.chain || key != r.chain_key) {
-      r.chain = std::make_shared<const ApproachChain>(parameters_.geometry, o, r.last_robot);
-      r.chain_key = key;
-    }
-    return *r.chain;
+  static ChainKey key_of(const Observation& o, const Eigen::Vector2d& robot) {
+    return {{o.gender == social::Gender::male ? 0.0 : 1.0, o.relationship,
+             (o.position - robot).norm(), o.velocity.norm()}};
   }
 
   // The proposal of a state, read off the observation's chain (σ_si and the approach distance are
@@ -309,26 +508,26 @@ class PersonalMemory {
   }
 
   // ε-greedy on the planned Q(node, ·): explore uniformly over all moves, else the first greedy
-  // move (stay wins ties).
-  std::size_t choose(PersonRecord& r, const ApproachChain& chain) const {
-    detail::SplitMix64 rng{r.rng_state};
+  // move (stay wins ties). `rng_state` is the person's random stream, advanced.
+  std::size_t choose(const PersonRecord& r, const ApproachChain& chain,
+                     std::uint64_t& rng_state) const {
+    detail::SplitMix64 rng{rng_state};
     std::size_t a;
-    const LearnerParameters& l = parameters_.learner;
+    const LearnerParameters& l = d_->parameters.learner;
     const double eps =
         learning::EpsilonSchedule::exponential(l.epsilon_start, l.epsilon_decay, l.epsilon_min)
             .at(r.trials);
     if (eps > 0.0 && rng.uniform() < eps)
       a = rng.below(approach_moves);
     else
-      a = greedy_move(plan_chain(chain, r.mean, r.answers, parameters_.learner),
-                      chain.node_of(r.state));
-    r.rng_state = rng.state;
+      a = greedy_move(plan_chain(chain, r.mean, r.answers, l), chain.node_of(r.state));
+    rng_state = rng.state;
     return a;
   }
 
   PersonRecord& record(const std::string& id) {
-    const auto it = people_.find(id);
-    if (it == people_.end())
+    const auto it = d_->people.find(id);
+    if (it == d_->people.end())
       throw std::out_of_range("proxemics::personal::PersonalMemory: feedback for unknown person '" +
                               id + "'");
     return it->second;
@@ -342,22 +541,67 @@ class PersonalMemory {
     return r;
   }
 
+  // The learning signal of each kind of feedback (docs/model.md, "Personal proxemics").
+  static double signal(const std::string& id, Reward reward) {
+    if (!std::isfinite(reward.value))
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: the reward for '" + id +
+                                  "' must be finite, got " + std::to_string(reward.value));
+    return reward.value;
+  }
+  static double signal(Acceptable answer) { return answer.yes ? 1.0 : -1.0; }
+  static void check_reaction(const std::string& id, ReactedAt d) {
+    if (!(std::isfinite(d.distance) && d.distance >= 0.0))
+      throw std::invalid_argument(
+          "proxemics::personal::PersonalMemory: the reaction distance for '" + id +
+          "' must be finite and >= 0, got " + std::to_string(d.distance));
+  }
+  double signal(const PersonRecord& r, ReactedAt d) const {
+    const double off =
+        std::abs(r.pending->approach_distance - d.distance) / d_->parameters.reaction_scale;
+    return -std::min(1.0, off);
+  }
+
+  template <class Signal>
+  FeedbackStatus learn_if(const std::string& id, std::uint64_t trial, const Signal& signal_of) {
+    const auto it = d_->people.find(id);
+    if (it == d_->people.end()) return FeedbackStatus::unknown_person;
+    PersonRecord& r = it->second;
+    if (!r.pending) return FeedbackStatus::no_pending_trial;
+    if (r.pending->trial != trial) return FeedbackStatus::other_trial;
+    learn(r, signal_of(r));
+    return FeedbackStatus::learned;
+  }
+
   // The answer updates the running mean of the proposed state (step max(alpha_min, 1/n)).
   void learn(PersonRecord& r, double reward) {
     const std::size_t s = r.pending->state;
-    std::uint32_t& n = r.answers[s];
+    const std::size_t k = d_->lattice.valid_index(s);
+    std::uint32_t& n = r.answers[k];
     if (n < std::numeric_limits<std::uint32_t>::max()) ++n;
-    const double step = std::max(parameters_.learner.alpha_min, 1.0 / static_cast<double>(n));
-    r.mean[s] += step * (reward - r.mean[s]);
+    const double step = std::max(d_->parameters.learner.alpha_min, 1.0 / static_cast<double>(n));
+    r.mean[k] += step * (reward - r.mean[k]);
     ++r.trials;
     r.state = s;
     r.pending.reset();
   }
 
-  MemoryParameters parameters_;
-  std::uint64_t seed_;
-  std::size_t initial_state_ = 0;
-  std::map<std::string, PersonRecord> people_;
+  std::shared_ptr<Data> d_;
 };
+
+/// @brief The LateralSpread of a memory (PersonalMemory::lateral_spread): holds the memory's
+/// state, so it stays valid whatever happens to the memory object.
+class PersonalMemory::Spread {
+ public:
+  double operator()(const social::Person<double>& p, const Eigen::Vector2d& robot) const {
+    return d_->sigma_si(p, robot);
+  }
+
+ private:
+  friend class PersonalMemory;
+  explicit Spread(std::shared_ptr<const Data> d) : d_(std::move(d)) {}
+  std::shared_ptr<const Data> d_;
+};
+
+inline PersonalMemory::Spread PersonalMemory::lateral_spread() const { return Spread(d_); }
 
 }  // namespace proxemics::personal

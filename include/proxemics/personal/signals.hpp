@@ -22,6 +22,9 @@ struct Observation {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< (x_i, y_i)
   double facing = 0.0;                                 ///< θ_i
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< (ẋ_i, ẏ_i), Eq. 3
+  /// When the person was seen: seconds on the caller's clock (finite; e.g. a message stamp). The
+  /// memory keeps the latest as the person's last-seen time (PersonalMemory::last_seen).
+  double time = 0.0;
 };
 
 /// @brief What the memory observes of a person of the social field (the id, pose, velocity and
