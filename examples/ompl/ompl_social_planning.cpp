@@ -6,6 +6,7 @@
 // evaluator.
 //
 //   ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]
+//                        [--max-iterations N]
 //
 // Prints the path as lines `x y`, then
 // `summary solved=0|1 planner=… time_ms=… length=… mechanical_work=… integral_cost=… max_cost=…`.
@@ -28,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -63,10 +65,13 @@ struct Table {
 
 const cli::Program program{
     "ompl_social_planning",
-    "usage: ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]\n",
+    "usage: ompl_social_planning [--planner trrt|bitrrt|rrtstar] [--seed S] [--time SEC]\n"
+    "                            [--max-iterations N]\n",
     "  --planner P   OMPL's TRRT (default), BiTRRT or RRT*\n"
     "  --seed S      OMPL's seed, 0 to 4294967295 (default 1; 0: OMPL picks one)\n"
     "  --time SEC    time budget [s], in (0, 86400] (default 2)\n"
+    "  --max-iterations N  iteration budget, 1 to 100000000 (default: none); with a seed, the\n"
+    "                run does not depend on the machine's speed\n"
     "  --help, -h    this text\n"
     "Exit status: 0 solved, 1 not solved, 2 a bad command line or an error.\n",
     2};
@@ -79,6 +84,7 @@ int plan(int argc, char** argv) {
   std::size_t planner = 0;
   std::uint_fast32_t seed = 1;
   double time_s = 2.0;
+  std::size_t max_iterations = 0;  // 0: no iteration budget
   cli::Args args(argc, argv);
   while (args.next()) {
     if (args.is("--planner"))
@@ -87,6 +93,8 @@ int plan(int argc, char** argv) {
       seed = static_cast<std::uint_fast32_t>(args.count(0, 0xFFFFFFFFu));
     else if (args.is("--time"))
       time_s = args.number_above(0.0, 86400.0);
+    else if (args.is("--max-iterations"))
+      max_iterations = static_cast<std::size_t>(args.count(1, 100000000));
     else
       args.unknown();
   }
@@ -105,8 +113,14 @@ int plan(int argc, char** argv) {
   auto setup = proxemics::ompl::make_simple_setup(problem, field, Table{});
   setup->setPlanner(
       proxemics::ompl::make_planner(kinds[planner], setup->getSpaceInformation(), 0.25));
-  const auto solution =
-      proxemics::ompl::solve_points(*setup, ::ompl::base::timedPlannerTerminationCondition(time_s));
+  // OMPL's planners evaluate the termination condition once per iteration.
+  auto evaluations = std::make_shared<std::size_t>(0);
+  const ::ompl::base::PlannerTerminationCondition iteration_budget([evaluations, max_iterations] {
+    return max_iterations > 0 && ++*evaluations > max_iterations;
+  });
+  const auto solution = proxemics::ompl::solve_points(
+      *setup, ::ompl::base::plannerOrTerminationCondition(
+                  ::ompl::base::timedPlannerTerminationCondition(time_s), iteration_budget));
 
   for (const P2& p : solution.path) std::printf("%.4f %.4f\n", p.x(), p.y());
   const auto costs = proxemics::planning::evaluate_path(field, solution.path);

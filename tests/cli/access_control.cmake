@@ -39,8 +39,8 @@ foreach(_seed 1 2 3 4 5)
     COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:access_control> -DSEED=${_seed}
             -P "${CMAKE_CURRENT_LIST_FILE}")
 endforeach()
-add_test(NAME "cli: access_control rejects a bad option" COMMAND access_control --steps -3)
-set_tests_properties("cli: access_control rejects a bad option" PROPERTIES WILL_FAIL ON)
-add_test(NAME "cli: access_control rejects a bad alpha" COMMAND access_control --alpha 0)
-set_tests_properties("cli: access_control rejects a bad alpha" PROPERTIES
-  PASS_REGULAR_EXPRESSION "alpha")
+include("${CMAKE_CURRENT_LIST_DIR}/scripts/check_function.cmake")  # proxemics_cli_check()
+proxemics_cli_check(NAME "access_control rejects a bad option" PROGRAM access_control RC 2 ARGS "--steps|-3"
+                    STDOUT "^$" STDERR "^access_control: --steps: '-3' is not a non-negative integer\nusage: ")
+proxemics_cli_check(NAME "access_control rejects a bad alpha" PROGRAM access_control RC 2 ARGS "--alpha|0"
+                    STDOUT "^$" STDERR [=[^access_control: --alpha: '0' is out of range \(0, 1\]]=])

@@ -2,42 +2,13 @@
 # "<program>: <option>: <reason>"; lost output, a bad file or any error is exit status 1 with a
 # message naming the file or key; --help is exit status 0 with the usage on stdout. One test per
 # class of failure; tests/cli/<program>.cmake hold the programs' own cases.
-set(_check "${CMAKE_CURRENT_LIST_DIR}/scripts/check.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/scripts/check_function.cmake")  # proxemics_cli_check()
 set(_out "${PROJECT_BINARY_DIR}/tests/cli_failures")
 file(MAKE_DIRECTORY "${_out}")
 set(_people3 "${PROJECT_SOURCE_DIR}/examples/scenarios/people3.json")
 set(_two "${PROJECT_SOURCE_DIR}/tests/data/social/field_eval_two.json")
 set(_fll "${PROJECT_SOURCE_DIR}/examples/data/paper_social_relationship.fll")
 set(_tiny "--seeds|1|--iterations|20|--threads|1")  # table2 in well under a second
-
-# proxemics_cli_check(NAME <test> PROGRAM <target> RC <status> [ARGS a|b|c] [INPUT file]
-#   [STDOUT_FILE file] [STDOUT regex] [STDERR regex] [VARIANT_FROM text VARIANT_TO text]
-#   [LINK file LINK_TO target])
-# With VARIANT_FROM, the test first writes a copy of people3.json with one substitution, and the
-# string @VARIANT@ in ARGS names it.
-function(proxemics_cli_check)
-  cmake_parse_arguments(C "" "NAME;PROGRAM;RC;ARGS;INPUT;STDOUT_FILE;STDOUT;STDERR;VARIANT_FROM;VARIANT_TO;LINK;LINK_TO" "" ${ARGN})
-  set(_defs "-DPROGRAM=$<TARGET_FILE:${C_PROGRAM}>" "-DEXPECT_RC=${C_RC}")
-  if(DEFINED C_VARIANT_FROM)
-    string(MAKE_C_IDENTIFIER "${C_NAME}" _id)
-    set(_variant "${_out}/${_id}.json")
-    string(REPLACE "@VARIANT@" "${_variant}" C_ARGS "${C_ARGS}")
-    list(APPEND _defs "-DVARIANT=${_variant}" "-DVARIANT_OF=${_people3}" "-DVARIANT_FROM=${C_VARIANT_FROM}"
-         "-DVARIANT_TO=${C_VARIANT_TO}")
-  endif()
-  foreach(_k ARGS INPUT STDOUT_FILE LINK LINK_TO)
-    if(DEFINED C_${_k})
-      list(APPEND _defs "-D${_k}=${C_${_k}}")
-    endif()
-  endforeach()
-  if(DEFINED C_STDOUT)
-    list(APPEND _defs "-DEXPECT_STDOUT=${C_STDOUT}")
-  endif()
-  if(DEFINED C_STDERR)
-    list(APPEND _defs "-DEXPECT_STDERR=${C_STDERR}")
-  endif()
-  add_test(NAME "cli: ${C_NAME}" COMMAND "${CMAKE_COMMAND}" ${_defs} -P "${_check}")
-endfunction()
 
 set(_programs table2 table3 robot_study access_control visit_order fis_eval field_eval reward_landscape)
 
@@ -112,8 +83,14 @@ add_test(NAME "cli: table2 output changes with means.spread"
           [=[-DTO="spread": 0.3]=] -P "${CMAKE_CURRENT_LIST_DIR}/scripts/differs.cmake")
 
 # ---- Unreproducible: a 64-bit seed is used whole, one past it is refused.
-proxemics_cli_check(NAME "robot_study takes a 64-bit seed whole" PROGRAM robot_study RC 0 ARGS "--trials|3|--seed|4294967296"
+proxemics_cli_check(NAME "robot_study echoes a 64-bit seed whole" PROGRAM robot_study RC 0 ARGS "--trials|3|--seed|4294967296"
                     STDOUT "seed 4294967296, personal memory\n")
+# ... and uses it whole: 2^32 cut to 32 bits would be seed 0, whose run differs (the seed the
+# header echoes is left out of the comparison; two runs of one seed agree).
+add_test(NAME "cli: robot_study uses a 64-bit seed whole"
+  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:robot_study>" "-DBASE=--trials|30"
+          "-DREFERENCE=--seed|0" "-DVARIANTS=--seed|4294967296" "-DDROP=seed [0-9]+"
+          -P "${CMAKE_CURRENT_LIST_DIR}/scripts/options_change.cmake")
 proxemics_cli_check(NAME "access_control refuses a seed above 2^64 - 1" PROGRAM access_control RC 2
                     ARGS "--seed|18446744073709551616" STDERR "--seed: '18446744073709551616' is not an integer below 2\\^64")
 

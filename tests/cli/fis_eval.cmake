@@ -16,19 +16,23 @@ foreach(_name mamdani_terms norms hedges takagi_sugeno paper_social_relationship
             "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/fis_eval_${_name}.out" -P "${_fis_run}")
 endforeach()
 
-# Errors: message on stderr, exit status != 0.
+# Errors: the message on stderr, exit status 1 for a bad file or row (2 for a bad command line).
 function(_fis_eval_error name fll rows regex)
+  set(_rc 1)
+  if(ARGC GREATER 4)
+    set(_rc "${ARGV4}")
+  endif()
   add_test(NAME "cli: fis_eval ${name}"
     COMMAND "${CMAKE_COMMAND}" "-DFIS_EVAL=$<TARGET_FILE:fis_eval>" "-DFLL=${fll}" "-DROWS=${rows}"
-            "-DEXPECT_ERROR=${regex}" -P "${_fis_run}")
+            "-DEXPECT_ERROR=${regex}" "-DEXPECT_RC=${_rc}" -P "${_fis_run}")
 endfunction()
 set(_fis_paper "${PROJECT_SOURCE_DIR}/examples/data/paper_social_relationship.fll")
 _fis_eval_error("rejects a malformed FLL file" "${_fis_data}/errors/unknown_term_type.fll"
-                "${_fis_data}/hedges.rows" "unknown_term_type.fll:6: .*unknown term type 'Wiggle'")
+                "${_fis_data}/hedges.rows" "^fis_eval: [^\n]*unknown_term_type.fll:6: [^\n]*unknown term type 'Wiggle'")
 _fis_eval_error("rejects a row with too few values" "${_fis_paper}" "${_fis_data}/errors/two_values.rows"
-                "stdin:2: expected 3 values")
+                "^fis_eval: stdin:2: expected 3 values")
 _fis_eval_error("rejects a non-numeric row" "${_fis_paper}" "${_fis_data}/errors/not_numbers.rows"
-                "stdin:3: expected numbers")
+                "^fis_eval: stdin:3: expected numbers, got 'abc'")
 _fis_eval_error("rejects a missing file" "${_fis_data}/no_such_engine.fll" "${_fis_data}/hedges.rows"
-                "cannot open FLL file")
-_fis_eval_error("prints its usage without an engine" "" "${_fis_data}/hedges.rows" "usage: fis_eval ENGINE.fll")
+                "^fis_eval: cannot open FLL file '[^\n]*no_such_engine.fll': No such file or directory")
+_fis_eval_error("prints its usage without an engine" "" "${_fis_data}/hedges.rows" "^fis_eval: no engine file given\nusage: fis_eval ENGINE.fll" 2)

@@ -139,14 +139,16 @@ if(EXISTS /dev/full)
   proxemics_personal_robot_test(full "exits 1 when standard output fails")
 endif()
 # Every option changes what is learned (the memory file), on a new memory each run; --noise
-# with reward answers.
+# with reward answers. The file records the memory's seed and each person's random stream
+# state, which --seed changes whatever is learned: they are left out of the comparison.
 set(_pr_memory "${CMAKE_CURRENT_BINARY_DIR}/personal_robot/options.json")
 set(_pr_people4 "${PROJECT_SOURCE_DIR}/examples/scenarios/people4_facing_in.json")
 set(_pr_options_script "${CMAKE_CURRENT_LIST_DIR}/scripts/options_change.cmake")
 add_test(NAME "cli: personal_robot every option changes the memory"
   COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:personal_robot> "-DBASE=--memory|${_pr_memory}|--trials|2"
           "-DVARIANTS=--seed|7;--flip|0.3;--answer|reward;--answer|reaction;--scenario|${_pr_people4}"
-          -DRESULT=${_pr_memory} -DREMOVE=${_pr_memory} -P "${_pr_options_script}")
+          -DRESULT=${_pr_memory} -DREMOVE=${_pr_memory} [=[-DDROP="(seed|rng_state)": *"?[0-9]+"?]=]
+          -P "${_pr_options_script}")
 add_test(NAME "cli: personal_robot --noise changes reward answers"
   COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:personal_robot>
           "-DBASE=--memory|${_pr_memory}.reward|--trials|2|--answer|reward" "-DVARIANTS=--noise|0.5"

@@ -35,14 +35,12 @@ add_test(NAME "cli: visit_order closed on a line"
 add_test(NAME "cli: visit_order GA equals the exact order in a room of eight"
   COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:visit_order> -DINPUT=${_vo_data}/visit_order_ring.txt
           -P "${CMAKE_CURRENT_LIST_FILE}")
-add_test(NAME "cli: visit_order rejects a malformed line"
-  COMMAND "${CMAKE_COMMAND}" -E env sh -c "printf '0 0\\n1 x\\n' | \"$<TARGET_FILE:visit_order>\"")
-set_tests_properties("cli: visit_order rejects a malformed line" PROPERTIES
-  PASS_REGULAR_EXPRESSION "stdin:2: expected")
-add_test(NAME "cli: visit_order rejects empty input"
-  COMMAND "${CMAKE_COMMAND}" -E env sh -c "\"$<TARGET_FILE:visit_order>\" < /dev/null")
-set_tests_properties("cli: visit_order rejects empty input" PROPERTIES
-  PASS_REGULAR_EXPRESSION "no input")
-add_test(NAME "cli: visit_order rejects a bad option" COMMAND visit_order --population 1)
-set_tests_properties("cli: visit_order rejects a bad option" PROPERTIES
-  PASS_REGULAR_EXPRESSION "population")
+include("${CMAKE_CURRENT_LIST_DIR}/scripts/check_function.cmake")  # proxemics_cli_check()
+file(WRITE "${PROJECT_BINARY_DIR}/tests/visit_order_malformed.txt" "0 0\n1 x\n")
+proxemics_cli_check(NAME "visit_order rejects a malformed line" PROGRAM visit_order RC 1
+                    INPUT "${PROJECT_BINARY_DIR}/tests/visit_order_malformed.txt" STDOUT "^$"
+                    STDERR [=[^visit_order: stdin:2: expected "x y" \(two finite numbers\), got "1 x"]=])
+proxemics_cli_check(NAME "visit_order rejects empty input" PROGRAM visit_order RC 1 INPUT /dev/null STDOUT "^$"
+                    STDERR "^visit_order: no input: expected the robot's start")
+proxemics_cli_check(NAME "visit_order rejects a bad option" PROGRAM visit_order RC 2 ARGS "--population|1"
+                    STDERR [=[^visit_order: --population: '1' is out of range \[2, 10000\]]=])

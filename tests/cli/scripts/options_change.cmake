@@ -1,13 +1,17 @@
-# Runs PROGRAM with BASE, then with BASE and each variant in turn, and requires every run to
-# succeed and each variant's result (standard output, or RESULT) to differ from the base's: every
-# option is used (cmake -P script).
-#   PROGRAM   the program
-#   BASE      the arguments of every run, separated by '|'
-#   VARIANTS  the options each variant adds, separated by ';', their words by '|'
-#   DROP      optional regular expression removed from the outputs first (a time, say)
-#   RESULT    optional file the program writes, compared instead of standard output
-#   REMOVE    optional file removed before each run (a memory the program would resume from)
+# Runs PROGRAM with BASE (and REFERENCE), twice, then with BASE and each variant in turn, and
+# requires every run to succeed, the two reference runs to agree (so a difference is the
+# option's, not noise) and each variant's result (standard output, or RESULT) to differ from the
+# reference's: every option is used (cmake -P script).
+#   PROGRAM    the program
+#   BASE       the arguments of every run, separated by '|'
+#   REFERENCE  optional arguments of the reference run only (a variant then replaces them)
+#   VARIANTS   the options each variant adds, separated by ';', their words by '|'
+#   DROP       optional regular expression removed from the results first: what differs for
+#              another reason than the result (a time; an option the result only records)
+#   RESULT     optional file the program writes, compared instead of standard output
+#   REMOVE     optional file removed before each run (a memory the program would resume from)
 string(REPLACE "|" ";" _base "${BASE}")
+string(REPLACE "|" ";" _reference_args "${REFERENCE}")
 function(_run_once out_var)
   if(DEFINED REMOVE)
     file(REMOVE "${REMOVE}")
@@ -24,7 +28,11 @@ function(_run_once out_var)
   endif()
   set(${out_var} "${_out}" PARENT_SCOPE)
 endfunction()
-_run_once(_reference)
+_run_once(_reference ${_reference_args})
+_run_once(_again ${_reference_args})
+if(NOT _again STREQUAL _reference)
+  message(FATAL_ERROR "two runs with the same options differ:\n${_reference}\n----\n${_again}")
+endif()
 foreach(_variant IN LISTS VARIANTS)
   string(REPLACE "|" ";" _words "${_variant}")
   _run_once(_out ${_words})
