@@ -89,11 +89,22 @@ TEST_CASE("malformed scenario files are errors naming the key", "[experiment][sc
     CHECK_THROWS_WITH(load_text("{\"people\": ["), Contains("not valid JSON"));
   }
   SECTION("a missing key") {
-    CHECK_THROWS_WITH(load_text(people4_with("\"robot\"", "\"robut\"")), Contains("robut"));
-    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relation\": 0.8")),
-                      Contains("relation"));
+    // The key is removed (a renamed key would be refused as unknown first).
+    CHECK_THROWS_WITH(load_text(people4_with("\"gender\": \"M\",\n      \"relationship\": 0.8",
+                                             "\"gender\": \"M\"")),
+                      Contains("people[0].relationship: is missing"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"sigma_f0\": 0.5,", "")),
+                      Contains("field.sigma_f0: is missing"));
+    CHECK_THROWS_WITH(
+        load_text(people4_with(
+            "\"robot\": {\n    \"position\": [\n      3.75,\n      0.5\n    ]\n  },", "")),
+        Contains("robot: is missing"));
   }
   SECTION("unknown keys, at every level") {
+    CHECK_THROWS_WITH(load_text(people4_with("\"robot\"", "\"robut\"")),
+                      Contains("robut: is not a known key"));
+    CHECK_THROWS_WITH(load_text(people4_with("\"relationship\": 0.8", "\"relation\": 0.8")),
+                      Contains("people[0].relation: is not a known key"));
     CHECK_THROWS_WITH(
         load_text(people4_with("\"experiment\": {", "\"experiment\": {\"colour\": 1, ")),
         Contains("experiment.colour") && Contains("not a known key"));

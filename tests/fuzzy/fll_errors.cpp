@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 using namespace proxemics::fuzzy;
@@ -159,4 +161,14 @@ TEST_CASE("FLL errors: bounded work on hostile input", "[fuzzy][fll][errors]") {
 TEST_CASE("FLL errors: read_fll_file names the file", "[fuzzy][fll][errors]") {
   CHECK_THROWS_WITH(read_fll_file<double>("no/such/file.fll"),
                     Contains("cannot open FLL file 'no/such/file.fll'"));
+  const std::string dir = PROXEMICS_BINARY_DIR;
+  CHECK_THROWS_WITH(read_fll_file<double>(dir),
+                    Contains("cannot open FLL file '" + dir + "': it is a directory"));
+  // One byte over the 16 MB limit (a sparse file: nothing is written but its size).
+  const std::string big = dir + "/fll_errors_too_large.fll";
+  std::ofstream(big).close();
+  std::filesystem::resize_file(big, fll_file_max_bytes + 1);
+  CHECK_THROWS_WITH(read_fll_file<double>(big),
+                    Contains("FLL file '" + big + "' is larger than 16 MB"));
+  std::filesystem::remove(big);
 }

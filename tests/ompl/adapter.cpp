@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -45,10 +47,17 @@ struct QuietOmpl {
 };
 const QuietOmpl quiet_ompl;
 
+// Budgets in iterations, not seconds: OMPL's planners evaluate their termination condition once
+// per iteration, so the run (and the test's verdict) does not depend on the machine's load.
+::ompl::base::PlannerTerminationCondition iterations_at_most(std::size_t n) {
+  auto evaluations = std::make_shared<std::size_t>(0);
+  return ::ompl::base::PlannerTerminationCondition([evaluations, n] { return ++*evaluations > n; });
+}
+
 ::ompl::base::PlannerTerminationCondition first_solution_or(::ompl::geometric::SimpleSetup& s,
-                                                            double seconds) {
+                                                            std::size_t iterations) {
   return ::ompl::base::plannerOrTerminationCondition(
-      ::ompl::base::timedPlannerTerminationCondition(seconds),
+      iterations_at_most(iterations),
       ::ompl::base::exactSolnPlannerTerminationCondition(s.getProblemDefinition()));
 }
 
@@ -127,13 +136,8 @@ TEST_CASE("OMPL planners solve over a proxemics field through the adapter", "[om
   setup->setPlanner(proxemics::ompl::make_planner(kind, setup->getSpaceInformation(), 0.5));
   // RRT* reports its solution only when it stops: give it an iteration budget (one termination
   // check per iteration) instead of a first-solution stop.
-  int iterations = 0;
-  const auto ptc = kind == PlannerKind::rrt_star
-                       ? ::ompl::base::plannerOrTerminationCondition(
-                             ::ompl::base::timedPlannerTerminationCondition(10.0),
-                             ::ompl::base::PlannerTerminationCondition(
-                                 [&iterations] { return ++iterations > 3000; }))
-                       : first_solution_or(*setup, 10.0);
+  const auto ptc =
+      kind == PlannerKind::rrt_star ? iterations_at_most(3000) : first_solution_or(*setup, 100000);
   const auto solution = proxemics::ompl::solve_points(*setup, ptc);
 
   REQUIRE(solution.exact);
@@ -163,7 +167,7 @@ TEST_CASE("the adapter reports OMPL's statuses for an invalid start and an unrea
     auto setup = proxemics::ompl::make_simple_setup(q, Bump{}, Disc{});
     setup->setPlanner(proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt,
                                                     setup->getSpaceInformation(), 0.5));
-    const auto solution = proxemics::ompl::solve_points(*setup, first_solution_or(*setup, 1.0));
+    const auto solution = proxemics::ompl::solve_points(*setup, first_solution_or(*setup, 1000));
     CHECK_FALSE(solution.exact);
     CHECK(solution.status == ::ompl::base::PlannerStatus::INVALID_START);
   }
@@ -176,7 +180,7 @@ TEST_CASE("the adapter reports OMPL's statuses for an invalid start and an unrea
     auto setup = proxemics::ompl::make_simple_setup(q, Bump{}, walled);
     setup->setPlanner(proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt,
                                                     setup->getSpaceInformation(), 0.5));
-    const auto solution = proxemics::ompl::solve_points(*setup, first_solution_or(*setup, 0.2));
+    const auto solution = proxemics::ompl::solve_points(*setup, first_solution_or(*setup, 5000));
     CHECK_FALSE(solution.exact);
   }
 }
@@ -187,7 +191,7 @@ TEST_CASE("reseeding OMPL before each fresh setup repeats the run", "[ompl]") {
     auto setup = proxemics::ompl::make_simple_setup(room(), Bump{});
     setup->setPlanner(proxemics::ompl::make_planner(proxemics::ompl::PlannerKind::trrt,
                                                     setup->getSpaceInformation(), 0.5));
-    return proxemics::ompl::solve_points(*setup, first_solution_or(*setup, 10.0)).path;
+    return proxemics::ompl::solve_points(*setup, first_solution_or(*setup, 100000)).path;
   };
   const auto a = run(11);
   const auto b = run(11);
