@@ -35,4 +35,6 @@ PROXEMICS_BUILD_DEPS=(cmake make g++ libeigen3-dev catch2 nlohmann-json3-dev lib
   libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev clang-format-14
   "${PROXEMICS_ROS_DEPS[@]}")
 PROXEMICS_FUZZ_DEPS=(clang-14 libclang-rt-14-dev)
+# scripts/fuzzy_reference.sh: fuzzylite 6, the binary and the library its generators link.
+PROXEMICS_REFERENCE_DEPS=(g++ fuzzylite libfuzzylite-dev)
 PROXEMICS_PLOT_DEPS=(python3 python3-matplotlib python3-numpy)

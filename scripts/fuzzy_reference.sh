@@ -1,10 +1,20 @@
 #!/usr/bin/env bash
-# Regenerates the fuzzylite reference outputs tests/data/fuzzy/*.ref used by the fuzzy tests
-# (tests/fuzzy/fuzzylite_reference.cpp and tests/cli/fis_eval.cmake), which do not need fuzzylite.
+# Regenerates the fuzzylite reference data of the fuzzy tests, which do not need fuzzylite:
+#   - tests/data/fuzzy/*.ref: outputs of the `fuzzylite` 6 binary on the FLL engines
+#     (tests/fuzzy/fuzzylite_reference.cpp, static_engine.cpp and tests/cli/fis_eval.cmake);
+#   - tests/fuzzy/fl_*.inc: rows printed by the programs scripts/fuzzy_reference/*.cpp, compiled
+#     here against fuzzylite 6 (libfuzzylite-dev) (fl_defuzzifier_rows.inc: the integral
+#     defuzzifiers on a Mamdani aggregate, tests/fuzzy/defuzzifiers.cpp). The library never
+#     links fuzzylite: only these generators do.
 #
-# When: after changing an engine (tests/data/fuzzy/*.fll, examples/data/paper_social_relationship.fll)
-# or its input rows (tests/data/fuzzy/*.rows). Commit the .ref files it writes.
-# How:  scripts/fuzzy_reference.sh   (needs Debian's `fuzzylite` 6 binary: apt-get install -y fuzzylite)
+# When: after changing an engine (tests/data/fuzzy/*.fll, examples/data/paper_social_relationship.fll),
+# its input rows (tests/data/fuzzy/*.rows) or a generator. Commit the files it writes.
+# How:  scripts/fuzzy_reference.sh           writes the files
+#       scripts/fuzzy_reference.sh --check   writes nothing; fails unless every committed file is
+#                                            byte-identical to what fuzzylite gives (CI's tier 2)
+# Needs Debian's fuzzylite 6 (the `fuzzylite` binary and libfuzzylite-dev) and g++: installs them
+# when missing. Last run: `scripts/fuzzy_reference.sh --check` on Debian bookworm with fuzzylite
+# 6.0+dfsg-6 and g++ 12: every .ref and .inc file byte-identical to the committed one.
 #
 # For each NAME.rows (one value per ENABLED input variable, as fis_eval reads them) the engine is
 # tests/data/fuzzy/NAME.fll, or examples/data/NAME.fll when that exists. The rows become an FLD
@@ -15,9 +25,26 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-command -v fuzzylite >/dev/null || { echo "fuzzy_reference.sh: needs the fuzzylite binary (apt-get install -y fuzzylite)" >&2; exit 1; }
+source scripts/deps.sh
+proxemics_install_deps "${PROXEMICS_REFERENCE_DEPS[@]}"
+check=0
+case "${1:-}" in
+  --check) check=1 ;;
+  "") ;;
+  *) echo "usage: scripts/fuzzy_reference.sh [--check]" >&2; exit 2 ;;
+esac
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+differ=0
+# publish GENERATED COMMITTED: writes COMMITTED, or with --check compares it byte for byte.
+publish() {
+  if [ "$check" = 1 ]; then
+    if cmp -s "$1" "$2"; then echo "$2: identical"; else echo "$2: DIFFERS from fuzzylite's" >&2; differ=1; fi
+  else
+    mv "$1" "$2"
+    echo "$2: written"
+  fi
+}
 
 for rows in tests/data/fuzzy/*.rows; do
   name="$(basename "$rows" .rows)"
@@ -59,6 +86,15 @@ for rows in tests/data/fuzzy/*.rows; do
     head -n 5 "$tmp/$name.ref" >&2
     exit 1
   fi
-  mv "$tmp/$name.ref" "tests/data/fuzzy/$name.ref"
-  echo "tests/data/fuzzy/$name.ref: $(($(wc -l < "tests/data/fuzzy/$name.ref") - 1)) rows from $fll"
+  echo "$name.ref: $got rows from $fll"
+  publish "$tmp/$name.ref" "tests/data/fuzzy/$name.ref"
 done
+
+# The rows of tests/fuzzy/fl_NAME.inc from scripts/fuzzy_reference/NAME.cpp.
+for src in scripts/fuzzy_reference/*.cpp; do
+  name="$(basename "$src" .cpp)"
+  g++ -std=c++17 -O1 -o "$tmp/$name" "$src" -lfuzzylite
+  "$tmp/$name" > "$tmp/fl_$name.inc"
+  publish "$tmp/fl_$name.inc" "tests/fuzzy/fl_$name.inc"
+done
+[ "$differ" = 0 ] || { echo "fuzzy_reference.sh: the committed reference data differs from fuzzylite's" >&2; exit 1; }

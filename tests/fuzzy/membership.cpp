@@ -1,5 +1,6 @@
-// Membership functions: values against fuzzylite 6 (probed with the Debian `fuzzylite` binary on
-// one-term engines, 12 decimals), fuzzylite's edge cases, and every parameter check.
+// Membership functions: values against fuzzylite 6 (12 decimals: the rows of
+// fl_membership_rows.inc, which scripts/fuzzy_reference.sh regenerates with fuzzylite and
+// fuzzylite_reference.cpp checks term by term), fuzzylite's edge cases, and every parameter check.
 #include <proxemics/fuzzy/membership.hpp>
 
 #include <catch2/catch.hpp>

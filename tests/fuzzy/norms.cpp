@@ -1,5 +1,6 @@
-// Norms and hedges: hand-computed values, fuzzylite 6's tolerance edges (probed with the Debian
-// `fuzzylite` binary: rule activations "a and b" / "a or b" with Ramp 0 1 terms), and the traits.
+// Norms and hedges: hand-computed values, fuzzylite 6's tolerance edges and hedge values (the
+// calls of fl_norm_rows.inc and fl_hedge_rows.inc, printed with fuzzylite by
+// scripts/fuzzy_reference.sh), and the traits.
 #include <proxemics/fuzzy/hedges.hpp>
 #include <proxemics/fuzzy/norms.hpp>
 
@@ -21,6 +22,11 @@ void check_norm(T a, T b, double expected) {
   INFO(N::fll_name << "(" << a << ", " << b << ")");
   CHECK_THAT(double(N{}(a, b)), WithinAbs(expected, double(tol<T>())));
   CHECK_THAT(double(N{}(b, a)), WithinAbs(expected, double(tol<T>())));  // commutative
+}
+template <class H, class T>
+void check_hedge(T mu, double expected) {
+  INFO(H::fll_name << "(" << mu << ")");
+  CHECK_THAT(double(H{}(mu)), WithinAbs(expected, double(tol<T>())));
 }
 }  // namespace
 
@@ -75,12 +81,8 @@ TEMPLATE_TEST_CASE("s-norms", "[fuzzy][norms]", float, double) {
 }
 
 TEST_CASE("norms compare with fuzzylite's 1e-6 tolerance where fuzzylite does", "[fuzzy][norms]") {
-  // Values observed with the fuzzylite 6 binary.
-  check_norm<fz::DrasticProduct>(0.9999995, 0.4, 0.4);
-  check_norm<fz::NilpotentMinimum>(0.5000003, 0.5, 0.0);
-  check_norm<fz::NilpotentMaximum>(0.4999997, 0.5, 1.0);
-  check_norm<fz::DrasticSum>(0.0000003, 0.4, 0.4);
-  check_norm<fz::HamacherSum>(0.9999999, 1.0, 1.0);
+  // fuzzylite 6's values (scripts/fuzzy_reference/norm_rows.cpp).
+#include "fl_norm_rows.inc"
   CHECK(fz::tolerance<double>() == 1e-6);
 }
 
@@ -95,16 +97,8 @@ TEST_CASE("Minimum and Maximum ignore a NaN argument, as fuzzylite", "[fuzzy][no
 
 TEMPLATE_TEST_CASE("hedges", "[fuzzy][hedges]", float, double) {
   using T = TestType;
-  // fuzzylite 6 values for mu = 0.1, 0.3, 0.7.
-  CHECK_THAT(double(fz::Not{}(T(0.3))), WithinAbs(0.7, double(tol<T>())));
-  CHECK_THAT(double(fz::Very{}(T(0.3))), WithinAbs(0.09, double(tol<T>())));
-  CHECK_THAT(double(fz::Somewhat{}(T(0.3))), WithinAbs(0.547722557505, 1e-6));
-  CHECK_THAT(double(fz::Extremely{}(T(0.3))), WithinAbs(0.18, double(tol<T>())));
-  CHECK_THAT(double(fz::Extremely{}(T(0.7))), WithinAbs(0.82, double(tol<T>())));
-  CHECK_THAT(double(fz::Extremely{}(T(0.5))), WithinAbs(0.5, double(tol<T>())));
-  CHECK_THAT(double(fz::Seldom{}(T(0.1))), WithinAbs(0.223606797750, 1e-6));
-  CHECK_THAT(double(fz::Seldom{}(T(0.7))), WithinAbs(0.612701665379, 1e-6));
-  CHECK_THAT(double(fz::Seldom{}(T(0.5))), WithinAbs(0.5, double(tol<T>())));
+  // fuzzylite 6's values for mu = 0, 0.1, 0.3, 0.5, 0.7 (scripts/fuzzy_reference/hedge_rows.cpp).
+#include "fl_hedge_rows.inc"
   CHECK(fz::Any{}(T(0)) == T(1));
   CHECK(fz::Any{}(T(0.3)) == T(1));
   CHECK(std::string(fz::Seldom::fll_name) == "seldom");

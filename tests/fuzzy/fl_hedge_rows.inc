@@ -1,0 +1,11 @@
+check_hedge<fz::Not>(T(0.3), 0.700000000000);
+check_hedge<fz::Very>(T(0.3), 0.090000000000);
+check_hedge<fz::Somewhat>(T(0.3), 0.547722557505);
+check_hedge<fz::Extremely>(T(0.3), 0.180000000000);
+check_hedge<fz::Extremely>(T(0.7), 0.820000000000);
+check_hedge<fz::Extremely>(T(0.5), 0.500000000000);
+check_hedge<fz::Seldom>(T(0.1), 0.223606797750);
+check_hedge<fz::Seldom>(T(0.7), 0.612701665379);
+check_hedge<fz::Seldom>(T(0.5), 0.500000000000);
+check_hedge<fz::Any>(T(0), 1.000000000000);
+check_hedge<fz::Any>(T(0.3), 1.000000000000);
