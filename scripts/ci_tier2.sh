@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# CI's second tier (.ci/run runs it after scripts/test.sh): what the test command leaves out to
+# stay within its 12 minutes on 2 cores, each step timed.
+#   1. AddressSanitizer + UBSan: the example programs with their CLI tests (tests/cli), the ROS
+#      node with its integration test and unit tests (ros/), the OMPL adapter's tests
+#      (tests/ompl) and the Python module's tests (python/, when the tree has the
+#      PROXEMICS_WITH_PYTHON option: run with libasan preloaded into the interpreter and leak
+#      checks off for it). The same build/asan tree as the test command's sanitizer step, with
+#      those components switched on: the unit tests it built are not compiled again, and the
+#      tests it already ran are not run again.
+#   2. ThreadSanitizer (scripts/tsan.sh): the concurrency tests and the engines' thread-safety
+#      tests, table2 --threads 2.
+#   3. The fuzzers for PROXEMICS_FUZZ_LONG_SECONDS (default 300 s in all; the test command's
+#      smoke run is 30 s), on the corpus the smoke run grew (scripts/fuzz.sh).
+#   4. The fuzzylite reference data regenerates byte-identically (scripts/fuzzy_reference.sh
+#      --check, with Debian's fuzzylite 6).
+#   5. Other standards and compilers: scripts/compilers.sh when the tree has it (C++20, clang-14).
+# Exits non-zero at the first failure. Installs missing Debian packages first.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+source scripts/deps.sh
+deps=("${PROXEMICS_BUILD_DEPS[@]}" "${PROXEMICS_FUZZ_DEPS[@]}")
+deps+=("${PROXEMICS_REFERENCE_DEPS[@]}")
+if declare -p PROXEMICS_PYTHON_DEPS >/dev/null 2>&1; then deps+=("${PROXEMICS_PYTHON_DEPS[@]}"); fi
+proxemics_install_deps "${deps[@]}"
+
+jobs="${PROXEMICS_JOBS:-$(nproc)}"
+start=$(date +%s)
+timings=()
+step_start=0
+begin() { echo "== [tier 2] $1"; step_start=$(date +%s); }
+end() { timings+=("$1: $(( $(date +%s) - step_start )) s"); }
+
+sanitizer_components() {
+  begin "AddressSanitizer + UBSan: examples and CLI tests, ROS node, OMPL adapter, Python module"
+  local python=()
+  grep -q 'PROXEMICS_WITH_PYTHON' CMakeLists.txt && python=(-DPROXEMICS_WITH_PYTHON=ON)
+  # The test command's sanitizer configuration (scripts/test.sh) with the components on.
+  cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1" \
+    -DPROXEMICS_SANITIZE=ON -DPROXEMICS_BUILD_BENCHMARKS=OFF -DPROXEMICS_BUILD_EXAMPLES=ON \
+    -DPROXEMICS_WITH_ROS=ON -DPROXEMICS_WITH_OMPL=ON "${python[@]}" >/dev/null
+  cmake --build build/asan -j "$jobs"
+  # The unit tests of the library's areas ran in the test command; everything else runs here:
+  # "cli: ", "ompl: ", "ros: ", "python: " and whatever a new component adds.
+  local areas=() d
+  for d in tests/*/; do
+    d="$(basename "$d")"
+    case "$d" in cli|ompl|fail|consumer|fuzz|data|style) continue ;; esac
+    areas+=("$d")
+  done
+  local tier1
+  tier1="^($(IFS='|'; echo "${areas[*]}")): "
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -E "$tier1|^python: "
+  if ctest --test-dir build/asan -N -R '^python: ' | grep -q 'Total Tests: [1-9]'; then
+    # The interpreter is not instrumented: libasan must be loaded first, and CPython's own
+    # allocations at exit are not leaks of the module.
+    local libasan
+    libasan="$(g++ -print-file-name=libasan.so)"
+    LD_PRELOAD="$libasan" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -R '^python: '
+  else
+    echo "-- no Python tests in this tree (no PROXEMICS_WITH_PYTHON option or no python: tests)"
+  fi
+  end "ASan + UBSan components"
+}
+
+thread_sanitizer() {
+  begin "ThreadSanitizer"
+  bash scripts/tsan.sh
+  end "ThreadSanitizer"
+}
+
+long_fuzz() {
+  local seconds="${PROXEMICS_FUZZ_LONG_SECONDS:-300}"
+  begin "fuzzers, ${seconds} s in all"
+  bash scripts/fuzz.sh "$seconds"
+  end "fuzzers"
+}
+
+fuzzy_reference() {
+  begin "fuzzylite reference data"
+  bash scripts/fuzzy_reference.sh --check
+  end "fuzzylite reference data"
+}
+
+# The buildtime work's slot: the library's header-standalone, concept, fail and consumer tests
+# with GCC and clang-14 in C++17 and C++20. scripts/compilers.sh fills it; until then a notice.
+compilers() {
+  begin "other standards and compilers"
+  if [ -f scripts/compilers.sh ]; then
+    bash scripts/compilers.sh
+  else
+    echo "-- scripts/compilers.sh is not in this tree: no C++20 / clang builds"
+  fi
+  end "standards and compilers"
+}
+
+sanitizer_components
+thread_sanitizer
+long_fuzz
+fuzzy_reference
+compilers
+
+echo "== [tier 2] passed in $(( $(date +%s) - start )) s:"
+printf '   %s\n' "${timings[@]}"
