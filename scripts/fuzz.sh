@@ -18,7 +18,8 @@ fuzz_sources=(tests/fuzz/*.cpp)
 [ -e "${fuzz_sources[0]}" ] || { echo "== no fuzzers in tests/fuzz"; exit 0; }
 cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPROXEMICS_BUILD_TESTS=OFF -DPROXEMICS_BUILD_EXAMPLES=OFF -DPROXEMICS_BUILD_BENCHMARKS=OFF \
-  -DPROXEMICS_BUILD_FUZZERS=ON -DPROXEMICS_WITH_OMPL=OFF -DPROXEMICS_WITH_ROS=OFF >/dev/null
+  -DPROXEMICS_BUILD_FUZZERS=ON -DPROXEMICS_WITH_OMPL=OFF -DPROXEMICS_WITH_ROS=OFF \
+  -DPROXEMICS_WITH_PYTHON=OFF --no-warn-unused-cli >/dev/null
 cmake --build build/fuzz -j "$jobs"
 per=$(( seconds / ${#fuzz_sources[@]} ))
 [ "$per" -lt 5 ] && per=5

@@ -30,13 +30,13 @@ proxemics_field_eval_error("rejects an unknown key" field_eval_unknown_key.json
 proxemics_field_eval_error("reports a bad value naming the person" field_eval_bad_relationship.json
   field_eval_points.txt [=[field_eval_bad_relationship\.json: people\[0\]\.relationship: must be in \[0, 1\]]=])
 proxemics_field_eval_error("reports malformed JSON" field_eval_malformed.json
-  field_eval_points.txt "not valid JSON")
+  field_eval_points.txt [=[^field_eval: [^ ]*field_eval_malformed\.json: line [0-9]+, column [0-9]+: not valid JSON: ]=])
 proxemics_field_eval_error("reports a bad input line" field_eval_two.json field_eval_two.json
-  "stdin:1: expected two finite numbers")
+  "^field_eval: stdin:1: expected two finite numbers 'x y' \\(got '{'\\)")
 add_test(NAME "cli: field_eval usage errors"
   COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:field_eval>"
     "-DARGS=${_fe_data}/field_eval_two.json|--grid|0.05" -DEXPECT_RC=2
-    "-DEXPECT_STDERR=--grid: needs --png FILE and/or --pgm BASENAME.*usage:" -P "${_fe_check}")
+    "-DEXPECT_STDERR=^field_eval: --grid: needs --png FILE and/or --pgm BASENAME\nusage: field_eval " -P "${_fe_check}")
 
 # The raster: map_server PGM + YAML (and the PNG when stb is available).
 set(_fe_files "${_fe_out}/two.pgm|${_fe_out}/two.yaml")
