@@ -87,7 +87,7 @@ proxemics_cli_check(NAME "robot_study echoes a 64-bit seed whole" PROGRAM robot_
                     STDOUT "seed 4294967296, personal memory\n")
 # ... and uses it whole: 2^32 cut to 32 bits would be seed 0, whose run differs (the seed the
 # header echoes is left out of the comparison; two runs of one seed agree).
-add_test(NAME "cli: robot_study uses a 64-bit seed whole"
+add_test(NAME "cli: robot_study takes a 64-bit seed whole"
   COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:robot_study>" "-DBASE=--trials|30"
           "-DREFERENCE=--seed|0" "-DVARIANTS=--seed|4294967296" "-DDROP=seed [0-9]+"
           -P "${CMAKE_CURRENT_LIST_DIR}/scripts/options_change.cmake")
