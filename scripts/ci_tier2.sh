@@ -42,7 +42,7 @@ sanitizer_components() {
     -DPROXEMICS_WITH_ROS=ON -DPROXEMICS_WITH_OMPL=ON "${python[@]}" >/dev/null
   cmake --build build/asan -j "$jobs"
   # The unit tests of the library's areas ran in the test command; everything else runs here:
-  # "cli: ", "ompl: ", "ros: ", "python: " and whatever a new component adds.
+  # "cli: ", "ompl:", "ros:", "python: " and whatever a new component adds.
   local areas=() d
   for d in tests/*/; do
     d="$(basename "$d")"
@@ -50,17 +50,18 @@ sanitizer_components() {
     areas+=("$d")
   done
   local tier1
-  tier1="^($(IFS='|'; echo "${areas[*]}")): "
+  # (catch_discover_tests names them "<area>:<test case>": CMake drops TEST_PREFIX's space)
+  tier1="^($(IFS='|'; echo "${areas[*]}")):"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -E "$tier1|^python: "
-  if ctest --test-dir build/asan -N -R '^python: ' | grep -q 'Total Tests: [1-9]'; then
+    ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -E "$tier1|^python:"
+  if ctest --test-dir build/asan -N -R '^python:' | grep -q 'Total Tests: [1-9]'; then
     # The interpreter is not instrumented: libasan must be loaded first, and CPython's own
     # allocations at exit are not leaks of the module.
     local libasan
     libasan="$(g++ -print-file-name=libasan.so)"
     LD_PRELOAD="$libasan" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -R '^python: '
+      ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -R '^python:'
   else
     echo "-- no Python tests in this tree (no PROXEMICS_WITH_PYTHON option or no python: tests)"
   fi
