@@ -62,8 +62,12 @@ sanitizer_components() {
     LD_PRELOAD="$libasan" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -R '^python:'
+  elif compgen -G 'python/tests/test_*.py' >/dev/null; then
+    echo "error: python/tests has tests but the sanitizer build has no 'python:' test" \
+         "(is python/ left out of the PROXEMICS_SANITIZE build?)" >&2
+    return 1
   else
-    echo "-- no Python tests in this tree (no PROXEMICS_WITH_PYTHON option or no python: tests)"
+    echo "-- no Python module in this tree: no Python tests"
   fi
   end "ASan + UBSan components"
 }
