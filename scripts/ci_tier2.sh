@@ -53,7 +53,7 @@ sanitizer_components() {
   # (catch_discover_tests names them "<area>:<test case>": CMake drops TEST_PREFIX's space)
   tier1="^($(IFS='|'; echo "${areas[*]}")):"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -E "$tier1|^python:"
+    ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 --no-tests=error -E "$tier1|^python:"
   if ctest --test-dir build/asan -N -R '^python:' | grep -q 'Total Tests: [1-9]'; then
     # The interpreter is not instrumented: libasan must be loaded first, and CPython's own
     # allocations at exit are not leaks of the module.
