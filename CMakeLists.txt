@@ -29,6 +29,7 @@ option(PROXEMICS_SANITIZE "Build tests and examples with -fsanitize=address,unde
 option(PROXEMICS_INSTALL "Generate the install rules" ON)
 set(PROXEMICS_WITH_OMPL "AUTO" CACHE STRING "Build the optional OMPL component: AUTO, ON or OFF")
 set(PROXEMICS_WITH_ROS "AUTO" CACHE STRING "Build the ROS 1 node in ros/ (top level only): AUTO, ON or OFF")
+set(PROXEMICS_WITH_PYTHON "AUTO" CACHE STRING "Build the Python module in python/ (top level only): AUTO, ON or OFF")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -127,5 +128,13 @@ if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_ROS STREQUAL "OFF" AND
   add_subdirectory(ros)
   if(PROXEMICS_WITH_ROS STREQUAL "ON" AND NOT PROXEMICS_HAVE_ROS)
     message(FATAL_ERROR "PROXEMICS_WITH_ROS=ON but the ROS packages were not found")
+  endif()
+endif()
+# The Python module (docs/python.md): when pybind11, Debian's Python 3 with numpy and nlohmann-json
+# are found. The library and its package config never depend on Python.
+if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_PYTHON STREQUAL "OFF")
+  add_subdirectory(python)
+  if(PROXEMICS_WITH_PYTHON STREQUAL "ON" AND NOT PROXEMICS_HAVE_PYTHON)
+    message(FATAL_ERROR "PROXEMICS_WITH_PYTHON=ON but pybind11, Python 3 with numpy or nlohmann-json was not found")
   endif()
 endif()

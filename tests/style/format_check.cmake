@@ -3,7 +3,8 @@
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}"
   "${SOURCE_DIR}/include/*.hpp" "${SOURCE_DIR}/examples/*.hpp" "${SOURCE_DIR}/examples/*.cpp"
   "${SOURCE_DIR}/tests/*.hpp" "${SOURCE_DIR}/tests/*.cpp" "${SOURCE_DIR}/benchmarks/*.hpp"
-  "${SOURCE_DIR}/benchmarks/*.cpp" "${SOURCE_DIR}/ros/*.hpp" "${SOURCE_DIR}/ros/*.cpp")
+  "${SOURCE_DIR}/benchmarks/*.cpp" "${SOURCE_DIR}/ros/*.hpp" "${SOURCE_DIR}/ros/*.cpp"
+  "${SOURCE_DIR}/python/*.hpp" "${SOURCE_DIR}/python/*.cpp")
 list(LENGTH sources n)
 if(n EQUAL 0)
   message(FATAL_ERROR "no sources found under ${SOURCE_DIR}")
