@@ -131,8 +131,9 @@ if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_ROS STREQUAL "OFF" AND
   endif()
 endif()
 # The Python module (docs/python.md): when pybind11, Debian's Python 3 with numpy and nlohmann-json
-# are found. The library and its package config never depend on Python.
-if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_PYTHON STREQUAL "OFF")
+# are found; not in the sanitizer build (an uninstrumented interpreter cannot load it). The library
+# and its package config never depend on Python.
+if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_PYTHON STREQUAL "OFF" AND NOT PROXEMICS_SANITIZE)
   add_subdirectory(python)
   if(PROXEMICS_WITH_PYTHON STREQUAL "ON" AND NOT PROXEMICS_HAVE_PYTHON)
     message(FATAL_ERROR "PROXEMICS_WITH_PYTHON=ON but pybind11, Python 3 with numpy or nlohmann-json was not found")

@@ -26,13 +26,18 @@ PROXEMICS_ROS_DEPS=(pkg-config libroscpp-dev libnav-msgs-dev libvisualization-ms
   libgeometry-msgs-dev libstd-msgs-dev ros-geometry-msgs ros-std-msgs python3-gencpp python3-genmsg
   python3-rosmaster python3-rosparam python3-roslaunch)
 
+# The Python module (python/, docs/python.md) built against Debian's python3, its pytest tests and
+# the example they run (matplotlib).
+PROXEMICS_PYTHON_DEPS=(pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
+  python3-matplotlib)
+
 # What building everything needs: the core (Eigen), tests (Catch2), examples (JSON, images,
 # k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang), the
 # style test (clang-format-14),
-# and the ROS 1 node with its integration test (ros/, docs/ros.md: roscpp, the message headers
-# and definitions, gencpp, rosmaster, rosparam, roslaunch).
+# the ROS 1 node with its integration test (ros/, docs/ros.md: roscpp, the message headers
+# and definitions, gencpp, rosmaster, rosparam, roslaunch) and the Python module.
 PROXEMICS_BUILD_DEPS=(cmake make g++ libeigen3-dev catch2 nlohmann-json3-dev libstb-dev
   libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev clang-format-14
-  "${PROXEMICS_ROS_DEPS[@]}")
+  "${PROXEMICS_ROS_DEPS[@]}" "${PROXEMICS_PYTHON_DEPS[@]}")
 PROXEMICS_FUZZ_DEPS=(clang-14 libclang-rt-14-dev)
 PROXEMICS_PLOT_DEPS=(python3 python3-matplotlib python3-numpy)

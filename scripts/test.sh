@@ -40,7 +40,7 @@ fuzz_sources=(tests/fuzz/*.cpp)
 if [ -e "${fuzz_sources[0]}" ]; then
   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DPROXEMICS_BUILD_TESTS=OFF -DPROXEMICS_BUILD_EXAMPLES=OFF -DPROXEMICS_BUILD_BENCHMARKS=OFF \
-    -DPROXEMICS_BUILD_FUZZERS=ON -DPROXEMICS_WITH_OMPL=OFF
+    -DPROXEMICS_BUILD_FUZZERS=ON -DPROXEMICS_WITH_OMPL=OFF -DPROXEMICS_WITH_PYTHON=OFF
   cmake --build build/fuzz -j "$jobs"
   per=$(( fuzz_seconds / ${#fuzz_sources[@]} ))
   [ "$per" -lt 5 ] && per=5

@@ -23,6 +23,14 @@ foreach(_test IN LISTS _tests)
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endforeach()
 
+# The runner itself: pytest collecting no test must fail (status 5), as the tests above rely on.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/collects_nothing/test_nothing.py" "NOT_A_TEST = 1\n")
+add_test(NAME "python: pytest collecting no test fails"
+  COMMAND "${CMAKE_COMMAND}" -E env PYTHONDONTWRITEBYTECODE=1
+          "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_BINARY_DIR}/collects_nothing/test_nothing.py")
+set_tests_properties("python: pytest collecting no test fails" PROPERTIES WILL_FAIL TRUE)
+
 # The example a researcher starts from, with matplotlib's non-interactive backend.
 execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import matplotlib"
                 RESULT_VARIABLE _mpl_rc OUTPUT_QUIET ERROR_QUIET)

@@ -166,8 +166,10 @@ void plan(Input& in) {
 
 // rows cols resolution origin values; seed; max_iterations; start; goal -> as plan.
 void plan_grid(Input& in) {
-  planning::GridValues v(static_cast<Eigen::Index>(in.count()),
-                         static_cast<Eigen::Index>(in.count()));
+  // Read in order (the order in which arguments are evaluated is unspecified).
+  const auto rows = static_cast<Eigen::Index>(in.count());
+  const auto cols = static_cast<Eigen::Index>(in.count());
+  planning::GridValues v(rows, cols);
   const double resolution = in.number();
   const Vector2d origin = in.point();
   for (Eigen::Index r = 0; r < v.rows(); ++r)

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""The Python module against the same work in C++, side by side: the social field's cost on
+160,000 points (an (N, 2) float64 array) and rasterizing a 400 x 400 grid, on the scenario of
+benchmarks/python/python_vs_cpp.cpp (five people in a 10 m room). The C++ side is that Google
+Benchmark program, built with the module's compiler flags; the ratio Python / C++ of the median
+times is the binding's overhead (target: within 1.2x).
+
+    PYTHONPATH=build/dev/python /usr/bin/python3 benchmarks/python_vs_cpp.py \\
+        --cpp build/dev/python/python_vs_cpp
+"""
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from proxemics import social
+
+
+def scenario():
+    people = [
+        social.Person((2.0, 3.0), facing=0.0, gender="female", relationship=0.2, id="a"),
+        social.Person((5.0, 5.0), facing=1.5, gender="male", relationship=0.5, id="b",
+                      velocity=(0.3, 0.4)),
+        social.Person((7.5, 2.5), facing=3.0, gender="female", relationship=0.8, id="c"),
+        social.Person((3.0, 8.0), facing=-1.0, gender="male", relationship=0.3, id="d"),
+        social.Person((8.0, 7.5), facing=2.2, gender="male", relationship=0.9, id="e"),
+    ]
+    field = social.SocialField(people, robot=(0.5, 0.5))
+    grid = social.Grid((0.0, 0.0), 0.025, 400, 400)
+    xs, ys = np.meshgrid(grid.xs, grid.ys)  # row-major cell centres, as the C++ side
+    points = np.column_stack([xs.ravel(), ys.ravel()])
+    return field, grid, points
+
+
+def median_seconds(call, repeats, min_time):
+    """The median over `repeats` samples, each the mean of as many calls as fill `min_time`."""
+    call()
+    start, n = time.perf_counter(), 0
+    while time.perf_counter() - start < min_time / 10 or n < 1:
+        call()
+        n += 1
+    per_sample = max(1, int(n * 10 / max(1, repeats)))
+    samples = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(per_sample):
+            call()
+        samples.append((time.perf_counter() - t0) / per_sample)
+    return statistics.median(samples)
+
+
+def cpp_times(program, repeats, min_time):
+    run = subprocess.run([program, "--benchmark_format=json", f"--benchmark_repetitions={repeats}",
+                          f"--benchmark_min_time={min_time}",
+                          "--benchmark_report_aggregates_only=true"],
+                         capture_output=True, text=True, check=True)
+    report = json.loads(run.stdout)
+    times = {}
+    for b in report["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+            times[b["run_name"]] = b["real_time"] * unit
+    sums = {}
+    for line in run.stderr.splitlines():  # "cost_160k: sum 1234.5"
+        name, _, value = line.partition(": sum ")
+        if value:
+            sums[name] = float(value)
+    return times, sums
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--cpp", required=True, help="the C++ side (python_vs_cpp program)")
+    parser.add_argument("--repeats", type=int, default=9, help="samples per side (default 9)")
+    parser.add_argument("--min-time", type=float, default=0.5,
+                        help="seconds per C++ repetition (default 0.5)")
+    args = parser.parse_args()
+    field, grid, points = scenario()
+    assert points.shape == (160000, 2) and points.flags["C_CONTIGUOUS"]
+
+    costs = field.cost(points)
+    raster = field.rasterize(grid)
+    cpp, sums = cpp_times(args.cpp, args.repeats, args.min_time)
+    # The same numbers as the C++ side (its sums, accumulated in the same order for the cost).
+    cost_sum = 0.0
+    for v in costs.tolist():
+        cost_sum += v
+    if cost_sum != sums.get("cost_160k"):
+        sys.exit(f"cost sum differs from C++: {cost_sum!r} != {sums.get('cost_160k')!r}")
+    if not np.isclose(raster.sum(), sums.get("rasterize_400", np.nan), rtol=1e-12, atol=0):
+        sys.exit(f"raster sum differs from C++: {raster.sum()!r} != {sums.get('rasterize_400')!r}")
+
+    rows = [("cost, 160,000 points", lambda: field.cost(points), "BM_cost_160k"),
+            ("rasterize, 400 x 400", lambda: field.rasterize(grid), "BM_rasterize_400")]
+    print(f"{'work':24} {'Python [ms]':>12} {'C++ [ms]':>10} {'ratio':>7}")
+    worst = 0.0
+    for label, call, name in rows:
+        py = median_seconds(call, args.repeats, args.min_time)
+        ratio = py / cpp[name]
+        worst = max(worst, ratio)
+        print(f"{label:24} {py * 1e3:12.3f} {cpp[name] * 1e3:10.3f} {ratio:7.3f}")
+    print(f"worst ratio {worst:.3f} (target <= 1.2)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
