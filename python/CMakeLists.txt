@@ -58,13 +58,13 @@ set(PROXEMICS_PYTHON_PATH "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
 if(PROXEMICS_INSTALL)
   if(NOT PROXEMICS_PYTHON_INSTALL_DIR)
     execute_process(COMMAND "${Python3_EXECUTABLE}" -c [=[
-import sysconfig
+import os, sysconfig
 get = getattr(sysconfig, "get_default_scheme", None)
 scheme = get() if get else sysconfig._get_default_scheme()
-path = sysconfig.get_path("platlib", scheme, vars={"base": "/", "platbase": "/"})
-if scheme == "posix_local" and path.startswith("/local/"):
-    path = path[len("/local"):]
-print(path.lstrip("/"), end="")
+path = os.path.relpath(sysconfig.get_path("platlib", scheme, vars={"base": "/B", "platbase": "/B"}), "/B")
+if scheme == "posix_local" and path.startswith("local" + os.sep):
+    path = path[len("local" + os.sep):]
+print(path, end="")
 ]=] OUTPUT_VARIABLE _platlib RESULT_VARIABLE _rc)
     if(NOT _rc EQUAL 0 OR NOT _platlib)
       message(FATAL_ERROR "proxemics: cannot read the platlib of ${Python3_EXECUTABLE}")
