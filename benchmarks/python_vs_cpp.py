@@ -38,7 +38,8 @@ def scenario():
 
 
 def median_seconds(call, repeats, min_time):
-    """The median over `repeats` samples, each the mean of as many calls as fill `min_time`."""
+    """The median over `repeats` samples (each the mean time of several calls; all samples
+    together take about `min_time` seconds)."""
     call()
     start, n = time.perf_counter(), 0
     while time.perf_counter() - start < min_time / 10 or n < 1:
@@ -76,10 +77,15 @@ def cpp_times(program, repeats, min_time):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--cpp", required=True, help="the C++ side (python_vs_cpp program)")
-    parser.add_argument("--repeats", type=int, default=9, help="samples per side (default 9)")
-    parser.add_argument("--min-time", type=float, default=0.5,
-                        help="seconds per C++ repetition (default 0.5)")
+    parser.add_argument("--repeats", type=int, default=5,
+                        help="samples per side and round (default 5)")
+    parser.add_argument("--rounds", type=int, default=5,
+                        help="rounds alternating the two sides (default 5)")
+    parser.add_argument("--min-time", type=float, default=0.2,
+                        help="seconds per C++ repetition (default 0.2)")
     args = parser.parse_args()
+    if args.repeats < 1 or args.rounds < 1 or not args.min_time > 0:
+        parser.error("--repeats and --rounds must be >= 1, --min-time > 0")
     field, grid, points = scenario()
     assert points.shape == (160000, 2) and points.flags["C_CONTIGUOUS"]
 
@@ -97,13 +103,27 @@ def main():
 
     rows = [("cost, 160,000 points", lambda: field.cost(points), "BM_cost_160k"),
             ("rasterize, 400 x 400", lambda: field.rasterize(grid), "BM_rasterize_400")]
-    print(f"{'work':24} {'Python [ms]':>12} {'C++ [ms]':>10} {'ratio':>7}")
+    # Rounds alternate the two sides, so that a change of the machine's load hits both; each
+    # round's ratio compares neighbouring measurements, the median over rounds is reported.
+    py_times = {name: [] for _, _, name in rows}
+    cpp_all = {name: [cpp[name]] for _, _, name in rows}
+    ratios = {name: [] for _, _, name in rows}
+    for k in range(args.rounds):
+        if k > 0:
+            more, _ = cpp_times(args.cpp, args.repeats, args.min_time)
+            for name in cpp_all:
+                cpp_all[name].append(more[name])
+        for _, call, name in rows:
+            py_times[name].append(median_seconds(call, args.repeats, args.min_time))
+            ratios[name].append(py_times[name][-1] / cpp_all[name][-1])
+    print(f"{'work':24} {'Python [ms]':>12} {'C++ [ms]':>10} {'ratio':>7}  (medians of "
+          f"{args.rounds} rounds)")
     worst = 0.0
-    for label, call, name in rows:
-        py = median_seconds(call, args.repeats, args.min_time)
-        ratio = py / cpp[name]
+    for label, _, name in rows:
+        ratio = statistics.median(ratios[name])
         worst = max(worst, ratio)
-        print(f"{label:24} {py * 1e3:12.3f} {cpp[name] * 1e3:10.3f} {ratio:7.3f}")
+        print(f"{label:24} {statistics.median(py_times[name]) * 1e3:12.3f} "
+              f"{statistics.median(cpp_all[name]) * 1e3:10.3f} {ratio:7.3f}")
     print(f"worst ratio {worst:.3f} (target <= 1.2)")
     return 0
 
