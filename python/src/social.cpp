@@ -83,6 +83,25 @@ social::RasterOptions<double> raster_options(const py::object& cutoff_epsilon, u
   return o;
 }
 
+// The largest raster and polygon made from Python: checked before allocating.
+constexpr Eigen::Index max_cells = Eigen::Index(1) << 28;  // 2 GiB of float64
+constexpr std::size_t max_vertices = std::size_t(1) << 20;
+
+void check_size(const Grid& grid) {
+  grid.validate();
+  if (grid.cols > 0 && grid.rows > max_cells / grid.cols)
+    fail_input("proxemics.social.SocialField.rasterize: the grid has " + std::to_string(grid.rows) +
+               " x " + std::to_string(grid.cols) + " cells, more than the " +
+               std::to_string(max_cells) + " accepted");
+}
+
+std::size_t checked_vertices(std::size_t vertices) {
+  if (vertices > max_vertices)
+    fail_input("proxemics.social.SocialField: 'vertices' must be at most " +
+               std::to_string(max_vertices) + ", got " + std::to_string(vertices));
+  return vertices;
+}
+
 py::array_t<double> raster_array(GridArray<double>&& values) {
   const auto rows = static_cast<py::ssize_t>(values.rows());
   const auto cols = static_cast<py::ssize_t>(values.cols());
@@ -302,6 +321,7 @@ void bind_social(py::module_& m) {
           "rasterize",
           [](const Field& f, const Grid& grid, const py::object& cutoff_epsilon, unsigned threads) {
             const auto options = raster_options(cutoff_epsilon, threads);
+            check_size(grid);
             GridArray<double> values;
             {
               py::gil_scoped_release release;
@@ -320,6 +340,7 @@ void bind_social(py::module_& m) {
           [](const Field& f, py::ssize_t i, const Grid& grid, const py::object& cutoff_epsilon) {
             const std::size_t k = index_of(f, i);
             const auto options = raster_options(cutoff_epsilon, 1);
+            check_size(grid);
             GridArray<double> values;
             {
               py::gil_scoped_release release;
@@ -363,7 +384,8 @@ void bind_social(py::module_& m) {
       .def(
           "level_set_polygon",
           [](const Field& f, py::ssize_t i, double threshold, std::size_t vertices) {
-            return points_array(social::level_set_polygon(f, index_of(f, i), threshold, vertices));
+            return points_array(social::level_set_polygon(f, index_of(f, i), threshold,
+                                                          checked_vertices(vertices)));
           },
           py::arg("i"), py::arg("threshold"), py::arg("vertices") = 72,
           "The level set f_i = threshold as a closed polygon: (vertices, 2) float64, "
@@ -371,7 +393,8 @@ void bind_social(py::module_& m) {
       .def(
           "private_area_boundary",
           [](const Field& f, py::ssize_t i, std::size_t vertices, double threshold) {
-            return points_array(social::level_set_polygon(f, index_of(f, i), threshold, vertices));
+            return points_array(social::level_set_polygon(f, index_of(f, i), threshold,
+                                                          checked_vertices(vertices)));
           },
           py::arg("i"), py::arg("vertices") = 72,
           py::arg("threshold") = social::BoundaryThresholds<double>{}.private_area,
@@ -379,7 +402,8 @@ void bind_social(py::module_& m) {
       .def(
           "interaction_boundary",
           [](const Field& f, py::ssize_t i, std::size_t vertices, double threshold) {
-            return points_array(social::level_set_polygon(f, index_of(f, i), threshold, vertices));
+            return points_array(social::level_set_polygon(f, index_of(f, i), threshold,
+                                                          checked_vertices(vertices)));
           },
           py::arg("i"), py::arg("vertices") = 72,
           py::arg("threshold") = social::BoundaryThresholds<double>{}.interaction,

@@ -169,3 +169,13 @@ def test_approach_pose_lies_on_the_private_boundary():
     assert heading == pytest.approx(math.atan2(to_person[1], to_person[0]))
     distance = f.level_set_distance(0, math.pi / 4, social.PRIVATE_AREA_LEVEL)
     assert np.hypot(*to_person) == pytest.approx(distance)
+
+
+def test_sizes_are_capped_before_allocating():
+    f = field()
+    with pytest.raises(proxemics.InputError, match="cells, more than"):
+        f.rasterize(social.Grid((0, 0), 0.01, 1 << 20, 1 << 20))
+    with pytest.raises(proxemics.InputError, match="'vertices' must be at most"):
+        f.private_area_boundary(0, vertices=1 << 40)
+    with pytest.raises(proxemics.InputError, match="at least 3"):
+        f.private_area_boundary(0, vertices=2)
