@@ -135,3 +135,26 @@ def test_corrupt_and_missing_files(tmp_path):
     with pytest.raises(proxemics.FileError, match="no_such_dir"):
         trained_memory().save(str(tmp_path / "no_such_dir" / "m.json"))
     assert sorted(os.listdir(tmp_path)) == ["memory.json"]
+
+
+def test_memory_parameters_change_the_proposal():
+    base = personal.Memory().propose(ann(), ROBOT)
+    changed = {
+        "private_level": personal.MemoryParameters(private_level=0.3),
+        "approach_angle": personal.MemoryParameters(approach_angle=1.2),
+        "field": personal.MemoryParameters(field=social.FieldParameters(sigma_f0=0.8)),
+        "initial": personal.MemoryParameters(initial=(0.1, 0.5, 0.9)),
+        "grid_step": personal.MemoryParameters(grid_step=0.25, initial=(0.0, 0.5, 1.0)),
+    }
+    for name, parameters in changed.items():
+        p = personal.Memory(parameters).propose(ann(), ROBOT)
+        assert (p.approach_distance, p.state) != (base.approach_distance, base.state), name
+    # reaction_scale: the same reaction scores differently, so the memories part ways.
+    answers = []
+    for scale in (0.1, 5.0):
+        memory = personal.Memory(personal.MemoryParameters(reaction_scale=scale), seed=4)
+        for _ in range(15):
+            memory.propose(ann(), ROBOT)
+            memory.feedback("ann", reacted_at=0.5)
+        answers.append(memory.best_state("ann"))
+    assert answers[0] != answers[1]

@@ -109,3 +109,14 @@ def test_bad_inputs():
     grid = planning.GridCostField(np.arange(6.0).reshape(2, 3), 0.5)
     assert grid.values.shape == (2, 3) and not grid.values.flags["WRITEABLE"]
     assert grid.cost((0.25, 0.25)) == 0.0 and grid.cost((1.25, 0.75)) == 5.0
+
+
+def test_path_cost_settings_change_the_costs():
+    f = field()
+    path = [[0.5, 0.5], [2.5, 2.0], [4.5, 4.5]]
+    base = planning.evaluate_path(f, path)
+    assert planning.evaluate_path(f, path, spacing=0.5).integral_cost != base.integral_cost
+    assert planning.evaluate_path(f, path, length_weight=0.1).mechanical_work != \
+        base.mechanical_work
+    assert base.length == pytest.approx(math.hypot(2.0, 1.5) + math.hypot(2.0, 2.5))
+    assert planning.resample_path(path, 0.5).shape == (1 + 5 + 7, 2)  # ceil(2.5 / 0.5), ceil(3.2 / 0.5)

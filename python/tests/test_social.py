@@ -179,3 +179,11 @@ def test_sizes_are_capped_before_allocating():
         f.private_area_boundary(0, vertices=1 << 40)
     with pytest.raises(proxemics.InputError, match="at least 3"):
         f.private_area_boundary(0, vertices=2)
+
+
+def test_combination_max_never_exceeds_the_amplitude():
+    crowd = [social.Person((1.0, 1.0)), social.Person((1.1, 1.0))]
+    summed = social.SocialField(crowd).cost((1.05, 1.0))
+    largest = social.SocialField(crowd, social.FieldParameters(
+        combination=social.Combination.max)).cost((1.05, 1.0))
+    assert summed > 1.0 >= largest > 0.9
