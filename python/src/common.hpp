@@ -80,7 +80,7 @@ py::array_t<double> points_array(const std::vector<Eigen::Vector2d>& points);
 /// A 2-vector from a sequence or array of two numbers (finite unless allowed).
 Eigen::Vector2d vector2(const py::handle& object, const char* name, bool allow_nonfinite = false);
 
-/// A gender from a social.Gender or one of the strings "male", "female", "m", "f", "M", "Fe".
+/// A gender from a social.Gender or a string social::parse_gender reads ("male", "Fe", "m", ...).
 social::Gender gender_of(const py::handle& object);
 
 /// An (N,) float64 result, or a float when the points were one point of shape (2,).

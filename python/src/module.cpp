@@ -100,9 +100,8 @@ social::Gender gender_of(const py::handle& object) {
   if (py::isinstance<social::Gender>(object)) return object.cast<social::Gender>();
   if (py::isinstance<py::str>(object)) {
     const std::string s = object.cast<std::string>();
-    if (s == "male" || s == "m" || s == "M") return social::Gender::male;
-    if (s == "female" || s == "f" || s == "Fe") return social::Gender::female;
-    fail_input("gender must be 'male' or 'female' (or 'm'/'M', 'f'/'Fe'), got '" + s + "'");
+    if (const auto g = social::parse_gender(s)) return *g;
+    fail_input("gender must be 'male' or 'female' (or 'M'/'Fe', 'm'/'f'), got '" + s + "'");
   }
   fail_type("gender must be a proxemics.social.Gender or a string such as 'male', got " +
             std::string(py::str(py::type::handle_of(object))));

@@ -19,20 +19,26 @@ using personal::PersonalMemory;
 using personal::Proposal;
 using Means = social::RelationshipMeans<double>;
 
-void feedback(PersonalMemory& memory, const std::string& id, const py::object& reward,
-              const py::object& acceptable, const py::object& reacted_at) {
+// One of the three answers, for the trial `trial` (the FeedbackStatus says whether it was
+// learned) or, without a trial, for the pending proposal (exceptions when there is none).
+personal::FeedbackStatus feedback(PersonalMemory& memory, const std::string& id,
+                                  const py::object& reward, const py::object& acceptable,
+                                  const py::object& reacted_at,
+                                  const std::optional<std::uint64_t>& trial) {
   const int given =
       int(!reward.is_none()) + int(!acceptable.is_none()) + int(!reacted_at.is_none());
   if (given != 1)
     fail_input(
         "proxemics.personal.Memory.feedback: give exactly one of reward=, acceptable=, "
         "reacted_at=");
-  if (!reward.is_none())
-    memory.feedback(id, personal::Reward{reward.cast<double>()});
-  else if (!acceptable.is_none())
-    memory.feedback(id, personal::Acceptable{acceptable.cast<bool>()});
-  else
-    memory.feedback(id, personal::ReactedAt{reacted_at.cast<double>()});
+  const auto answer = [&](const auto& a) {
+    if (trial) return memory.feedback(id, *trial, a);
+    memory.feedback(id, a);
+    return personal::FeedbackStatus::learned;
+  };
+  if (!reward.is_none()) return answer(personal::Reward{reward.cast<double>()});
+  if (!acceptable.is_none()) return answer(personal::Acceptable{acceptable.cast<bool>()});
+  return answer(personal::ReactedAt{reacted_at.cast<double>()});
 }
 
 void save(const PersonalMemory& memory, const std::string& path) {
@@ -51,6 +57,15 @@ PersonalMemory load(const std::string& path) {
 }  // namespace
 
 void bind_personal(py::module_& m) {
+  py::enum_<personal::FeedbackStatus>(m, "FeedbackStatus",
+                                      "What became of an answer given for a trial.")
+      .value("learned", personal::FeedbackStatus::learned, "the pending trial: learned")
+      .value("unknown_person", personal::FeedbackStatus::unknown_person,
+             "no person with this id (never seen, or erased)")
+      .value("no_pending_trial", personal::FeedbackStatus::no_pending_trial,
+             "the person has no pending proposal (answered or withdrawn)")
+      .value("other_trial", personal::FeedbackStatus::other_trial,
+             "the answer is for another trial than the pending one");
   py::class_<Proposal>(m, "Proposal",
                        "What the memory proposes for one approach: the means, their flat grid "
                        "state, sigma_si (m) and the approach distance (m from the person along "
@@ -113,20 +128,27 @@ void bind_personal(py::module_& m) {
            py::arg("parameters") = py::none(), py::arg("seed") = 1)
       .def(
           "propose",
-          [](PersonalMemory& memory, const social::Person<double>& person,
-             const py::object& robot) {
-            return memory.propose(personal::observation_of(person), vector2(robot, "robot", true));
+          [](PersonalMemory& memory, const social::Person<double>& person, const py::object& robot,
+             double time) {
+            personal::Observation o = personal::observation_of(person);
+            o.time = time;
+            return memory.propose(o, vector2(robot, "robot", true));
           },
-          py::arg("person"), py::arg("robot"),
+          py::arg("person"), py::arg("robot"), py::arg("time") = 0.0,
           "Proposes the means for the next approach to `person` (a social.Person with an id), "
-          "seen from `robot` (x, y). A new id is added; with a proposal pending, the same means "
-          "re-evaluated. Raises InputError for an empty id or bad values.")
+          "seen from `robot` (x, y) at `time` (seconds on the caller's clock: the person's "
+          "last-seen time). A new id is added; with a proposal pending, the same means "
+          "re-evaluated (the same trial). Raises InputError for an empty id or bad values.")
       .def("feedback", &feedback, py::arg("id"), py::kw_only(), py::arg("reward") = py::none(),
            py::arg("acceptable") = py::none(), py::arg("reacted_at") = py::none(),
-           "Learns from the answer to the pending proposal of `id`: exactly one of reward= (the "
-           "paper's R, finite), acceptable= (True: +1, False: -1) or reacted_at= (the distance "
-           "in m at which the person reacted). Raises NotFoundError for an unknown id, "
-           "StateError without a pending proposal, InputError for a bad value.")
+           py::arg("trial") = py::none(),
+           "Learns from an answer of `id`: exactly one of reward= (the paper's R, finite), "
+           "acceptable= (True: +1, False: -1) or reacted_at= (the distance in m at which the "
+           "person reacted). With trial= (Proposal.trial) the answer is learned only if that "
+           "trial is the pending one, and the FeedbackStatus says what became of it (a late "
+           "answer changes nothing). Without it, the answer is for the pending proposal "
+           "(returns FeedbackStatus.learned) and NotFoundError (unknown id) or StateError (no "
+           "pending proposal) is raised. InputError for a bad value, in both forms.")
       .def("withdraw", &PersonalMemory::withdraw, py::arg("id"),
            "Drops the pending proposal of `id` without learning.")
       .def(
@@ -153,14 +175,15 @@ void bind_personal(py::module_& m) {
       .def("contains", &PersonalMemory::contains, py::arg("id"))
       .def("__contains__", &PersonalMemory::contains, py::arg("id"))
       .def("__len__", &PersonalMemory::size)
-      .def_property_readonly(
-          "ids",
-          [](const PersonalMemory& memory) {
-            std::vector<std::string> out;
-            for (const auto& entry : memory.people()) out.push_back(entry.first);
-            return out;
-          },
-          "The ids, sorted.")
+      .def_property_readonly("ids", &PersonalMemory::ids, "The ids, sorted.")
+      .def("erase", &PersonalMemory::erase, py::arg("id"),
+           "Forgets `id` (answers, pending proposal): True if they were there; gone from the "
+           "next save.")
+      .def("forget_unseen_since", &PersonalMemory::forget_unseen_since, py::arg("time"),
+           "Forgets everyone last seen before `time` (strictly, propose's time); returns how "
+           "many.")
+      .def("last_seen", &PersonalMemory::last_seen, py::arg("id"),
+           "The time `id` was last seen (the time of their latest proposal), None if unknown.")
       .def_property_readonly("parameters", &PersonalMemory::parameters)
       .def_property_readonly("seed", &PersonalMemory::seed)
       .def("copy", [](const PersonalMemory& memory) { return PersonalMemory(memory); })

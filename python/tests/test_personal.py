@@ -158,3 +158,65 @@ def test_memory_parameters_change_the_proposal():
             memory.feedback("ann", reacted_at=0.5)
         answers.append(memory.best_state("ann"))
     assert answers[0] != answers[1]
+
+
+def test_trial_bound_feedback():
+    memory = personal.Memory()
+    first = memory.propose(ann(), ROBOT)
+    assert memory.feedback("ann", acceptable=True, trial=first.trial + 1) == \
+        personal.FeedbackStatus.other_trial
+    assert memory.pending("ann") is not None  # nothing learned
+    assert memory.feedback("ann", acceptable=True, trial=first.trial) == \
+        personal.FeedbackStatus.learned
+    assert memory.feedback("ann", acceptable=True, trial=first.trial) == \
+        personal.FeedbackStatus.no_pending_trial  # a late, repeated answer
+    assert memory.feedback("bob", reward=1.0, trial=0) == personal.FeedbackStatus.unknown_person
+    second = memory.propose(ann(), ROBOT)
+    assert second.trial > first.trial
+    memory.withdraw("ann")
+    third = memory.propose(ann(), ROBOT)
+    assert third.trial > second.trial  # a withdrawn trial's number is not given again
+    assert memory.feedback("ann", reacted_at=1.0, trial=second.trial) == \
+        personal.FeedbackStatus.other_trial
+    with pytest.raises(proxemics.InputError, match="must be finite"):
+        memory.feedback("ann", reward=math.nan, trial=third.trial)
+    assert personal.FeedbackStatus.other_trial.name == "other_trial"
+
+
+def test_ids_erase_forget_and_last_seen(tmp_path):
+    memory = personal.Memory()
+    for k, name in enumerate(["cy", "ann", "bob"]):
+        memory.propose(ann(id=name), ROBOT, time=10.0 * k)
+    assert memory.ids == ["ann", "bob", "cy"]
+    assert memory.last_seen("ann") == 10.0 and memory.last_seen("nobody") is None
+    assert memory.erase("cy") and not memory.erase("cy")
+    assert "cy" not in memory and len(memory) == 2
+    memory.propose(ann(id="bob"), ROBOT, time=30.0)
+    assert memory.forget_unseen_since(25.0) == 1  # ann, last seen at 10
+    assert memory.ids == ["bob"]
+    with pytest.raises(proxemics.InputError, match="NaN"):
+        memory.forget_unseen_since(math.nan)
+    with pytest.raises(proxemics.InputError, match="time must be finite"):
+        memory.propose(ann(), ROBOT, time=math.inf)
+    path = str(tmp_path / "m.json")
+    memory.save(path)
+    assert personal.Memory.load(path).ids == ["bob"]
+
+
+@pytest.mark.xfail(strict=True, reason="io/memory_json.hpp does not save Observation::time yet "
+                   "(the memory branch's next phase); remove this mark when it does")
+def test_last_seen_survives_save_and_load(tmp_path):
+    memory = personal.Memory()
+    memory.propose(ann(), ROBOT, time=30.0)
+    path = str(tmp_path / "m.json")
+    memory.save(path)
+    assert personal.Memory.load(path).last_seen("ann") == 30.0
+
+
+def test_gender_spellings():
+    for text in ("female", "Fe", "f", "FEMALE"):
+        assert social.Person(gender=text).gender == social.Gender.female
+    for text in ("male", "M", "m"):
+        assert social.Person(gender=text).gender == social.Gender.male
+    with pytest.raises(TypeError):
+        social.Person(gender=1)
