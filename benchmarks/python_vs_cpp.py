@@ -18,7 +18,12 @@ import time
 
 import numpy as np
 
-from proxemics import social
+try:
+    from proxemics import social
+except ImportError as _error:  # reported after --help
+    IMPORT_ERROR = _error
+else:
+    IMPORT_ERROR = None
 
 
 def scenario():
@@ -84,6 +89,9 @@ def main():
     parser.add_argument("--min-time", type=float, default=0.2,
                         help="seconds per C++ repetition (default 0.2)")
     args = parser.parse_args()
+    if IMPORT_ERROR is not None:
+        sys.exit(f"python_vs_cpp.py: cannot import proxemics ({IMPORT_ERROR}); put the built module on "
+                 "PYTHONPATH (build/python, docs/python.md)")
     if args.repeats < 1 or args.rounds < 1 or not args.min_time > 0:
         parser.error("--repeats and --rounds must be >= 1, --min-time > 0")
     field, grid, points = scenario()

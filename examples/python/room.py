@@ -18,7 +18,12 @@ matplotlib.use(os.environ.get("MPLBACKEND", "Agg"))
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from proxemics import personal, planning, social  # noqa: E402
+try:
+    from proxemics import personal, planning, social  # noqa: E402
+except ImportError as _error:  # reported after --help
+    IMPORT_ERROR = _error
+else:
+    IMPORT_ERROR = None
 
 ROOM = ((0.0, 0.0), (7.5, 7.5))
 ROBOT = (3.75, 0.5)
@@ -79,13 +84,13 @@ def meetings(output, count, comfort):
     memory = personal.Memory(seed=3)
     person = social.Person((4.0, 4.0), facing=-2.4, gender="female", relationship=0.3, id="ann")
     distances = []
-    for _ in range(count):
-        proposal = memory.propose(person, ROBOT)
+    for meeting in range(count):
+        proposal = memory.propose(person, ROBOT, time=60.0 * meeting)  # a meeting a minute
         distances.append(proposal.approach_distance)
         if proposal.approach_distance < comfort:
-            memory.feedback(person.id, reacted_at=comfort)
+            memory.feedback(person.id, reacted_at=comfort, trial=proposal.trial)
         else:
-            memory.feedback(person.id, acceptable=True)
+            memory.feedback(person.id, acceptable=True, trial=proposal.trial)
     memory.save(os.path.join(output, "memory.json"))
 
     fig, ax = plt.subplots(figsize=(6.5, 3.8))
@@ -110,6 +115,9 @@ def main(argv=None):
     parser.add_argument("--comfort", type=float, default=0.75,
                         help="the simulated person's comfort distance, m (default 0.75)")
     args = parser.parse_args(argv)
+    if IMPORT_ERROR is not None:
+        sys.exit(f"room.py: cannot import proxemics ({IMPORT_ERROR}); put the built module on "
+                 "PYTHONPATH (build/python, docs/python.md)")
     if args.meetings < 1 or not (args.comfort > 0 and math.isfinite(args.comfort)):
         parser.error("--meetings must be >= 1 and --comfort finite and > 0")
     os.makedirs(args.output, exist_ok=True)
