@@ -19,11 +19,11 @@
 // resolution. Exit status 0 if every query is solved, 1 if one is not, 2 on bad input or a
 // failed write.
 
+#include <proxemics/detail/number.hpp>
 #include <proxemics/io/cost_grid.hpp>
 #include <proxemics/planning.hpp>
 
 #include "common/cli.hpp"
-#include "common/number.hpp"
 
 #include <Eigen/Core>
 
@@ -179,7 +179,7 @@ std::optional<Query> parse_query(const std::string& line, const std::string& whe
   double v[4];
   int n = 0;
   while (n >= 0 && in >> t) {
-    const auto value = proxemics::examples::whole_number(t);
+    const auto value = proxemics::detail::whole_number(t);
     if (n < 4 && value)
       v[n++] = *value;
     else

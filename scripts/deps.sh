@@ -23,13 +23,14 @@ proxemics_install_deps() {
 
 # The ROS 1 node (ros/) and its integration test, from Debian's ROS packages.
 PROXEMICS_ROS_DEPS=(pkg-config libroscpp-dev libnav-msgs-dev libvisualization-msgs-dev
+  libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-msgs-dev
   libgeometry-msgs-dev libstd-msgs-dev ros-geometry-msgs ros-std-msgs python3-gencpp python3-genmsg
   python3-rosmaster python3-rosparam python3-roslaunch)
 
 # What building everything needs: the core (Eigen), tests (Catch2), examples (JSON, images,
 # k-d tree), benchmarks and their peers (Google Benchmark, fuzzylite, OMPL), fuzzers (clang), the
 # style test (clang-format-14),
-# and the ROS 1 node with its integration test (ros/, docs/ros.md: roscpp, the message headers
+# and the ROS 1 node with its integration test (ros/, docs/ros.md: roscpp, tf2, the message headers
 # and definitions, gencpp, rosmaster, rosparam, roslaunch).
 PROXEMICS_BUILD_DEPS=(cmake make g++ libeigen3-dev catch2 nlohmann-json3-dev libstb-dev
   libnanoflann-dev libbenchmark-dev libompl-dev libboost-dev libfuzzylite-dev clang-format-14

@@ -22,7 +22,7 @@
 // before exiting), any exception. The planners (plan_grid, ompl_social_planning) keep 1 for "a
 // query was not solved", a planning outcome, and give 2 for every error.
 
-#include "number.hpp"
+#include <proxemics/detail/number.hpp>
 
 #include <array>
 #include <cerrno>
@@ -137,7 +137,7 @@ class Args {
   unsigned long long count(unsigned long long lo, unsigned long long hi) {
     const std::string option = current_;
     const std::string v = text();
-    const auto n = whole_count(v);
+    const auto n = proxemics::detail::whole_count(v);
     if (!n) {
       const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
       throw UsageError(option, "'" + v + "' is not " +
@@ -168,7 +168,7 @@ class Args {
   double checked_number(double lo, double hi, bool above) {
     const std::string option = current_;
     const std::string v = text();
-    const auto x = whole_number(v);
+    const auto x = proxemics::detail::whole_number(v);
     if (!x) throw UsageError(option, "'" + v + "' is not a finite number");
     if (above ? !(*x > lo && *x <= hi) : !(*x >= lo && *x <= hi)) {
       // "is not > 0" rather than "is out of range (0, inf]": the one bound there is.

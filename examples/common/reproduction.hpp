@@ -11,7 +11,6 @@
 #include <proxemics/social/relationship_model.hpp>
 
 #include "cli.hpp"
-#include "number.hpp"
 
 #include <nlohmann/json.hpp>
 

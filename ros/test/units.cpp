@@ -4,6 +4,7 @@
 #include <proxemics/social/grid.hpp>
 
 #include <catch2/catch.hpp>
+#include <proxemics_ros/approach.hpp>
 #include <proxemics_ros/memory_file.hpp>
 #include <proxemics_ros/planner.hpp>
 #include <proxemics_ros/social_layer.hpp>
@@ -264,7 +265,7 @@ TEST_CASE("memory file: what is saved loads back and goes on the same way") {
   memory.feedback("bob", personal::ReactedAt{0.7});
   const std::string path = temp_path("memory_roundtrip.json");
   proxemics_ros::save_memory_file(memory, path);
-  auto loaded = proxemics_ros::load_memory_file(path, mp);
+  auto loaded = proxemics_ros::load_memory_file(path);
   REQUIRE(loaded.size() == 2);
   CHECK(loaded.seed() == 42);
   for (const std::string id : {"alice", "bob"}) {
@@ -288,24 +289,33 @@ TEST_CASE("memory file: what is saved loads back and goes on the same way") {
 }
 
 TEST_CASE("memory file: a bad file names the file and the key") {
-  const personal::MemoryParameters mp;
   const std::string path = temp_path("memory_bad.json");
   const auto write = [&](const std::string& text) { std::ofstream(path, std::ios::trunc) << text; };
-  SECTION("missing") {
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(temp_path("no_such_memory.json"), mp),
-                      Contains("cannot be opened"));
+  SECTION("missing: only then an empty memory") {
+    CHECK_FALSE(proxemics_ros::load_memory_file_if_exists(temp_path("no_such_memory.json")));
+    CHECK_THROWS_AS(proxemics_ros::load_memory_file(temp_path("no_such_memory.json")),
+                    proxemics_ros::MemoryFileError);
+  }
+  SECTION("a directory: an error naming it, not an empty memory") {
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file_if_exists(PROXEMICS_ROS_TEST_DIR),
+                      Contains(PROXEMICS_ROS_TEST_DIR));
+  }
+  SECTION("a path through a file: an error naming it, not an empty memory") {
+    save_alice(path);
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file_if_exists(path + "/memory.json"),
+                      Contains("memory_bad.json/memory.json"));
   }
   SECTION("not JSON") {
     write("{people");
-    CHECK_THROWS_AS(proxemics_ros::load_memory_file(path, mp), proxemics_ros::MemoryFileError);
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("memory_bad.json"));
+    CHECK_THROWS_AS(proxemics_ros::load_memory_file(path), proxemics_ros::MemoryFileError);
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path), Contains("memory_bad.json"));
   }
   SECTION("truncated") {
     save_alice(path);
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     write(text.substr(0, text.size() / 2));
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("memory_bad.json"));
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path), Contains("memory_bad.json"));
   }
   SECTION("a state off the grid, named by its key") {
     save_alice(path);
@@ -313,7 +323,88 @@ TEST_CASE("memory file: a bad file names the file and the key") {
     auto j = nlohmann::json::parse(in);
     j["people"][0]["state"] = 99999;
     write(j.dump());
-    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path, mp), Contains("people[0].state"));
+    CHECK_THROWS_WITH(proxemics_ros::load_memory_file(path), Contains("people[0].state"));
   }
   std::remove(path.c_str());
+}
+
+TEST_CASE("memory file: each field parameter that differs is named") {
+  social::FieldParameters<double> file, node;
+  CHECK(proxemics_ros::field_differences(file, node).empty());
+  node.amplitude = 2.0;
+  node.gamma_f = 0.5;
+  const std::string d = proxemics_ros::field_differences(file, node);
+  CHECK_THAT(d, Contains("amplitude 1 (the node's ~amplitude: 2)"));
+  CHECK_THAT(d, Contains("gamma_f 1 (the node's ~gamma_f: 0.5)"));
+  CHECK_THAT(d, !Contains("sigma_f0"));
+}
+
+TEST_CASE("strangers by default: an undescribed person's private area is a stranger's") {
+  CHECK(proxemics_ros::LayerParameters{}.default_relationship == 1.0);  // Eq. 7: r_i = 1
+  proxemics_ros::SocialLayer layer{proxemics_ros::LayerParameters{}};
+  layer.set_robot(Eigen::Vector2d(2.0, 0.0));
+  auto stranger = person("s", 0.0, 0.0);
+  tag(stranger, "relationship", "1");
+  auto familiar = person("f", 0.0, 0.0);
+  tag(familiar, "relationship", "0");
+  const auto sigma = [&](const people_msgs::Person& p) {
+    REQUIRE(layer.set_people(message({p})).empty());
+    return layer.field().terms(0).sigma_si;
+  };
+  const double untagged = sigma(person("u", 0.0, 0.0));
+  CHECK(untagged == sigma(stranger));
+  CHECK(untagged > sigma(familiar) + 0.05);  // the test can tell the two ends apart
+}
+
+TEST_CASE("people in another frame: positions, velocities and facings through the transform") {
+  proxemics_ros::SocialLayer layer{proxemics_ros::LayerParameters{}};
+  auto p = person("a", 1.0, 0.0);
+  p.velocity.x = 0.5;
+  geometry_msgs::Transform t;
+  t.translation.x = 2.0;
+  t.translation.y = -1.0;
+  t.rotation.z = std::sin(M_PI / 4);  // a quarter turn
+  t.rotation.w = std::cos(M_PI / 4);
+  REQUIRE(layer.set_people(message({p}, "odom"), proxemics_ros::PlanarTransform::of(t)).empty());
+  const auto& q = layer.people().at(0);
+  CHECK_THAT(q.position.x(), WithinAbs(2.0, 1e-12));
+  CHECK_THAT(q.position.y(), WithinAbs(0.0, 1e-12));
+  CHECK_THAT(q.velocity.x(), WithinAbs(0.0, 1e-12));
+  CHECK_THAT(q.velocity.y(), WithinAbs(0.5, 1e-12));
+  CHECK_THAT(q.facing, WithinAbs(M_PI / 2, 1e-12));  // walking along the rotated x axis
+}
+
+TEST_CASE("a proposal as a message: goals on B_p on both rays, facing the person; B_i beyond") {
+  personal::PersonalMemory memory;
+  personal::Observation o;
+  o.id = "alice";
+  o.position = Eigen::Vector2d(1.0, 2.0);
+  o.facing = 0.3;
+  const auto& trial = memory.propose(o, Eigen::Vector2d(3.0, 2.0));
+  social::Person<double> p;
+  p.id = "alice";
+  p.position = o.position;
+  p.facing = o.facing;
+  const auto& g = memory.parameters().geometry;
+  const auto m = proxemics_ros::proposal_message(trial, p, g, 2.0, "map", ros::Time(5.0));
+  CHECK(m.trial == trial.trial);
+  CHECK(m.approach_distance == trial.approach_distance);
+  CHECK(m.interaction_distance > m.approach_distance);
+  p.sigma_si = trial.sigma_si;
+  const social::SocialField<double> f({p}, g.field, Eigen::Vector2d::Zero(),
+                                      social::FixedLateralSpread<double>{trial.sigma_si});
+  for (const auto* goal : {&m.left, &m.right}) {
+    const Eigen::Vector2d at(goal->pose.position.x, goal->pose.position.y);
+    CHECK_THAT(f.person_cost(0, at), WithinAbs(g.private_level, 1e-9));
+    CHECK_THAT((at - p.position).norm(), WithinAbs(trial.approach_distance, 1e-12));
+    const double yaw = proxemics_ros::yaw_of(goal->pose.orientation);
+    const Eigen::Vector2d to_person = p.position - at;
+    CHECK_THAT(std::remainder(yaw - std::atan2(to_person.y(), to_person.x()), 2 * M_PI),
+               WithinAbs(0.0, 1e-9));
+    CHECK(goal->header.frame_id == "map");
+  }
+  const Eigen::Vector2d left(m.left.pose.position.x, m.left.pose.position.y);
+  const Eigen::Vector2d right(m.right.pose.position.x, m.right.pose.position.y);
+  CHECK_THAT((left - right).norm(),
+             WithinAbs(2 * trial.approach_distance * std::sin(g.approach_angle), 1e-9));
 }

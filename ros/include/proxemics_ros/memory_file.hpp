@@ -1,22 +1,23 @@
 #pragma once
 /// @file
-/// @brief The personal memory (proxemics/personal/memory.hpp) as a file, for the node's
-/// `memory_file`: everything resuming needs, so a restarted node continues where it stopped;
-/// written through a temporary file and a rename, so a crash never leaves half a file.
-/// The file is the library's (io/memory_json.hpp): versioned JSON holding the memory's
-/// parameters too.
+/// @brief The personal memory (proxemics/personal/memory.hpp) as the node's `~memory_file`: the
+/// library's file (io/memory_json.hpp: versioned JSON holding the memory's parameters and
+/// everything resuming needs), and the checks the node makes when it loads one.
 
 #include <proxemics/io/memory_json.hpp>
 #include <proxemics/personal/memory.hpp>
-#include <proxemics/social/person.hpp>
+#include <proxemics/social/field.hpp>
 
-#include <Eigen/Core>
+#include <sys/stat.h>
 
+#include <cerrno>
 #include <cstdint>
-#include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace proxemics_ros {
@@ -31,7 +32,7 @@ class MemoryFileError : public std::runtime_error {
 
 using proxemics::personal::observation_of;  // what the memory observes of a tracked person
 
-/// @brief Writes `memory` to `path` (through a temporary file and a rename).
+/// @brief Writes `memory` to `path` (atomically: io::save_memory).
 /// @throws MemoryFileError naming the file if it cannot be written.
 inline void save_memory_file(const personal::PersonalMemory& memory, const std::string& path) {
   try {
@@ -41,19 +42,75 @@ inline void save_memory_file(const personal::PersonalMemory& memory, const std::
   }
 }
 
-/// @brief Reads a memory written by save_memory_file; the file holds its parameters, so
-/// `parameters` is not used.
-/// @throws MemoryFileError naming the file and the key.
-inline personal::PersonalMemory load_memory_file(const std::string& path,
-                                                 const personal::MemoryParameters& parameters) {
-  (void)parameters;
-  std::ifstream probe(path, std::ios::binary);
-  if (!probe) throw MemoryFileError("memory file '" + path + "': cannot be opened");
+/// @brief Reads a memory written by save_memory_file (the file holds its parameters).
+/// @throws MemoryFileError naming the file and the key, for every failure.
+inline personal::PersonalMemory load_memory_file(const std::string& path) {
   try {
     return proxemics::io::load_memory(path);
   } catch (const proxemics::io::Error& e) {
     throw MemoryFileError(std::string("memory file ") + e.what());
   }
+}
+
+/// @brief The memory in `path`, or nothing if (and only if) the file does not exist.
+/// @throws MemoryFileError naming the file for every other failure (permissions, a read error,
+///   a corrupt file): the caller must not write over it.
+inline std::optional<personal::PersonalMemory> load_memory_file_if_exists(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    const int error = errno;
+    if (error == ENOENT) return std::nullopt;  // not ENOTDIR: a path through a file is an error
+    throw MemoryFileError("memory file '" + path +
+                          "': cannot be examined: " + std::strerror(error));
+  }
+  return load_memory_file(path);
+}
+
+/// @brief Each field parameter (A, σ_f0, γ_f) in which `file` differs from `node`, as
+/// "amplitude 1 (the node's ~amplitude: 2)", joined by "; "; empty if none does.
+inline std::string field_differences(const proxemics::social::FieldParameters<double>& file,
+                                     const proxemics::social::FieldParameters<double>& node) {
+  std::ostringstream os;
+  os.precision(17);
+  const auto compare = [&](const char* name, double a, double b) {
+    if (a == b) return;
+    if (os.tellp() > 0) os << "; ";
+    os << name << " " << a << " (the node's ~" << name << ": " << b << ")";
+  };
+  compare("amplitude", file.amplitude, node.amplitude);
+  compare("sigma_f0", file.sigma_f0, node.sigma_f0);
+  compare("gamma_f", file.gamma_f, node.gamma_f);
+  return os.str();
+}
+
+}  // namespace proxemics_ros
+
+namespace proxemics_ros {
+
+// PRE-MERGE (removed at the merge of the memory branch): the agreed calls, once they exist.
+template <class M, class = void>
+struct detail_has_erase : std::false_type {};
+template <class M>
+struct detail_has_erase<M, std::void_t<decltype(std::declval<M&>().erase(std::string()))>>
+    : std::true_type {};
+
+/// @brief Erases `id` from `memory` (PersonalMemory::erase); true if they were there.
+template <class Memory>
+bool erase_person(Memory& memory, const std::string& id) {
+  if constexpr (detail_has_erase<Memory>::value)
+    return memory.erase(id);
+  else
+    throw std::logic_error("PRE-MERGE: the library has no PersonalMemory::erase yet");
+}
+
+/// @brief Erases everyone `memory` last saw before `time` (PersonalMemory::forget_unseen_since,
+/// seconds on the clock of Observation::time); how many.
+template <class Memory>
+std::size_t forget_unseen_since(Memory& memory, double time) {
+  if constexpr (detail_has_erase<Memory>::value)
+    return memory.forget_unseen_since(time);
+  else
+    throw std::logic_error("PRE-MERGE: the library has no PersonalMemory::forget_unseen_since yet");
 }
 
 }  // namespace proxemics_ros

@@ -5,13 +5,14 @@
 /// B_i boundaries to a visualization_msgs/MarkerArray. No master needed, so the unit tests and
 /// the benchmark use it as the node does.
 
+#include <proxemics/detail/number.hpp>
 #include <proxemics/social/boundary.hpp>
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/grid.hpp>
 
 #include <Eigen/Core>
+#include <geometry_msgs/Transform.h>
 #include <nav_msgs/OccupancyGrid.h>
-#include <number.hpp>  // examples/common: whole-text numbers
 #include <people_msgs/People.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -45,8 +46,10 @@ struct LayerParameters {
   double lethal_value = 1.0;     ///< F at or above it is occupancy 100; > 0
   double cutoff_epsilon = 1e-6;  ///< RasterOptions::cutoff_epsilon (0: no cut-off)
   social::Gender default_gender = social::Gender::male;
-  double default_relationship = 0.0;  ///< r_i of a person nobody described (a stranger)
-  double facing_speed = 0.05;         ///< m/s: faster people face where they walk
+  /// r_i of a person nobody described: 1, a stranger (Eq. 7: r_i = 0 is familiar, 1 a stranger),
+  /// the safe side (the widest private area).
+  double default_relationship = 1.0;
+  double facing_speed = 0.05;                          ///< m/s: faster people face where they walk
   std::map<std::string, PersonAttributes> attributes;  ///< by person id
 
   /// @brief 400 × 400 cells of 5 cm centred on the frame's origin (20 m × 20 m).
@@ -68,6 +71,27 @@ inline std::optional<social::Gender> parse_gender(std::string text) {
   if (text == "female" || text == "f") return social::Gender::female;
   return std::nullopt;
 }
+
+/// @brief A planar rigid transform (yaw about z, then a translation), the x-y part of a tf
+/// transform from a message's frame into the grid frame.
+struct PlanarTransform {
+  double yaw = 0.0;                                       ///< radians
+  Eigen::Vector2d translation = Eigen::Vector2d::Zero();  ///< metres
+
+  /// @brief The x-y part of a tf transform (the yaw of its rotation, its x and y).
+  static PlanarTransform of(const geometry_msgs::Transform& t) {
+    const auto& q = t.rotation;
+    PlanarTransform out;
+    out.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+    out.translation = Eigen::Vector2d(t.translation.x, t.translation.y);
+    return out;
+  }
+  Eigen::Vector2d vector(const Eigen::Vector2d& v) const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    return Eigen::Vector2d(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+  }
+  Eigen::Vector2d point(const Eigen::Vector2d& p) const { return vector(p) + translation; }
+};
 
 /// @brief Occupancy 0–100 of F: round(100 · clamp(F / lethal_value, 0, 1)); NaN → 0.
 inline std::int8_t occupancy(double f, double lethal_value) {
@@ -99,12 +123,18 @@ class SocialLayer {
     if (message.header.frame_id != parameters_.frame_id)
       return "frame '" + message.header.frame_id + "' is not the grid frame '" +
              parameters_.frame_id + "'";
+    return set_people(message, PlanarTransform{});
+  }
+
+  /// @brief As set_people(message), for a message in another frame: `to_grid` takes its
+  /// positions, velocities and facings into the grid frame (the caller looked it up in tf).
+  std::string set_people(const people_msgs::People& message, const PlanarTransform& to_grid) {
     std::vector<social::Person<double>> people;
     people.reserve(message.people.size());
     std::set<std::string> names;
     for (std::size_t i = 0; i < message.people.size(); ++i) {
       social::Person<double> p;
-      if (std::string why = to_person(message.people[i], p); !why.empty())
+      if (std::string why = to_person(message.people[i], to_grid, p); !why.empty())
         return "person " + std::to_string(i) + label(message.people[i].name) + ": " + why;
       if (!names.insert(p.id).second)
         return "person " + std::to_string(i) + label(p.id) + ": the name repeats";
@@ -122,6 +152,12 @@ class SocialLayer {
     }
     for (const auto& p : people_) last_facing_[p.id] = p.facing;
     return {};
+  }
+
+  /// @brief Removes every person (their last message is older than the node's timeout).
+  void clear_people() {
+    people_.clear();
+    field_.reset();
   }
 
   /// @brief The robot position the lateral spreads are measured from (metres, grid frame).
@@ -206,7 +242,8 @@ class SocialLayer {
   }
 
   // One person, or the reason it is unusable.
-  std::string to_person(const people_msgs::Person& m, social::Person<double>& p) const {
+  std::string to_person(const people_msgs::Person& m, const PlanarTransform& to_grid,
+                        social::Person<double>& p) const {
     if (m.name.empty()) return "no name (the name is the person's id)";
     if (!finite(m.position)) return "the position is not finite";
     if (!finite(m.velocity)) return "the velocity is not finite";
@@ -214,8 +251,8 @@ class SocialLayer {
       return std::to_string(m.tagnames.size()) + " tag names but " + std::to_string(m.tags.size()) +
              " tags";
     p.id = m.name;
-    p.position = Eigen::Vector2d(m.position.x, m.position.y);
-    p.velocity = Eigen::Vector2d(m.velocity.x, m.velocity.y);
+    p.position = to_grid.point(Eigen::Vector2d(m.position.x, m.position.y));
+    p.velocity = to_grid.vector(Eigen::Vector2d(m.velocity.x, m.velocity.y));
     const auto known = parameters_.attributes.find(m.name);
     const PersonAttributes* given =
         known == parameters_.attributes.end() ? nullptr : &known->second;
@@ -231,19 +268,19 @@ class SocialLayer {
         if (!g) return "unknown gender '" + value + "' (tag 'gender': male or female)";
         p.gender = *g;
       } else if (name == "relationship") {
-        const auto r = proxemics::examples::whole_number(value);
+        const auto r = proxemics::detail::whole_number(value);
         if (!r || !(*r >= 0.0 && *r <= 1.0))
           return "relationship '" + value + "' is not a number in [0, 1] (tag 'relationship')";
         p.relationship = *r;
       } else if (name == "facing") {
-        facing = proxemics::examples::whole_number(value);
+        facing = proxemics::detail::whole_number(value);
         if (!facing)
           return "facing '" + value + "' is not a finite angle in radians (tag 'facing')";
       }
     }
     // Facing: the tag, else the walking direction, else the last one seen, else the x axis.
     if (facing) {
-      p.facing = *facing;
+      p.facing = *facing + to_grid.yaw;
     } else if (p.velocity.norm() >= parameters_.facing_speed) {
       p.facing = std::atan2(p.velocity.y(), p.velocity.x());
     } else if (auto it = last_facing_.find(p.id); it != last_facing_.end()) {

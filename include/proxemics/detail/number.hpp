@@ -1,16 +1,17 @@
 #pragma once
-// Command-line and file values as numbers, for the examples and benchmarks: the whole text, or
-// nothing (std::stod alone takes "3x" as 3, throws a bare "stod" on "x", and accepts "inf" and
-// "nan"; std::stoull takes "-1" as 2^64 − 1). Each caller reports a failure in its own words.
+/// @file
+/// @brief Text as numbers, for command lines, parameters and message tags: the whole text, or
+/// nothing. std::stod alone takes "3x" as 3, throws a bare "stod" on "x", and accepts "inf" and
+/// "nan"; std::stoull takes "-1" as 2^64 − 1. Each caller reports a failure in its own words.
 
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
-namespace proxemics::examples {
+namespace proxemics::detail {
 
-/// The whole text as a finite number.
+/// @brief The whole text as a finite number; nothing for anything else.
 inline std::optional<double> whole_number(const std::string& text) {
   std::size_t used = 0;
   double value = 0.0;
@@ -23,8 +24,8 @@ inline std::optional<double> whole_number(const std::string& text) {
   return value;
 }
 
-/// The whole text as a non-negative integer: decimal digits only (no sign, no exponent), at
-/// most `max`.
+/// @brief The whole text as a non-negative integer: decimal digits only (no sign, no exponent),
+/// at most `max`; nothing for anything else.
 inline std::optional<unsigned long long> whole_count(const std::string& text,
                                                      unsigned long long max = ~0ULL) {
   if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
@@ -39,4 +40,4 @@ inline std::optional<unsigned long long> whole_count(const std::string& text,
   return value;
 }
 
-}  // namespace proxemics::examples
+}  // namespace proxemics::detail
