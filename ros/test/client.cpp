@@ -370,6 +370,7 @@ struct NodeLink {
   ros::ServiceClient plan, approach, forget_person, forget_unseen;
   std::optional<people_msgs::People> people;  // republished while set
   bool robot_by_amcl;                         // the robot's pose as amcl's, in odom
+  Eigen::Vector2d robot = robot_position;     // in map
   ros::WallTimer republish;
 
   NodeLink(ros::NodeHandle& nh, const std::string& which, bool amcl)
@@ -398,13 +399,13 @@ struct NodeLink {
       geometry_msgs::PoseWithCovarianceStamped p;
       p.header.frame_id = "odom";
       const proxemics_ros::PlanarTransform back{-odom_in_map.yaw, Eigen::Vector2d::Zero()};
-      const Eigen::Vector2d q = back.point(robot_position - odom_in_map.translation);
+      const Eigen::Vector2d q = back.point(robot - odom_in_map.translation);
       p.pose.pose.position.x = q.x();
       p.pose.pose.position.y = q.y();
       p.pose.pose.orientation.w = 1.0;
       amcl_pub.publish(p);
     } else {
-      robot_pub.publish(pose(robot_position.x(), robot_position.y()));
+      robot_pub.publish(pose(robot.x(), robot.y()));
     }
     people_pub.publish(*people);
   }
@@ -434,11 +435,11 @@ struct NodeLink {
 // means at the robot's distance (Eq. 5-9); both goals on B_p of that person alone, on the rays at
 // ±45° from their facing; B_i farther out on the same ray.
 void check_proposal(const proxemics_msgs::Proposal& m, const social::Person<double>& p,
-                    const std::string& when) {
+                    const std::string& when, const Eigen::Vector2d& robot = robot_position) {
   const proxemics::personal::MemoryParameters mp;
   const social::RelationshipMeans<double> means{m.mean_familiar, m.mean_acquaintance,
                                                 m.mean_stranger};
-  const double distance = (p.position - robot_position).norm();
+  const double distance = (p.position - robot).norm();
   check(std::abs(m.robot_distance - distance) < 1e-6,
         when + ": the robot's distance is that of its pose through tf (" +
             std::to_string(m.robot_distance) + " m, expected " + std::to_string(distance) + ")");
@@ -448,7 +449,7 @@ void check_proposal(const proxemics_msgs::Proposal& m, const social::Person<doub
                                                  " m is the model's with the trial's means (" +
                                                  std::to_string(sigma) + ")");
   social::Person<double> alone = p;
-  const social::SocialField<double> f({alone}, {}, robot_position,
+  const social::SocialField<double> f({alone}, {}, robot,
                                       social::FixedLateralSpread<double>{m.sigma_si});
   for (const auto* goal : {&m.left, &m.right}) {
     const Eigen::Vector2d at(goal->pose.position.x, goal->pose.position.y);
@@ -625,6 +626,39 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
             },
             5.0),
         "the proposals topic holds alice's trial");
+  // Within the trial, the robot moves 4 m away: the same trial and means, re-evaluated there
+  // (σ_si depends on the robot's distance, Eq. 6).
+  node.robot = alice.position + Eigen::Vector2d(0.0, 4.0);
+  node.send();
+  check(wait_for(
+            [&] {
+              const auto& ps = node.proposals.last.proposals;
+              return ps.size() == 1 && std::abs(ps[0].robot_distance - 4.0) < 1e-6;
+            },
+            5.0),
+        "the trial is re-evaluated at the robot's new distance (4 m)");
+  if (node.proposals.last.proposals.size() == 1) {
+    const auto& far = node.proposals.last.proposals[0];
+    check(far.trial == trial.proposal.trial && far.mean_familiar == trial.proposal.mean_familiar &&
+              far.mean_acquaintance == trial.proposal.mean_acquaintance &&
+              far.mean_stranger == trial.proposal.mean_stranger,
+          "the re-evaluated trial keeps its number and its means");
+    check(std::abs(far.approach_distance - trial.proposal.approach_distance) > 0.01,
+          "the approach distance changes with the robot's distance (" +
+              std::to_string(trial.proposal.approach_distance) + " m at 1.8 m, " +
+              std::to_string(far.approach_distance) + " m at 4 m)");
+    check_proposal(far, alice, "alice's trial seen from 4 m", node.robot);
+  }
+  node.robot = robot_position;
+  node.send();
+  check(wait_for(
+            [&] {
+              const auto& ps = node.proposals.last.proposals;
+              return ps.size() == 1 && std::abs(ps[0].robot_distance -
+                                                (alice.position - robot_position).norm()) < 1e-6;
+            },
+            5.0),
+        "back at its first position, the trial is evaluated there again");
   // The grid keeps the expected field: alice's trial means are her best-known ones (initial).
   check_grid_and_markers(l, field, "during alice's first trial");
   const auto& goal = trial.proposal.right;
