@@ -547,8 +547,12 @@ class ProxemicsNode {
     return nullptr;
   }
 
+  // What the memory observes of a tracked person; its time (when they were last seen, which
+  // ~forget_unseen reads) is the stamp of their people message.
   personal::Observation observation(const social::Person<double>& p) const {
-    return personal::observation_of(p);
+    personal::Observation o = personal::observation_of(p);
+    o.time = stamp_.toSec();
+    return o;
   }
 
   // The memory re-evaluates a trial (same means, same trial number) for the current distance:
@@ -638,16 +642,6 @@ class ProxemicsNode {
     return true;
   }
 
-  // Why the memory would not take an answer for trial `trial` of `id`; empty if it would.
-  std::string refusal(const std::string& id, std::uint64_t trial) const {
-    if (!memory_.contains(id)) return "unknown_person: the memory does not know them";
-    const personal::Proposal* open = memory_.pending(id);
-    if (!open) return "no_pending_trial: they have no open trial (answered, or never started)";
-    if (open->trial != trial)
-      return "other_trial: their open trial is " + std::to_string(open->trial);
-    return {};
-  }
-
   void on_feedback(const proxemics_msgs::Feedback& f) {
     const std::string who =
         "refused feedback for '" + f.id + "' (trial " + std::to_string(f.trial) + "): ";
@@ -657,21 +651,27 @@ class ProxemicsNode {
                             " (0 reward, 1 acceptable, 2 reacted distance)");
     if (f.kind == proxemics_msgs::Feedback::ACCEPTABLE && f.value != 0.0 && f.value != 1.0)
       return warnings_.warn(who + "ACCEPTABLE takes 1 (yes) or 0 (no), got " + describe(f.value));
-    if (const std::string why = refusal(f.id, f.trial); !why.empty())
-      return warnings_.warn(who + why);
+    personal::FeedbackStatus status = personal::FeedbackStatus::learned;
     try {
       const std::lock_guard<std::mutex> lock(memory_mutex_);
       switch (f.kind) {
         case proxemics_msgs::Feedback::REWARD:
-          memory_.feedback(f.id, personal::Reward{f.value});
+          status = memory_.feedback(f.id, f.trial, personal::Reward{f.value});
           break;
         case proxemics_msgs::Feedback::ACCEPTABLE:
-          memory_.feedback(f.id, personal::Acceptable{f.value == 1.0});
+          status = memory_.feedback(f.id, f.trial, personal::Acceptable{f.value == 1.0});
           break;
-        default: memory_.feedback(f.id, personal::ReactedAt{f.value}); break;
+        default: status = memory_.feedback(f.id, f.trial, personal::ReactedAt{f.value}); break;
       }
     } catch (const std::exception& e) {
       return warnings_.warn(who + e.what());
+    }
+    // Another trial, a repeat, a replayed message, a person without a trial: nothing learned.
+    if (status != personal::FeedbackStatus::learned) {
+      const personal::Proposal* open = memory_.pending(f.id);
+      return warnings_.warn(
+          who + personal::to_string(status) +
+          (open ? " (the open trial is " + std::to_string(open->trial) + ")" : std::string()));
     }
     best_.erase(f.id);
     evaluated_.erase(f.id);
@@ -689,7 +689,7 @@ class ProxemicsNode {
                         proxemics_msgs::ForgetPerson::Response& response) {
     {
       const std::lock_guard<std::mutex> lock(memory_mutex_);
-      response.forgotten = proxemics_ros::erase_person(memory_, request.id);
+      response.forgotten = memory_.erase(request.id);
     }
     ROS_INFO("forget_person '%s': %s", request.id.c_str(),
              response.forgotten ? "erased" : "not in the memory");
@@ -707,7 +707,7 @@ class ProxemicsNode {
     {
       const std::lock_guard<std::mutex> lock(memory_mutex_);
       response.forgotten = static_cast<std::uint32_t>(
-          proxemics_ros::forget_unseen_since(memory_, ros::Time::now().toSec() - request.seconds));
+          memory_.forget_unseen_since(ros::Time::now().toSec() - request.seconds));
     }
     ROS_INFO("forget_unseen %g s: %u people erased", request.seconds, response.forgotten);
     forgot();

@@ -779,10 +779,6 @@ int run_restart(ros::NodeHandle& nh, const std::string& memory_file) {
   check(file_text(memory_file) != before, "the memory file changed");
 
   // Forgetting: bob is approached (so the memory knows him), then alice is erased.
-  if (!proxemics_ros::detail_has_erase<proxemics::personal::PersonalMemory>::value) {
-    std::cerr << "PRE-MERGE: forgetting not checked (the library has no erase yet)\n";
-    return failures == 0 ? 0 : 1;
-  }
   check(node.approach_to("bob").success, "~approach starts a trial for bob");
   check(wait_for([&] { return load(memory_file).contains("bob"); }, 5.0),
         "the memory file holds bob");

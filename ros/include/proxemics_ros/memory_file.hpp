@@ -84,33 +84,3 @@ inline std::string field_differences(const proxemics::social::FieldParameters<do
 }
 
 }  // namespace proxemics_ros
-
-namespace proxemics_ros {
-
-// PRE-MERGE (removed at the merge of the memory branch): the agreed calls, once they exist.
-template <class M, class = void>
-struct detail_has_erase : std::false_type {};
-template <class M>
-struct detail_has_erase<M, std::void_t<decltype(std::declval<M&>().erase(std::string()))>>
-    : std::true_type {};
-
-/// @brief Erases `id` from `memory` (PersonalMemory::erase); true if they were there.
-template <class Memory>
-bool erase_person(Memory& memory, const std::string& id) {
-  if constexpr (detail_has_erase<Memory>::value)
-    return memory.erase(id);
-  else
-    throw std::logic_error("PRE-MERGE: the library has no PersonalMemory::erase yet");
-}
-
-/// @brief Erases everyone `memory` last saw before `time` (PersonalMemory::forget_unseen_since,
-/// seconds on the clock of Observation::time); how many.
-template <class Memory>
-std::size_t forget_unseen_since(Memory& memory, double time) {
-  if constexpr (detail_has_erase<Memory>::value)
-    return memory.forget_unseen_since(time);
-  else
-    throw std::logic_error("PRE-MERGE: the library has no PersonalMemory::forget_unseen_since yet");
-}
-
-}  // namespace proxemics_ros

@@ -63,14 +63,7 @@ struct LayerParameters {
   }
 };
 
-/// @brief "male" / "m" / "female" / "f", any case; nothing for anything else.
-inline std::optional<social::Gender> parse_gender(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (text == "male" || text == "m") return social::Gender::male;
-  if (text == "female" || text == "f") return social::Gender::female;
-  return std::nullopt;
-}
+using proxemics::social::parse_gender;  // every spelling the project reads, any case
 
 /// @brief A planar rigid transform (yaw about z, then a translation), the x-y part of a tf
 /// transform from a message's frame into the grid frame.
