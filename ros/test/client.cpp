@@ -801,6 +801,13 @@ int run_restart(ros::NodeHandle& nh, const std::string& memory_file) {
             },
             5.0),
         "alice is gone from the memory file, bob is kept");
+  pause(0.2);  // bob was last seen at least this long ago
+  unseen.request.seconds = 0.1;
+  const bool called = node.forget_unseen.call(unseen);
+  check(called && unseen.response.forgotten == 1,
+        "~forget_unseen of 0.1 s erases bob, last seen before that (" +
+            std::to_string(unseen.response.forgotten) + " erased)");
+  check(wait_for([&] { return load(memory_file).size() == 0; }, 5.0), "the memory file is empty");
   return failures == 0 ? 0 : 1;
 }
 
