@@ -4,6 +4,7 @@
 /// robot may come (docs/model.md, "Personal proxemics").
 
 #include <proxemics/personal/approach_learner.hpp>
+#include <proxemics/personal/band_posterior.hpp>
 #include <proxemics/personal/means_lattice.hpp>
 #include <proxemics/personal/memory.hpp>
 #include <proxemics/personal/signals.hpp>

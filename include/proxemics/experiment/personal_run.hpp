@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -113,28 +114,41 @@ RunRecord run_personal(const Experiment<Model, Legs>& e, const std::vector<Perso
   }
   rec.iterations.reserve(o.tours);
   const std::vector<std::size_t>& order = e.robot().visit_plan().order;
-  double map_error = rec.initial.map_error;
-  std::vector<personal::Observation> seen;
-  for (const auto& r : referees) seen.push_back(r.observation());
-  for (std::size_t t = 0; t < o.tours; ++t) {
-    IterationRecord it;
+  // The shared loop (personal_study.hpp): each proposal answered with the person's band reward.
+  struct Observer {
+    const std::vector<PersonReferee>& referees;
+    const PersonalRunOptions& o;
+    RunRecord& rec;
+    std::function<double(const personal::PersonalMemory&)> estimate_error;
+    double map_error;
+    double order_size;
+    IterationRecord it{};
     double rewards = 0.0;
     bool all = true;
-    for (std::size_t i : order) {
-      const personal::Proposal& p = memory.propose(seen[i], s.robot_start);
-      const Degrees& d = referees[i].state_degrees(p.state);
-      const double r = reward(d, fb.k1, fb.k2, fb.c_per_person);
-      all = all && (referees[i].is_best(p.state, o.tolerance));
-      memory.feedback(seen[i].id, personal::Reward{r});
-      it.band += d;
-      rewards += r;
+    void proposed(std::size_t, std::size_t i, const personal::Proposal& p) {
+      all = all && referees[i].is_best(p.state, o.tolerance);
+      it.band += referees[i].state_degrees(p.state);
     }
-    if (all && !rec.first_hit) rec.first_hit = t + 1;
-    if (t % o.map_stride == 0 || t + 1 == o.tours) map_error = estimate_error(memory);
-    it.reward = rewards / static_cast<double>(order.size());
-    it.map_error = map_error;
-    rec.iterations.push_back(it);
-  }
+    void toured(std::size_t t, const personal::PersonalMemory& m) {
+      if (all && !rec.first_hit) rec.first_hit = t + 1;
+      if (t % o.map_stride == 0 || t + 1 == o.tours) map_error = estimate_error(m);
+      it.reward = rewards / order_size;
+      it.map_error = map_error;
+      rec.iterations.push_back(it);
+      it = IterationRecord{};
+      rewards = 0.0;
+      all = true;
+    }
+  } observer{
+      referees, o, rec, estimate_error, rec.initial.map_error, static_cast<double>(order.size())};
+  meet_people(
+      memory, referees, order, o.tours,
+      [&](std::size_t i, const personal::Proposal& p) {
+        const double r = reward(referees[i].state_degrees(p.state), fb.k1, fb.k2, fb.c_per_person);
+        observer.rewards += r;
+        memory.feedback(people[i].id, personal::Reward{r});
+      },
+      observer);
   std::vector<std::size_t> finals;
   rec.all_best = true;
   const learning::GridSpace space = mp.geometry.space();

@@ -24,10 +24,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace proxemics::experiment {
@@ -112,6 +114,7 @@ inline personal::MemoryParameters memory_parameters_for(
   p.geometry.model = model;
   p.geometry.field = s.field;
   p.geometry.private_level = s.protocol.feedback.private_level();
+  p.geometry.interaction_level = s.protocol.feedback.interaction_level();
   p.geometry.approach_angle = approach_angle(ApproachSide::left, s.protocol.visit);
   p.geometry.grid_step = s.protocol.means.grid_step;
   p.initial = s.protocol.means.initial_means();
@@ -133,8 +136,27 @@ enum class Answer {
 
 /// @brief How the simulated people are noisy.
 struct AnswerNoise {
-  double reward_sd = 0.0;  ///< Gaussian noise on R, as a fraction of the person's reward range
-  double flip = 0.0;       ///< probability that a yes/no answer is flipped
+  double reward_sd = 0.0;    ///< Gaussian noise on R, as a fraction of the person's reward range
+  double flip = 0.0;         ///< probability that a yes/no answer is flipped
+  double reaction_sd = 0.0;  ///< Gaussian noise on a reaction distance, metres
+};
+
+/// @brief A person outside the robot's model family: an elliptical private boundary with its own
+/// front and side radii, and a comfort that falls as exp(ln(e⁻²) ρ^k) with the elliptical radius
+/// ρ (ρ = 1 on B_p), so the band [B_p, B_i] is (ln e⁻³ / ln e⁻²)^(1/k) = 1.5^(1/k) times B_p
+/// wide on every ray, where the model's Gaussian gives 1.22 for every person.
+struct EllipseComfort {
+  double front = 0.8;     ///< B_p straight ahead, metres, > 0
+  double side = 0.5;      ///< B_p to the side, metres, > 0
+  double exponent = 2.0;  ///< k > 0
+};
+
+/// @brief Who a simulated person is, beyond the scenario: by default the scenario's ground truth.
+struct PersonTruth {
+  /// Their own ground-truth means (on the grid) instead of the scenario's.
+  std::optional<social::RelationshipMeans<double>> means;
+  /// A person outside the model family (then `means` is not used).
+  std::optional<EllipseComfort> ellipse;
 };
 
 /// @brief The referee and simulated person for person i of a scenario: the ground-truth field,
@@ -145,19 +167,34 @@ class PersonReferee {
   /// @param i the person
   /// @param memory the memory's parameters (the robot's model and geometry: the referee ranks the
   ///   states the robot can propose)
-  PersonReferee(const Scenario& s, std::size_t i, const personal::MemoryParameters& memory)
+  /// @param who the person's own truth (default: the scenario's)
+  PersonReferee(const Scenario& s, std::size_t i, const personal::MemoryParameters& memory,
+                const PersonTruth& who = {})
       : person_(s.people.at(i)),
         robot_(s.robot_start),
         feedback_(s.protocol.feedback),
         pre_approach_(s.protocol.visit.pre_approach_distance),
-        angle_(memory.geometry.approach_angle) {
+        angle_(memory.geometry.approach_angle),
+        ellipse_(who.ellipse) {
     const social::RelationshipModel<double> truth =
-        memory.geometry.model.with_means(s.truth.relationship_means());
+        memory.geometry.model.with_means(who.means ? *who.means : s.truth.relationship_means());
     social::Person<double> p = person_;
     p.sigma_si = truth.sigma_si(p.gender, 100.0 * (p.position - robot_).norm(), p.relationship);
     truth_ = social::SocialField<double>({p}, memory.geometry.field);
-    b_p_ = social::level_set_distance(truth_, 0, angle_, feedback_.private_level());
-    b_i_ = social::level_set_distance(truth_, 0, angle_, feedback_.interaction_level());
+    if (ellipse_) {
+      const EllipseComfort& e = *ellipse_;
+      if (!(e.front > 0.0 && e.side > 0.0 && e.exponent > 0.0))
+        throw std::invalid_argument(
+            "proxemics::experiment::PersonReferee: ellipse radii and exponent must be > 0");
+      const double g = std::hypot(std::cos(angle_) / e.front, std::sin(angle_) / e.side);
+      b_p_ = 1.0 / g;
+      b_i_ = std::pow(std::log(feedback_.interaction_level()) / std::log(feedback_.private_level()),
+                      1.0 / e.exponent) /
+             g;
+    } else {
+      b_p_ = social::level_set_distance(truth_, 0, angle_, feedback_.private_level());
+      b_i_ = social::level_set_distance(truth_, 0, angle_, feedback_.interaction_level());
+    }
     // Every strictly increasing state of the robot's grid, as the memory would propose it.
     const personal::ApproachGeometry& g = memory.geometry;
     const learning::GridSpace space = g.space();
@@ -186,11 +223,22 @@ class PersonReferee {
   personal::Observation observation() const { return personal::observation_of(person_); }
   const Point& robot() const { return robot_; }
 
+  /// The person's comfort at q: the ground-truth field, or the elliptical comfort.
+  double comfort(const Point& q) const {
+    if (!ellipse_) return truth_.person_cost(0, q);
+    const Point v = q - person_.position;
+    const double c = std::cos(person_.facing), s = std::sin(person_.facing);
+    const double x = (c * v.x() + s * v.y()) / ellipse_->front;
+    const double y = (-s * v.x() + c * v.y()) / ellipse_->side;
+    return std::exp(std::log(feedback_.private_level()) *
+                    std::pow(std::hypot(x, y), ellipse_->exponent));
+  }
+
   /// ID and UD of a straight approach from the pre-approach point to `distance` (Eq. 12, 13; the
   /// band reading). The field is symmetric about the facing, so either side's ray gives the same.
   Degrees band(double distance) const {
     const Point u(std::cos(person_.facing + angle_), std::sin(person_.facing + angle_));
-    const auto f = [this](const Point& q) { return truth_.person_cost(0, q); };
+    const auto f = [this](const Point& q) { return comfort(q); };
     return band_degrees(f, Point(person_.position + u * pre_approach_),
                         Point(person_.position + u * std::min(distance, pre_approach_)), feedback_);
   }
@@ -226,11 +274,21 @@ class PersonReferee {
   bool in_band_distance(double d) const {
     return d >= b_p_ * (1.0 - feedback_.boundary_tolerance) && d <= b_i_;
   }
+  /// Some state of the robot's model stops the robot inside the person's band (for a person
+  /// outside the model family, not always so).
+  bool reachable() const {
+    for (std::size_t k = 0; k < reward_.size(); ++k)
+      if (std::isfinite(reward_[k]) && in_band_distance(distance_[k])) return true;
+    return false;
+  }
+  /// An approach to `d` ends inside the person's B_p (an intrusion they feel).
+  bool intrudes(double d) const { return d < b_p_ * (1.0 - feedback_.boundary_tolerance); }
 
-  /// @brief Answers an approach to `distance` into `memory`'s pending proposal for this person.
-  template <class Rng>
-  void answer(personal::PersonalMemory& memory, double distance, Answer kind,
-              const AnswerNoise& noise, Rng& rng) const {
+  /// @brief Answers an approach to `distance` into `memory`'s pending proposal for this person
+  /// (any memory with PersonalMemory's three feedback calls).
+  template <class Memory, class Rng>
+  void answer(Memory& memory, double distance, Answer kind, const AnswerNoise& noise,
+              Rng& rng) const {
     switch (kind) {
       case Answer::reward: {
         double r = band_reward(distance);
@@ -240,8 +298,11 @@ class PersonReferee {
         return;
       }
       case Answer::reaction:
-        if (distance < b_p_ * (1.0 - feedback_.boundary_tolerance)) {
-          memory.feedback(person_.id, personal::ReactedAt{b_p_});
+        if (intrudes(distance)) {
+          double at = b_p_;
+          if (noise.reaction_sd > 0.0)
+            at = std::max(0.0, at + std::normal_distribution<double>(0.0, noise.reaction_sd)(rng));
+          memory.feedback(person_.id, personal::ReactedAt{at});
           return;
         }
         [[fallthrough]];
@@ -260,12 +321,110 @@ class PersonReferee {
   FeedbackParameters feedback_;
   double pre_approach_;
   double angle_;
+  std::optional<EllipseComfort> ellipse_;
   social::SocialField<double> truth_;
   double b_p_ = 0.0, b_i_ = 0.0;
   std::vector<double> reward_, distance_, best_distances_;
   std::vector<Degrees> degrees_;
   double best_ = 0.0, worst_ = 0.0;
 };
+
+/// @brief The baselines a learner is compared with.
+enum class Baseline {
+  random,  ///< uniformly random means every meeting; the model is the best-rewarded one tried
+  stay     ///< the initial means forever
+};
+
+/// @brief A baseline with PersonalMemory's loop calls (propose, the three feedbacks,
+/// best_state). Answers become rewards as the memory's R-learner reads them: yes +1, no −1, a
+/// reaction −min(1, |approach − reaction| / reaction_scale).
+class BaselineMemory {
+ public:
+  BaselineMemory(personal::MemoryParameters mp, Baseline kind, std::uint64_t seed)
+      : mp_((mp.validate(), std::move(mp))), kind_(kind), rng_{seed} {
+    const learning::GridSpace space = mp_.geometry.space();
+    initial_ = space.encode(
+        space.point_of({mp_.initial.familiar, mp_.initial.acquaintance, mp_.initial.stranger}));
+  }
+
+  const personal::Proposal& propose(const personal::Observation& o, const Point& robot) {
+    auto it = people_.find(o.id);
+    if (it == people_.end()) {
+      Person p;
+      p.chain = personal::ApproachChain(mp_.geometry, o, robot);
+      for (const auto& n : p.chain.nodes())
+        p.states.insert(p.states.end(), n.states.begin(), n.states.end());
+      const std::size_t n = mp_.geometry.space().num_states();
+      p.mean.assign(n, 0.0);
+      p.answers.assign(n, 0);
+      it = people_.emplace(o.id, std::move(p)).first;
+    }
+    Person& p = it->second;
+    const std::size_t s =
+        kind_ == Baseline::stay ? initial_ : p.states[rng_.below(p.states.size())];
+    p.pending.state = s;
+    p.pending.means = mp_.geometry.means_of(mp_.geometry.space().decode(s));
+    p.pending.sigma_si = p.chain.sigma_si(s);
+    p.pending.approach_distance = p.chain.approach_distance(s);
+    return p.pending;
+  }
+  void feedback(const std::string& id, personal::Reward r) { learn(id, r.value); }
+  void feedback(const std::string& id, personal::Acceptable a) { learn(id, a.yes ? 1.0 : -1.0); }
+  void feedback(const std::string& id, personal::ReactedAt d) {
+    const Person& p = people_.at(id);
+    learn(id,
+          -std::min(1.0, std::abs(p.pending.approach_distance - d.distance) / mp_.reaction_scale));
+  }
+  /// The tried state of largest mean reward (the earliest on ties); the initial means if none.
+  std::size_t best_state(const std::string& id) const {
+    const auto it = people_.find(id);
+    if (it == people_.end() || kind_ == Baseline::stay) return initial_;
+    const Person& p = it->second;
+    std::size_t best = initial_;
+    for (std::size_t s : p.tried)
+      if (p.answers[best] == 0 || p.mean[s] > p.mean[best]) best = s;
+    return best;
+  }
+
+ private:
+  struct Person {
+    personal::ApproachChain chain;
+    std::vector<std::size_t> states, tried;
+    std::vector<double> mean;
+    std::vector<std::uint32_t> answers;
+    personal::Proposal pending;
+  };
+  void learn(const std::string& id, double reward) {
+    Person& p = people_.at(id);
+    const std::size_t s = p.pending.state;
+    if (p.answers[s]++ == 0) p.tried.push_back(s);
+    p.mean[s] += (reward - p.mean[s]) / static_cast<double>(p.answers[s]);
+  }
+
+  personal::MemoryParameters mp_;
+  Baseline kind_;
+  personal::detail::SplitMix64 rng_;
+  std::size_t initial_ = 0;
+  std::map<std::string, Person> people_;
+};
+
+/// @brief The one propose → answer → feedback loop of every personal run: `tours` tours, each
+/// meeting the people in `order`; `observer.proposed(tour, i, proposal)` sees each proposal
+/// before `answer(i, proposal)` feeds the person's answer back, `observer.toured(tour, memory)`
+/// each finished tour.
+template <class Memory, class Person, class AnswerFn, class Observer>
+void meet_people(Memory& memory, const std::vector<Person>& people,
+                 const std::vector<std::size_t>& order, std::size_t tours, AnswerFn&& answer,
+                 Observer&& observer) {
+  for (std::size_t t = 0; t < tours; ++t) {
+    for (std::size_t i : order) {
+      const personal::Proposal& p = memory.propose(people[i].observation(), people[i].robot());
+      observer.proposed(t, i, p);
+      answer(i, p);
+    }
+    observer.toured(t, memory);
+  }
+}
 
 /// @brief One seed of a personal run on a cast.
 struct PersonalRun {
@@ -274,6 +433,14 @@ struct PersonalRun {
       first_best;  ///< per person: first tour (1-based) proposing a best state
   std::optional<std::size_t>
       first_all_best;  ///< first tour in which every person's proposal was best
+  /// Per checkpoint (CastRunOptions::checkpoints within the tours): people whose best_state is a
+  /// best one (the judge), an exact reward tie, inside their band [B_p, B_i].
+  std::vector<std::size_t> curve_best, curve_exact, curve_band;
+  /// Per person: approaches inside their B_p in the first `intrusion_window` meetings, and after
+  /// the first meeting whose proposal was a best one.
+  std::vector<std::size_t> intrusions, late_intrusions;
+  /// Newcomers (met once each after the tours) whose first approach is inside [B_p, B_i].
+  std::size_t newcomers_in_band = 0;
 };
 
 /// @brief What a personal run is judged by.
@@ -284,30 +451,79 @@ struct PersonalJudge {
   bool best(const PersonReferee& r, std::size_t state) const {
     return kind == Answer::reward ? r.is_best(state, tolerance) : r.in_band(state);
   }
+  /// The same with exact reward ties only (no tolerance).
+  bool exact(const PersonReferee& r, std::size_t state) const {
+    return kind == Answer::reward ? r.is_best(state, 0.0) : r.in_band(state);
+  }
 };
 
-/// @brief Runs a memory over `tours` tours of the cast (each person once per tour, in order),
-/// the simulated people answering with `kind` and `noise`, seeded by `seed`.
-inline PersonalRun run_personal(const std::vector<PersonReferee>& people,
-                                const personal::MemoryParameters& mp, std::size_t tours,
-                                const PersonalJudge& judge, const AnswerNoise& noise,
-                                std::uint64_t seed) {
-  personal::PersonalMemory memory(mp, seed);
+/// @brief What a run on a cast records besides its end.
+struct CastRunOptions {
+  std::size_t tours = 300;  ///< ≥ 1
+  /// Meetings after which the learning curve is read (those beyond `tours` are skipped).
+  std::vector<std::size_t> checkpoints{1, 2, 3, 5, 10, 20, 50};
+  std::size_t intrusion_window = 20;  ///< meetings per person counted for intrusions
+};
+
+/// @brief Runs `memory` (PersonalMemory or BaselineMemory) over the tours of the cast (each
+/// person once per tour, in order), the simulated people answering with `judge.kind` and `noise`,
+/// seeded by `seed`; then meets each of `newcomers` once.
+template <class Memory>
+PersonalRun run_personal(Memory memory, const std::vector<PersonReferee>& people,
+                         const CastRunOptions& o, const PersonalJudge& judge,
+                         const AnswerNoise& noise, std::uint64_t seed,
+                         const std::vector<PersonReferee>& newcomers = {}) {
+  if (o.tours < 1)
+    throw std::invalid_argument("proxemics::experiment::run_personal: tours must be >= 1");
   std::mt19937_64 rng(seed ^ 0x5DEECE66Dull);
   PersonalRun run;
   run.first_best.assign(people.size(), std::nullopt);
-  for (std::size_t t = 0; t < tours; ++t) {
+  run.intrusions.assign(people.size(), 0);
+  run.late_intrusions.assign(people.size(), 0);
+  std::vector<std::size_t> order(people.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  struct Observer {
+    const std::vector<PersonReferee>& people;
+    const CastRunOptions& o;
+    const PersonalJudge& judge;
+    PersonalRun& run;
     bool all = true;
-    for (std::size_t i = 0; i < people.size(); ++i) {
-      const personal::Proposal& p = memory.propose(people[i].observation(), people[i].robot());
+    void proposed(std::size_t t, std::size_t i, const personal::Proposal& p) {
       const bool best = judge.best(people[i], p.state);
       all = all && best;
+      const bool in = people[i].intrudes(p.approach_distance);
+      if (in && t < o.intrusion_window) ++run.intrusions[i];
+      if (in && run.first_best[i]) ++run.late_intrusions[i];
       if (best && !run.first_best[i]) run.first_best[i] = t + 1;
-      people[i].answer(memory, p.approach_distance, judge.kind, noise, rng);
     }
-    if (all && !run.first_all_best) run.first_all_best = t + 1;
-  }
+    void toured(std::size_t t, const Memory& m) {
+      if (all && !run.first_all_best) run.first_all_best = t + 1;
+      all = true;
+      if (std::find(o.checkpoints.begin(), o.checkpoints.end(), t + 1) == o.checkpoints.end())
+        return;
+      std::size_t best = 0, exact = 0, band = 0;
+      for (const auto& r : people) {
+        const std::size_t s = m.best_state(r.observation().id);
+        best += judge.best(r, s) ? 1 : 0;
+        exact += judge.exact(r, s) ? 1 : 0;
+        band += r.in_band(s) ? 1 : 0;
+      }
+      run.curve_best.push_back(best);
+      run.curve_exact.push_back(exact);
+      run.curve_band.push_back(band);
+    }
+  } observer{people, o, judge, run};
+  meet_people(
+      memory, people, order, o.tours,
+      [&](std::size_t i, const personal::Proposal& p) {
+        people[i].answer(memory, p.approach_distance, judge.kind, noise, rng);
+      },
+      observer);
   for (const auto& r : people) run.final_state.push_back(memory.best_state(r.observation().id));
+  for (const auto& r : newcomers) {
+    const personal::Proposal& p = memory.propose(r.observation(), r.robot());
+    run.newcomers_in_band += r.in_band(p.state) ? 1 : 0;
+  }
   return run;
 }
 

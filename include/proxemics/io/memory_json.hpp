@@ -61,6 +61,7 @@ inline json parameters_json(const personal::MemoryParameters& p) {
             {"gamma_f", f.gamma_f},
             {"combination", f.combination == social::Combination::sum ? "sum" : "max"}}},
           {"private_level", p.geometry.private_level},
+          {"interaction_level", p.geometry.interaction_level},
           {"approach_angle", p.geometry.approach_angle},
           {"grid_step", p.geometry.grid_step},
           {"initial", {p.initial.familiar, p.initial.acquaintance, p.initial.stranger}},
@@ -71,7 +72,13 @@ inline json parameters_json(const personal::MemoryParameters& p) {
             {"epsilon_decay", l.epsilon_decay},
             {"epsilon_min", l.epsilon_min},
             {"jump", l.jump}}},
-          {"reaction_scale", p.reaction_scale}};
+          {"reaction_scale", p.reaction_scale},
+          {"posterior",
+           {{"flip", p.posterior.flip},
+            {"reaction_sd", p.posterior.reaction_sd},
+            {"outlier", p.posterior.outlier},
+            {"caution", p.posterior.caution},
+            {"population", p.posterior.population}}}};
 }
 
 inline json observation_json(const personal::Observation& o) {
@@ -93,7 +100,17 @@ inline json person_json(const std::string& id, const personal::PersonRecord& r) 
                {"action", r.pending_action},
                {"sigma_si", r.pending->sigma_si},
                {"approach_distance", r.pending->approach_distance}};
+  // The band posterior: the log-weights that are not 0 (band_posterior.hpp: width j, state s at
+  // j * states + s).
+  json weights = json::array();
+  for (std::size_t s = 0; s < r.log_weight.size(); ++s)
+    if (r.log_weight[s] != 0.0) weights.push_back({s, r.log_weight[s]});
   return {{"id", id},
+          {"belief",
+           {{"structured", r.structured},
+            {"reacts", r.reacts},
+            {"informed", r.informed},
+            {"log_weights", weights}}},
           {"last_seen", observation_json(r.last_seen)},
           {"last_robot", {r.last_robot.x(), r.last_robot.y()}},
           {"state", r.state},
@@ -130,8 +147,8 @@ inline social::GaussianParameters<double> gaussian_of(const Reader& rd, const js
 inline personal::MemoryParameters parameters_of(const Reader& rd, const json& j) {
   const std::string P = "parameters";
   rd.only(j, P,
-          {"model", "field", "private_level", "approach_angle", "grid_step", "initial", "learner",
-           "reaction_scale"});
+          {"model", "field", "private_level", "interaction_level", "approach_angle", "grid_step",
+           "initial", "learner", "reaction_scale", "posterior"});
   personal::MemoryParameters p;
   const json& m = rd.member(j, P, "model");
   const std::string M = P + ".model";
@@ -189,6 +206,19 @@ inline personal::MemoryParameters parameters_of(const Reader& rd, const json& j)
   p.learner.epsilon_min = rd.number(l, L, "epsilon_min");
   p.learner.jump = rd.number(l, L, "jump");
   p.reaction_scale = rd.number(j, P, "reaction_scale");
+  // The band posterior's parameters and B_i's level (files written before them: the defaults).
+  if (j.contains("interaction_level"))
+    p.geometry.interaction_level = rd.number(j, P, "interaction_level");
+  if (j.contains("posterior")) {
+    const json& q = rd.member(j, P, "posterior");
+    const std::string Q = P + ".posterior";
+    rd.only(q, Q, {"flip", "reaction_sd", "outlier", "caution", "population"});
+    p.posterior.flip = rd.number(q, Q, "flip");
+    p.posterior.reaction_sd = rd.number(q, Q, "reaction_sd");
+    p.posterior.outlier = rd.number(q, Q, "outlier");
+    p.posterior.caution = rd.number(q, Q, "caution");
+    p.posterior.population = rd.number(q, Q, "population");
+  }
   try {
     p.validate();
   } catch (const std::exception& e) {
@@ -252,9 +282,9 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
   for (std::size_t i = 0; i < people.size(); ++i) {
     const std::string P = "people[" + std::to_string(i) + "]";
     const nlohmann::json& pj = people[i];
-    rd.only(
-        pj, P,
-        {"id", "last_seen", "last_robot", "state", "trials", "rng_state", "answers", "pending"});
+    rd.only(pj, P,
+            {"id", "belief", "last_seen", "last_robot", "state", "trials", "rng_state", "answers",
+             "pending"});
     const std::string id = rd.text(pj, P, "id");
     if (id.empty()) rd.fail(P + ".id", "must not be empty");
     if (memory.contains(id)) rd.fail(P + ".id", "'" + id + "' is given twice");
@@ -285,6 +315,34 @@ inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const 
       if (!std::isfinite(mean)) rd.fail(A, "the mean reward must be finite");
       r.answers[s] = static_cast<std::uint32_t>(n);
       r.mean[s] = mean;
+    }
+    if (pj.contains("belief")) {  // files written before the band posterior have none
+      const std::string B = P + ".belief";
+      const nlohmann::json& b = rd.member(pj, P, "belief");
+      rd.only(b, B, {"structured", "reacts", "informed", "log_weights"});
+      r.structured = rd.boolean(b, B, "structured");
+      r.reacts = rd.boolean(b, B, "reacts");
+      r.informed = rd.boolean(b, B, "informed");
+      const std::size_t hypotheses = states * personal::band_widths;
+      r.log_weight.assign(hypotheses, 0.0);
+      const nlohmann::json& w = rd.array(b, B, "log_weights", hypotheses);
+      std::vector<bool> seen(hypotheses, false);
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const std::string W = B + ".log_weights[" + std::to_string(k) + "]";
+        if (!w[k].is_array() || w[k].size() != 2 || !w[k][0].is_number_unsigned() ||
+            !w[k][1].is_number())
+          rd.fail(W, "must be [hypothesis, log-weight]");
+        const auto s = w[k][0].get<std::uint64_t>();
+        const double v = w[k][1].get<double>();
+        if (s >= hypotheses)
+          rd.fail(W, "hypothesis " + std::to_string(s) + " is outside [0, " +
+                         std::to_string(hypotheses) + ")");
+        if (seen[s]) rd.fail(W, "hypothesis " + std::to_string(s) + " is given twice");
+        if (!(v >= personal::log_floor && v <= 0.0))
+          rd.fail(W, "the log-weight must be in [" + std::to_string(personal::log_floor) + ", 0]");
+        seen[s] = true;
+        r.log_weight[s] = v;
+      }
     }
     const nlohmann::json& pending = rd.member(pj, P, "pending");
     if (!pending.is_null()) {

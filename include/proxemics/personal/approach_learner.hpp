@@ -130,6 +130,9 @@ struct ApproachGeometry {
   social::FieldParameters<double> field;    ///< A, σ_f0, γ_f (Eq. 2, 4)
   /// The level of B_p, where the robot stops (default e⁻², social::BoundaryThresholds).
   double private_level = social::BoundaryThresholds<double>{}.private_area;
+  /// The level of B_i, the far edge of the comfortable band [B_p, B_i] (default e⁻³): the yes/no
+  /// answers are read against it (band_posterior.hpp).
+  double interaction_level = social::BoundaryThresholds<double>{}.interaction;
   double approach_angle = proxemics::pi / 4;  ///< the approach ray, radians from the facing (45°)
   double grid_step = 0.1;                     ///< the means grid on [0, 1]
 
@@ -182,6 +185,11 @@ struct ApproachGeometry {
       throw std::invalid_argument(
           "proxemics::personal::ApproachGeometry: private_level must be in (0, amplitude), got " +
           std::to_string(private_level));
+    if (!(interaction_level > 0.0 && interaction_level < private_level))
+      throw std::invalid_argument(
+          "proxemics::personal::ApproachGeometry: interaction_level must be in (0, "
+          "private_level), got " +
+          std::to_string(interaction_level));
     if (!std::isfinite(approach_angle))
       throw std::invalid_argument(
           "proxemics::personal::ApproachGeometry: approach_angle must be finite");

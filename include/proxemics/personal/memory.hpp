@@ -10,6 +10,7 @@
 
 #include <proxemics/learning/grid_space.hpp>
 #include <proxemics/personal/approach_learner.hpp>
+#include <proxemics/personal/band_posterior.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
@@ -35,7 +36,8 @@ struct MemoryParameters {
   /// The means a new person starts from (on the grid, strictly increasing): the paper's initial
   /// estimate (0, 0.5, 1).
   social::RelationshipMeans<double> initial{0.0, 0.5, 1.0};
-  LearnerParameters learner;  ///< exploration and step sizes
+  LearnerParameters learner;      ///< exploration and step sizes (reward answers)
+  PosteriorParameters posterior;  ///< what yes/no and reaction answers say (band_posterior.hpp)
   /// ReactedAt: an approach that ends `reaction_scale` metres or more inside the distance at which
   /// the person reacted scores −1 (metres, > 0).
   double reaction_scale = 0.1;
@@ -44,6 +46,7 @@ struct MemoryParameters {
   void validate() const {
     geometry.validate();
     learner.validate();
+    posterior.validate();
     const auto on_grid = [&](double v) {
       const double k = v / geometry.grid_step;
       return std::isfinite(v) && v >= 0.0 && v <= 1.0 && std::abs(k - std::round(k)) < 1e-9;
@@ -85,10 +88,16 @@ struct PersonRecord {
   std::uint64_t rng_state = 0;         ///< the person's SplitMix64 state
   std::optional<Proposal> pending;     ///< the proposal awaiting feedback
   std::size_t pending_action = 0;      ///< its move (ApproachMove)
+  /// Log-posterior weight per flat state (band_posterior.hpp; the largest 0), from the prior and
+  /// the person's yes/no and reaction answers.
+  std::vector<double> log_weight;
+  bool structured = false;  ///< has answered yes/no or with a reaction: the posterior chooses
+  bool reacts = false;      ///< has reacted at least once (a later no is then not "too close")
+  bool informed = false;    ///< the prior came from people met (the first approach follows it)
 
   /// The approach chain of `last_seen` (derived, not saved: rebuilt when the observation changes).
-  std::shared_ptr<const ApproachChain> chain;
-  std::array<double, 4> chain_key{{-1.0, -1.0, -1.0, -1.0}};
+  mutable std::shared_ptr<const ApproachChain> chain;
+  mutable std::array<double, 4> chain_key{{-1.0, -1.0, -1.0, -1.0}};
 };
 
 /// @brief A memory of people keyed by id. A copyable value; const members are safe to call from
@@ -101,6 +110,7 @@ class PersonalMemory {
     initial_state_ =
         space.encode(space.point_of({parameters_.initial.familiar, parameters_.initial.acquaintance,
                                      parameters_.initial.stranger}));
+    band_ratio_ = band_ratio(parameters_.geometry);
   }
 
   /// @brief Proposes the means for the next approach to `person`, seen from `robot` (metres).
@@ -121,9 +131,13 @@ class PersonalMemory {
       return *r.pending;
     }
     std::size_t a = static_cast<std::size_t>(ApproachMove::stay);
-    if (r.trials > 0) a = choose(r, chain);
-    const std::size_t next =
-        chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
+    std::size_t next;
+    if (r.structured || (r.trials == 0 && r.informed)) {
+      next = posterior_state(r, chain);
+    } else {
+      if (r.trials > 0) a = choose(r, chain);
+      next = chain.move(r.state, static_cast<ApproachMove>(a), parameters_.learner.jump);
+    }
     r.pending_action = a;
     r.pending = evaluate(chain, next, r.trials);
     return *r.pending;
@@ -141,7 +155,9 @@ class PersonalMemory {
 
   /// @brief Yes/no: +1 / −1.
   void feedback(const std::string& id, Acceptable answer) {
-    learn(pending_record(id), answer.yes ? 1.0 : -1.0);
+    PersonRecord& r = pending_record(id);
+    observe(r, std::numeric_limits<double>::quiet_NaN(), answer.yes);
+    learn(r, answer.yes ? 1.0 : -1.0);
   }
 
   /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale).
@@ -153,6 +169,8 @@ class PersonalMemory {
     PersonRecord& r = pending_record(id);
     const double off =
         std::abs(r.pending->approach_distance - d.distance) / parameters_.reaction_scale;
+    observe(r, d.distance, false);
+    r.reacts = true;
     learn(r, -std::min(1.0, off));
   }
 
@@ -189,6 +207,7 @@ class PersonalMemory {
     if (!r.chain)
       own = std::make_shared<const ApproachChain>(parameters_.geometry, r.last_seen, r.last_robot);
     const ApproachChain& chain = r.chain ? *r.chain : *own;
+    if (r.structured) return posterior_state(r, chain);
     const ChainValues v = plan_chain(chain, r.mean, r.answers, parameters_.learner);
     const std::size_t here = chain.node_of(r.state);
     std::size_t best = here;
@@ -246,10 +265,12 @@ class PersonalMemory {
       return s < states && learning::increasing(space.decode(s));
     };
     if (r.mean.size() != states || r.answers.size() != states || !proposable(r.state) ||
+        (!r.log_weight.empty() && r.log_weight.size() != states * band_widths) ||
         !finite_record(r) ||
         (r.pending && (!proposable(r.pending->state) || r.pending_action >= approach_moves)))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the record of '" + id +
                                   "' does not fit the memory's grid");
+    if (r.log_weight.empty()) r.log_weight = default_belief(states);
     r.chain.reset();
     people_[id] = std::move(r);
   }
@@ -270,6 +291,8 @@ class PersonalMemory {
   static bool finite_record(const PersonRecord& r) {
     for (double m : r.mean)
       if (!std::isfinite(m)) return false;
+    for (double w : r.log_weight)
+      if (!(w >= log_floor && w <= 0.0)) return false;
     return true;
   }
 
@@ -280,12 +303,81 @@ class PersonalMemory {
     r.mean.assign(states, 0.0);
     r.answers.assign(states, 0);
     r.rng_state = seed_ ^ detail::hash_id(id);
+    population_prior(r);
     return r;
+  }
+
+  // A newcomer's prior over (band width, means state): `population` of the pooled beliefs of the
+  // people met, the rest default_belief. A person who answered yes/no or reacted gives their
+  // posterior; one who gave rewards only gives the states of the node their R-learner rates best
+  // (with the default widths). Each belief counts once, normalised over the proposable states.
+  void population_prior(PersonRecord& r) const {
+    const std::size_t states = parameters_.geometry.space().num_states();
+    const std::vector<double> fallback = default_belief(states);
+    r.log_weight = fallback;
+    const double w = parameters_.posterior.population;
+    if (w <= 0.0) return;
+    const learning::GridSpace space = parameters_.geometry.space();
+    std::vector<bool> valid(states);
+    for (std::size_t s = 0; s < states; ++s) valid[s] = learning::increasing(space.decode(s));
+    // exp(log-weights) of `belief` restricted to `keep` states, summing to 1.
+    const auto normalised = [&](const std::vector<double>& belief, const std::vector<bool>& keep) {
+      std::vector<double> x(belief.size(), 0.0);
+      double total = 0.0;
+      for (std::size_t i = 0; i < belief.size(); ++i)
+        if (keep[i % states]) total += x[i] = std::exp(belief[i]);
+      for (double& v : x) v /= total;
+      return x;
+    };
+    std::vector<double> pooled(fallback.size(), 0.0);
+    std::size_t met = 0;
+    for (const auto& [id, q] : people_) {
+      if (q.trials == 0) continue;
+      std::vector<double> x;
+      if (q.structured) {
+        x = normalised(q.log_weight, valid);
+      } else {
+        const ApproachChain& chain = chain_of(q);
+        std::vector<bool> best(states, false);
+        for (std::size_t s : chain.nodes()[chain.node_of(best_state(id))].states) best[s] = true;
+        x = normalised(fallback, best);
+      }
+      for (std::size_t i = 0; i < x.size(); ++i) pooled[i] += x[i];
+      ++met;
+    }
+    if (met == 0) return;
+    const std::vector<double> base = normalised(fallback, valid);
+    for (std::size_t i = 0; i < pooled.size(); ++i)
+      if (valid[i % states])
+        r.log_weight[i] = std::max(
+            std::log((1.0 - w) * base[i] + w * pooled[i] / static_cast<double>(met)), -700.0);
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < pooled.size(); ++i)
+      if (valid[i % states]) top = std::max(top, r.log_weight[i]);
+    for (std::size_t i = 0; i < pooled.size(); ++i)
+      if (valid[i % states]) r.log_weight[i] = std::max(r.log_weight[i] - top, log_floor);
+    r.informed = true;
+  }
+
+  // The posterior's node for the person's chain (band_posterior.hpp), as a state: the current
+  // one if the node does not change, else the member of the node nearest it.
+  std::size_t posterior_state(const PersonRecord& r, const ApproachChain& chain) const {
+    const std::size_t here = chain.node_of(r.state);
+    const std::size_t k =
+        posterior_node(r.log_weight, chain, band_ratio_, here, parameters_.posterior);
+    return k == here ? r.state : chain.representative(k, r.state);
+  }
+
+  // A yes/no (reacted NaN) or reaction answer to the pending approach enters the posterior.
+  void observe(PersonRecord& r, double reacted, bool yes) const {
+    posterior_update(r.log_weight, chain_of(r), band_ratio_, r.pending->approach_distance, reacted,
+                     yes, r.reacts, parameters_.posterior);
+    r.structured = true;
   }
 
   // The chain depends on the observation through gender, r_i, r_r and the speed (σ_front): it is
   // rebuilt only when one of them changes.
-  const ApproachChain& chain_of(PersonRecord& r) const {
+  const ApproachChain& chain_of(const PersonRecord& r) const {
     const Observation& o = r.last_seen;
     const std::array<double, 4> key{{o.gender == social::Gender::male ? 0.0 : 1.0, o.relationship,
                                      (o.position - r.last_robot).norm(), o.velocity.norm()}};
@@ -357,6 +449,7 @@ class PersonalMemory {
   MemoryParameters parameters_;
   std::uint64_t seed_;
   std::size_t initial_state_ = 0;
+  double band_ratio_ = 1.0;  // B_i / B_p of the robot's model (band_posterior.hpp)
   std::map<std::string, PersonRecord> people_;
 };
 

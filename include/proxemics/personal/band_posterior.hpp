@@ -1,0 +1,206 @@
+#pragma once
+/// @file
+/// @brief What yes/no answers and reaction distances say about a person (docs/model.md, "Personal
+/// proxemics", "What each answer says"): a posterior over the means states of the robot's own
+/// model, each state a hypothesis about where the person's private boundary B_p lies on the
+/// approach ray (its approach distance) and so where their comfortable band [B_p, c·B_p] lies.
+///
+/// A yes at distance d is likely under the states whose band holds d, a no under the others (each
+/// answer wrong with probability `flip`, so no answer is final); a reaction at r is a measurement
+/// of B_p (Gaussian, sd `reaction_sd`, with a share `outlier` of reactions unrelated to B_p). The
+/// next approach is the chain node of largest P(band) − caution · P(inside B_p): it goes straight
+/// to a measured B_p, brackets the band with yes/no, and weighs every intrusion.
+
+#include <proxemics/constants.hpp>
+#include <proxemics/personal/approach_learner.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace proxemics::personal {
+
+/// @brief The parameters of the band posterior (docs/model.md has the reasons; they were chosen
+/// before measuring, from the model's geometry, and checked on held-out casts 1001–1010).
+struct PosteriorParameters {
+  /// Probability that a yes/no answer says the opposite of the person's comfort; keeps every
+  /// hypothesis alive, so contradictory answers shift the posterior instead of locking it. (0, 0.5)
+  double flip = 0.1;
+  /// sd of a reaction distance around B_p, metres (> 0, ≤ 10).
+  double reaction_sd = 0.05;
+  /// Share of reactions unrelated to B_p (uniform over [0, 10] m): one wild reaction cannot
+  /// override several consistent ones. [0, 1)
+  double outlier = 0.05;
+  /// Weight of an intrusion (an approach inside B_p) against a good approach in the choice of the
+  /// next node. [0, 100]
+  double caution = 1.0;
+  /// A newcomer's prior: this share of the people met's pooled posterior over the means, the rest
+  /// uniform (so their own answers override it). [0, 1); 0 turns the population prior off.
+  double population = 0.8;
+
+  /// Throws std::invalid_argument naming the parameter.
+  void validate() const {
+    const auto fail = [](const std::string& what, double v) {
+      throw std::invalid_argument("proxemics::personal::PosteriorParameters: " + what + ", got " +
+                                  std::to_string(v));
+    };
+    if (!(flip > 0.0 && flip < 0.5)) fail("flip must be in (0, 0.5)", flip);
+    if (!(reaction_sd > 0.0 && reaction_sd <= 10.0))
+      fail("reaction_sd must be in (0, 10] metres", reaction_sd);
+    if (!(outlier >= 0.0 && outlier < 1.0)) fail("outlier must be in [0, 1)", outlier);
+    if (!(caution >= 0.0 && caution <= 100.0)) fail("caution must be in [0, 100]", caution);
+    if (!(population >= 0.0 && population < 1.0)) fail("population must be in [0, 1)", population);
+  }
+};
+
+/// The least log-weight of a hypothesis relative to the best (see posterior_update).
+inline constexpr double log_floor = -20.0;
+
+/// @brief The band widths the posterior considers: B_i / B_p = 1 + (c − 1) · factor, c the
+/// model's ratio (band_ratio). A real person's band need not be the model's (the paper's subjects,
+/// Figs. 13–17, have B_i / B_p of 1.08–1.11 where the model gives 1.22): narrower and wider bands
+/// are hypotheses too, the model's own has half the prior.
+inline constexpr std::array<double, 7> band_width_factors{{0.2, 0.4, 0.6, 0.8, 1.0, 1.5, 2.0}};
+inline constexpr std::size_t model_band_width = 4;  ///< the index of factor 1
+inline constexpr std::size_t band_widths = band_width_factors.size();
+
+/// @brief Where an approach to `d` ends for a person whose B_p is `b` and band ratio `c`.
+enum class BandSide { inside, band, outside };
+
+inline BandSide band_side(double d, double b, double c) {
+  if (d < b * (1.0 - 1e-9)) return BandSide::inside;
+  return d <= c * b * (1.0 + 1e-9) ? BandSide::band : BandSide::outside;
+}
+
+/// @brief The ratio B_i / B_p of the robot's model on any ray: f falls as a Gaussian along a ray
+/// (Eq. 1, 2), so d(level) = σ √(2 ln(A / level)) and the ratio does not depend on σ.
+inline double band_ratio(const ApproachGeometry& g) {
+  return std::sqrt(std::log(g.field.amplitude / g.interaction_level) /
+                   std::log(g.field.amplitude / g.private_level));
+}
+
+/// @brief The hypotheses' band ratios for the model's ratio `c`.
+inline std::array<double, band_widths> band_ratios(double c) {
+  std::array<double, band_widths> r{};
+  for (std::size_t j = 0; j < band_widths; ++j) r[j] = 1.0 + (c - 1.0) * band_width_factors[j];
+  return r;
+}
+
+/// @brief The prior log-weights of a person never met, for `states` flat states: uniform over
+/// the states, half the mass on the model's band width and the rest shared by the others (the
+/// largest weight is 0). Index: width j, state s at j · states + s.
+inline std::vector<double> default_belief(std::size_t states) {
+  std::vector<double> w(states * band_widths, std::log(0.5 / (band_widths - 1) / 0.5));
+  std::fill(w.begin() + static_cast<std::ptrdiff_t>(model_band_width * states),
+            w.begin() + static_cast<std::ptrdiff_t>((model_band_width + 1) * states), 0.0);
+  return w;
+}
+
+/// @brief Adds the log-likelihood of one answer to `log_weight` (default_belief's layout; states
+/// off the chain untouched). `approach` is where the robot stopped, `reacted` the reaction
+/// distance (NaN for a yes/no), `yes` the yes/no, `reacts` whether this person has reacted before
+/// (then a no inside B_p is unlikely: they would have reacted). `c` is the model's band ratio.
+inline void posterior_update(std::vector<double>& log_weight, const ApproachChain& chain, double c,
+                             double approach, double reacted, bool yes, bool reacts,
+                             const PosteriorParameters& p) {
+  const std::size_t states = log_weight.size() / band_widths;
+  const auto ratios = band_ratios(c);
+  const double lp = std::log(1.0 - p.flip), lq = std::log(p.flip);
+  const double norm = 1.0 / (std::sqrt(2.0 * proxemics::pi) * p.reaction_sd);
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < band_widths; ++j)
+    for (const auto& node : chain.nodes()) {
+      const double b = node.approach_distance;
+      const BandSide side = band_side(approach, b, ratios[j]);
+      double ll;
+      if (std::isnan(reacted)) {
+        const bool fits = (side == BandSide::band) == yes;
+        ll = fits ? lp : lq;
+        if (!yes && reacts && side == BandSide::inside) ll = lq;
+      } else {
+        const double z = (reacted - b) / p.reaction_sd;
+        // Bounded below, so that a reaction far from every hypothesis (no outliers allowed)
+        // leaves the weights finite.
+        ll =
+            std::max(std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0),
+                     -700.0) +
+            (side == BandSide::inside ? lp : lq);
+      }
+      for (std::size_t s : node.states) {
+        double& w = log_weight[j * states + s];
+        w += ll;
+        top = std::max(top, w);
+      }
+    }
+  // Renormalise (the largest is 0) and keep every hypothesis within e^log_floor of the best: no
+  // history is final, a run of consistent answers (9 at the default flip) overturns any, so a
+  // person who changes is followed.
+  for (std::size_t j = 0; j < band_widths; ++j)
+    for (const auto& node : chain.nodes())
+      for (std::size_t s : node.states) {
+        double& w = log_weight[j * states + s];
+        w = std::max(w - top, log_floor);
+      }
+}
+
+/// @brief P(band) and P(inside B_p) of each chain node's approach under the posterior.
+struct NodeOdds {
+  std::vector<double> band, inside;
+};
+
+inline NodeOdds node_odds(const std::vector<double>& log_weight, const ApproachChain& chain,
+                          double c) {
+  const std::size_t states = log_weight.size() / band_widths;
+  const auto ratios = band_ratios(c);
+  const auto& nodes = chain.nodes();
+  // Weight per (width, node): every state of a node predicts the same B_p.
+  std::vector<double> w(band_widths * nodes.size(), 0.0);
+  double total = 0.0;
+  for (std::size_t j = 0; j < band_widths; ++j)
+    for (std::size_t m = 0; m < nodes.size(); ++m) {
+      double& x = w[j * nodes.size() + m];
+      for (std::size_t s : nodes[m].states) x += std::exp(log_weight[j * states + s]);
+      total += x;
+    }
+  NodeOdds o;
+  o.band.assign(nodes.size(), 0.0);
+  o.inside.assign(nodes.size(), 0.0);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const double d = nodes[k].approach_distance;
+    for (std::size_t j = 0; j < band_widths; ++j)
+      for (std::size_t m = 0; m < nodes.size(); ++m) {
+        const BandSide side = band_side(d, nodes[m].approach_distance, ratios[j]);
+        if (side == BandSide::band) o.band[k] += w[j * nodes.size() + m];
+        if (side == BandSide::inside) o.inside[k] += w[j * nodes.size() + m];
+      }
+    o.band[k] /= total;
+    o.inside[k] /= total;
+  }
+  return o;
+}
+
+/// @brief The node of largest P(band) − caution · P(inside B_p); ties go to the node nearest
+/// `here` (fewest changes for the person).
+inline std::size_t posterior_node(const std::vector<double>& log_weight, const ApproachChain& chain,
+                                  double c, std::size_t here, const PosteriorParameters& p) {
+  const NodeOdds o = node_odds(log_weight, chain, c);
+  std::size_t best = here;
+  double best_score = -std::numeric_limits<double>::infinity();
+  const auto gap = [here](std::size_t k) { return k > here ? k - here : here - k; };
+  for (std::size_t k = 0; k < o.band.size(); ++k) {
+    const double score = o.band[k] - p.caution * o.inside[k];
+    if (score > best_score + 1e-12 ||
+        (std::abs(score - best_score) <= 1e-12 && gap(k) < gap(best))) {
+      best = k;
+      best_score = score;
+    }
+  }
+  return best;
+}
+
+}  // namespace proxemics::personal

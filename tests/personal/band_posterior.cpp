@@ -1,0 +1,192 @@
+// The band posterior of the personal memory (band_posterior.hpp): what yes/no answers and reaction
+// distances do to the next approach, recovery from wrong answers, and the population prior.
+#include <proxemics/personal.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+using Catch::Matchers::Contains;
+using proxemics::personal::Acceptable;
+using proxemics::personal::ApproachChain;
+using proxemics::personal::band_ratio;
+using proxemics::personal::MemoryParameters;
+using proxemics::personal::Observation;
+using proxemics::personal::PersonalMemory;
+using proxemics::personal::PosteriorParameters;
+using proxemics::personal::ReactedAt;
+using proxemics::social::Gender;
+
+namespace {
+const Eigen::Vector2d robot(3.75, 0.5);
+
+Observation person(const std::string& id, double x, double r, Gender g) {
+  Observation o;
+  o.id = id;
+  o.gender = g;
+  o.relationship = r;
+  o.position = Eigen::Vector2d(x, 3.0);
+  o.facing = 0.3;
+  return o;
+}
+
+// A simulated person whose B_p is `b` on the approach ray and whose band is [b, c b]: they react
+// at b inside it (when `reacts`), else say yes inside the band and no outside.
+struct Subject {
+  double b, c;
+  bool reacts;
+  bool in_band(double d) const { return d >= b && d <= c * b; }
+  void answer(PersonalMemory& m, const std::string& id, double d) const {
+    if (reacts && d < b)
+      m.feedback(id, ReactedAt{b});
+    else
+      m.feedback(id, Acceptable{in_band(d)});
+  }
+};
+
+// The person's B_p under the means of chain node `k` (a hypothesis of the robot's own model).
+double node_distance(const MemoryParameters& p, const Observation& o, std::size_t k) {
+  return ApproachChain(p.geometry, o, robot).nodes().at(k).approach_distance;
+}
+}  // namespace
+
+TEST_CASE("band posterior: a reaction goes straight to the node of the measured B_p",
+          "[personal]") {
+  MemoryParameters p;
+  p.posterior.population = 0.0;
+  const Observation o = person("ann", 3.0, 0.58, Gender::female);
+  const ApproachChain chain(p.geometry, o, robot);
+  REQUIRE(chain.nodes().size() >= 6);
+  const double c = band_ratio(p.geometry);
+  CHECK(c > 1.2);
+  CHECK(c < 1.25);  // sqrt(3 / 2) for the default levels e^-2, e^-3 and A = 1
+  // A person whose B_p lies beyond every node the robot can reach but the last: the first
+  // approach (the initial means) is too close, the person reacts, the next approach is in band.
+  PersonalMemory m(p, 1);
+  const double first = m.propose(o, robot).approach_distance;
+  const Subject s{chain.nodes().back().approach_distance, c, true};
+  REQUIRE(first < s.b);
+  s.answer(m, "ann", first);
+  const double second = m.propose(o, robot).approach_distance;
+  CHECK(s.in_band(second));
+  s.answer(m, "ann", second);
+  // Found: the robot stays there (no intrusion after the best was found).
+  for (int t = 0; t < 10; ++t) {
+    const double d = m.propose(o, robot).approach_distance;
+    CHECK(d == second);
+    s.answer(m, "ann", d);
+  }
+  CHECK(m.person("ann").structured);
+  CHECK(m.person("ann").reacts);
+}
+
+TEST_CASE("band posterior: yes/no answers bracket the band; wrong answers do not lock it",
+          "[personal]") {
+  MemoryParameters p;
+  p.posterior.population = 0.0;
+  const Observation o = person("bob", 2.0, 0.5, Gender::male);
+  const ApproachChain chain(p.geometry, o, robot);
+  const double c = band_ratio(p.geometry);
+  const std::size_t n = chain.nodes().size();
+  REQUIRE(n >= 6);
+  for (std::size_t target : {std::size_t{0}, n / 2, n - 1}) {
+    const Subject s{node_distance(p, o, target), c, false};
+    PersonalMemory m(p, 3);
+    // Five wrong answers first: "no" where the approach was in the band and "yes" where not.
+    for (int t = 0; t < 5; ++t) {
+      const double d = m.propose(o, robot).approach_distance;
+      m.feedback("bob", Acceptable{!s.in_band(d)});
+    }
+    // Then the truth: within 10 answers the robot is in the band and stays there.
+    std::size_t in = 0;
+    for (int t = 0; t < 20; ++t) {
+      const double d = m.propose(o, robot).approach_distance;
+      if (t >= 10) in += s.in_band(d) ? 1 : 0;
+      s.answer(m, "bob", d);
+    }
+    CHECK(in == 10);
+    CHECK(s.in_band(chain.approach_distance(m.best_state("bob"))));
+  }
+}
+
+TEST_CASE("band posterior: one wild reaction does not undo several consistent ones", "[personal]") {
+  MemoryParameters p;
+  p.posterior.population = 0.0;
+  const Observation o = person("cid", 4.0, 0.7, Gender::female);
+  const ApproachChain chain(p.geometry, o, robot);
+  const double c = band_ratio(p.geometry);
+  const Subject s{chain.nodes().back().approach_distance, c, true};
+  PersonalMemory m(p, 5);
+  // Three reactions at B_p, whatever the approach, then one at 0.1 m (a sneeze, not B_p).
+  for (double at : {s.b, s.b, s.b, 0.1}) {
+    m.propose(o, robot);
+    m.feedback("cid", ReactedAt{at});
+  }
+  CHECK(s.in_band(m.propose(o, robot).approach_distance));
+}
+
+TEST_CASE(
+    "population prior: a newcomer starts where the people met are comfortable; one who differs "
+    "is not hurt",
+    "[personal]") {
+  MemoryParameters p;
+  const double c = band_ratio(p.geometry);
+  // Everyone met prefers the means (0.2, 0.5, 0.8): their B_p is where those means stop the robot.
+  const auto truth_distance = [&](const Observation& o,
+                                  proxemics::social::RelationshipMeans<double> m) {
+    return p.geometry.approach_distance(p.geometry.sigma_si(m, o, robot), o);
+  };
+  const proxemics::social::RelationshipMeans<double> population{0.2, 0.5, 0.8};
+  PersonalMemory with(p, 7);
+  MemoryParameters off = p;
+  off.posterior.population = 0.0;
+  PersonalMemory without(off, 7);
+  for (int k = 0; k < 4; ++k) {
+    const Observation o = person("met" + std::to_string(k), 1.5 + k, 0.1 + 0.25 * k,
+                                 k % 2 ? Gender::female : Gender::male);
+    const Subject s{truth_distance(o, population), c, true};
+    for (int t = 0; t < 6; ++t) {
+      s.answer(with, o.id, with.propose(o, robot).approach_distance);
+      s.answer(without, o.id, without.propose(o, robot).approach_distance);
+    }
+  }
+  const Observation fresh = person("new", 5.5, 0.45, Gender::female);
+  const Subject like{truth_distance(fresh, population), c, true};
+  CHECK(with.person("met0").trials == 6);
+  const double first = with.propose(fresh, robot).approach_distance;
+  CHECK(like.in_band(first));
+  CHECK(with.person("new").informed);
+  CHECK_FALSE(without.contains("new"));
+  // A person far from the population (means 0.0, 0.1, 0.2): with the prior they reach their band
+  // no later than without it.
+  const Observation odd = person("odd", 2.5, 0.9, Gender::male);
+  const Subject differs{truth_distance(odd, {0.0, 0.1, 0.2}), c, true};
+  const auto meetings_to_band = [&](PersonalMemory& m) {
+    for (int t = 1; t <= 20; ++t) {
+      const double d = m.propose(odd, robot).approach_distance;
+      if (differs.in_band(d)) return t;
+      differs.answer(m, "odd", d);
+    }
+    return 21;
+  };
+  const int prior = meetings_to_band(with), plain = meetings_to_band(without);
+  CHECK(prior <= plain);
+  CHECK(prior <= 3);
+}
+
+TEST_CASE("band posterior: parameters are checked", "[personal]") {
+  PosteriorParameters q;
+  q.flip = 0.0;
+  CHECK_THROWS_WITH(q.validate(), Contains("flip"));
+  q = PosteriorParameters{};
+  q.reaction_sd = -1.0;
+  CHECK_THROWS_WITH(q.validate(), Contains("reaction_sd"));
+  q = PosteriorParameters{};
+  q.population = 1.0;
+  CHECK_THROWS_WITH(q.validate(), Contains("population"));
+  MemoryParameters p;
+  p.geometry.interaction_level = p.geometry.private_level;
+  CHECK_THROWS_WITH(p.validate(), Contains("interaction_level"));
+}
