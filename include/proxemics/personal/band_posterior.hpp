@@ -91,9 +91,10 @@ inline std::array<double, band_widths> band_ratios(double c) {
   return r;
 }
 
-/// @brief The prior log-weights of a person never met, for `states` flat states: uniform over
-/// the states, half the mass on the model's band width and the rest shared by the others (the
-/// largest weight is 0). Index: width j, state s at j · states + s.
+/// @brief The prior log-weights of a person never met, for `states` strictly increasing means
+/// states: uniform over the states, half the mass on the model's band width and the rest shared
+/// by the others (the largest weight is 0). Index: width j, state s at j · states +
+/// MeansLattice::valid_index(s).
 inline std::vector<double> default_belief(std::size_t states) {
   std::vector<double> w(states * band_widths, std::log(0.5 / (band_widths - 1) / 0.5));
   std::fill(w.begin() + static_cast<std::ptrdiff_t>(model_band_width * states),
@@ -101,8 +102,7 @@ inline std::vector<double> default_belief(std::size_t states) {
   return w;
 }
 
-/// @brief Adds the log-likelihood of one answer to `log_weight` (default_belief's layout; states
-/// off the chain untouched). `approach` is where the robot stopped, `reacted` the reaction
+/// @brief Adds the log-likelihood of one answer to `log_weight` (default_belief's layout). `approach` is where the robot stopped, `reacted` the reaction
 /// distance (NaN for a yes/no), `yes` the yes/no, `reacts` whether this person has reacted before
 /// (then a no inside B_p is unlikely: they would have reacted). `c` is the model's band ratio.
 inline void posterior_update(std::vector<double>& log_weight, const ApproachChain& chain, double c,
@@ -132,7 +132,7 @@ inline void posterior_update(std::vector<double>& log_weight, const ApproachChai
             (side == BandSide::inside ? lp : lq);
       }
       for (std::size_t s : node.states) {
-        double& w = log_weight[j * states + s];
+        double& w = log_weight[j * states + chain.valid_index(s)];
         w += ll;
         top = std::max(top, w);
       }
@@ -143,7 +143,7 @@ inline void posterior_update(std::vector<double>& log_weight, const ApproachChai
   for (std::size_t j = 0; j < band_widths; ++j)
     for (const auto& node : chain.nodes())
       for (std::size_t s : node.states) {
-        double& w = log_weight[j * states + s];
+        double& w = log_weight[j * states + chain.valid_index(s)];
         w = std::max(w - top, log_floor);
       }
 }
@@ -164,7 +164,8 @@ inline NodeOdds node_odds(const std::vector<double>& log_weight, const ApproachC
   for (std::size_t j = 0; j < band_widths; ++j)
     for (std::size_t m = 0; m < nodes.size(); ++m) {
       double& x = w[j * nodes.size() + m];
-      for (std::size_t s : nodes[m].states) x += std::exp(log_weight[j * states + s]);
+      for (std::size_t s : nodes[m].states)
+        x += std::exp(log_weight[j * states + chain.valid_index(s)]);
       total += x;
     }
   NodeOdds o;
