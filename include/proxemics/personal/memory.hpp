@@ -10,6 +10,7 @@
 
 #include <proxemics/learning/grid_space.hpp>
 #include <proxemics/personal/approach_learner.hpp>
+#include <proxemics/personal/band_posterior.hpp>
 #include <proxemics/personal/means_lattice.hpp>
 #include <proxemics/personal/signals.hpp>
 #include <proxemics/social/relationship_model.hpp>
@@ -38,7 +39,8 @@ struct MemoryParameters {
   /// The means a new person starts from (on the grid, strictly increasing): the paper's initial
   /// estimate (0, 0.5, 1).
   social::RelationshipMeans<double> initial{0.0, 0.5, 1.0};
-  LearnerParameters learner;  ///< exploration and step sizes
+  LearnerParameters learner;      ///< exploration and step sizes (reward answers)
+  PosteriorParameters posterior;  ///< what yes/no and reaction answers say (band_posterior.hpp)
   /// ReactedAt: an approach that ends `reaction_scale` metres or more inside the distance at which
   /// the person reacted scores −1 (metres, > 0).
   double reaction_scale = 0.1;
@@ -47,6 +49,7 @@ struct MemoryParameters {
   void validate() const {
     geometry.validate();
     learner.validate();
+    posterior.validate();
     const MeansLattice lattice = geometry.lattice();
     const auto on_grid = [&](double v) { return lattice.index_of(v) != MeansLattice::npos; };
     if (!on_grid(initial.familiar) || !on_grid(initial.acquaintance) ||
@@ -108,6 +111,12 @@ struct PersonRecord {
   std::uint64_t rng_state = 0;      ///< the person's SplitMix64 state
   std::optional<Proposal> pending;  ///< the proposal awaiting feedback
   std::size_t pending_action = 0;   ///< its move (ApproachMove)
+  /// The band posterior (band_posterior.hpp): a log-weight per (band width, valid state), the
+  /// largest 0, from the prior and the person's yes/no and reaction answers.
+  std::vector<double> log_weight;
+  bool structured = false;  ///< has answered yes/no or with a reaction: the posterior chooses
+  bool reacts = false;      ///< has reacted at least once (a later no is then not "too close")
+  bool informed = false;    ///< the prior came from people met (the first approach follows it)
 
   /// Answers at flat state `state` (0 for a state that is not strictly increasing).
   std::uint32_t answers_at(const MeansLattice& lattice, std::size_t flat) const {
@@ -182,7 +191,10 @@ class PersonalMemory {
     if (!chain) chain = std::make_shared<const ApproachChain>(d.parameters.geometry, person, robot);
     Observation seen = person;
     std::optional<PersonRecord> fresh;
-    if (!known) fresh = d.new_record(person.id);
+    if (!known) {
+      fresh = d.new_record(person.id);
+      population_prior(*fresh);
+    }
     const PersonRecord& r = known ? *known : *fresh;
     std::uint64_t rng = r.rng_state;
     std::size_t action = r.pending_action;
@@ -191,9 +203,13 @@ class PersonalMemory {
       next = evaluate(*chain, r.pending->state, r.pending->trial);
     } else {
       action = static_cast<std::size_t>(ApproachMove::stay);
-      if (r.trials > 0) action = choose(r, *chain, rng);
-      const std::size_t to =
-          chain->move(r.state, static_cast<ApproachMove>(action), d.parameters.learner.jump);
+      std::size_t to;
+      if (r.structured || (r.trials == 0 && r.informed)) {
+        to = posterior_state(r, *chain);
+      } else {
+        if (r.trials > 0) action = choose(r, *chain, rng);
+        to = chain->move(r.state, static_cast<ApproachMove>(action), d.parameters.learner.jump);
+      }
       next = evaluate(*chain, to, r.next_trial);
     }
     d.keep_chain(person.id, key, chain);  // a cache: harmless if what follows throws
@@ -220,13 +236,16 @@ class PersonalMemory {
 
   /// @brief Yes/no: +1 / −1.
   void feedback(const std::string& id, Acceptable answer) {
-    learn(pending_record(id), signal(answer));
+    PersonRecord& r = pending_record(id);
+    observe(id, r, std::numeric_limits<double>::quiet_NaN(), answer.yes);
+    learn(r, signal(answer));
   }
 
   /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale).
   void feedback(const std::string& id, ReactedAt d) {
     check_reaction(id, d);
     PersonRecord& r = pending_record(id);
+    observe(id, r, d.distance, false);
     learn(r, signal(r, d));
   }
 
@@ -236,17 +255,23 @@ class PersonalMemory {
   /// non-finite reward.
   FeedbackStatus feedback(const std::string& id, std::uint64_t trial, Reward reward) {
     const double r = signal(id, reward);
-    return learn_if(id, trial, [&](const PersonRecord&) { return r; });
+    return learn_if(id, trial, [&](PersonRecord&) { return r; });
   }
   /// @brief Yes/no for trial `trial` of `id` (see the Reward overload).
   FeedbackStatus feedback(const std::string& id, std::uint64_t trial, Acceptable answer) {
-    return learn_if(id, trial, [&](const PersonRecord&) { return signal(answer); });
+    return learn_if(id, trial, [&](PersonRecord& r) {
+      observe(id, r, std::numeric_limits<double>::quiet_NaN(), answer.yes);
+      return signal(answer);
+    });
   }
   /// @brief A reaction for trial `trial` of `id` (see the Reward overload). @throws
   /// std::invalid_argument for a negative or non-finite distance.
   FeedbackStatus feedback(const std::string& id, std::uint64_t trial, ReactedAt d) {
     check_reaction(id, d);
-    return learn_if(id, trial, [&](const PersonRecord& r) { return signal(r, d); });
+    return learn_if(id, trial, [&](PersonRecord& r) {
+      observe(id, r, d.distance, false);
+      return signal(r, d);
+    });
   }
 
   /// @brief Drops the person's pending proposal without learning (the approach did not happen);
@@ -281,6 +306,7 @@ class PersonalMemory {
     if (!chain)
       chain = std::make_shared<const ApproachChain>(d.parameters.geometry, r.last_observation,
                                                     r.last_robot);
+    if (r.structured) return posterior_state(r, *chain);
     const ChainValues v = plan_chain(*chain, r.mean, r.answers, d.parameters.learner);
     const std::size_t here = chain->node_of(r.state);
     std::size_t best = here;
@@ -385,6 +411,13 @@ class PersonalMemory {
       throw std::invalid_argument(who + "does not fit the memory's grid");
     for (double m : r.mean)
       if (!std::isfinite(m)) throw std::invalid_argument(who + "holds a non-finite mean reward");
+    if (r.log_weight.empty()) r.log_weight = default_belief(valid);
+    if (r.log_weight.size() != valid * band_widths)
+      throw std::invalid_argument(who + "has a band posterior that does not fit the memory's grid");
+    for (double w : r.log_weight)
+      if (!(w >= log_floor && w <= 0.0))
+        throw std::invalid_argument(who + "has a log-weight outside [" + std::to_string(log_floor) +
+                                    ", 0]");
     if (r.pending &&
         (!std::isfinite(r.pending->sigma_si) || !std::isfinite(r.pending->approach_distance)))
       throw std::invalid_argument(who + "has a non-finite pending proposal");
@@ -409,6 +442,7 @@ class PersonalMemory {
     MemoryParameters parameters;
     std::uint64_t seed;
     MeansLattice lattice;
+    double band_ratio;  // B_i / B_p of the robot's model (band_posterior.hpp)
     std::size_t initial_state = 0;
     std::map<std::string, PersonRecord> people;
     std::vector<CachedChain> chains;  // least recently used first
@@ -416,7 +450,8 @@ class PersonalMemory {
     Data(MemoryParameters p, std::uint64_t s)
         : parameters((p.validate(), std::move(p))),
           seed(s),
-          lattice(parameters.geometry.lattice()) {
+          lattice(parameters.geometry.lattice()),
+          band_ratio(personal::band_ratio(parameters.geometry)) {
       const learning::GridSpace space = lattice.space();
       initial_state =
           space.encode(space.point_of({parameters.initial.familiar, parameters.initial.acquaintance,
@@ -443,6 +478,7 @@ class PersonalMemory {
       r.mean.assign(lattice.valid_states(), 0.0);
       r.answers.assign(lattice.valid_states(), 0);
       r.rng_state = seed ^ detail::hash_id(id);
+      r.log_weight = default_belief(lattice.valid_states());
       return r;
     }
 
@@ -559,6 +595,82 @@ class PersonalMemory {
     const double off =
         std::abs(r.pending->approach_distance - d.distance) / d_->parameters.reaction_scale;
     return -std::min(1.0, off);
+  }
+
+  // The chain of the person's last observation: the cached one, else built (not cached).
+  std::shared_ptr<const ApproachChain> chain_of(const std::string& id,
+                                                const PersonRecord& r) const {
+    std::shared_ptr<const ApproachChain> c =
+        d_->cached_chain(id, key_of(r.last_observation, r.last_robot));
+    if (!c)
+      c = std::make_shared<const ApproachChain>(d_->parameters.geometry, r.last_observation,
+                                                r.last_robot);
+    return c;
+  }
+
+  // A newcomer's prior over (band width, means state): `population` of the pooled beliefs of the
+  // people met, the rest default_belief. A person who answered yes/no or reacted gives their
+  // posterior; one who gave rewards only gives the states of the node their R-learner rates best
+  // (with the default widths). Each belief counts once, normalised to sum 1.
+  void population_prior(PersonRecord& r) const {
+    const double w = d_->parameters.posterior.population;
+    if (w <= 0.0) return;
+    const std::size_t states = d_->lattice.valid_states();
+    const std::vector<double> fallback = default_belief(states);
+    // exp(log-weights) of `belief` where `keep` (per valid state) holds, summing to 1.
+    const auto normalised = [&](const std::vector<double>& belief, const std::vector<bool>& keep) {
+      std::vector<double> x(belief.size(), 0.0);
+      double total = 0.0;
+      for (std::size_t i = 0; i < belief.size(); ++i)
+        if (keep[i % states]) total += x[i] = std::exp(belief[i]);
+      for (double& v : x) v /= total;
+      return x;
+    };
+    const std::vector<bool> all(states, true);
+    std::vector<double> pooled(fallback.size(), 0.0);
+    std::size_t met = 0;
+    for (const auto& [id, q] : d_->people) {
+      if (q.trials == 0) continue;
+      std::vector<double> x;
+      if (q.structured) {
+        x = normalised(q.log_weight, all);
+      } else {
+        const std::shared_ptr<const ApproachChain> chain = chain_of(id, q);
+        std::vector<bool> best(states, false);
+        for (std::size_t s : chain->nodes()[chain->node_of(best_state(id))].states)
+          best[d_->lattice.valid_index(s)] = true;
+        x = normalised(fallback, best);
+      }
+      for (std::size_t i = 0; i < x.size(); ++i) pooled[i] += x[i];
+      ++met;
+    }
+    if (met == 0) return;
+    const std::vector<double> base = normalised(fallback, all);
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < pooled.size(); ++i) {
+      r.log_weight[i] = std::max(
+          std::log((1.0 - w) * base[i] + w * pooled[i] / static_cast<double>(met)), -700.0);
+      top = std::max(top, r.log_weight[i]);
+    }
+    for (double& v : r.log_weight) v = std::max(v - top, log_floor);
+    r.informed = true;
+  }
+
+  // The posterior's node for the person's chain (band_posterior.hpp), as a state: the current
+  // one if the node does not change, else the member of the node nearest it.
+  std::size_t posterior_state(const PersonRecord& r, const ApproachChain& chain) const {
+    const std::size_t here = chain.node_of(r.state);
+    const std::size_t k =
+        posterior_node(r.log_weight, chain, d_->band_ratio, here, d_->parameters.posterior);
+    return k == here ? r.state : chain.representative(k, r.state);
+  }
+
+  // A yes/no (reacted NaN) or reaction answer to the pending approach enters the posterior.
+  void observe(const std::string& id, PersonRecord& r, double reacted, bool yes) const {
+    posterior_update(r.log_weight, *chain_of(id, r), d_->band_ratio, r.pending->approach_distance,
+                     reacted, yes, r.reacts, d_->parameters.posterior);
+    r.structured = true;
+    if (!std::isnan(reacted)) r.reacts = true;
   }
 
   template <class Signal>
