@@ -56,10 +56,13 @@ sanitizer_components() {
     ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 --no-tests=error -E "$tier1|^python:"
   if ctest --test-dir build/asan -N -R '^python:' | grep -q 'Total Tests: [1-9]'; then
     # The interpreter is not instrumented: libasan must be loaded first, and CPython's own
-    # allocations at exit are not leaks of the module.
-    local libasan
+    # allocations at exit are not leaks of the module. libstdc++ is preloaded too: ASan's
+    # __cxa_throw interceptor binds the real one when it starts, before Python loads libstdc++
+    # (without it the first C++ exception the module throws aborts the interpreter).
+    local libasan libstdcxx
     libasan="$(g++ -print-file-name=libasan.so)"
-    LD_PRELOAD="$libasan" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+    libstdcxx="$(g++ -print-file-name=libstdc++.so)"
+    LD_PRELOAD="$libasan:$libstdcxx" ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 -R '^python:'
   elif compgen -G 'python/tests/test_*.py' >/dev/null; then
