@@ -75,7 +75,7 @@ proxemics_cli_check(NAME "a scenario's feedback.c_per_person is bounded" PROGRAM
                     STDERR [=[\.json: experiment\.feedback\.c_per_person: must be in \[1e-06, 1e\+06\]]=])
 proxemics_cli_check(NAME "a scenario's means.grid_step is bounded" PROGRAM reward_landscape RC 1 ARGS "@VARIANT@"
                     VARIANT_FROM [=["grid_step": 0.1]=] VARIANT_TO [=["grid_step": 0.0001]=]
-                    STDERR [=[\.json: experiment\.means\.grid_step: must be in \[0\.01, 0\.5\]]=])
+                    STDERR [=[\.json: experiment\.means\.grid_step: must be in \[0\.02, 0\.5\] \(the reader's bound\)]=])
 # means.spread is used: table2's numbers change with it.
 add_test(NAME "cli: table2 output changes with means.spread"
   COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:table2>" "-DARGS=${_tiny}|--scenario"
