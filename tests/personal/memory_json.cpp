@@ -169,6 +169,20 @@ TEST_CASE(
     refuse(replace("\"trials\": 3", "\"trials\": \"three\""),
            "people[0].trials: must be an integer");
   }
+  SECTION("band posterior: a log-weight above 0, a hypothesis off the grid, a wrong flag") {
+    // person 2 answers yes/no: their belief holds log-weights (band_posterior.hpp).
+    const std::string key = "\"log_weights\": [";
+    const auto at = good.find(key);
+    REQUIRE(at != std::string::npos);
+    std::string t = good;
+    t.insert(at + key.size(), "[0, 0.5], ");
+    refuse(t, "log_weights[0]: the log-weight must be in");
+    t = good;
+    t.insert(at + key.size(), "[99999, -1.0], ");
+    refuse(t, "log_weights[0]: hypothesis 99999 is outside");
+    refuse(replace("\"reacts\": false", "\"reacts\": 0"), "reacts");
+    refuse(replace("\"flip\": 0.1", "\"flip\": 0.7"), "flip");
+  }
   SECTION("state off the grid") { refuse(replace("\"state\": 1", "\"state\": 99999"), "state"); }
   SECTION("bad parameter") {
     refuse(replace("\"optimism\": 0.25", "\"optimism\": -1.0"), "parameters:");

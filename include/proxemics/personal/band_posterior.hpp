@@ -113,39 +113,45 @@ inline void posterior_update(std::vector<double>& log_weight, const ApproachChai
   const double lp = std::log(1.0 - p.flip), lq = std::log(p.flip);
   const double norm = 1.0 / (std::sqrt(2.0 * proxemics::pi) * p.reaction_sd);
   double top = -std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < band_widths; ++j)
-    for (const auto& node : chain.nodes()) {
-      const double b = node.approach_distance;
+  std::array<double, band_widths> ll{};
+  for (const auto& node : chain.nodes()) {
+    const double b = node.approach_distance;
+    for (std::size_t j = 0; j < band_widths; ++j) {
       const BandSide side = band_side(approach, b, ratios[j]);
-      double ll;
       if (std::isnan(reacted)) {
         const bool fits = (side == BandSide::band) == yes;
-        ll = fits ? lp : lq;
-        if (!yes && reacts && side == BandSide::inside) ll = lq;
+        ll[j] = fits ? lp : lq;
+        if (!yes && reacts && side == BandSide::inside) ll[j] = lq;
       } else {
         const double z = (reacted - b) / p.reaction_sd;
         // Bounded below, so that a reaction far from every hypothesis (no outliers allowed)
         // leaves the weights finite.
-        ll =
+        ll[j] =
             std::max(std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0),
                      -700.0) +
             (side == BandSide::inside ? lp : lq);
       }
-      for (std::size_t s : node.states) {
-        double& w = log_weight[j * states + chain.valid_index(s)];
-        w += ll;
+    }
+    for (std::size_t s : node.states) {
+      const std::size_t k = chain.valid_index(s);
+      for (std::size_t j = 0; j < band_widths; ++j) {
+        double& w = log_weight[j * states + k];
+        w += ll[j];
         top = std::max(top, w);
       }
     }
+  }
   // Renormalise (the largest is 0) and keep every hypothesis within e^log_floor of the best: no
   // history is final, a run of consistent answers (9 at the default flip) overturns any, so a
   // person who changes is followed.
-  for (std::size_t j = 0; j < band_widths; ++j)
-    for (const auto& node : chain.nodes())
-      for (std::size_t s : node.states) {
-        double& w = log_weight[j * states + chain.valid_index(s)];
+  for (const auto& node : chain.nodes())
+    for (std::size_t s : node.states) {
+      const std::size_t k = chain.valid_index(s);
+      for (std::size_t j = 0; j < band_widths; ++j) {
+        double& w = log_weight[j * states + k];
         w = std::max(w - top, log_floor);
       }
+    }
 }
 
 /// @brief P(band) and P(inside B_p) of each chain node's approach under the posterior.
@@ -161,24 +167,44 @@ inline NodeOdds node_odds(const std::vector<double>& log_weight, const ApproachC
   // Weight per (width, node): every state of a node predicts the same B_p.
   std::vector<double> w(band_widths * nodes.size(), 0.0);
   double total = 0.0;
-  for (std::size_t j = 0; j < band_widths; ++j)
-    for (std::size_t m = 0; m < nodes.size(); ++m) {
-      double& x = w[j * nodes.size() + m];
-      for (std::size_t s : nodes[m].states)
-        x += std::exp(log_weight[j * states + chain.valid_index(s)]);
-      total += x;
+  for (std::size_t m = 0; m < nodes.size(); ++m)
+    for (std::size_t s : nodes[m].states) {
+      const std::size_t k = chain.valid_index(s);
+      for (std::size_t j = 0; j < band_widths; ++j)
+        w[j * nodes.size() + m] += std::exp(log_weight[j * states + k]);
     }
+  for (double x : w) total += x;
   NodeOdds o;
   o.band.assign(nodes.size(), 0.0);
   o.inside.assign(nodes.size(), 0.0);
+  // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
+  // (b ≤ d ≤ c b) of one width are two runs of nodes: prefix sums and two binary searches per
+  // width and node instead of a sum over every node (band_side's tests, the same sets).
+  std::vector<double> prefix(nodes.size() + 1);
+  for (std::size_t j = 0; j < band_widths; ++j) {
+    prefix[0] = 0.0;
+    for (std::size_t m = 0; m < nodes.size(); ++m)
+      prefix[m + 1] = prefix[m] + w[j * nodes.size() + m];
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const double d = nodes[k].approach_distance;
+      const auto first = [&](auto&& holds) {  // the first node m where holds(b_m)
+        std::size_t lo = 0, hi = nodes.size();
+        while (lo < hi) {
+          const std::size_t mid = lo + (hi - lo) / 2;
+          if (holds(nodes[mid].approach_distance))
+            hi = mid;
+          else
+            lo = mid + 1;
+        }
+        return lo;
+      };
+      const std::size_t in = first([&](double b) { return d < b * (1.0 - 1e-9); });
+      const std::size_t near = first([&](double b) { return d <= ratios[j] * b * (1.0 + 1e-9); });
+      o.inside[k] += prefix[nodes.size()] - prefix[in];
+      o.band[k] += prefix[in] - prefix[near];
+    }
+  }
   for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const double d = nodes[k].approach_distance;
-    for (std::size_t j = 0; j < band_widths; ++j)
-      for (std::size_t m = 0; m < nodes.size(); ++m) {
-        const BandSide side = band_side(d, nodes[m].approach_distance, ratios[j]);
-        if (side == BandSide::band) o.band[k] += w[j * nodes.size() + m];
-        if (side == BandSide::inside) o.inside[k] += w[j * nodes.size() + m];
-      }
     o.band[k] /= total;
     o.inside[k] /= total;
   }
