@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Draws the paper's Figs. 5-10 and the robot-study curves (Figs. 13-17) from the data files that
-table2, table3 (--data DIR) and robot_study (--data FILE) write.
+"""Draws the paper's Figs. 5-10, the robot-study curves (Figs. 13-17) and the personal memory's
+learning curves from the data files that table2, table3 (--data DIR), robot_study (--data FILE)
+and personal_casts --curve (its output, curve_<answer>_<learner>.txt) write.
 
 usage: /usr/bin/python3 scripts/plot_figures.py DATA_DIR OUT_DIR
 
@@ -191,6 +192,43 @@ def robot_study(data, out):
     return save(fig, out, "fig13_17_robot_study.png")
 
 
+def learning_curves(data, out):
+    """The share of people at a best state after each meeting (personal_casts --curve, mean over
+    casts 1-20), the memory against the random baseline, per answer kind."""
+    kinds = [("reaction", "reaction"), ("yes-no", "yes/no"), ("flipped", "yes/no, 10 % flipped"),
+             ("reward", "reward")]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    drawn = 0
+    for colour, (stem, label) in zip(["tab:blue", "tab:orange", "tab:green", "tab:red"], kinds):
+        for learner, style in (("memory", "-"), ("random", ":")):
+            path = os.path.join(data, "curve_%s_%s.txt" % (stem, learner))
+            if not os.path.exists(path):
+                continue
+            meetings, mean = None, None
+            with open(path) as f:
+                for line in f:
+                    if line.startswith("curve: share of people at a best state (tolerance)"):
+                        meetings = [int(x) for x in line.split("meeting")[1].split()]
+                    elif meetings and mean is None and line.strip().startswith("mean"):
+                        mean = [float(x) for x in line.split()[1:]]
+            if not meetings or not mean:
+                continue
+            name = label + (" (memory)" if learner == "memory" else " (random baseline)")
+            ax.plot(meetings, mean, style, marker="o", markersize=3, color=colour, label=name)
+            drawn += 1
+    if not drawn:
+        plt.close(fig)
+        return None
+    ax.set_xscale("log")
+    ax.set_xlabel("meetings per person")
+    ax.set_ylabel("share of people at a best state")
+    ax.set_ylim(0, 1.02)
+    ax.legend(fontsize=7)
+    ax.set_title("Learning a person in a handful of meetings (random casts 1-20)", fontsize=10)
+    fig.tight_layout()
+    return save(fig, out, "learning_curves.png")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -204,6 +242,7 @@ def main():
     made.append(curves_figure(data, out, "id", "ID per person", 9, "interaction degree", "fig9_interaction_degree.png"))
     made.append(curves_figure(data, out, "ud", "UD per person", 10, "unacceptable degree", "fig10_unacceptable_degree.png"))
     made.append(robot_study(data, out))
+    made.append(learning_curves(data, out))
     made = [m for m in made if m]
     if not made:
         sys.exit("plot_figures.py: no data files in %s" % data)

@@ -13,7 +13,7 @@ proxemics_install_deps "${PROXEMICS_BUILD_DEPS[@]}" "${PROXEMICS_PLOT_DEPS[@]}"
 
 jobs="${PROXEMICS_JOBS:-$(nproc)}"
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
-cmake --build build/release -j "$jobs" --target fis_eval table2 table3 robot_study
+cmake --build build/release -j "$jobs" --target fis_eval table2 table3 robot_study personal_casts
 bin=build/release/examples
 data=build/reproduction
 mkdir -p "$data" docs/figures
@@ -29,9 +29,20 @@ t2=$(seconds)
 "$bin/table3" --seeds "${PROXEMICS_SEEDS:-100}" --json "$data/table3.json" --data "$data"
 t3=$(seconds)
 "$bin/robot_study" --data "$data/robot_study.csv"
+# Learning curves on random casts 1-20 (docs/reproduction.md, "Learning a person in a handful of
+# meetings"): the memory and the random baseline, 20 seeds, 50 meetings.
+for answer in reaction yes-no flipped reward; do
+  args=(--answer "$answer")
+  [ "$answer" = flipped ] && args=(--answer yes-no --flip 0.1)
+  for learner in memory random; do
+    extra=()
+    [ "$learner" = random ] && extra=(--baseline random)
+    "$bin/personal_casts" --seeds 20 --tours 50 --curve "${args[@]}" "${extra[@]}" > "$data/curve_${answer}_${learner}.txt"
+  done
+done
 t4=$(seconds)
 /usr/bin/python3 scripts/plot_figures.py "$data" docs/figures
 t5=$(seconds)
 awk -v a="$t0" -v b="$t1" -v c="$t2" -v d="$t3" -v e="$t4" -v f="$t5" 'BEGIN {
-  printf "\n== time (wall): fis_eval %.1f s, table2 %.1f s, table3 %.1f s, robot_study %.1f s, figures %.1f s, total %.1f s\n",
+  printf "\n== time (wall): fis_eval %.1f s, table2 %.1f s, table3 %.1f s, robot_study and curves %.1f s, figures %.1f s, total %.1f s\n",
          b - a, c - b, d - c, e - d, f - e, f - a }'
