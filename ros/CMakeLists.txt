@@ -78,7 +78,11 @@ proxemics_ros_program(proxemics_node)
 # roslaunch finds the node by package (package.xml) in ROS_PACKAGE_PATH: a package directory
 # in the build tree holds package.xml and the launch file next to the executable.
 set(_pkg_dir "${CMAKE_CURRENT_BINARY_DIR}/package/proxemics_ros")
-set_target_properties(proxemics_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${_pkg_dir}")
+# The worked example of docs/ros.md: a behaviour that approaches a person.
+add_executable(proxemics_approach src/approach_person.cpp)
+proxemics_ros_program(proxemics_approach)
+set_target_properties(proxemics_node proxemics_approach PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  "${_pkg_dir}")
 configure_file(package.xml "${_pkg_dir}/package.xml" COPYONLY)
 configure_file(launch/proxemics.launch "${_pkg_dir}/launch/proxemics.launch" COPYONLY)
 

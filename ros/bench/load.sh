@@ -38,5 +38,4 @@ done
 pids+=($!)
 status=0
 "$load" "$@" || status=$?
-grep -c "make_plan:" "$work/node.log" | sed 's/^/node log: make_plan lines: /'
 exit $status
