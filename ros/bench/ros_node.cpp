@@ -48,7 +48,8 @@ people_msgs::People ten_people(double shift) {
   return m;
 }
 
-// The node's memory after the first sighting of each person: one pending proposal each.
+// A memory with an open trial for every person: the node's most costly case (every σ_si from a
+// trial's means; bystanders read best-known means, which the node caches per person).
 proxemics::personal::PersonalMemory memory_for(proxemics_ros::SocialLayer& layer) {
   proxemics::personal::PersonalMemory memory;
   for (const auto& p : layer.people())
