@@ -29,6 +29,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <functional>
 #include <iterator>
@@ -876,6 +877,17 @@ void request_stop(int) { stop_requested = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::printf(
+          "usage: proxemics_node [__name:=NAME] [_parameter:=value ...]\n"
+          "The social field of the tracked people (people_msgs/People on 'people') as a\n"
+          "nav_msgs/OccupancyGrid ('social_grid') and RViz markers, make_plan (T-RRT), approach\n"
+          "goals per trial (~approach, 'proposals'), feedback bound to its trial ('feedback'),\n"
+          "and the personal memory in ~memory_file. docs/ros.md lists every topic, service and\n"
+          "parameter. Exit status 2 for a bad parameter or an unusable memory file.\n");
+      return 0;
+    }
   // Our own SIGINT/SIGTERM handling: the memory is saved while ROS (and its log) still runs.
   ros::init(argc, argv, "proxemics_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, request_stop);

@@ -60,6 +60,7 @@ logged() {  # $1: log file, $2: text the log must hold (a grep pattern)
   echo "ok: $(basename "$1") holds: $2" >&2
 }
 
+"$node" --help | grep -q "^usage: proxemics_node" || fail "proxemics_node --help"
 start_node "$work/node1.log"
 "$client" first "$memory" || fail "the client's checks against the first node"
 logged "$work/node1.log" "personal memory: no file '$memory' yet, starting empty"
