@@ -701,6 +701,22 @@ int run_first(ros::NodeHandle& nh, const std::string& memory_file) {
           "trial " + std::to_string(k + 1) + " has a new, larger trial number (" +
               std::to_string(trial.proposal.trial) + ")");
     last_trial = trial.proposal.trial;
+    if (k > 0) {  // the grid: alice with this trial's means, bob and carol their best-known
+      proxemics::personal::PersonalMemory during;
+      wait_for(
+          [&] {
+            during = load(memory_file);
+            return during.pending("alice") && during.pending("alice")->trial == last_trial;
+          },
+          5.0);
+      const auto best = during.best_means("alice");
+      const bool differs = !(best.familiar == trial.proposal.mean_familiar &&
+                             best.acquaintance == trial.proposal.mean_acquaintance &&
+                             best.stranger == trial.proposal.mean_stranger);
+      check_grid_and_markers(l, expected_field(&during),
+                             "during trial " + std::to_string(k + 1) +
+                                 (differs ? " (its means are not alice's best-known)" : ""));
+    }
     moved =
         moved || !(trial.proposal.mean_familiar == 0.0 && trial.proposal.mean_acquaintance == 0.5 &&
                    trial.proposal.mean_stranger == 1.0);
