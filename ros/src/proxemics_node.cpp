@@ -423,8 +423,8 @@ class ProxemicsNode {
   // σ_si of a person for the grid (Eq. 5-9): the trial's means for a person being approached,
   // everyone else their best-known means (no exploration round bystanders).
   double sigma_si(const social::Person<double>& p, const Eigen::Vector2d& robot) const {
-    const personal::Proposal* trial = memory_.pending(p.id);
-    const auto means = trial ? trial->means : best_means(p.id);
+    const auto means = proxemics_ros::grid_means(
+        memory_, p.id, [this](const std::string& id) { return best_means(id); });
     return memory_.parameters().geometry.model.sigma_si(
         p.gender, personal::ApproachGeometry::distance_cm(p.position, robot), p.relationship,
         means);

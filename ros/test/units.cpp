@@ -408,3 +408,34 @@ TEST_CASE("a proposal as a message: goals on B_p on both rays, facing the person
   CHECK_THAT((left - right).norm(),
              WithinAbs(2 * trial.approach_distance * std::sin(g.approach_angle), 1e-9));
 }
+
+TEST_CASE("the grid's means: the trial's for the person approached, best-known for the others") {
+  personal::PersonalMemory memory;
+  personal::Observation alice;
+  alice.id = "alice";
+  alice.position = Eigen::Vector2d(1.0, 0.0);
+  personal::Observation bob = alice;
+  bob.id = "bob";
+  const Eigen::Vector2d robot(3.0, 0.0);
+  const auto best = [&](const std::string& id) { return memory.best_means(id); };
+  const auto same = [](const social::RelationshipMeans<double>& a,
+                       const social::RelationshipMeans<double>& b) {
+    return a.familiar == b.familiar && a.acquaintance == b.acquaintance && a.stranger == b.stranger;
+  };
+  // Trials until one's means are not alice's best-known ones (exploration moves them).
+  bool apart = false;
+  for (int k = 0; k < 50 && !apart; ++k) {
+    const auto& t = memory.propose(alice, robot);
+    apart = !same(t.means, memory.best_means("alice"));
+    if (!apart)
+      REQUIRE(memory.feedback("alice", t.trial, personal::Acceptable{false}) ==
+              personal::FeedbackStatus::learned);
+  }
+  REQUIRE(apart);
+  CHECK(same(proxemics_ros::grid_means(memory, "alice", best), memory.pending("alice")->means));
+  const auto& b = memory.propose(bob, robot);
+  REQUIRE(memory.feedback("bob", b.trial, personal::Acceptable{true}) ==
+          personal::FeedbackStatus::learned);
+  CHECK(same(proxemics_ros::grid_means(memory, "bob", best), memory.best_means("bob")));
+  CHECK(same(proxemics_ros::grid_means(memory, "zoe", best), memory.best_means("zoe")));
+}

@@ -17,6 +17,16 @@
 
 namespace proxemics_ros {
 
+/// @brief The means the grid uses for person `id`: an open trial's (the person being approached),
+/// else `best(id)`, their best-known means (no exploration round bystanders).
+template <class BestMeans>
+proxemics::social::RelationshipMeans<double> grid_means(
+    const proxemics::personal::PersonalMemory& memory, const std::string& id,
+    const BestMeans& best) {
+  const proxemics::personal::Proposal* trial = memory.pending(id);
+  return trial ? trial->means : best(id);
+}
+
 /// @brief The goal at `distance` metres from `person` along the ray at `relative_angle` from
 /// their facing, facing the person.
 inline geometry_msgs::PoseStamped approach_pose(const proxemics::social::Person<double>& person,
