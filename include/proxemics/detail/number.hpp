@@ -5,6 +5,7 @@
 /// "nan"; std::stoull takes "-1" as 2^64 − 1. Each caller reports a failure in its own words.
 
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
