@@ -29,6 +29,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <functional>
 #include <iterator>
@@ -422,8 +423,8 @@ class ProxemicsNode {
   // σ_si of a person for the grid (Eq. 5-9): the trial's means for a person being approached,
   // everyone else their best-known means (no exploration round bystanders).
   double sigma_si(const social::Person<double>& p, const Eigen::Vector2d& robot) const {
-    const personal::Proposal* trial = memory_.pending(p.id);
-    const auto means = trial ? trial->means : best_means(p.id);
+    const auto means = proxemics_ros::grid_means(
+        memory_, p.id, [this](const std::string& id) { return best_means(id); });
     return memory_.parameters().geometry.model.sigma_si(
         p.gender, personal::ApproachGeometry::distance_cm(p.position, robot), p.relationship,
         means);
@@ -876,6 +877,17 @@ void request_stop(int) { stop_requested = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::printf(
+          "usage: proxemics_node [__name:=NAME] [_parameter:=value ...]\n"
+          "The social field of the tracked people (people_msgs/People on 'people') as a\n"
+          "nav_msgs/OccupancyGrid ('social_grid') and RViz markers, make_plan (T-RRT), approach\n"
+          "goals per trial (~approach, 'proposals'), feedback bound to its trial ('feedback'),\n"
+          "and the personal memory in ~memory_file. docs/ros.md lists every topic, service and\n"
+          "parameter. Exit status 2 for a bad parameter or an unusable memory file.\n");
+      return 0;
+    }
   // Our own SIGINT/SIGTERM handling: the memory is saved while ROS (and its log) still runs.
   ros::init(argc, argv, "proxemics_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, request_stop);
