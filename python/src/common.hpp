@@ -80,6 +80,9 @@ py::array_t<double> points_array(const std::vector<Eigen::Vector2d>& points);
 /// A 2-vector from a sequence or array of two numbers (finite unless allowed).
 Eigen::Vector2d vector2(const py::handle& object, const char* name, bool allow_nonfinite = false);
 
+/// A real number (a Python or numpy number, not a string): TypeError naming `what` otherwise.
+double number_of(const py::handle& object, const std::string& what);
+
 /// A gender from a social.Gender or a string social::parse_gender reads ("male", "Fe", "m", ...).
 social::Gender gender_of(const py::handle& object);
 

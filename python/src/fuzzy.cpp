@@ -53,7 +53,7 @@ py::object evaluate(const Engine& e, const py::object& inputs) {
       const std::string& name = e.inputs()[v].name;
       if (!d.contains(name))
         fail_input("proxemics.fuzzy.Engine.evaluate: missing input variable '" + name + "'");
-      in[v] = d[name.c_str()].cast<double>();
+      in[v] = number_of(d[name.c_str()], "input '" + name + "'");
       check_value(in[v], "input '" + name + "'");
     }
     for (const auto& item : d) {

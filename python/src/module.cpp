@@ -96,6 +96,15 @@ Points::Points(const py::handle& object, const char* name, bool allow_nonfinite,
     }
 }
 
+double number_of(const py::handle& object, const std::string& what) {
+  if (!PyNumber_Check(object.ptr()) || PyComplex_Check(object.ptr()))
+    fail_type(what + " must be a real number, got " +
+              std::string(py::str(py::type::handle_of(object))));
+  const double v = PyFloat_AsDouble(object.ptr());
+  if (v == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+  return v;
+}
+
 social::Gender gender_of(const py::handle& object) {
   if (py::isinstance<social::Gender>(object)) return object.cast<social::Gender>();
   if (py::isinstance<py::str>(object)) {

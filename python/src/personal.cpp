@@ -36,9 +36,13 @@ personal::FeedbackStatus feedback(PersonalMemory& memory, const std::string& id,
     memory.feedback(id, a);
     return personal::FeedbackStatus::learned;
   };
-  if (!reward.is_none()) return answer(personal::Reward{reward.cast<double>()});
-  if (!acceptable.is_none()) return answer(personal::Acceptable{acceptable.cast<bool>()});
-  return answer(personal::ReactedAt{reacted_at.cast<double>()});
+  if (!reward.is_none()) return answer(personal::Reward{number_of(reward, "reward=")});
+  if (!acceptable.is_none()) {
+    if (!py::isinstance<py::bool_>(acceptable))
+      fail_type("proxemics.personal.Memory.feedback: acceptable= must be True or False");
+    return answer(personal::Acceptable{acceptable.cast<bool>()});
+  }
+  return answer(personal::ReactedAt{number_of(reacted_at, "reacted_at=")});
 }
 
 void save(const PersonalMemory& memory, const std::string& path) {

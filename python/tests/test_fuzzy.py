@@ -65,6 +65,8 @@ def test_engine_refusals():
         engine.evaluate({"gender": 0, "distance": 100, "relationship": 0.5, "age": 3})
     with pytest.raises(proxemics.InputError, match="NaN"):
         engine.evaluate({"gender": 0, "distance": math.nan, "relationship": 0.5})
+    with pytest.raises(TypeError):
+        engine.evaluate({"gender": 0, "distance": "far", "relationship": 0.5})
     with pytest.raises(proxemics.InputError, match="row 1, input 'distance' is NaN"):
         engine.evaluate(np.array([[0, 1, 0.5], [0, math.nan, 0.5]]))
     with pytest.raises(proxemics.InputError, match=r"shape \(3,\) or \(N, 3\)"):

@@ -72,6 +72,10 @@ def test_feedback_refusals():
         memory.feedback("ann", reward=math.nan)
     with pytest.raises(ValueError, match="reaction distance"):
         memory.feedback("ann", reacted_at=-1.0)
+    with pytest.raises(TypeError):
+        memory.feedback("ann", acceptable="yes")
+    with pytest.raises(TypeError):
+        memory.feedback("ann", reward="much")
     with pytest.raises(proxemics.InputError, match="exactly one"):
         memory.feedback("ann", reward=1.0, acceptable=True)
     with pytest.raises(proxemics.InputError, match="empty person id"):
