@@ -3,6 +3,7 @@
 
 #include <proxemics/personal/memory.hpp>
 #include <proxemics/social/boundary.hpp>
+#include <proxemics/social/export.hpp>
 #include <proxemics/social/field.hpp>
 #include <proxemics/social/grid.hpp>
 
@@ -260,6 +261,34 @@ void bind_social(py::module_& m) {
                std::to_string(g.origin.y()) + "), resolution=" + std::to_string(g.resolution) +
                ", rows=" + std::to_string(g.rows) + ", cols=" + std::to_string(g.cols) + ")";
       });
+
+  m.def(
+      "write_ros_map",
+      [](const std::string& basename, const py::array_t<double, py::array::forcecast>& values,
+         const Grid& grid, std::optional<double> lethal_value) {
+        if (values.ndim() != 2 || values.shape(0) != grid.rows || values.shape(1) != grid.cols)
+          fail_input("proxemics.social.write_ros_map: values must have the grid's shape (" +
+                     std::to_string(grid.rows) + ", " + std::to_string(grid.cols) + ")");
+        GridArray<double> v(grid.rows, grid.cols);  // the C++ writer's own array: one copy
+        const auto r = values.unchecked<2>();
+        for (py::ssize_t k = 0; k < values.shape(0); ++k)
+          for (py::ssize_t j = 0; j < values.shape(1); ++j) v(k, j) = r(k, j);
+        social::CostmapOptions<double> options;
+        options.lethal_value = lethal_value;
+        py::gil_scoped_release release;
+        try {
+          social::write_ros_map(basename, v, grid, options);
+        } catch (const std::invalid_argument&) {
+          throw;
+        } catch (const std::runtime_error& e) {
+          throw FileFailure(e.what());  // a file that cannot be written
+        }
+      },
+      py::arg("basename"), py::arg("values"), py::arg("grid"), py::arg("lethal_value") = py::none(),
+      "Writes basename.pgm and basename.yaml (ROS map_server) for a raster of `grid`: cost "
+      "round(254 min(F / lethal_value, 1)), lethal_value the map maximum by default. Raises "
+      "InputError for a shape mismatch or a bad lethal value, FileError when a file cannot be "
+      "written.");
 
   py::class_<Field>(
       m, "SocialField",

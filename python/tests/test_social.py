@@ -187,3 +187,23 @@ def test_combination_max_never_exceeds_the_amplitude():
     largest = social.SocialField(crowd, social.FieldParameters(
         combination=social.Combination.max)).cost((1.05, 1.0))
     assert summed > 1.0 >= largest > 0.9
+
+
+def test_write_ros_map(tmp_path):
+    f = field()
+    grid = social.Grid((-0.3, 0.1), 0.07, 37, 53)
+    values = f.rasterize(grid)
+    social.write_ros_map(str(tmp_path / "map"), values, grid)
+    yaml = (tmp_path / "map.yaml").read_text()
+    assert "resolution: 0.07\n" in yaml and "origin: [-0.3, 0.1, 0.0]" in yaml
+    pgm = (tmp_path / "map.pgm").read_bytes()
+    assert pgm.startswith(b"P5\n53 37\n255\n") and len(pgm) == len(b"P5\n53 37\n255\n") + 37 * 53
+    assert min(pgm[13:]) == 255 - 254  # the map maximum is lethal
+    social.write_ros_map(str(tmp_path / "half"), values, grid, lethal_value=2 * values.max())
+    assert min((tmp_path / "half.pgm").read_bytes()[13:]) == 255 - 127
+    with pytest.raises(proxemics.InputError, match="shape"):
+        social.write_ros_map(str(tmp_path / "bad"), values[:, 1:], grid)
+    with pytest.raises(proxemics.InputError, match="lethal_value"):
+        social.write_ros_map(str(tmp_path / "bad"), values, grid, lethal_value=-1.0)
+    with pytest.raises(proxemics.FileError, match="no_such_dir"):
+        social.write_ros_map(str(tmp_path / "no_such_dir" / "map"), values, grid)
