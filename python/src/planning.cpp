@@ -284,11 +284,6 @@ void bind_planning(py::module_& m) {
       .def_property("settings", &Planner::settings, &Planner::set_settings)
       .def_property_readonly("bounds", &Planner::bounds);
 
-  m.def("evaluate_path", &path_costs, py::arg("field"), py::arg("path"),
-        py::arg("spacing") = planning::PathCostSettings{}.spacing,
-        py::arg("length_weight") = planning::PathCostSettings{}.length_weight,
-        "The path functionals of path ((M, 2)) over a SocialField or GridCostField, on the path "
-        "resampled at `spacing`: PathCosts(length, mechanical_work, integral_cost, max_cost).");
   py::class_<planning::PathCosts>(m, "PathCosts", "The costs of one path.")
       .def_readonly("length", &planning::PathCosts::length)
       .def_readonly("mechanical_work", &planning::PathCosts::mechanical_work)
@@ -300,6 +295,11 @@ void bind_planning(py::module_& m) {
                ", integral_cost=" + std::to_string(c.integral_cost) +
                ", max_cost=" + std::to_string(c.max_cost) + ")";
       });
+  m.def("evaluate_path", &path_costs, py::arg("field"), py::arg("path"),
+        py::arg("spacing") = planning::PathCostSettings{}.spacing,
+        py::arg("length_weight") = planning::PathCostSettings{}.length_weight,
+        "The path functionals of path ((M, 2)) over a SocialField or GridCostField, on the path "
+        "resampled at `spacing`: PathCosts(length, mechanical_work, integral_cost, max_cost).");
   m.def(
       "resample_path",
       [](const py::object& path, double spacing) {
