@@ -46,11 +46,11 @@ personal::FeedbackStatus feedback(PersonalMemory& memory, const std::string& id,
 }
 
 void save(const PersonalMemory& memory, const std::string& path) {
-  // The document is made with the GIL held (the memory is a Python object another thread may
-  // change); the write, synced to disk, without it.
-  const std::string text = io::memory_to_json(memory).dump(1) + "\n";
+  // A copy made with the GIL held (another Python thread may change the memory), saved without
+  // it: the write is synced to disk.
+  const PersonalMemory copy(memory);
   py::gil_scoped_release release;
-  io::detail::write_atomically(path, text);
+  io::save_memory(copy, path);
 }
 
 PersonalMemory load(const std::string& path) {
