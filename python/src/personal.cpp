@@ -36,17 +36,21 @@ personal::FeedbackStatus feedback(PersonalMemory& memory, const std::string& id,
     memory.feedback(id, a);
     return personal::FeedbackStatus::learned;
   };
-  if (!reward.is_none()) return answer(personal::Reward{reward.cast<double>()});
-  if (!acceptable.is_none()) return answer(personal::Acceptable{acceptable.cast<bool>()});
-  return answer(personal::ReactedAt{reacted_at.cast<double>()});
+  if (!reward.is_none()) return answer(personal::Reward{number_of(reward, "reward=")});
+  if (!acceptable.is_none()) {
+    if (!py::isinstance<py::bool_>(acceptable))
+      fail_type("proxemics.personal.Memory.feedback: acceptable= must be True or False");
+    return answer(personal::Acceptable{acceptable.cast<bool>()});
+  }
+  return answer(personal::ReactedAt{number_of(reacted_at, "reacted_at=")});
 }
 
 void save(const PersonalMemory& memory, const std::string& path) {
-  // The document is made with the GIL held (the memory is a Python object another thread may
-  // change); the write, synced to disk, without it.
-  const std::string text = io::memory_to_json(memory).dump(1) + "\n";
+  // A copy made with the GIL held (another Python thread may change the memory), saved without
+  // it: the write is synced to disk.
+  const PersonalMemory copy(memory);
   py::gil_scoped_release release;
-  io::detail::write_atomically(path, text);
+  io::save_memory(copy, path);
 }
 
 PersonalMemory load(const std::string& path) {
