@@ -17,7 +17,7 @@ foreach(_area IN LISTS _areas)
   if(NOT IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${_area}")
     continue()
   endif()
-  if(_area MATCHES "^(fail|consumer|fuzz|data|cli)$")
+  if(_area MATCHES "^(fail|consumer|fuzz|data|cli|concepts)$")
     continue()
   endif()
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_area}/*.cpp")
@@ -96,6 +96,19 @@ if(PROXEMICS_CLANG_FORMAT)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/style/format_check.cmake")
 else()
   message(STATUS "proxemics: clang-format-14 not found, the style test is skipped")
+endif()
+
+# ---- The C++20 concepts: tests/concepts/*.cpp are static_assert-only files (models accepted,
+# misuses rejected, each concept equal to its C++17 trait and usable as a constraint), compiled
+# only when the build is C++20 or later (-DCMAKE_CXX_STANDARD=20; scripts/compilers.sh).
+# Compiling them is the test.
+add_custom_target(proxemics_compile_checks)
+if(CMAKE_CXX_STANDARD AND NOT CMAKE_CXX_STANDARD LESS 20)
+  file(GLOB _concept_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/concepts/*.cpp")
+  add_library(proxemics_concept_tests OBJECT ${_concept_sources})
+  target_link_libraries(proxemics_concept_tests PRIVATE proxemics::proxemics)
+  proxemics_strict(proxemics_concept_tests)
+  add_dependencies(proxemics_compile_checks proxemics_concept_tests)
 endif()
 
 add_subdirectory(fail)

@@ -12,6 +12,7 @@ add_test(NAME "build: find_package consumer of an installed prefix"
     -DEXPECT_OMPL=${PROXEMICS_HAVE_OMPL}
     -DEXPECT_IO=${PROXEMICS_HAVE_IO}
     -DCXX=${CMAKE_CXX_COMPILER}
+    -DCXX_STANDARD=${CMAKE_CXX_STANDARD}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake")
 add_test(NAME "build: add_subdirectory consumer"
   COMMAND "${CMAKE_COMMAND}"
@@ -20,6 +21,7 @@ add_test(NAME "build: add_subdirectory consumer"
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/subdir
     -DWORK_DIR=${_work}/subdir-work
     -DCXX=${CMAKE_CXX_COMPILER}
+    -DCXX_STANDARD=${CMAKE_CXX_STANDARD}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake")
 set_tests_properties("build: find_package consumer of an installed prefix" "build: add_subdirectory consumer"
   PROPERTIES RESOURCE_LOCK proxemics_build_tree TIMEOUT 600)

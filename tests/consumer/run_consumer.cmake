@@ -8,6 +8,13 @@ function(run)
   message(STATUS "${out}")
 endfunction()
 
+# The consumer builds in the standard of the build that runs it (CXX_STANDARD, empty: the
+# compiler's default, at least C++17 through proxemics' compile feature).
+set(standard "")
+if(CXX_STANDARD)
+  set(standard "-DCMAKE_CXX_STANDARD=${CXX_STANDARD}")
+endif()
+
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 if(MODE STREQUAL "installed")
@@ -25,12 +32,12 @@ if(MODE STREQUAL "installed")
   set(prefix "${WORK_DIR}/prefix")
   run("${CMAKE_COMMAND}" --install "${PROXEMICS_BINARY_DIR}" --prefix "${prefix}")
   run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build"
-      -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix} -DEXPECT_OMPL=${EXPECT_OMPL}
+      -DCMAKE_CXX_COMPILER=${CXX} ${standard} -DCMAKE_PREFIX_PATH=${prefix} -DEXPECT_OMPL=${EXPECT_OMPL}
       -DREADME_PROGRAM=${WORK_DIR}/readme.cpp
       -DEXPECT_IO=${EXPECT_IO} -DPROXEMICS_README=${PROXEMICS_SOURCE_DIR}/README.md)
 else()
   run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${WORK_DIR}/build"
-      -DCMAKE_CXX_COMPILER=${CXX} -DPROXEMICS_SOURCE_DIR=${PROXEMICS_SOURCE_DIR})
+      -DCMAKE_CXX_COMPILER=${CXX} ${standard} -DPROXEMICS_SOURCE_DIR=${PROXEMICS_SOURCE_DIR})
 endif()
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer")

@@ -29,5 +29,8 @@ foreach(_src IN LISTS _fail_sources)
     endif()
     # The correct use ("ok") is part of the normal build (warnings as errors), so it compiles in
     # parallel with the rest instead of one at a time under the test's build lock.
+    if(_variant STREQUAL "ok")
+      add_dependencies(proxemics_compile_checks ${_t})
+    endif()
   endforeach()
 endforeach()

@@ -19,16 +19,16 @@ struct SampledMidpoint {
   }
 };
 #ifdef PROXEMICS_FAIL_TEST
-using Defuzzifier = Midpoint;
+using UserDefuzzifier = Midpoint;
 #else
-using Defuzzifier = SampledMidpoint;
+using UserDefuzzifier = SampledMidpoint;
 #endif
 }  // namespace
 
 double midpoint_output();
 double midpoint_output() {
   using namespace proxemics::fuzzy;
-  const OutputVariable out(std::string("y"), 0.0, 1.0, Defuzzifier{},
+  const OutputVariable out(std::string("y"), 0.0, 1.0, UserDefuzzifier{},
                            term("B", Triangle<>(0, 0.5, 1)));
   return out.minimum();
 }

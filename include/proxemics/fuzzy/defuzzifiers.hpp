@@ -49,11 +49,12 @@ void sample_points(T minimum, T maximum, std::size_t resolution, T* out) {
     out[i] = sample_point(minimum, maximum, resolution, i);
 }
 
-/// @brief Base of the integral defuzzifiers (CRTP), written once against an accessor `mu(i)`: the
-/// derived class provides `static T run(Mu&& mu, std::size_t n, T minimum, T maximum)` and gets
-/// `operator()` over a membership function and `from_samples` (docs/concepts.md, "Defuzzifier").
+/// @brief Base of the integral defuzzifiers (CRTP; the concept they model is
+/// `IntegralDefuzzifier`), written once against an accessor `mu(i)`: the derived class provides
+/// `static T run(Mu&& mu, std::size_t n, T minimum, T maximum)` and gets `operator()` over a
+/// membership function and `from_samples` (docs/concepts.md, "Defuzzifier").
 template <class Derived>
-struct IntegralDefuzzifier {
+struct IntegralDefuzzifierBase {
   /// @brief Defuzzifies the membership `f` sampled at the `resolution` midpoints of [minimum,
   /// maximum].
   /// @pre `resolution ≥ 1`, minimum < maximum, both finite.
@@ -105,7 +106,7 @@ T point_of_maximum(Mu&& mu, std::size_t n, T minimum, T maximum) {
 /// The sums run in 8 interleaved partial sums (the compiler turns them into vector adds; one serial
 /// chain of 2 × resolution dependent additions would dominate an engine evaluation). The result
 /// differs from fuzzylite's left-to-right sums by rounding only (~1e-16 relative).
-struct Centroid : IntegralDefuzzifier<Centroid> {
+struct Centroid : IntegralDefuzzifierBase<Centroid> {
   static constexpr const char* fll_name = "Centroid";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -139,7 +140,7 @@ struct Centroid : IntegralDefuzzifier<Centroid> {
 /// (samples taken alternately from the left and the right end, whichever side has the smaller area
 /// so far, then the last left and right sampling points averaged inversely weighted by their side's
 /// area).
-struct Bisector : IntegralDefuzzifier<Bisector> {
+struct Bisector : IntegralDefuzzifierBase<Bisector> {
   static constexpr const char* fll_name = "Bisector";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -164,7 +165,7 @@ struct Bisector : IntegralDefuzzifier<Bisector> {
 
 /// @brief Smallest sampling point where the sampled membership reaches its maximum (ties within
 /// fuzzylite's 1e-6 tolerance keep the first).
-struct SmallestOfMaximum : IntegralDefuzzifier<SmallestOfMaximum> {
+struct SmallestOfMaximum : IntegralDefuzzifierBase<SmallestOfMaximum> {
   static constexpr const char* fll_name = "SmallestOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -174,7 +175,7 @@ struct SmallestOfMaximum : IntegralDefuzzifier<SmallestOfMaximum> {
 
 /// @brief Largest sampling point where the sampled membership reaches its maximum (ties within
 /// fuzzylite's 1e-6 tolerance move to the later point).
-struct LargestOfMaximum : IntegralDefuzzifier<LargestOfMaximum> {
+struct LargestOfMaximum : IntegralDefuzzifierBase<LargestOfMaximum> {
   static constexpr const char* fll_name = "LargestOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {
@@ -184,7 +185,7 @@ struct LargestOfMaximum : IntegralDefuzzifier<LargestOfMaximum> {
 
 /// @brief Mean of the first and last sampling points of the first plateau at the maximum
 /// (fuzzylite's MeanOfMaximum: a later, separate plateau of the same height is not included).
-struct MeanOfMaximum : IntegralDefuzzifier<MeanOfMaximum> {
+struct MeanOfMaximum : IntegralDefuzzifierBase<MeanOfMaximum> {
   static constexpr const char* fll_name = "MeanOfMaximum";
   template <class Mu, class T>
   static T run(Mu&& mu, std::size_t n, T minimum, T maximum) {

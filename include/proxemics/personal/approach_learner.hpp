@@ -114,8 +114,8 @@ struct SplitMix64 {
 /// FNV-1a of a person id: a seed that does not depend on the standard library's std::hash.
 inline std::uint64_t hash_id(const std::string& id) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : id) {
-    h ^= c;
+  for (const char c : id) {
+    h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ull;
   }
   return h;
