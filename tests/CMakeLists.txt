@@ -40,6 +40,15 @@ foreach(_area IN LISTS _areas)
     PROXEMICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PROXEMICS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   proxemics_strict(${_t})
+  # Not where the files' own names collide in one batch: tests/personal/ (the same helpers in
+  # their anonymous namespaces) and tests/planning/ (a file-scope `Point` that another file's
+  # class-scope `Point` shadows, an error under -Wshadow -Werror).
+  if(PROXEMICS_UNITY_TESTS AND NOT _area MATCHES "^(personal|planning)$")
+    # Batches of 4 files: an area's files share their headers and most of their template
+    # instantiations, which a batch parses and instantiates once (docs/benchmarks.md, "Build");
+    # several batches per area keep both cores busy.
+    set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  endif()
   catch_discover_tests(${_t} TEST_PREFIX "${_area}: " WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
 

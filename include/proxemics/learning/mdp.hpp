@@ -15,6 +15,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -154,8 +155,10 @@ struct RelativeValueIterationResult {
 /// @brief Relative value iteration for a unichain (or communicating) MDP:
 /// v_{n+1}(s) = max_a [r(s, a) + Σ P̃(s′|s, a) v_n(s′)] − that value at the reference state.
 /// The gain is the midpoint of the bounds min/max_s (T v − v), exact to the tolerance.
-inline RelativeValueIterationResult relative_value_iteration(
-    const TabularMdp& mdp, const RelativeValueIterationParameters& params = {}) {
+/// @tparam Mdp always TabularMdp (deduced; a template so that it is compiled only where used).
+template <class Mdp, class = std::enable_if_t<std::is_same_v<Mdp, TabularMdp>>>
+RelativeValueIterationResult relative_value_iteration(
+    const Mdp& mdp, const RelativeValueIterationParameters& params = {}) {
   params.validate();
   mdp.validate();
   const std::size_t n = mdp.num_states();
@@ -217,7 +220,10 @@ inline RelativeValueIterationResult relative_value_iteration(
 /// class: Σ_s π(s) r(s, policy(s)), π the stationary distribution (solved with full-pivot LU).
 /// Throws std::invalid_argument for a policy of the wrong size or an invalid action, and
 /// std::domain_error when the stationary distribution is not unique (several recurrent classes).
-inline double average_reward(const TabularMdp& mdp, const std::vector<std::size_t>& policy) {
+/// @tparam Mdp always TabularMdp (deduced): a template only so that the LU solver is compiled
+/// where this function is used, not in every file that includes the header.
+template <class Mdp, class = std::enable_if_t<std::is_same_v<Mdp, TabularMdp>>>
+double average_reward(const Mdp& mdp, const std::vector<std::size_t>& policy) {
   mdp.validate();
   const std::size_t n = mdp.num_states();
   if (policy.size() != n) {

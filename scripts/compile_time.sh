@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# What compiling the library costs a user, as ratios to a file that includes only <Eigen/Dense>,
+# compiled in the same run: CPU seconds (user + system, /usr/bin/time) of `g++ -std=c++17 -O2 -c`
+# on (a) the README's opening program (its first ```cpp block), (b) a file that includes
+# <proxemics/proxemics.hpp> and does nothing, (c) a program that instantiates the fuzzy
+# relationship model's engine, the social field and T-RRT for double. Each file is compiled
+# PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported.
+# Usage: scripts/compile_time.sh [INCLUDE_DIR ...] (default: this tree's include/); several
+# directories (e.g. an older checkout's include/) are measured in the same run, side by side.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cxx="${CXX:-g++}"
+repeat="${PROXEMICS_COMPILE_REPEAT:-5}"
+includes=("$@")
+[ ${#includes[@]} -eq 0 ] && includes=("$root/include")
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+printf '#include <Eigen/Dense>\n\nint main() { return 0; }\n' >"$work/eigen_dense.cpp"
+printf '#include <proxemics/proxemics.hpp>\n\nint main() { return 0; }\n' >"$work/umbrella.cpp"
+awk '/^```cpp$/ { if (seen++) exit; inside = 1; next } /^```$/ { if (inside) exit } inside' \
+  "$root/README.md" >"$work/readme.cpp"
+cat >"$work/instantiate.cpp" <<'CPP'
+#include <proxemics/proxemics.hpp>
+
+#include <cstdio>
+
+int main() {
+  using namespace proxemics;
+  const social::RelationshipModel<double> model;  // the fuzzy engine (Eq. 5-8)
+  const double sigma = model.sigma_si(social::Gender::female, 200.0, 0.5);
+  const std::vector<social::Person<double>> people{
+      social::Person<double>(Eigen::Vector2d(2.0, 2.2), pi, social::Gender::female, 0.4)};
+  const social::SocialField<double> field(people, {}, Eigen::Vector2d(0.5, 0.5));
+  const planning::Trrt planner(field, planning::Box<2>{Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 5)});
+  const auto result = planner.solve(Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(4.5, 4.5));
+  std::printf("%g %g %zu\n", sigma, field.cost(Eigen::Vector2d(1, 1)), result.path.size());
+  return result.solved() ? 0 : 1;
+}
+CPP
+
+eigen_flags=$(pkg-config --cflags eigen3 2>/dev/null || echo "-I/usr/include/eigen3")
+files=(eigen_dense readme umbrella instantiate)
+for ((r = 0; r < repeat; ++r)); do
+  for i in "${!includes[@]}"; do
+    for f in "${files[@]}"; do
+      /usr/bin/time -f "%U %S" -o "$work/t" "$cxx" -std=c++17 -O2 -I"${includes[$i]}" $eigen_flags \
+        -c "$work/$f.cpp" -o "$work/$f.o"
+      echo "$i $f $(awk '{ print $1 + $2 }' "$work/t")" >>"$work/times"
+    done
+  done
+done
+echo "$cxx -std=c++17 -O2 -c, CPU seconds (user + sys), median of $repeat; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+for i in "${!includes[@]}"; do
+  echo "-- ${includes[$i]}"
+  awk -v i="$i" '$1 == i { t[$2] = t[$2] " " $3 }
+    END {
+      n = split("eigen_dense readme umbrella instantiate", names, " ")
+      for (k = 1; k <= n; ++k) {
+        m = split(substr(t[names[k]], 2), v, " ")
+        for (a = 1; a <= m; ++a) for (b = a + 1; b <= m; ++b) if (v[b] < v[a]) { x = v[a]; v[a] = v[b]; v[b] = x }
+        med[names[k]] = (m % 2) ? v[(m + 1) / 2] : (v[m / 2] + v[m / 2 + 1]) / 2
+      }
+      for (k = 1; k <= n; ++k)
+        printf "%-12s %6.2f s  %5.2f x <Eigen/Dense>\n", names[k], med[names[k]], med[names[k]] / med["eigen_dense"]
+    }' "$work/times"
+done
