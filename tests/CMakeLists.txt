@@ -17,7 +17,7 @@ foreach(_area IN LISTS _areas)
   if(NOT IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${_area}")
     continue()
   endif()
-  if(_area MATCHES "^(fail|consumer|fuzz|data|cli)$")
+  if(_area MATCHES "^(fail|consumer|fuzz|data|cli|concepts)$")
     continue()
   endif()
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_area}/*.cpp")
@@ -40,6 +40,15 @@ foreach(_area IN LISTS _areas)
     PROXEMICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PROXEMICS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   proxemics_strict(${_t})
+  # Not where the files' own names collide in one batch: tests/personal/ (the same helpers in
+  # their anonymous namespaces) and tests/planning/ (a file-scope `Point` that another file's
+  # class-scope `Point` shadows, an error under -Wshadow -Werror).
+  if(PROXEMICS_UNITY_TESTS AND NOT _area MATCHES "^(personal|planning)$")
+    # Batches of 4 files: an area's files share their headers and most of their template
+    # instantiations, which a batch parses and instantiates once (docs/benchmarks.md, "Build");
+    # several batches per area keep both cores busy.
+    set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  endif()
   catch_discover_tests(${_t} TEST_PREFIX "${_area}: " WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
 
@@ -96,6 +105,19 @@ if(PROXEMICS_CLANG_FORMAT)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/style/format_check.cmake")
 else()
   message(STATUS "proxemics: clang-format-14 not found, the style test is skipped")
+endif()
+
+# ---- The C++20 concepts: tests/concepts/*.cpp are static_assert-only files (models accepted,
+# misuses rejected, each concept equal to its C++17 trait and usable as a constraint), compiled
+# only when the build is C++20 or later (-DCMAKE_CXX_STANDARD=20; scripts/compilers.sh).
+# Compiling them is the test.
+add_custom_target(proxemics_compile_checks)
+if(CMAKE_CXX_STANDARD AND NOT CMAKE_CXX_STANDARD LESS 20)
+  file(GLOB _concept_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/concepts/*.cpp")
+  add_library(proxemics_concept_tests OBJECT ${_concept_sources})
+  target_link_libraries(proxemics_concept_tests PRIVATE proxemics::proxemics)
+  proxemics_strict(proxemics_concept_tests)
+  add_dependencies(proxemics_compile_checks proxemics_concept_tests)
 endif()
 
 add_subdirectory(fail)
