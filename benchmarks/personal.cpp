@@ -1,9 +1,11 @@
 // The robot-facing cost of personal proxemics (docs/benchmarks.md, "Personal memory"): one
 // learning step (propose + feedback) per person in a memory of 20 people, for people standing
 // still (the approach chain cached) and moving (the chain rebuilt every trial); saving and loading
-// a memory of 1,000 people with 50 answers each; and, for scale, one T-RRT leg of the experiment
-// on the 5-person room over the field the memory estimates. The ratios step / leg go to stderr
-// (stdout is Google Benchmark's, so --benchmark_format=json stays JSON).
+// memories of 1,000 and 10,000 people with 50 answers each (with file and heap bytes per person),
+// side by side with nlohmann::json building, dumping and parsing the same document; and, for
+// scale, one T-RRT leg of the experiment on the 5-person room over the field the memory
+// estimates. The ratios (step / leg, ours / nlohmann) go to stderr (stdout is Google
+// Benchmark's, so --benchmark_format=json stays JSON).
 //
 //   build/release/benchmarks/personal --benchmark_repetitions=3
 //   --benchmark_report_aggregates_only=true
@@ -15,12 +17,14 @@
 #include <proxemics/social/boundary.hpp>
 
 #include <benchmark/benchmark.h>
+#include <malloc.h>  // mallinfo2
 #include <unistd.h>  // isatty
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <random>
@@ -193,16 +197,18 @@ void personal_step(benchmark::State& state, bool moving) {
 void BM_personal_step_still(benchmark::State& state) { personal_step(state, false); }
 void BM_personal_step_moving(benchmark::State& state) { personal_step(state, true); }
 
-// A memory of 1,000 people (ten random casts of 100), 50 answers each; built once.
+// A memory of 1,000 people (ten random casts of 100), 50 answers each, every person trained in
+// turn (so that each trial finds their chain in the memory's cache); built once.
 const pe::PersonalMemory& memory_1000() {
   static const pe::PersonalMemory memory = [] {
     pe::PersonalMemory m;
     for (std::uint64_t c = 0; c < 10; ++c) {
       const Cast cast(100, 100 + c);
-      for (std::uint64_t t = 0; t < trained_trials; ++t)
-        for (std::size_t i = 0; i < cast.referees.size(); ++i) {
+      for (std::size_t i = 0; i < cast.referees.size(); ++i)
+        for (std::uint64_t t = 0; t < trained_trials; ++t) {
           pe::Observation o = cast.observation(i, t, false);
           o.id = "cast " + std::to_string(c) + " " + o.id;
+          o.time = 1.7e9 + static_cast<double>(t);
           const pe::Proposal& p = m.propose(o, cast.referees[i].robot());
           m.feedback(o.id, pe::Acceptable{cast.referees[i].in_band_distance(p.approach_distance)});
         }
@@ -212,34 +218,118 @@ const pe::PersonalMemory& memory_1000() {
   return memory;
 }
 
+// n people (a multiple of 1,000): the records of memory_1000 under n / 1,000 prefixes, put back
+// as a load does (no approach chain cached: a memory at rest).
+pe::PersonalMemory memory_of(std::size_t n) {
+  const pe::PersonalMemory& base = memory_1000();
+  pe::PersonalMemory m(base.parameters(), base.seed());
+  for (std::size_t k = 0; k < n / 1000; ++k)
+    for (const auto& [id, r] : base.people()) m.restore(std::to_string(k) + "/" + id, r);
+  return m;
+}
+const pe::PersonalMemory& memory_n(std::size_t n) {
+  static std::map<std::size_t, pe::PersonalMemory> memories;
+  auto it = memories.find(n);
+  if (it == memories.end()) it = memories.emplace(n, memory_of(n)).first;
+  return it->second;
+}
+
 const std::string& memory_path() {
   static const std::string path =
-      (std::filesystem::temp_directory_path() / "proxemics_bench_memory_1000.json").string();
+      (std::filesystem::temp_directory_path() / "proxemics_bench_memory.json").string();
   return path;
 }
 
-// io::save_memory: the JSON text, a temporary file written and synced, renamed over the old one.
-void BM_save_1000(benchmark::State& state) {
-  const pe::PersonalMemory& m = memory_1000();
+// The peer of the save: the same document built as an nlohmann::json tree (as version 1 of the
+// file was) and written with nlohmann::json::dump, then the same durable replace.
+nlohmann::json peer_json(const pe::PersonalMemory& memory) {
+  nlohmann::json people = nlohmann::json::array();
+  for (const auto& [id, r] : memory.people()) {
+    nlohmann::json answers = nlohmann::json::array();
+    for (std::size_t k = 0; k < r.answers.size(); ++k)
+      if (r.answers[k] > 0)
+        answers.push_back({memory.lattice().valid_state(k), r.answers[k], r.mean[k]});
+    const pe::Observation& o = r.last_observation;
+    people.push_back({{"id", id},
+                      {"last_seen",
+                       {{"time", o.time},
+                        {"gender", proxemics::social::gender_name(o.gender)},
+                        {"relationship", o.relationship},
+                        {"position", {o.position.x(), o.position.y()}},
+                        {"facing", o.facing},
+                        {"velocity", {o.velocity.x(), o.velocity.y()}}}},
+                      {"last_robot", {r.last_robot.x(), r.last_robot.y()}},
+                      {"state", r.state},
+                      {"trials", r.trials},
+                      {"next_trial", r.next_trial},
+                      {"rng_state", std::to_string(r.rng_state)},
+                      {"answers", answers},
+                      {"pending", nullptr}});
+  }
+  return {{"format", proxemics::io::memory_format},
+          {"version", proxemics::io::memory_version},
+          {"seed", std::to_string(memory.seed())},
+          {"parameters", proxemics::io::detail::parameters_json(memory.parameters())},
+          {"people", people}};
+}
+
+// Heap bytes in use (glibc's mallinfo2).
+std::size_t heap_in_use() { return mallinfo2().uordblks; }
+
+// io::save_memory: the memory checked, its text, a temporary file written and fsync'd, renamed
+// over the old one, the directory fsync'd, under the lock. Counters: file and heap bytes per
+// person at rest (the heap a memory of n people holds, measured by building one more).
+void BM_save(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const pe::PersonalMemory& m = memory_n(n);
   for (auto _ : state) proxemics::io::save_memory(m, memory_path());
-  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(memory_path()));
+  const double bytes = static_cast<double>(std::filesystem::file_size(memory_path()));
+  const std::size_t before = heap_in_use();
+  const pe::PersonalMemory again = memory_of(n);
+  const std::size_t heap = heap_in_use() - before;
+  state.counters["file_B_per_person"] = bytes / static_cast<double>(n);
+  state.counters["heap_B_per_person"] =
+      static_cast<double>(heap) / static_cast<double>(again.size());
   state.counters["people"] = static_cast<double>(m.size());
 }
-
-// The JSON text alone (no file, no sync): what of the save is the library's.
-void BM_serialize_1000(benchmark::State& state) {
-  const pe::PersonalMemory& m = memory_1000();
-  for (auto _ : state) benchmark::DoNotOptimize(proxemics::io::memory_to_json(m).dump(1));
+// The peer: nlohmann::json built and dumped, the same durable replace.
+void BM_save_nlohmann(benchmark::State& state) {
+  const pe::PersonalMemory& m = memory_n(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state)
+    proxemics::io::detail::write_atomically(memory_path(), peer_json(m).dump() + "\n");
 }
 
-void BM_load_1000(benchmark::State& state) {
-  proxemics::io::save_memory(memory_1000(), memory_path());
+// The text alone (no file, no sync): what of the save is the library's.
+void BM_serialize(benchmark::State& state) {
+  const pe::PersonalMemory& m = memory_n(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(proxemics::io::memory_to_text(m));
+}
+void BM_serialize_nlohmann(benchmark::State& state) {
+  const pe::PersonalMemory& m = memory_n(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(peer_json(m).dump());
+}
+
+// io::load_memory: read, checked, every person restored.
+void BM_load(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  proxemics::io::save_memory(memory_n(n), memory_path());
   std::size_t people = 0;
   for (auto _ : state) {
     const pe::PersonalMemory m = proxemics::io::load_memory(memory_path());
     people = m.size();  // (the load reads a file: nothing to keep from the optimizer)
   }
-  if (people != 1000) state.SkipWithError("the loaded memory does not hold 1,000 people");
+  if (people != n) state.SkipWithError("the loaded memory does not hold every person");
+}
+// The peer: the same file read and parsed by nlohmann::json::parse (a DOM only: no checks, no
+// memory built, so a lower bound for a loader on nlohmann).
+void BM_load_nlohmann(benchmark::State& state) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  proxemics::io::save_memory(memory_n(n), memory_path());
+  for (auto _ : state) {
+    std::ifstream in(memory_path(), std::ios::binary);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    benchmark::DoNotOptimize(j.size());
+  }
 }
 
 // One leg of the experiment (experiment::TrrtLegs: T-RRT with the scenario's planner settings,
@@ -302,6 +392,16 @@ class RecordingReporter : public benchmark::BenchmarkReporter {
   void Finalize() override { display_->Finalize(); }
 
   void print_ratios() const {
+    for (const char* n : {"1000", "10000"})
+      for (const char* op : {"save", "serialize", "load"}) {
+        const auto ours = times_.find(std::string("BM_") + op + "/" + n);
+        const auto peer = times_.find(std::string("BM_") + op + "_nlohmann/" + n);
+        if (ours == times_.end() || peer == times_.end()) continue;
+        std::fprintf(stderr,
+                     "%-9s %5s people: %8.2f ms, nlohmann %8.2f ms: %.2fx the peer's real time\n",
+                     op, n, 1e3 * ours->second.second, 1e3 * peer->second.second,
+                     ours->second.second / peer->second.second);
+      }
     const auto leg = times_.find("BM_trrt_leg");
     if (leg == times_.end()) return;
     bool header = false;
@@ -358,9 +458,12 @@ BENCHMARK(BM_part_approach_distance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_approach_distance_given_spread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_chain_build)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_plan_chain)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_save_1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_serialize_1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_load_1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_save)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_save_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_serialize)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_serialize_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_load)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_load_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_trrt_leg)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {

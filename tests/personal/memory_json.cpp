@@ -8,6 +8,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -35,6 +36,21 @@ std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The temporary files of saves to `path` in its directory (".<name>.tmp.XXXXXX").
+std::size_t temporaries(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string prefix = "." + p.filename().string() + ".tmp.";
+  std::size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) ++n;
+  return n;
+}
+
+void cleanup(const std::string& path) {
+  std::remove(path.c_str());
+  std::remove((path + ".lock").c_str());
 }
 
 void write(const std::string& path, const std::string& text) {
@@ -93,7 +109,7 @@ TEST_CASE(
     CHECK(a == b);  // bit for bit
     for (const auto& o : cast()) CHECK(straight.best_state(o.id) == resumed.best_state(o.id));
   }
-  std::remove(path.c_str());
+  cleanup(path);
 }
 
 TEST_CASE("memory file: a pending proposal survives a restart", "[personal][io]") {
@@ -120,7 +136,7 @@ TEST_CASE("memory file: a pending proposal survives a restart", "[personal][io]"
   CHECK(back.parameters().learner.optimism == 0.5);
   CHECK(back.parameters().geometry.approach_angle == 0.5);
   CHECK(back.seed() == 9);
-  std::remove(path.c_str());
+  cleanup(path);
 }
 
 TEST_CASE(
@@ -154,7 +170,7 @@ TEST_CASE(
   SECTION("truncated") { refuse(good.substr(0, good.size() / 2), "line "); }
   SECTION("empty") { refuse("", "line 1"); }
   SECTION("newer version") {
-    refuse(replace("\"version\": 1", "\"version\": 2"), "version: is 2, newer than");
+    refuse(replace("\"version\": 2", "\"version\": 3"), "version: is 3, newer than this library");
   }
   SECTION("wrong format") { refuse(replace("proxemics.personal_memory", "something"), "format:"); }
   SECTION("duplicate key") {
@@ -169,9 +185,43 @@ TEST_CASE(
     refuse(replace("\"trials\": 3", "\"trials\": \"three\""),
            "people[0].trials: must be an integer");
   }
-  SECTION("state off the grid") { refuse(replace("\"state\": 1", "\"state\": 99999"), "state"); }
+  SECTION("state off the grid") {
+    const auto at = good.find("\"state\": ") + 9;
+    std::string t = good;
+    t.replace(at, t.find(',', at) - at, "99999");
+    refuse(t, "people[0].state: must be <= 1330");
+  }
+  SECTION("an answer at a state that is not strictly increasing") {
+    const auto at = good.find("\"answers\": [[") + 13;
+    std::string t = good;
+    t.replace(at, t.find(',', at) - at, "0");
+    refuse(t, "people[0].answers[0]: state 0 is not strictly increasing");
+  }
+  SECTION("a mean reward beyond the reward limit") {
+    const auto at = good.find("\"answers\": [[") + 13;
+    std::string t = good;
+    const auto mean = t.find(", ", t.find(", ", at) + 1) + 2;
+    t.replace(mean, t.find(']', mean) - mean, "1e300");
+    refuse(t, "people[0].answers[0]: the mean reward must be within the reward limit");
+  }
+  SECTION("a key given twice inside a person, and in the parameters") {
+    refuse(replace("\"trials\": 3,", "\"trials\": 3, \"trials\": 4,"),
+           "people[0].trials: key given twice");
+    refuse(replace("\"optimism\":0.25", "\"optimism\":0.25,\"optimism\":0.5"),
+           "parameters.learner.optimism: key given twice");
+  }
+  SECTION("not UTF-8, a lone surrogate, a control character") {
+    refuse(replace("\"person 0\"", "\"person \xff\""), "not valid UTF-8");
+    refuse(replace("\"person 0\"", "\"person \\ud800\""), "lone high surrogate");
+    refuse(replace("\"person 0\"", "\"person \t\""), "control character");
+  }
+  SECTION("a version 1 key in version 2, a version 2 key missing") {
+    refuse(replace("\"next_trial\": ", "\"next_trail\": "),
+           "people[0].next_trail: is not a known key");
+    refuse(replace("\"time\": 0, ", ""), "people[0].last_seen.time: is missing");
+  }
   SECTION("bad parameter") {
-    refuse(replace("\"optimism\": 0.25", "\"optimism\": -1.0"), "parameters:");
+    refuse(replace("\"optimism\":0.25", "\"optimism\":-1.0"), "parameters:");
   }
   SECTION("relationship out of range") {
     refuse(replace("\"relationship\": 0.15", "\"relationship\": 1.5"),
@@ -182,7 +232,7 @@ TEST_CASE(
     CHECK_THROWS_AS(load_memory(std::string(PROXEMICS_BINARY_DIR)), Error);
     CHECK_THROWS_WITH(load_memory(std::string(PROXEMICS_BINARY_DIR)), Contains("is a directory"));
   }
-  std::remove(path.c_str());
+  cleanup(path);
 }
 
 TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the previous file whole",
@@ -214,8 +264,7 @@ TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the p
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 3);  // it threw io::Error
   CHECK(slurp(path) == before);     // the previous file is whole
-  std::ifstream tmp(path + ".tmp");
-  CHECK_FALSE(tmp.good());  // and the temporary file is gone
+  CHECK(temporaries(path) == 0);    // and the temporary file is gone
   CHECK_THROWS_WITH(save_memory(m, "/nonexistent-dir/memory.json"), Contains("cannot create"));
-  std::remove(path.c_str());
+  cleanup(path);
 }

@@ -1,35 +1,51 @@
 #pragma once
 /// @file
-/// @brief The personal memory as a versioned JSON document (docs/model.md, "Personal proxemics",
-/// "The memory file"): every parameter, every person's last observation, answers per means
-/// state, trial count, random stream and pending proposal. A memory saved and loaded resumes
-/// exactly as one that never stopped.
+/// @brief The personal memory as a versioned JSON file (docs/formats.md, "The memory file";
+/// docs/model.md, "Personal proxemics"): every parameter and, per person, the last observation
+/// and its time, the answers of every tried means state, the trial counters, the random stream
+/// and the pending proposal. A memory saved and loaded resumes exactly as one that never stopped.
 ///
-/// `save_memory` writes a temporary file and renames it over the old one, so a crash mid-write
-/// leaves the previous file whole. `load_memory` refuses a corrupt, truncated, newer-version or
-/// inconsistent file with an io::Error naming the file and the key, and never writes.
-/// Needs nlohmann-json (target proxemics::io).
+/// `save_memory` checks the memory first (ids UTF-8, numbers finite), then replaces the file
+/// atomically and durably under a lock (detail/atomic_file.hpp). `load_memory` refuses a
+/// corrupt, truncated, newer-version or inconsistent file with an io::Error naming the file and
+/// the key, and never writes; version 1 files load (migrated). Every failure of either is an
+/// io::Error. Needs nlohmann-json (target proxemics::io) and POSIX.
 
+#include <proxemics/io/detail/atomic_file.hpp>
+#include <proxemics/io/detail/json_cursor.hpp>
 #include <proxemics/io/detail/json_file.hpp>
 #include <proxemics/io/error.hpp>
 #include <proxemics/personal/memory.hpp>
+#include <proxemics/social/person.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <utility>
 
 namespace proxemics::io {
 
 /// The format name and the version this library writes (and the newest it reads).
 inline constexpr const char* memory_format = "proxemics.personal_memory";
-inline constexpr std::uint64_t memory_version = 1;
+inline constexpr std::uint64_t memory_version = 2;
 /// The largest memory file read, bytes (a cap before anything is allocated).
 inline constexpr std::size_t memory_file_limit = std::size_t{1} << 30;
 /// The most people a memory file may hold.
 inline constexpr std::size_t memory_people_limit = 1000000;
+/// The most answer-table entries (people × the grid's strictly increasing states) a file may make
+/// a memory allocate: 2^27, 1.5 GiB (at the 0.1 grid the people limit comes first).
+inline constexpr std::size_t memory_table_limit = std::size_t{1} << 27;
 
 namespace detail {
 
@@ -72,36 +88,6 @@ inline json parameters_json(const personal::MemoryParameters& p) {
             {"epsilon_min", l.epsilon_min},
             {"jump", l.jump}}},
           {"reaction_scale", p.reaction_scale}};
-}
-
-inline json observation_json(const personal::Observation& o) {
-  return {{"gender", social::gender_name(o.gender)},
-          {"relationship", o.relationship},
-          {"position", {o.position.x(), o.position.y()}},
-          {"facing", o.facing},
-          {"velocity", {o.velocity.x(), o.velocity.y()}}};
-}
-
-inline json person_json(const personal::MeansLattice& lattice, const std::string& id,
-                        const personal::PersonRecord& r) {
-  json answers = json::array();
-  for (std::size_t k = 0; k < r.answers.size(); ++k)
-    if (r.answers[k] > 0) answers.push_back({lattice.valid_state(k), r.answers[k], r.mean[k]});
-  json pending = nullptr;
-  if (r.pending)
-    pending = {{"state", r.pending->state},
-               {"trial", r.pending->trial},
-               {"action", r.pending_action},
-               {"sigma_si", r.pending->sigma_si},
-               {"approach_distance", r.pending->approach_distance}};
-  return {{"id", id},
-          {"last_seen", observation_json(r.last_observation)},
-          {"last_robot", {r.last_robot.x(), r.last_robot.y()}},
-          {"state", r.state},
-          {"trials", r.trials},
-          {"rng_state", std::to_string(r.rng_state)},
-          {"answers", answers},
-          {"pending", pending}};
 }
 
 inline double number_at(const Reader& rd, const json& a, const std::string& key, std::size_t i) {
@@ -198,132 +184,428 @@ inline personal::MemoryParameters parameters_of(const Reader& rd, const json& j)
   return p;
 }
 
-inline personal::Observation observation_of(const Reader& rd, const json& o,
-                                            const std::string& parent, const std::string& id) {
-  rd.only(o, parent, {"gender", "relationship", "position", "facing", "velocity"});
-  personal::Observation ob;
-  ob.id = id;
-  const std::optional<social::Gender> g = social::parse_gender(rd.text(o, parent, "gender"));
-  if (!g) rd.fail(parent + ".gender", "must be \"male\" or \"female\"");
-  ob.gender = *g;
-  ob.relationship = rd.number(o, parent, "relationship");
-  if (!(ob.relationship >= 0.0 && ob.relationship <= 1.0))
-    rd.fail(parent + ".relationship", "must be in [0, 1]");
-  ob.position = pair_of(rd, o, parent, "position");
-  ob.facing = rd.number(o, parent, "facing");
-  ob.velocity = pair_of(rd, o, parent, "velocity");
-  return ob;
+// Every number of a JSON value finite (nlohmann writes NaN and ±inf as null).
+inline void check_finite(const json& j, const std::string& file, const std::string& key) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw Error(file, key, "is not finite: the memory cannot be saved");
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it)
+      check_finite(*it, file, Reader::join(key, it.key()));
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i)
+      check_finite(j[i], file, key + "[" + std::to_string(i) + "]");
+}
+
+inline void append_pair(std::string& out, const Eigen::Vector2d& v) {
+  out += '[';
+  append_number(out, v.x());
+  out += ", ";
+  append_number(out, v.y());
+  out += ']';
+}
+
+// One person on one line of the file (version 2).
+inline void append_person(std::string& out, const personal::MeansLattice& lattice,
+                          const std::string& id, const personal::PersonRecord& r) {
+  const personal::Observation& o = r.last_observation;
+  out += "{\"id\": ";
+  append_string(out, id);
+  out += ", \"last_seen\": {\"time\": ";
+  append_number(out, o.time);
+  out += ", \"gender\": \"";
+  out += social::gender_name(o.gender);
+  out += "\", \"relationship\": ";
+  append_number(out, o.relationship);
+  out += ", \"position\": ";
+  append_pair(out, o.position);
+  out += ", \"facing\": ";
+  append_number(out, o.facing);
+  out += ", \"velocity\": ";
+  append_pair(out, o.velocity);
+  out += "}, \"last_robot\": ";
+  append_pair(out, r.last_robot);
+  out += ", \"state\": ";
+  append_number(out, std::uint64_t{r.state});
+  out += ", \"trials\": ";
+  append_number(out, r.trials);
+  out += ", \"next_trial\": ";
+  append_number(out, r.next_trial);
+  out += ", \"rng_state\": \"";
+  append_number(out, r.rng_state);
+  out += "\", \"answers\": [";
+  bool first = true;
+  for (std::size_t k = 0; k < r.answers.size(); ++k) {
+    if (r.answers[k] == 0) continue;
+    out += first ? "[" : ", [";
+    first = false;
+    append_number(out, std::uint64_t{lattice.valid_state(k)});
+    out += ", ";
+    append_number(out, std::uint64_t{r.answers[k]});
+    out += ", ";
+    append_number(out, r.mean[k]);
+    out += ']';
+  }
+  out += "], \"pending\": ";
+  if (!r.pending) {
+    out += "null}";
+    return;
+  }
+  out += "{\"state\": ";
+  append_number(out, std::uint64_t{r.pending->state});
+  out += ", \"trial\": ";
+  append_number(out, r.pending->trial);
+  out += ", \"action\": ";
+  append_number(out, std::uint64_t{r.pending_action});
+  out += ", \"sigma_si\": ";
+  append_number(out, r.pending->sigma_si);
+  out += ", \"approach_distance\": ";
+  append_number(out, r.pending->approach_distance);
+  out += "}}";
+}
+
+// What a person must be to be saved, so that the file loads back: a UTF-8 id, finite numbers,
+// mean rewards within the reward limit (the memory keeps them so; a record put back by hand may
+// not be).
+inline void check_person(const std::string& file, std::size_t i, const std::string& id,
+                         const personal::PersonRecord& r) {
+  const std::string P = "people[" + std::to_string(i) + "]";
+  const std::size_t bad = invalid_utf8(id);
+  if (bad != std::string_view::npos)
+    throw Error(file, P + ".id",
+                "is not valid UTF-8 (byte " + std::to_string(bad) +
+                    "): the memory cannot be saved; erase the person or give UTF-8 ids");
+  const personal::Observation& o = r.last_observation;
+  if (!std::isfinite(o.time) || !std::isfinite(o.relationship) || !o.position.allFinite() ||
+      !std::isfinite(o.facing) || !o.velocity.allFinite() || !r.last_robot.allFinite())
+    throw Error(file, P + ".last_seen", "holds a non-finite number: the memory cannot be saved");
+  for (double m : r.mean)
+    if (!(std::abs(m) <= personal::PersonalMemory::reward_limit))
+      throw Error(file, P + ".answers",
+                  "holds a mean reward that is not finite or beyond the reward limit");
+  if (r.pending &&
+      !(std::isfinite(r.pending->sigma_si) && std::isfinite(r.pending->approach_distance)))
+    throw Error(file, P + ".pending", "holds a non-finite number: the memory cannot be saved");
+}
+
+inline Eigen::Vector2d read_pair(JsonCursor& c, const std::string& key) {
+  Eigen::Vector2d v;
+  std::size_t n = 0;
+  c.array(key, [&](std::size_t k) {
+    if (k >= 2) c.fail(key, "must be an array of two numbers");
+    v[static_cast<Eigen::Index>(k)] = c.number(key + "[" + std::to_string(k) + "]");
+    n = k + 1;
+  });
+  if (n != 2) c.fail(key, "must be an array of two numbers");
+  return v;
+}
+
+// A 64-bit integer written as a decimal string (exact in every JSON reader).
+inline std::uint64_t read_big_integer(JsonCursor& c, const std::string& key) {
+  const std::string s = c.string(key);
+  std::uint64_t x = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos ||
+      r.ec != std::errc() || r.ptr != s.data() + s.size())
+    c.fail(key, "must be a decimal string of an integer in [0, 2^64)");
+  return x;
+}
+
+// Records each key of an object once: a key given twice or not among `names` is an error.
+class KeySet {
+ public:
+  KeySet(const JsonCursor& c, std::string path, std::initializer_list<const char*> names)
+      : c_(&c), path_(std::move(path)) {
+    for (const char* n : names) names_[count_++] = n;
+  }
+  /// The index of `key` in the names; throws for an unknown or repeated key.
+  std::size_t see(const std::string& key) {
+    for (std::size_t i = 0; i < count_; ++i) {
+      if (key == names_[i]) {
+        if (seen_ & (1u << i)) c_->fail(Reader::join(path_, key), "key given twice in one object");
+        seen_ |= 1u << i;
+        return i;
+      }
+    }
+    std::string all;
+    for (std::size_t i = 0; i < count_; ++i) all += (i == 0 ? "" : ", ") + std::string(names_[i]);
+    c_->fail(Reader::join(path_, key), "is not a known key (allowed: " + all + ")");
+  }
+  bool has(std::size_t i) const { return (seen_ >> i) & 1u; }
+  /// Throws naming the first of `required` (indices) that was not seen.
+  void require(std::initializer_list<std::size_t> required) const {
+    for (std::size_t i : required)
+      if (!has(i)) c_->fail(Reader::join(path_, names_[i]), "is missing");
+  }
+
+ private:
+  const JsonCursor* c_;
+  std::string path_;
+  std::array<const char*, 12> names_{};
+  std::size_t count_ = 0;
+  std::uint32_t seen_ = 0;
+};
+
+inline personal::Observation read_observation(JsonCursor& c, const std::string& P,
+                                              std::uint64_t version) {
+  personal::Observation o;
+  enum { time, gender, relationship, position, facing, velocity };
+  KeySet keys(c, P, {"time", "gender", "relationship", "position", "facing", "velocity"});
+  c.object(P, [&](const std::string& key) {
+    const std::string K = Reader::join(P, key);
+    switch (keys.see(key)) {
+      case time:
+        if (version < 2) c.fail(K, "is not a known key in a version 1 file");
+        o.time = c.number(K);
+        break;
+      case gender: {
+        const std::optional<social::Gender> g = social::parse_gender(c.string(K));
+        if (!g) c.fail(K, "must be \"male\" or \"female\"");
+        o.gender = *g;
+        break;
+      }
+      case relationship:
+        o.relationship = c.number(K);
+        if (!(o.relationship >= 0.0 && o.relationship <= 1.0)) c.fail(K, "must be in [0, 1]");
+        break;
+      case position: o.position = read_pair(c, K); break;
+      case facing: o.facing = c.number(K); break;
+      case velocity: o.velocity = read_pair(c, K); break;
+    }
+  });
+  keys.require({gender, relationship, position, facing, velocity});
+  if (version >= 2) keys.require({time});
+  return o;
+}
+
+inline void read_person(JsonCursor& c, const std::string& P, std::uint64_t version,
+                        personal::PersonalMemory& memory) {
+  const personal::MeansLattice& lattice = memory.lattice();
+  const std::size_t states = lattice.space().num_states();
+  personal::PersonRecord r;
+  r.mean.assign(lattice.valid_states(), 0.0);
+  r.answers.assign(lattice.valid_states(), 0);
+  std::string id;
+  enum { id_, last_seen, last_robot, state, trials, next_trial, rng_state, answers, pending };
+  KeySet keys(c, P,
+              {"id", "last_seen", "last_robot", "state", "trials", "next_trial", "rng_state",
+               "answers", "pending"});
+  c.object(P, [&](const std::string& key) {
+    const std::string K = Reader::join(P, key);  // (one per key: the answers dominate)
+    switch (keys.see(key)) {
+      case id_:
+        id = c.string(K);
+        if (id.empty()) c.fail(K, "must not be empty");
+        break;
+      case last_seen: r.last_observation = read_observation(c, K, version); break;
+      case last_robot: r.last_robot = read_pair(c, K); break;
+      case state: r.state = static_cast<std::size_t>(c.unsigned_integer(K, states - 1)); break;
+      case trials: r.trials = c.unsigned_integer(K); break;
+      case next_trial:
+        if (version < 2) c.fail(K, "is not a known key in a version 1 file");
+        r.next_trial = c.unsigned_integer(K);
+        break;
+      case rng_state: r.rng_state = read_big_integer(c, K); break;
+      case answers:
+        c.array(K, [&](std::size_t k) {
+          const auto A = [&] { return K + "[" + std::to_string(k) + "]"; };
+          if (k >= lattice.valid_states())
+            c.fail(K, "has more than " + std::to_string(lattice.valid_states()) + " entries");
+          std::uint64_t s = 0, n = 0;
+          double mean = 0.0;
+          std::size_t parts = 0;
+          c.array(A, [&](std::size_t m) {
+            if (m == 0)
+              s = c.unsigned_integer(A);
+            else if (m == 1)
+              n = c.unsigned_integer(A);
+            else if (m == 2)
+              mean = c.number(A);
+            else
+              c.fail(A(), "must be [state, answers, mean reward]");
+            parts = m + 1;
+          });
+          if (parts != 3) c.fail(A(), "must be [state, answers, mean reward]");
+          if (s >= states)
+            c.fail(A(), "state " + std::to_string(s) + " is outside the grid (" +
+                            std::to_string(states) + ")");
+          const std::size_t v = lattice.valid_index(static_cast<std::size_t>(s));
+          if (v == personal::MeansLattice::npos)
+            c.fail(A(), "state " + std::to_string(s) + " is not strictly increasing");
+          if (r.answers[v] != 0) c.fail(A(), "state " + std::to_string(s) + " is given twice");
+          if (n < 1 || n > std::numeric_limits<std::uint32_t>::max())
+            c.fail(A(), "answers must be in [1, 2^32)");
+          if (!(std::abs(mean) <= personal::PersonalMemory::reward_limit))
+            c.fail(A(), "the mean reward must be within the reward limit (1e12)");
+          r.answers[v] = static_cast<std::uint32_t>(n);
+          r.mean[v] = mean;
+        });
+        break;
+      case pending: {
+        if (c.null()) break;
+        enum { q_state, q_trial, q_action, q_sigma, q_distance };
+        KeySet qk(c, K, {"state", "trial", "action", "sigma_si", "approach_distance"});
+        personal::Proposal q;
+        c.object(K, [&](const std::string& k2) {
+          const std::string Q = Reader::join(K, k2);
+          switch (qk.see(k2)) {
+            case q_state:
+              q.state = static_cast<std::size_t>(c.unsigned_integer(Q, states - 1));
+              break;
+            case q_trial: q.trial = c.unsigned_integer(Q); break;
+            case q_action:
+              r.pending_action =
+                  static_cast<std::size_t>(c.unsigned_integer(Q, personal::approach_moves - 1));
+              break;
+            case q_sigma: q.sigma_si = c.number(Q); break;
+            case q_distance: q.approach_distance = c.number(Q); break;
+          }
+        });
+        qk.require({q_state, q_trial, q_action, q_sigma, q_distance});
+        r.pending = q;
+        break;
+      }
+    }
+  });
+  keys.require({id_, last_seen, last_robot, state, trials, rng_state, answers, pending});
+  if (version >= 2) {
+    keys.require({next_trial});
+  } else {
+    // Version 1 numbered a trial by the answers before it: the next new trial is past both.
+    r.next_trial = std::max(r.trials, r.pending ? r.pending->trial + 1 : 0);
+  }
+  if (memory.contains(id)) c.fail(P + ".id", "'" + id + "' is given twice");
+  try {
+    memory.restore(id, std::move(r));
+  } catch (const std::exception& e) {
+    c.fail(P, e.what());
+  }
 }
 
 }  // namespace detail
 
-/// @brief The memory as a JSON document (format `memory_format`, version `memory_version`).
-inline nlohmann::json memory_to_json(const personal::PersonalMemory& memory) {
-  nlohmann::json people = nlohmann::json::array();
-  for (const auto& [id, r] : memory.people())
-    people.push_back(detail::person_json(memory.lattice(), id, r));
-  return {{"format", memory_format},
-          {"version", memory_version},
-          {"seed", std::to_string(memory.seed())},
-          {"parameters", detail::parameters_json(memory.parameters())},
-          {"people", people}};
+/// @brief The memory as the text of its file (format `memory_format`, version `memory_version`):
+/// one line per person.
+/// @throws io::Error (naming `file`, "" by default) for a memory that could not be read back: an
+///   id that is not valid UTF-8, a non-finite number, a mean reward beyond the reward limit.
+inline std::string memory_to_text(const personal::PersonalMemory& memory,
+                                  const std::string& file = "") {
+  const nlohmann::json parameters = detail::parameters_json(memory.parameters());
+  detail::check_finite(parameters, file, "parameters");
+  std::size_t i = 0;
+  for (const auto& [id, r] : memory.people()) detail::check_person(file, i++, id, r);
+  std::string out;
+  out.reserve(1024 + memory.size() * 1024);
+  out += "{\"format\": \"";
+  out += memory_format;
+  out += "\", \"version\": ";
+  detail::append_number(out, memory_version);
+  out += ", \"seed\": \"";
+  detail::append_number(out, memory.seed());
+  out += "\",\n\"parameters\": ";
+  out += parameters.dump();
+  out += ",\n\"people\": [";
+  bool first = true;
+  for (const auto& [id, r] : memory.people()) {
+    out += first ? "\n" : ",\n";
+    first = false;
+    detail::append_person(out, memory.lattice(), id, r);
+  }
+  out += "\n]}\n";
+  return out;
 }
 
-/// @brief A memory from its JSON document; `file` names the source in errors.
-/// @throws io::Error naming the file and the key for anything missing, mistyped, out of range,
-///   inconsistent with the parameters, or from a newer version.
-inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const std::string& file) {
-  const detail::Reader rd(file);
-  if (!j.is_object()) rd.fail("", "must be a JSON object");
-  rd.only(j, "", {"format", "version", "seed", "parameters", "people"});
-  if (rd.text(j, "", "format") != memory_format)
-    rd.fail("format", std::string("must be \"") + memory_format + "\"");
-  const std::uint64_t version = rd.unsigned_integer(j, "", "version");
-  if (version > memory_version)
-    rd.fail("version", "is " + std::to_string(version) + ", newer than this library reads (" +
-                           std::to_string(memory_version) + ")");
-  if (version < 1) rd.fail("version", "must be >= 1");
-  const std::uint64_t seed = rd.big_integer(j, "", "seed");
-  personal::PersonalMemory memory(detail::parameters_of(rd, rd.member(j, "", "parameters")), seed);
-  const std::size_t states = memory.parameters().geometry.space().num_states();
-  const nlohmann::json& people = rd.array(j, "", "people", memory_people_limit);
-  for (std::size_t i = 0; i < people.size(); ++i) {
-    const std::string P = "people[" + std::to_string(i) + "]";
-    const nlohmann::json& pj = people[i];
-    rd.only(
-        pj, P,
-        {"id", "last_seen", "last_robot", "state", "trials", "rng_state", "answers", "pending"});
-    const std::string id = rd.text(pj, P, "id");
-    if (id.empty()) rd.fail(P + ".id", "must not be empty");
-    if (memory.contains(id)) rd.fail(P + ".id", "'" + id + "' is given twice");
-    personal::PersonRecord r;
-    r.last_observation =
-        detail::observation_of(rd, rd.member(pj, P, "last_seen"), P + ".last_seen", id);
-    r.last_robot = detail::pair_of(rd, pj, P, "last_robot");
-    r.state = static_cast<std::size_t>(rd.unsigned_integer(pj, P, "state", states - 1));
-    r.trials = rd.unsigned_integer(pj, P, "trials");
-    r.rng_state = rd.big_integer(pj, P, "rng_state");
-    const personal::MeansLattice& lattice = memory.lattice();
-    r.mean.assign(lattice.valid_states(), 0.0);
-    r.answers.assign(lattice.valid_states(), 0);
-    const nlohmann::json& answers = rd.array(pj, P, "answers", states);
-    for (std::size_t k = 0; k < answers.size(); ++k) {
-      const std::string A = P + ".answers[" + std::to_string(k) + "]";
-      const nlohmann::json& a = answers[k];
-      if (!a.is_array() || a.size() != 3 || !a[0].is_number_unsigned() ||
-          !a[1].is_number_unsigned() || !a[2].is_number())
-        rd.fail(A, "must be [state, answers, mean reward]");
-      const auto s = a[0].get<std::uint64_t>();
-      const auto n = a[1].get<std::uint64_t>();
-      const double mean = a[2].get<double>();
-      if (s >= states)
-        rd.fail(A, "state " + std::to_string(s) + " is outside the grid (" +
-                       std::to_string(states) + ")");
-      const std::size_t v = lattice.valid_index(static_cast<std::size_t>(s));
-      if (v == personal::MeansLattice::npos)
-        rd.fail(A, "state " + std::to_string(s) + " is not strictly increasing");
-      if (r.answers[v] != 0) rd.fail(A, "state " + std::to_string(s) + " is given twice");
-      if (n < 1 || n > std::numeric_limits<std::uint32_t>::max())
-        rd.fail(A, "answers must be in [1, 2^32)");
-      if (!std::isfinite(mean)) rd.fail(A, "the mean reward must be finite");
-      r.answers[v] = static_cast<std::uint32_t>(n);
-      r.mean[v] = mean;
-    }
-    const nlohmann::json& pending = rd.member(pj, P, "pending");
-    if (!pending.is_null()) {
-      const std::string Q = P + ".pending";
-      rd.only(pending, Q, {"state", "trial", "action", "sigma_si", "approach_distance"});
-      personal::Proposal q;
-      q.state = static_cast<std::size_t>(rd.unsigned_integer(pending, Q, "state", states - 1));
-      q.trial = rd.unsigned_integer(pending, Q, "trial");
-      q.means = memory.means_of(q.state);
-      q.sigma_si = rd.number(pending, Q, "sigma_si");
-      q.approach_distance = rd.number(pending, Q, "approach_distance");
-      r.pending_action = static_cast<std::size_t>(
-          rd.unsigned_integer(pending, Q, "action", personal::approach_moves - 1));
-      r.pending = q;
-    }
-    // Version 1 numbered a trial by the answers before it: the next new trial is past both.
-    r.next_trial = std::max(r.trials, r.pending ? r.pending->trial + 1 : 0);
-    try {
-      memory.restore(id, std::move(r));
-    } catch (const std::exception& e) {
-      rd.fail(P, e.what());
-    }
+/// @brief A memory from the text of its file (version 1 or 2); `file` names the source in errors.
+/// @throws io::Error naming the file and the key for anything malformed, missing, mistyped, out of
+///   range, inconsistent with the parameters, or from a newer version.
+inline personal::PersonalMemory memory_from_text(std::string_view text, const std::string& file) {
+  detail::JsonCursor c(text, file);
+  // The top level first (any key order): the people are read once the parameters are known.
+  enum { format, version, seed, parameters, people };
+  detail::KeySet keys(c, "", {"format", "version", "seed", "parameters", "people"});
+  std::string_view spans[5];
+  if (c.kind() != detail::JsonCursor::Kind::object) c.fail("", "must be a JSON object");
+  c.object("", [&](const std::string& key) { spans[keys.see(key)] = c.skip(); });
+  c.end();
+  keys.require({format, version, seed, parameters, people});
+  const auto at = [&](int k) {
+    detail::JsonCursor v(text, file);
+    v.seek(static_cast<std::size_t>(spans[k].data() - text.data()));
+    return v;
+  };
+  if (at(format).string("format") != memory_format)
+    c.fail("format", std::string("must be \"") + memory_format + "\"");
+  const std::uint64_t v = at(version).unsigned_integer("version");
+  if (v > memory_version)
+    c.fail("version", "is " + std::to_string(v) + ", newer than this library reads (" +
+                          std::to_string(memory_version) + ")");
+  if (v < 1) c.fail("version", "must be >= 1");
+  auto seed_cursor = at(seed);
+  const std::uint64_t s = detail::read_big_integer(seed_cursor, "seed");
+  nlohmann::json pj;
+  try {
+    pj = detail::parse(std::string(spans[parameters]), file);
+  } catch (const Error& e) {  // a key given twice (the syntax was checked above)
+    c.fail(detail::Reader::join("parameters", e.key()), e.reason());
   }
+  const detail::Reader rd(file);
+  personal::PersonalMemory memory(detail::parameters_of(rd, pj), s);
+  auto pc = at(people);
+  pc.array("people", [&](std::size_t i) {
+    if (i >= memory_people_limit)
+      pc.fail("people", "has more than " + std::to_string(memory_people_limit) + " entries");
+    // A cap before allocating: every person holds tables over the grid's valid states.
+    if ((i + 1) * memory.lattice().valid_states() > memory_table_limit)
+      pc.fail("people", "has more people than the limit for this grid (" +
+                            std::to_string(memory_table_limit / memory.lattice().valid_states()) +
+                            ")");
+    detail::read_person(pc, "people[" + std::to_string(i) + "]", v, memory);
+  });
   return memory;
 }
 
-/// @brief Saves the memory to `path` atomically (a temporary file beside it, synced, then renamed).
-/// @throws io::Error naming the file if any step fails; the previous file is then untouched.
-inline void save_memory(const personal::PersonalMemory& memory, const std::string& path) {
-  detail::write_atomically(path, memory_to_json(memory).dump(1) + "\n");
+/// @brief The memory as a JSON document (the file's content, parsed).
+/// @throws io::Error as memory_to_text.
+inline nlohmann::json memory_to_json(const personal::PersonalMemory& memory) {
+  return nlohmann::json::parse(memory_to_text(memory));
 }
 
-/// @brief Loads a memory saved by save_memory. Never writes to `path`.
-/// @throws io::Error naming the file and the key.
+/// @brief A memory from its JSON document; `file` names the source in errors.
+/// @throws io::Error as memory_from_text.
+inline personal::PersonalMemory memory_from_json(const nlohmann::json& j, const std::string& file) {
+  std::string text;
+  try {
+    text = j.dump();
+  } catch (const nlohmann::json::exception& e) {  // a string that is not UTF-8
+    throw Error(file, "", std::string("cannot be written as JSON: ") + e.what());
+  }
+  return memory_from_text(text, file);
+}
+
+/// @brief Saves the memory to `path`: checked first (memory_to_text), then written atomically and
+/// durably under an advisory lock (detail::write_atomically: a symlink is followed and its target
+/// replaced; a new file is 0600, an existing file keeps its mode).
+/// @throws io::Error naming the file if any step fails; the previous file is then whole.
+inline void save_memory(const personal::PersonalMemory& memory, const std::string& path) {
+  detail::write_atomically(path, memory_to_text(memory, path));
+}
+
+/// @brief Loads a memory saved by save_memory (or a version 1 file), or nothing if `path` does
+/// not exist. Never writes.
+/// @throws io::Error naming the file (and the key) for every other failure: permissions, a
+///   directory, a read error, a corrupt or newer file.
+inline std::optional<personal::PersonalMemory> load_memory_if_exists(const std::string& path) {
+  const std::optional<std::string> text = detail::read_if_exists(path, memory_file_limit);
+  if (!text) return std::nullopt;
+  return memory_from_text(*text, path);
+}
+
+/// @brief Loads a memory saved by save_memory (or a version 1 file). Never writes.
+/// @throws io::Error naming the file and the key; a missing file is "cannot open: No such file
+///   or directory".
 inline personal::PersonalMemory load_memory(const std::string& path) {
-  return memory_from_json(detail::parse(detail::read_text(path, memory_file_limit), path), path);
+  std::optional<personal::PersonalMemory> m = load_memory_if_exists(path);
+  if (!m) throw Error(path, "", "cannot open: No such file or directory");
+  return std::move(*m);
 }
 
 }  // namespace proxemics::io

@@ -133,6 +133,9 @@ class PersonalMemory {
  public:
   /// The most approach chains kept (the people proposed to most recently).
   static constexpr std::size_t chain_cache_size = 64;
+  /// The largest |R| a Reward may have: a mean reward is a weighted average of rewards, so no
+  /// mean can overflow (to ±inf) and every memory can be saved and read back.
+  static constexpr double reward_limit = 1e12;
 
   explicit PersonalMemory(MemoryParameters parameters = {}, std::uint64_t seed = 1)
       : d_(std::make_shared<Data>(std::move(parameters), seed)) {}
@@ -212,7 +215,7 @@ class PersonalMemory {
   }
 
   /// @brief The paper's reward R for the pending approach. @throws std::invalid_argument for a
-  /// non-finite reward; std::out_of_range for an unknown id; std::logic_error with no pending
+  /// non-finite reward or one beyond ±reward_limit; std::out_of_range for an unknown id; std::logic_error with no pending
   /// proposal.
   void feedback(const std::string& id, Reward reward) {
     learn(pending_record(id), signal(id, reward));
@@ -384,7 +387,10 @@ class PersonalMemory {
         (r.pending && (!proposable(r.pending->state) || r.pending_action >= approach_moves)))
       throw std::invalid_argument(who + "does not fit the memory's grid");
     for (double m : r.mean)
-      if (!std::isfinite(m)) throw std::invalid_argument(who + "holds a non-finite mean reward");
+      if (!(std::abs(m) <= reward_limit))
+        throw std::invalid_argument(who +
+                                    "holds a mean reward that is not finite or beyond "
+                                    "reward_limit");
     if (r.pending &&
         (!std::isfinite(r.pending->sigma_si) || !std::isfinite(r.pending->approach_distance)))
       throw std::invalid_argument(who + "has a non-finite pending proposal");
@@ -543,9 +549,11 @@ class PersonalMemory {
 
   // The learning signal of each kind of feedback (docs/model.md, "Personal proxemics").
   static double signal(const std::string& id, Reward reward) {
-    if (!std::isfinite(reward.value))
+    if (!(std::abs(reward.value) <= reward_limit))
       throw std::invalid_argument("proxemics::personal::PersonalMemory: the reward for '" + id +
-                                  "' must be finite, got " + std::to_string(reward.value));
+                                  "' must be finite, at most 1e12 in magnitude (reward_limit), "
+                                  "got " +
+                                  std::to_string(reward.value));
     return reward.value;
   }
   static double signal(Acceptable answer) { return answer.yes ? 1.0 : -1.0; }

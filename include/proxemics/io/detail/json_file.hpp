@@ -1,8 +1,7 @@
 #pragma once
 /// @file
 /// @brief What the JSON readers and writers of proxemics::io share: parsing with duplicate keys
-/// refused, typed access with key paths in every error, and writing a file atomically
-/// (temporary file, flush, sync, rename).
+/// refused and typed access with key paths in every error.
 
 #include <proxemics/io/detail/text_file.hpp>
 #include <proxemics/io/error.hpp>
@@ -23,13 +22,6 @@
 #include <string>
 #include <system_error>
 #include <vector>
-
-#if defined(__has_include)
-#if __has_include(<unistd.h>)
-#include <unistd.h>
-#define PROXEMICS_IO_HAVE_FSYNC 1
-#endif
-#endif
 
 namespace proxemics::io::detail {
 
@@ -218,37 +210,4 @@ class Reader {
   std::string file_;
 };
 
-/// @brief Writes `content` to `path` so that a crash leaves either the old file or the new one:
-/// a temporary file beside it, written, flushed, synced to disk, closed, then renamed over it.
-/// Every step is checked; on failure the temporary file is removed and `path` is untouched.
-inline void write_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error(path, "", "cannot create " + tmp + ": " + std::strerror(errno));
-  const auto fail = [&](const char* what) {
-    const int e = errno;
-    std::fclose(f);
-    std::remove(tmp.c_str());
-    throw Error(path, "", std::string(what) + " " + tmp + ": " + std::strerror(e));
-  };
-  if (!content.empty() && std::fwrite(content.data(), 1, content.size(), f) != content.size())
-    fail("cannot write");
-  if (std::fflush(f) != 0) fail("cannot write");
-#ifdef PROXEMICS_IO_HAVE_FSYNC
-  if (::fsync(fileno(f)) != 0) fail("cannot sync");
-#endif
-  if (std::fclose(f) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw Error(path, "", "cannot close " + tmp + ": " + std::strerror(e));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw Error(path, "", "cannot rename " + tmp + " over it: " + std::strerror(e));
-  }
-}
-
 }  // namespace proxemics::io::detail
-
-#undef PROXEMICS_IO_HAVE_FSYNC
