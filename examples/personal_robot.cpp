@@ -22,7 +22,7 @@
 #include <cstdarg>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -100,14 +100,10 @@ int tour(int argc, char** argv) {
 
   // The memory: what earlier runs learned, or a new one. A file that exists but cannot be read
   // is an error (io::Error names the file and the key), never replaced by a new memory.
-  std::error_code ec;
-  const bool resume = std::filesystem::exists(memory_file, ec);
-  if (ec)
-    throw std::runtime_error(memory_file + ": cannot tell whether it exists: " + ec.message());
-  if (resume && std::filesystem::is_directory(memory_file, ec))
-    throw std::runtime_error(memory_file + ": is a directory, not a memory file");
-  pe::PersonalMemory memory =
-      resume ? proxemics::io::load_memory(memory_file) : pe::PersonalMemory({}, seed);
+  // (Only "does not exist" is a new memory: io::load_memory_if_exists.)
+  std::optional<pe::PersonalMemory> loaded = proxemics::io::load_memory_if_exists(memory_file);
+  const bool resume = loaded.has_value();
+  pe::PersonalMemory memory = resume ? std::move(*loaded) : pe::PersonalMemory({}, seed);
   if (resume) {
     std::uint64_t lo = ~std::uint64_t{0}, hi = 0;
     for (const auto& [id, r] : memory.people()) {

@@ -519,15 +519,25 @@ inline std::string memory_to_text(const personal::PersonalMemory& memory,
 ///   range, inconsistent with the parameters, or from a newer version.
 inline personal::PersonalMemory memory_from_text(std::string_view text, const std::string& file) {
   detail::JsonCursor c(text, file);
-  // The top level first (any key order): the people are read once the parameters are known.
+  // The top level first (any key order): the people are read once the parameters are known,
+  // and the format and version are checked before anything else (a newer file may have other
+  // keys).
   enum { format, version, seed, parameters, people };
-  detail::KeySet keys(c, "", {"format", "version", "seed", "parameters", "people"});
+  static constexpr const char* names[] = {"format", "version", "seed", "parameters", "people"};
   std::string_view spans[5];
+  bool seen[5] = {false, false, false, false, false};
+  std::string unknown;
   if (c.kind() != detail::JsonCursor::Kind::object) c.fail("", "must be a JSON object");
-  c.object("", [&](const std::string& key) { spans[keys.see(key)] = c.skip(); });
+  c.object("", [&](const std::string& key) {
+    const auto k = static_cast<std::size_t>(std::find(names, names + 5, key) - names);
+    if (k < 5 && seen[k]) c.fail(key, "key given twice in one object");
+    if (k == 5 && unknown.empty()) unknown = key;
+    const std::string_view v = c.skip();
+    if (k < 5) spans[k] = v, seen[k] = true;
+  });
   c.end();
-  keys.require({format, version, seed, parameters, people});
-  const auto at = [&](int k) {
+  const auto at = [&](std::size_t k) {
+    if (!seen[k]) c.fail(names[k], "is missing");
     detail::JsonCursor v(text, file);
     v.seek(static_cast<std::size_t>(spans[k].data() - text.data()));
     return v;
@@ -539,6 +549,8 @@ inline personal::PersonalMemory memory_from_text(std::string_view text, const st
     c.fail("version", "is " + std::to_string(v) + ", newer than this library reads (" +
                           std::to_string(memory_version) + ")");
   if (v < 1) c.fail("version", "must be >= 1");
+  if (!unknown.empty())
+    c.fail(unknown, "is not a known key (allowed: format, version, seed, parameters, people)");
   auto seed_cursor = at(seed);
   const std::uint64_t s = detail::read_big_integer(seed_cursor, "seed");
   nlohmann::json pj;

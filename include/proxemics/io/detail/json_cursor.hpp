@@ -107,7 +107,7 @@ class JsonCursor {
 
   [[noreturn]] void syntax(const std::string& what) const {
     throw Error(file_, position_of(std::string(t_.substr(0, i_ + 1)), i_ + 1),
-                "not valid JSON: " + what);
+                "not valid JSON: syntax error: " + what);
   }
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
     throw Error(file_, key, reason);
