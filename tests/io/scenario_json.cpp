@@ -178,3 +178,13 @@ TEST_CASE(
                      "s.json");
   CHECK(low.protocol.learning.epsilon_start == 0.001);
 }
+
+TEST_CASE("a scene: a gender in any spelling the project reads", "[io][scenario]") {
+  for (const char* female : {"\"female\"", "\"f\"", "\"FE\""}) {
+    const auto s = parse_scene(
+        with(kScene, "\"gender\": \"M\"", std::string("\"gender\": ") + female), "s.json");
+    CHECK(s.people[0].gender == proxemics::social::Gender::female);
+  }
+  const auto s = parse_scene(with(kScene, "\"gender\": \"Fe\"", "\"gender\": \"male\""), "s.json");
+  CHECK(s.people[1].gender == proxemics::social::Gender::male);
+}

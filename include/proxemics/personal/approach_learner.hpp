@@ -192,6 +192,7 @@ class ApproachChain {
 
   ApproachChain(const ApproachGeometry& g, const Observation& o, const Eigen::Vector2d& robot) {
     const learning::GridSpace space = g.space();
+    const MeansLattice lattice = g.lattice();
     const std::size_t n = g.grid_size();
     node_of_.assign(space.num_states(), npos);
     struct Entry {
@@ -230,6 +231,7 @@ class ApproachChain {
     for (std::size_t k = 0; k + 1 < first.size(); ++k) {
       Node& node = nodes_[k];
       node.states.reserve(first[k + 1] - first[k]);
+      node.indices.reserve(first[k + 1] - first[k]);
       for (std::size_t i = first[k]; i < first[k + 1]; ++i) {
         const Entry& e = entries[i];
         // Many states give exactly the same σ_si (5 to 47 distinct values of 165 for 12 random
@@ -239,6 +241,7 @@ class ApproachChain {
         sigma_of_[e.state] = e.sigma;
         distance_of_[e.state] = distance;
         node.states.push_back(e.state);
+        node.indices.push_back(lattice.valid_index(e.state));
         node_of_[e.state] = k;
       }
       node.sigma_si = entries[first[k]].sigma;
@@ -252,6 +255,8 @@ class ApproachChain {
     double sigma_si;                  ///< metres
     double approach_distance;         ///< metres
     std::vector<std::size_t> states;  ///< flat means states, ascending
+    /// The same states as numbers of a person's answer tables (MeansLattice::valid_index).
+    std::vector<std::size_t> indices;
   };
 
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
@@ -346,8 +351,8 @@ struct ChainValues {
 };
 
 /// @param mean the mean reward per strictly increasing state; @param answers the answers per
-/// strictly increasing state (both numbered by ApproachChain::valid_index, as PersonRecord keeps
-/// them).
+/// strictly increasing state (both numbered by MeansLattice::valid_index, as PersonRecord keeps
+/// them: Node::indices).
 inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<double>& mean,
                               const std::vector<std::uint32_t>& answers,
                               const LearnerParameters& p) {
@@ -360,8 +365,7 @@ inline ChainValues plan_chain(const ApproachChain& chain, const std::vector<doub
   for (std::size_t k = 0; k < n; ++k) {
     double sum = 0.0;
     std::uint64_t count = 0;
-    for (std::size_t s : chain.nodes()[k].states) {
-      const std::size_t i = chain.valid_index(s);
+    for (std::size_t i : chain.nodes()[k].indices) {
       sum += mean.at(i) * answers.at(i);
       count += answers[i];
     }

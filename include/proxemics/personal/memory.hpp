@@ -179,13 +179,16 @@ class PersonalMemory {
     const auto it = d.people.find(person.id);
     const PersonRecord* known = it == d.people.end() ? nullptr : &it->second;
     // Everything that can throw comes before the first change: the chain, the decision (on a copy
-    // of the random stream) and the copies of the observation and of a new record.
+    // of the random stream) and a new record.
     const ChainKey key = key_of(person, robot);
-    std::shared_ptr<const ApproachChain> chain = d.cached_chain(person.id, key);
+    const std::size_t entry = d.chain_entry(person.id);
+    std::shared_ptr<const ApproachChain> chain = d.cached_chain(person.id, key, entry);
     if (!chain) chain = std::make_shared<const ApproachChain>(d.parameters.geometry, person, robot);
-    Observation seen = person;
     std::optional<PersonRecord> fresh;
-    if (!known) fresh = d.new_record(person.id);
+    if (!known) {
+      fresh = d.new_record(person.id);
+      fresh->last_observation = person;
+    }
     const PersonRecord& r = known ? *known : *fresh;
     std::uint64_t rng = r.rng_state;
     std::size_t action = r.pending_action;
@@ -199,11 +202,11 @@ class PersonalMemory {
           chain->move(r.state, static_cast<ApproachMove>(action), d.parameters.learner.jump);
       next = evaluate(*chain, to, r.next_trial);
     }
-    d.keep_chain(person.id, key, chain);  // a cache: harmless if what follows throws
+    d.keep_chain(person.id, key, chain, entry);  // a cache: harmless if what follows throws
     PersonRecord& w =
         known ? it->second : d.people.emplace(person.id, std::move(*fresh)).first->second;
     // From here nothing throws.
-    w.last_observation = std::move(seen);
+    set_observation(w.last_observation, person);
     w.last_robot = robot;
     w.rng_state = rng;
     if (!w.pending) {
@@ -452,17 +455,27 @@ class PersonalMemory {
       return r;
     }
 
+    // The cache entry of `id` (the most recent first), chains.size() if none.
+    std::size_t chain_entry(const std::string& id) const {
+      for (std::size_t k = chains.size(); k-- > 0;)
+        if (chains[k].id == id) return k;
+      return chains.size();
+    }
+    std::shared_ptr<const ApproachChain> cached_chain(const std::string& id, const ChainKey& key,
+                                                      std::size_t entry) const {
+      if (entry >= chains.size() || chains[entry].id != id || chains[entry].key != key)
+        return nullptr;
+      return chains[entry].chain;
+    }
     std::shared_ptr<const ApproachChain> cached_chain(const std::string& id,
                                                       const ChainKey& key) const {
-      for (const CachedChain& c : chains)
-        if (c.id == id) return c.key == key ? c.chain : nullptr;
-      return nullptr;
+      return cached_chain(id, key, chain_entry(id));
     }
-    // Makes `chain` the most recent entry of `id`, dropping the least recent beyond the limit.
+    // Makes `chain` the most recent entry of `id` (at `entry`, from chain_entry), dropping the
+    // least recent beyond the limit.
     void keep_chain(const std::string& id, const ChainKey& key,
-                    std::shared_ptr<const ApproachChain> chain) {
-      auto it = chains.begin();
-      while (it != chains.end() && it->id != id) ++it;
+                    std::shared_ptr<const ApproachChain> chain, std::size_t entry) {
+      auto it = chains.begin() + static_cast<std::ptrdiff_t>(std::min(entry, chains.size()));
       if (it == chains.end()) {
         if (chains.size() >= chain_cache_size) chains.erase(chains.begin());
         chains.push_back({id, key, std::move(chain)});
@@ -480,6 +493,16 @@ class PersonalMemory {
         }
     }
   };
+
+  // Everything but the id, which is the record's already (assigning it could allocate).
+  static void set_observation(Observation& to, const Observation& from) noexcept {
+    to.gender = from.gender;
+    to.relationship = from.relationship;
+    to.position = from.position;
+    to.facing = from.facing;
+    to.velocity = from.velocity;
+    to.time = from.time;
+  }
 
   static void check(const Observation& o, const Eigen::Vector2d& robot) {
     const std::string who = "proxemics::personal::PersonalMemory: person '" + o.id + "': ";
