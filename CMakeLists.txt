@@ -132,9 +132,9 @@ if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_ROS STREQUAL "OFF" AND
   endif()
 endif()
 # The Python module (docs/python.md): when pybind11, Debian's Python 3 with numpy and nlohmann-json
-# are found; not in the sanitizer build (an uninstrumented interpreter cannot load it). The library
-# and its package config never depend on Python.
-if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_PYTHON STREQUAL "OFF" AND NOT PROXEMICS_SANITIZE)
+# are found. In the sanitizer build (CI's second tier, scripts/ci_tier2.sh) its tests run with
+# libasan preloaded into the interpreter. The library and its package config never depend on Python.
+if(PROXEMICS_IS_TOP_LEVEL AND NOT PROXEMICS_WITH_PYTHON STREQUAL "OFF")
   add_subdirectory(python)
   if(PROXEMICS_WITH_PYTHON STREQUAL "ON" AND NOT PROXEMICS_HAVE_PYTHON)
     message(FATAL_ERROR "PROXEMICS_WITH_PYTHON=ON but pybind11, Python 3 with numpy or nlohmann-json was not found")

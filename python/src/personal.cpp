@@ -58,6 +58,11 @@ PersonalMemory load(const std::string& path) {
   return io::load_memory(path);
 }
 
+std::optional<PersonalMemory> load_if_exists(const std::string& path) {
+  py::gil_scoped_release release;
+  return io::load_memory_if_exists(path);
+}
+
 }  // namespace
 
 void bind_personal(py::module_& m) {
@@ -198,7 +203,11 @@ void bind_personal(py::module_& m) {
       .def_static("load", &load, py::arg("path"),
                   "Loads a memory saved by save() or by the C++ library. Raises FileError "
                   "(an OSError) naming the file and the key for a missing, corrupt or "
-                  "inconsistent file; never writes. Releases the GIL.");
+                  "inconsistent file; never writes. Releases the GIL.")
+      .def_static("load_if_exists", &load_if_exists, py::arg("path"),
+                  "As load(), but None if (and only if) the file does not exist: every other "
+                  "failure (permissions, a read error, a corrupt file) raises FileError, so a "
+                  "memory that cannot be read is never taken for an empty one.");
 }
 
 }  // namespace proxemics::python

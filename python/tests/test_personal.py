@@ -207,8 +207,6 @@ def test_ids_erase_forget_and_last_seen(tmp_path):
     assert personal.Memory.load(path).ids == ["bob"]
 
 
-@pytest.mark.xfail(strict=True, reason="io/memory_json.hpp does not save Observation::time yet "
-                   "(the memory branch's next phase); remove this mark when it does")
 def test_last_seen_survives_save_and_load(tmp_path):
     memory = personal.Memory()
     memory.propose(ann(), ROBOT, time=30.0)
@@ -224,3 +222,16 @@ def test_gender_spellings():
         assert social.Person(gender=text).gender == social.Gender.male
     with pytest.raises(TypeError):
         social.Person(gender=1)
+
+
+def test_load_if_exists_tells_missing_from_unreadable(tmp_path):
+    assert personal.Memory.load_if_exists(str(tmp_path / "none.json")) is None
+    path = tmp_path / "m.json"
+    memory = personal.Memory()
+    memory.propose(ann(), ROBOT)
+    memory.save(str(path))
+    assert personal.Memory.load_if_exists(str(path)).ids == ["ann"]
+    path.write_text("{ not json")
+    with pytest.raises(proxemics.FileError, match="m.json"):
+        personal.Memory.load_if_exists(str(path))
+    assert path.read_text() == "{ not json"

@@ -8,11 +8,7 @@
 #include <proxemics/personal/memory.hpp>
 #include <proxemics/social/field.hpp>
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -56,14 +52,11 @@ inline personal::PersonalMemory load_memory_file(const std::string& path) {
 /// @throws MemoryFileError naming the file for every other failure (permissions, a read error,
 ///   a corrupt file): the caller must not write over it.
 inline std::optional<personal::PersonalMemory> load_memory_file_if_exists(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    const int error = errno;
-    if (error == ENOENT) return std::nullopt;  // not ENOTDIR: a path through a file is an error
-    throw MemoryFileError("memory file '" + path +
-                          "': cannot be examined: " + std::strerror(error));
+  try {
+    return proxemics::io::load_memory_if_exists(path);
+  } catch (const proxemics::io::Error& e) {
+    throw MemoryFileError(std::string("memory file ") + e.what());
   }
-  return load_memory_file(path);
 }
 
 /// @brief Each field parameter (A, σ_f0, γ_f) in which `file` differs from `node`, as
