@@ -99,7 +99,8 @@ fuzzy_reference() {
 compilers() {
   begin "other standards and compilers"
   if [ -f scripts/compilers.sh ]; then
-    bash scripts/compilers.sh
+    # GCC in C++17 is the test command's own build (tier 1): not built again here.
+    PROXEMICS_COMPILERS="${PROXEMICS_COMPILERS:-g++:20 clang++-14:17 clang++-14:20}" bash scripts/compilers.sh
   else
     echo "-- scripts/compilers.sh is not in this tree: no C++20 / clang builds"
   fi
