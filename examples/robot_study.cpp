@@ -30,24 +30,23 @@ struct SubjectSpec {
 };
 
 const cli::Program program{"robot_study",
-                           "usage: robot_study [--trials N] [--seed S] [--verbose] [--data FILE]\n",
+                           "usage: robot_study [--trials N] [--verbose] [--data FILE]\n",
                            "  --trials N   approaches per subject (default 150, at most 1000000)\n"
-                           "  --seed S     random seed, 0 to 2^64 - 1 (default 1)\n"
                            "  --verbose    print every trial's interaction distance and answer\n"
                            "  --data FILE  write subject,trial,distance,answer,b_p,b_i as CSV\n"
                            "  --help, -h   this text\n"};
 
 int study(int argc, char** argv) {
   ex::StudyParameters params;
-  std::uint64_t seed = 1;
+  // No seed: the subjects answer by their hidden boundaries and the memory's yes/no posterior
+  // draws no random number, so every run is the same.
+  const std::uint64_t seed = 1;
   std::string data;
   bool verbose = false;
   cli::Args args(argc, argv);
   while (args.next()) {
     if (args.is("--trials"))
       params.trials = static_cast<std::size_t>(args.count(1, 1000000));
-    else if (args.is("--seed"))
-      seed = args.count(0, ~0ULL);
     else if (args.is("--verbose"))
       verbose = true;
     else if (args.is("--data"))
@@ -65,9 +64,8 @@ int study(int argc, char** argv) {
                                           {"Person 5", Gender::female, 0.6, 4.0, 0.72, 0.78}};
   std::ostringstream csv;  // written to --data at the end
   csv << "subject,trial,distance,answer,b_p,b_i\n";
-  std::printf(
-      "Robot study in simulation (Sec. 4.2): %zu trials per subject, seed %llu, personal memory\n",
-      params.trials, static_cast<unsigned long long>(seed));
+  std::printf("Robot study in simulation (Sec. 4.2): %zu trials per subject, personal memory\n",
+              params.trials);
   int inside_all = 0;
   for (std::size_t k = 0; k < subjects.size(); ++k) {
     const SubjectSpec& sub = subjects[k];

@@ -138,7 +138,8 @@ def test_corrupt_and_missing_files(tmp_path):
         personal.Memory.load(str(tmp_path / "missing.json"))
     with pytest.raises(proxemics.FileError, match="no_such_dir"):
         trained_memory().save(str(tmp_path / "no_such_dir" / "m.json"))
-    assert sorted(os.listdir(tmp_path)) == ["memory.json"]
+    # nothing but the file and its advisory lock file (docs/formats.md: the lock stays beside it)
+    assert sorted(os.listdir(tmp_path)) == ["memory.json", "memory.json.lock"]
 
 
 def test_memory_parameters_change_the_proposal():
@@ -153,15 +154,22 @@ def test_memory_parameters_change_the_proposal():
     for name, parameters in changed.items():
         p = personal.Memory(parameters).propose(ann(), ROBOT)
         assert (p.approach_distance, p.state) != (base.approach_distance, base.state), name
-    # reaction_scale: the same reaction scores differently, so the memories part ways.
-    answers = []
+
+def test_reaction_scale_changes_what_is_learned(tmp_path):
+    # reaction_scale: the same reaction scores a different reward for the average-reward tables
+    # (the band posterior, which chooses the proposals after a reaction, does not use it), so the
+    # memories' learned rewards part ways.
+    learned = []
     for scale in (0.1, 5.0):
         memory = personal.Memory(personal.MemoryParameters(reaction_scale=scale), seed=4)
         for _ in range(15):
             memory.propose(ann(), ROBOT)
             memory.feedback("ann", reacted_at=0.5)
-        answers.append(memory.best_state("ann"))
-    assert answers[0] != answers[1]
+        path = tmp_path / f"m{scale}.json"
+        memory.save(str(path))
+        text = path.read_text()
+        learned.append(text[text.index('"people"'):])
+    assert learned[0] != learned[1]
 
 
 def test_trial_bound_feedback():

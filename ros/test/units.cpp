@@ -422,13 +422,15 @@ TEST_CASE("the grid's means: the trial's for the person approached, best-known f
                        const social::RelationshipMeans<double>& b) {
     return a.familiar == b.familiar && a.acquaintance == b.acquaintance && a.stranger == b.stranger;
   };
-  // Trials until one's means are not alice's best-known ones (exploration moves them).
+  // Trials until one's means are not alice's best-known ones (exploration moves them: with
+  // reward answers the average-reward learner tries the nodes it has not tried; yes/no answers
+  // would let the band posterior propose its best guess, the best-known means themselves).
   bool apart = false;
   for (int k = 0; k < 50 && !apart; ++k) {
     const auto& t = memory.propose(alice, robot);
     apart = !same(t.means, memory.best_means("alice"));
     if (!apart)
-      REQUIRE(memory.feedback("alice", t.trial, personal::Acceptable{false}) ==
+      REQUIRE(memory.feedback("alice", t.trial, personal::Reward{1.0}) ==
               personal::FeedbackStatus::learned);
   }
   REQUIRE(apart);

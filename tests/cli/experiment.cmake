@@ -24,7 +24,7 @@ proxemics_cli_check(NAME "personal_casts learns two random casts" PROGRAM person
                     ARGS "--casts|2|--seeds|3|--tours|200" STDOUT "\nmean all-best fraction 1.000, worst 1.00")
 proxemics_cli_check(NAME "personal_casts with noisy yes/no answers" PROGRAM personal_casts RC 0
                     ARGS "--casts|1|--seeds|3|--tours|200|--answer|yes-no|--flip|0.1"
-                    STDOUT "answers: yes-no, [^\n]*flips 0.1[;\n].*\nmean all-best fraction ")
+                    STDOUT "answers: yes-no, [^\n]*flips 0.1[,;\n].*\nmean all-best fraction ")
 proxemics_cli_check(NAME "personal_casts --help" PROGRAM personal_casts RC 0 ARGS "--help" STDOUT "^usage: personal_casts .*--help")
 proxemics_cli_check(NAME "personal_casts refuses a bad option value" PROGRAM personal_casts RC 2 ARGS "--flip|0.9"
                     STDOUT "^$" STDERR [=[^personal_casts: --flip: '0.9' is out of range \[0, 0.5\]]=])

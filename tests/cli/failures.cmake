@@ -83,14 +83,11 @@ add_test(NAME "cli: table2 output changes with means.spread"
           [=[-DTO="spread": 0.3]=] -P "${CMAKE_CURRENT_LIST_DIR}/scripts/differs.cmake")
 
 # ---- Unreproducible: a 64-bit seed is used whole, one past it is refused.
-proxemics_cli_check(NAME "robot_study echoes a 64-bit seed whole" PROGRAM robot_study RC 0 ARGS "--trials|3|--seed|4294967296"
-                    STDOUT "seed 4294967296, personal memory\n")
-# ... and uses it whole: 2^32 cut to 32 bits would be seed 0, whose run differs (the seed the
-# header echoes is left out of the comparison; two runs of one seed agree).
-add_test(NAME "cli: robot_study takes a 64-bit seed whole"
-  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:robot_study>" "-DBASE=--trials|30"
-          "-DREFERENCE=--seed|0" "-DVARIANTS=--seed|4294967296" "-DDROP=seed [0-9]+"
-          -P "${CMAKE_CURRENT_LIST_DIR}/scripts/options_change.cmake")
+# (robot_study has no seed: its subjects answer by their hidden boundaries and the memory's yes/no
+# posterior draws no random number, so a seed would change nothing; personal_robot's seed drives
+# the flipped answers: tests/cli/personal_robot.cmake.)
+proxemics_cli_check(NAME "robot_study refuses --seed (nothing in it is random)" PROGRAM robot_study RC 2
+                    ARGS "--seed|1" STDERR "^robot_study: --seed: ")
 proxemics_cli_check(NAME "access_control refuses a seed above 2^64 - 1" PROGRAM access_control RC 2
                     ARGS "--seed|18446744073709551616" STDERR "--seed: '18446744073709551616' is not an integer below 2\\^64")
 

@@ -146,9 +146,17 @@ set(_pr_people4 "${PROJECT_SOURCE_DIR}/examples/scenarios/people4_facing_in.json
 set(_pr_options_script "${CMAKE_CURRENT_LIST_DIR}/scripts/options_change.cmake")
 add_test(NAME "cli: personal_robot every option changes the memory"
   COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:personal_robot> "-DBASE=--memory|${_pr_memory}|--trials|2"
-          "-DVARIANTS=--seed|7;--flip|0.3;--answer|reward;--answer|reaction;--scenario|${_pr_people4}"
+          "-DVARIANTS=--flip|0.3;--answer|reward;--answer|reaction;--scenario|${_pr_people4}"
           -DRESULT=${_pr_memory} -DREMOVE=${_pr_memory} [=[-DDROP="(seed|rng_state)": *"?[0-9]+"?]=]
           -P "${_pr_options_script}")
+# The seed drives the answers' noise: with flipped answers it changes the memory (yes/no answers
+# without flips draw no random number). 2^32 cut to 32 bits would be seed 0, whose memory differs
+# (the seed and the streams the file records are left out of the comparison).
+add_test(NAME "cli: personal_robot takes a 64-bit seed whole"
+  COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:personal_robot>
+          "-DBASE=--memory|${_pr_memory}.seed|--trials|2|--flip|0.3" "-DREFERENCE=--seed|0"
+          "-DVARIANTS=--seed|4294967296" -DRESULT=${_pr_memory}.seed -DREMOVE=${_pr_memory}.seed
+          [=[-DDROP="(seed|rng_state)": *"?[0-9]+"?]=] -P "${_pr_options_script}")
 add_test(NAME "cli: personal_robot --noise changes reward answers"
   COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:personal_robot>
           "-DBASE=--memory|${_pr_memory}.reward|--trials|2|--answer|reward" "-DVARIANTS=--noise|0.5"

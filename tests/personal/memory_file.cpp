@@ -220,7 +220,11 @@ TEST_CASE(
   CHECK(loaded.person("person 0").next_trial == 18);
   CHECK(loaded.person("person 1").next_trial == 17);
 
-  // The same people and answers, run straight through.
+  // It goes on as the same memory saved as version 2 and loaded back does: the migration loses
+  // nothing that version 2 keeps. (A run straight through from trial 0 is no longer the
+  // reference: the learner that wrote the fixture has since gained the band posterior and the
+  // population prior, so the same answers now lead elsewhere; version 1 kept no posterior, and
+  // person 2, who answered yes/no, restarts theirs from the default prior.)
   std::vector<Observation> cast(3);
   const double r[3] = {0.15, 0.58, 0.9};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -243,12 +247,17 @@ TEST_CASE(
         m.feedback(o.id, Reward{1.0 - std::abs(p.approach_distance - 0.8) / 0.1});
     }
   };
-  PersonalMemory straight(MemoryParameters{}, 42);
-  std::vector<double> a, b;
-  for (int t = 0; t < 40; ++t) trial(straight, a);
-  a.erase(a.begin(), a.begin() + 17 * 6);
-  for (int t = 17; t < 40; ++t) trial(loaded, b);
-  CHECK(a == b);  // bit for bit
+  {
+    const std::string dir = temp_dir("v1_resume");
+    save_memory(loaded, dir + "/m.json");
+    PersonalMemory again = load_memory(dir + "/m.json");
+    std::vector<double> a, b;
+    for (int t = 17; t < 40; ++t) trial(loaded, a);
+    for (int t = 17; t < 40; ++t) trial(again, b);
+    CHECK(a.size() == 23 * 6);
+    CHECK(a == b);  // bit for bit
+    fs::remove_all(dir);
+  }
 
   // Saved again it is version 2, and loads back the same.
   const std::string dir = temp_dir("v1");

@@ -425,7 +425,18 @@ inline void read_person(JsonCursor& c, const std::string& P, std::uint64_t versi
   r.mean.assign(lattice.valid_states(), 0.0);
   r.answers.assign(lattice.valid_states(), 0);
   std::string id;
-  enum { id_, last_seen, last_robot, state, trials, next_trial, rng_state, answers, belief, pending };
+  enum {
+    id_,
+    last_seen,
+    last_robot,
+    state,
+    trials,
+    next_trial,
+    rng_state,
+    answers,
+    belief,
+    pending
+  };
   KeySet keys(c, P,
               {"id", "last_seen", "last_robot", "state", "trials", "next_trial", "rng_state",
                "answers", "belief", "pending"});
