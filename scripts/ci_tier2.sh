@@ -8,6 +8,7 @@
 #      checks off for it). The same build/asan tree as the test command's sanitizer step, with
 #      those components switched on: the unit tests it built are not compiled again, and the
 #      tests it already ran are not run again.
+#   1b. The memory file's long fault tests (PROXEMICS_LONG_TESTS=1), on the Release build.
 #   2. ThreadSanitizer (scripts/tsan.sh): the concurrency tests and the engines' thread-safety
 #      tests, table2 --threads 2.
 #   3. The fuzzers for PROXEMICS_FUZZ_LONG_SECONDS (default 300 s in all; the test command's
@@ -75,6 +76,16 @@ sanitizer_components() {
   end "ASan + UBSan components"
 }
 
+# The memory file's long fault tests (PROXEMICS_LONG_TESTS=1: 1,000 kills at random points of a
+# save, two processes saving one file 500 times each; tier 1 runs 200 kills and 150 saves each),
+# on the test command's Release build.
+long_fault_tests() {
+  begin "memory file: long fault tests"
+  PROXEMICS_LONG_TESTS=1 build/release/tests/test_personal \
+    "memory file: a save killed*,memory file: two processes saving*"
+  end "memory file: long fault tests"
+}
+
 thread_sanitizer() {
   begin "ThreadSanitizer"
   bash scripts/tsan.sh
@@ -108,6 +119,7 @@ compilers() {
 }
 
 sanitizer_components
+long_fault_tests
 thread_sanitizer
 long_fuzz
 fuzzy_reference
