@@ -40,6 +40,12 @@ namespace fs = std::filesystem;
 namespace {
 const Eigen::Vector2d robot(3.75, 0.5);
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
+
 bool long_tests() {
   const char* v = std::getenv("PROXEMICS_LONG_TESTS");
   return v != nullptr && std::string(v) == "1";
@@ -377,7 +383,10 @@ TEST_CASE("memory file: a save killed at random points leaves the old file or th
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   on_disk = 2;
   std::mt19937_64 rng(2024);
-  const int kills = long_tests() ? 1000 : 200;
+  // Under AddressSanitizer a kill costs about a second (the fork and the check's load): 25 kills
+  // there look for memory errors on the save path; the Release build of the test command makes the
+  // 200, CI's second tier the 1,000.
+  const int kills = long_tests() ? 1000 : sanitized ? 25 : 200;
   int old_kept = 0, new_written = 0;
   for (int k = 0; k < kills; ++k) {
     const std::size_t next = (on_disk + 1 + rng() % (versions.size() - 1)) % versions.size();
