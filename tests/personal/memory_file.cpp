@@ -365,7 +365,9 @@ TEST_CASE("memory file: a save killed at random points leaves the old file or th
   // Memories of different sizes (2 KB to about 1 MB), so that kills land before, during and after
   // the writes.
   std::vector<PersonalMemory> versions;
-  const PersonalMemory all = learned_memory(long_tests() ? 2000 : 600);
+  // (Training a new person pools everyone met before into their prior: quadratic in the people,
+  // so the sanitizer build trains fewer.)
+  const PersonalMemory all = learned_memory(long_tests() ? 2000 : sanitized ? 150 : 600);
   for (const std::size_t n : {1, 20, 600, 5, 300, 60, 2000}) {
     PersonalMemory m = all;
     for (const std::string& id : all.ids())
@@ -383,9 +385,8 @@ TEST_CASE("memory file: a save killed at random points leaves the old file or th
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   on_disk = 2;
   std::mt19937_64 rng(2024);
-  // Under AddressSanitizer a kill costs about a second (the fork and the check's load): 25 kills
-  // there look for memory errors on the save path; the Release build of the test command makes the
-  // 200, CI's second tier the 1,000.
+  // Under AddressSanitizer 25 kills look for memory errors on the save path; the Release build of
+  // the test command makes the 200, CI's second tier the 1,000.
   const int kills = long_tests() ? 1000 : sanitized ? 25 : 200;
   int old_kept = 0, new_written = 0;
   for (int k = 0; k < kills; ++k) {
