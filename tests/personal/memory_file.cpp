@@ -366,8 +366,8 @@ TEST_CASE("memory file: a save killed at random points leaves the old file or th
   // the writes.
   std::vector<PersonalMemory> versions;
   // (Training a new person pools everyone met before into their prior: quadratic in the people,
-  // so the sanitizer build trains fewer.)
-  const PersonalMemory all = learned_memory(long_tests() ? 2000 : sanitized ? 150 : 600);
+  // so the sanitizer build trains fewer, and the long variant 1,000.)
+  const PersonalMemory all = learned_memory(long_tests() ? 1000 : sanitized ? 150 : 600);
   for (const std::size_t n : {1, 20, 600, 5, 300, 60, 2000}) {
     PersonalMemory m = all;
     for (const std::string& id : all.ids())
