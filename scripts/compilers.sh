@@ -26,7 +26,8 @@ for entry in $matrix; do
   t0=$(date +%s)
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER="$cxx" \
     -DCMAKE_CXX_STANDARD="$standard" -DCMAKE_CXX_STANDARD_REQUIRED=ON \
-    -DPROXEMICS_BUILD_EXAMPLES=OFF -DPROXEMICS_BUILD_BENCHMARKS=OFF -DPROXEMICS_WITH_ROS=OFF >/dev/null
+    -DPROXEMICS_BUILD_EXAMPLES=OFF -DPROXEMICS_BUILD_BENCHMARKS=OFF -DPROXEMICS_WITH_ROS=OFF \
+    -DPROXEMICS_WITH_PYTHON=OFF >/dev/null
   cmake --build "$dir" -j "$jobs" --target proxemics_compile_checks
   ctest --test-dir "$dir" -j "$jobs" --output-on-failure -R '^(build|fail): '
   echo "-- $cxx -std=c++$standard passed in $(( $(date +%s) - t0 )) s"
