@@ -310,18 +310,7 @@ class PersonalMemory {
     if (!chain)
       chain = std::make_shared<const ApproachChain>(d.parameters.geometry, r.last_observation,
                                                     r.last_robot);
-    if (r.structured) return posterior_state(r, *chain);
-    const ChainValues v = plan_chain(*chain, r.mean, r.answers, d.parameters.learner);
-    const std::size_t here = chain->node_of(r.state);
-    std::size_t best = here;
-    for (std::size_t k = 0; k < v.mean.size(); ++k) {
-      if (v.answers[k] == 0) continue;
-      if (v.answers[best] == 0 || v.mean[k] > v.mean[best] ||
-          (v.mean[k] == v.mean[best] && best != here &&
-           (k > here ? k - here : here - k) < (best > here ? best - here : here - best)))
-        best = k;
-    }
-    return best == here ? r.state : chain->representative(best, r.state);
+    return best_state_on(r, *chain);
   }
 
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
@@ -666,7 +655,7 @@ class PersonalMemory {
       } else {
         const std::shared_ptr<const ApproachChain> chain = chain_of(id, q);
         std::vector<bool> best(states, false);
-        for (std::size_t s : chain->nodes()[chain->node_of(best_state(id))].states)
+        for (std::size_t s : chain->nodes()[chain->node_of(best_state_on(q, *chain))].states)
           best[d_->lattice.valid_index(s)] = true;
         x = normalised(fallback, best);
       }
@@ -683,6 +672,23 @@ class PersonalMemory {
     }
     for (double& v : r.log_weight) v = std::max(v - top, log_floor);
     r.informed = true;
+  }
+
+  // best_state on the chain of the person's last observation (given, so that a caller holding it
+  // does not build it again).
+  std::size_t best_state_on(const PersonRecord& r, const ApproachChain& chain) const {
+    if (r.structured) return posterior_state(r, chain);
+    const ChainValues v = plan_chain(chain, r.mean, r.answers, d_->parameters.learner);
+    const std::size_t here = chain.node_of(r.state);
+    std::size_t best = here;
+    for (std::size_t k = 0; k < v.mean.size(); ++k) {
+      if (v.answers[k] == 0) continue;
+      if (v.answers[best] == 0 || v.mean[k] > v.mean[best] ||
+          (v.mean[k] == v.mean[best] && best != here &&
+           (k > here ? k - here : here - k) < (best > here ? best - here : here - best)))
+        best = k;
+    }
+    return best == here ? r.state : chain.representative(best, r.state);
   }
 
   // The posterior's node for the person's chain (band_posterior.hpp), as a state: the current
