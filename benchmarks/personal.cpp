@@ -175,8 +175,11 @@ void BM_part_plan_chain(benchmark::State& state) {
   const pe::PersonalMemory memory = cast_20().trained(false);
   const pe::PersonRecord& r = memory.person(cast_20().referees[0].observation().id);
   const pe::ApproachChain chain(memory.parameters().geometry, r.last_observation, r.last_robot);
+  std::vector<double> mean;
+  std::vector<std::uint32_t> answers;
+  r.dense_tables(memory.lattice().valid_states(), mean, answers);
   for (auto _ : state) {
-    const pe::ChainValues v = pe::plan_chain(chain, r.mean, r.answers, memory.parameters().learner);
+    const pe::ChainValues v = pe::plan_chain(chain, mean, answers, memory.parameters().learner);
     benchmark::DoNotOptimize(v.gain);
   }
 }
@@ -246,9 +249,8 @@ nlohmann::json peer_json(const pe::PersonalMemory& memory) {
   nlohmann::json people = nlohmann::json::array();
   for (const auto& [id, r] : memory.people()) {
     nlohmann::json answers = nlohmann::json::array();
-    for (std::size_t k = 0; k < r.answers.size(); ++k)
-      if (r.answers[k] > 0)
-        answers.push_back({memory.lattice().valid_state(k), r.answers[k], r.mean[k]});
+    for (const pe::PersonRecord::Tried& t : r.tried)
+      answers.push_back({memory.lattice().valid_state(t.index), t.answers, t.mean});
     const pe::Observation& o = r.last_observation;
     people.push_back({{"id", id},
                       {"last_seen",

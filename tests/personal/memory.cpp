@@ -261,10 +261,11 @@ TEST_CASE("memory: the lateral spread reads each person's current means", "[pers
 TEST_CASE("memory: a person's tables hold only the strictly increasing states", "[personal]") {
   PersonalMemory m;
   m.propose(ann(), robot);
-  const auto& r = m.person("ann");
-  CHECK(r.mean.size() == 165);
-  CHECK(r.answers.size() == 165);
+  CHECK(m.person("ann").tried.empty());   // only tried states take room
+  CHECK(m.person("ann").belief.empty());  // the default prior is not stored
   m.feedback("ann", Reward{0.5});
+  REQUIRE(m.person("ann").tried.size() == 1);
+  CHECK(m.person("ann").tried[0].index == m.lattice().valid_index(m.person("ann").state));
   const std::size_t s = m.person("ann").state;
   CHECK(m.person("ann").answers_at(m.lattice(), s) == 1);
   CHECK(m.person("ann").mean_at(m.lattice(), s) == 0.5);

@@ -89,8 +89,8 @@ void check_same(const PersonalMemory& a, const PersonalMemory& b) {
     CHECK(r.last_observation.velocity == s.last_observation.velocity);
     CHECK(r.last_robot == s.last_robot);
     CHECK(r.state == s.state);
-    CHECK(r.mean == s.mean);
-    CHECK(r.answers == s.answers);
+    CHECK(r.tried == s.tried);
+    CHECK(r.belief == s.belief);
     CHECK(r.trials == s.trials);
     CHECK(r.next_trial == s.next_trial);
     CHECK(r.rng_state == s.rng_state);
@@ -164,13 +164,24 @@ PersonalMemory random_memory(std::uint64_t seed, std::size_t n) {
     r.last_observation.velocity = Eigen::Vector2d(u(rng), -u(rng));
     r.last_observation.time = rng() % 4 == 0 ? 1.7e9 + u(rng) : -1e300 * u(rng);
     r.last_robot = Eigen::Vector2d(u(rng), 1e-310);
-    r.mean.assign(l.valid_states(), 0.0);
-    r.answers.assign(l.valid_states(), 0);
+    std::vector<PersonRecord::Tried> tried(l.valid_states());
     for (std::size_t a = rng() % 60; a > 0; --a) {
       const std::size_t v = rng() % l.valid_states();
-      r.answers[v] = rng() % 3 == 0 ? std::numeric_limits<std::uint32_t>::max()
-                                    : static_cast<std::uint32_t>(1 + rng() % 100);
-      r.mean[v] = rng() % 2 ? extremes[rng() % extremes.size()] : 2 * u(rng) - 1;
+      tried[v].answers = rng() % 3 == 0 ? std::numeric_limits<std::uint32_t>::max()
+                                        : static_cast<std::uint32_t>(1 + rng() % 100);
+      tried[v].mean = rng() % 2 ? extremes[rng() % extremes.size()] : 2 * u(rng) - 1;
+    }
+    for (std::size_t v = 0; v < tried.size(); ++v)
+      if (tried[v].answers > 0)
+        r.tried.push_back({static_cast<std::uint32_t>(v), tried[v].answers, tried[v].mean});
+    // A posterior of random weight codes (any code from 0 to the floor), for some.
+    if (rng() % 2 == 0) {
+      r.structured = true;
+      r.belief.resize(l.valid_states() * proxemics::personal::band_widths);
+      for (auto& q : r.belief)
+        q = rng() % 4 == 0 ? proxemics::personal::floor_code
+                           : static_cast<proxemics::personal::WeightCode>(
+                                 rng() % (proxemics::personal::floor_code + 1u));
     }
     r.state = l.valid_state(rng() % l.valid_states());
     r.trials = rng() % 3 == 0 ? std::numeric_limits<std::uint64_t>::max() - 10 : rng() % 1000;
@@ -265,11 +276,79 @@ TEST_CASE(
     fs::remove_all(dir);
   }
 
-  // Saved again it is version 2, and loads back the same.
+  // Saved again it is the current version, and loads back the same.
   const std::string dir = temp_dir("v1");
   save_memory(load_memory(fixture), dir + "/m.json");
-  CHECK(slurp(dir + "/m.json").find("\"version\": 2") != std::string::npos);
+  CHECK(slurp(dir + "/m.json").find("\"version\": 3") != std::string::npos);
   check_same(load_memory(fixture), load_memory(dir + "/m.json"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE(
+    "memory file: a version 2 file (the fixture) loads, its log-weights as the nearest weight "
+    "codes, and saved again as version 3 loads back the same",
+    "[personal][io]") {
+  // tests/data/memory_v2.json: six people (rewards only, yes/no, reactions, an informed newcomer
+  // with one answer, one pending, one who walked), written by the library at version 2.
+  const std::string fixture = std::string(PROXEMICS_SOURCE_DIR) + "/tests/data/memory_v2.json";
+  const std::string text = slurp(fixture);
+  REQUIRE(text.find("\"version\": 2") != std::string::npos);
+  const PersonalMemory loaded = load_memory(fixture);
+  CHECK(loaded.size() == 6);
+  CHECK(loaded.seed() == 7);
+  // The fixture read independently (nlohmann::json): every answer and every log-weight.
+  const nlohmann::json j = nlohmann::json::parse(text);
+  std::size_t structured = 0, reacts = 0, informed = 0, weights = 0;
+  for (const auto& p : j.at("people")) {
+    const PersonRecord& r = loaded.person(p.at("id").get<std::string>());
+    CHECK(r.trials == p.at("trials").get<std::uint64_t>());
+    CHECK(r.next_trial == p.at("next_trial").get<std::uint64_t>());
+    CHECK(r.pending.has_value() == !p.at("pending").is_null());
+    REQUIRE(r.tried.size() == p.at("answers").size());
+    for (const auto& a : p.at("answers")) {
+      const std::size_t s = a.at(0).get<std::size_t>();
+      CHECK(r.answers_at(loaded.lattice(), s) == a.at(1).get<std::uint32_t>());
+      CHECK(r.mean_at(loaded.lattice(), s) == a.at(2).get<double>());
+    }
+    const auto& b = p.at("belief");
+    CHECK(r.structured == b.at("structured").get<bool>());
+    CHECK(r.reacts == b.at("reacts").get<bool>());
+    CHECK(r.informed == b.at("informed").get<bool>());
+    structured += r.structured;
+    reacts += r.reacts;
+    informed += r.informed;
+    // Version 2 listed the log-weights that are not 0; the others are 0 (code 0).
+    std::vector<double> w(loaded.lattice().valid_states() * proxemics::personal::band_widths, 0.0);
+    for (const auto& e : b.at("log_weights")) w.at(e.at(0).get<std::size_t>()) = e.at(1);
+    const std::vector<proxemics::personal::WeightCode> codes =
+        r.belief.empty() ? proxemics::personal::default_belief(loaded.lattice().valid_states())
+                         : r.belief;
+    REQUIRE(codes.size() == w.size());
+    for (std::size_t h = 0; h < w.size(); ++h)
+      if (std::abs(proxemics::personal::log_weight_of(codes[h]) - w[h]) >
+          proxemics::personal::log_step / 2 + 1e-12)
+        FAIL("person " << p.at("id") << " hypothesis " << h << ": code " << codes[h]
+                       << " for log-weight " << w[h]);
+    weights += w.size();
+  }
+  CHECK(structured == 3);  // yes/no, reactions, the newcomer
+  CHECK(reacts == 1);
+  CHECK(informed == 5);  // all but the first met
+  CHECK(weights == 6 * 1155);
+  // Saved again it is version 3, loads back the same, and goes on alike.
+  const std::string dir = temp_dir("v2");
+  save_memory(loaded, dir + "/m.json");
+  CHECK(slurp(dir + "/m.json").find("\"version\": 3") != std::string::npos);
+  PersonalMemory a = load_memory(fixture), b = load_memory(dir + "/m.json");
+  check_same(a, b);
+  for (const char* id : {"yes no", "reacts", "rewards", "pending"}) {
+    Observation o = a.person(id).last_observation;
+    o.time += 1.0;
+    const auto pa = a.propose(o, a.person(id).last_robot);
+    const auto pb = b.propose(o, b.person(id).last_robot);
+    CHECK(pa.state == pb.state);
+    CHECK(pa.approach_distance == pb.approach_distance);
+  }
   fs::remove_all(dir);
 }
 
@@ -318,7 +397,8 @@ TEST_CASE("memory file: what cannot be read back is refused before anything is w
         -PersonalMemory::reward_limit);
   // A record put back by hand with a mean beyond the limit is refused too.
   PersonRecord r = m.person("x");
-  r.mean[0] = 1e300;
+  REQUIRE(!r.tried.empty());
+  r.tried[0].mean = 1e300;
   CHECK_THROWS_AS(m.restore("x", r), std::invalid_argument);
   fs::remove_all(dir);
 }

@@ -170,7 +170,7 @@ TEST_CASE(
   SECTION("truncated") { refuse(good.substr(0, good.size() / 2), "line "); }
   SECTION("empty") { refuse("", "line 1"); }
   SECTION("newer version") {
-    refuse(replace("\"version\": 2", "\"version\": 3"), "version: is 3, newer than this library");
+    refuse(replace("\"version\": 3", "\"version\": 4"), "version: is 4, newer than this library");
   }
   SECTION("wrong format") { refuse(replace("proxemics.personal_memory", "something"), "format:"); }
   SECTION("duplicate key") {
@@ -185,17 +185,30 @@ TEST_CASE(
     refuse(replace("\"trials\": 3", "\"trials\": \"three\""),
            "people[0].trials: must be an integer");
   }
-  SECTION("band posterior: a log-weight above 0, a hypothesis off the grid, a wrong flag") {
-    // person 2 answers yes/no: their belief holds log-weights (band_posterior.hpp).
-    const std::string key = "\"log_weights\": [";
+  SECTION("band posterior: corrupt codes, codes too many or too few, a v2 key, a wrong flag") {
+    // person 2 answers yes/no: their belief holds weight codes (band_posterior.hpp).
+    const std::string key = "\"codes\": \"";
     const auto at = good.find(key);
     REQUIRE(at != std::string::npos);
+    const auto end = good.find('"', at + key.size());
+    const std::string codes = good.substr(at + key.size(), end - at - key.size());
     std::string t = good;
-    t.insert(at + key.size(), "[0, 0.5], ");
-    refuse(t, "log_weights[0]: the log-weight must be in");
+    t.insert(at + key.size(), "!");
+    refuse(t, "belief.codes: is not base64 (character '!')");
     t = good;
-    t.insert(at + key.size(), "[99999, -1.0], ");
-    refuse(t, "log_weights[0]: hypothesis 99999 is outside");
+    t.insert(at + key.size(), codes);  // the posterior twice
+    refuse(t, "belief.codes: holds more than 1155 weight codes");
+    t = good;
+    t.replace(at + key.size(), codes.size(), "DwA");  // one run of 15 codes of 0
+    refuse(t, "belief.codes: holds 15 weight codes, not 1155");
+    t = good;
+    t.replace(at + key.size(), codes.size(), "AYCAAw");  // a run of 1 code of 49152
+    refuse(t, "belief.codes: holds a weight code above 40960");
+    t = good;
+    t.replace(at + key.size(), codes.size(), "AYC");  // a run whose code is cut off
+    refuse(t, "belief.codes: ends inside a run");
+    refuse(replace("\"codes\": ", "\"log_weights\": [], \"codes\": "),
+           "belief.log_weights: is not a known key in a version 3 file");
     refuse(replace("\"reacts\": false", "\"reacts\": 0"), "reacts");
     refuse(replace("\"flip\":0.1", "\"flip\":0.7"), "flip");
   }

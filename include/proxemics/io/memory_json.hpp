@@ -8,10 +8,11 @@
 /// `save_memory` checks the memory first (ids UTF-8, numbers finite), then replaces the file
 /// atomically and durably under a lock (detail/atomic_file.hpp). `load_memory` refuses a
 /// corrupt, truncated, newer-version or inconsistent file with an io::Error naming the file and
-/// the key, and never writes; version 1 files load (migrated). Every failure of either is an
+/// the key, and never writes; version 1 and 2 files load (migrated). Every failure of either is an
 /// io::Error. Needs nlohmann-json (target proxemics::io) and POSIX.
 
 #include <proxemics/io/detail/atomic_file.hpp>
+#include <proxemics/io/detail/belief_text.hpp>
 #include <proxemics/io/detail/json_cursor.hpp>
 #include <proxemics/io/detail/json_file.hpp>
 #include <proxemics/io/error.hpp>
@@ -39,7 +40,7 @@ namespace proxemics::io {
 
 /// The format name and the version this library writes (and the newest it reads).
 inline constexpr const char* memory_format = "proxemics.personal_memory";
-inline constexpr std::uint64_t memory_version = 2;
+inline constexpr std::uint64_t memory_version = 3;
 /// The largest memory file read, bytes (a cap before anything is allocated).
 inline constexpr std::size_t memory_file_limit = std::size_t{1} << 30;
 /// The most people a memory file may hold.
@@ -225,7 +226,7 @@ inline void append_pair(std::string& out, const Eigen::Vector2d& v) {
   out += ']';
 }
 
-// One person on one line of the file (version 2).
+// One person on one line of the file (version 3).
 inline void append_person(std::string& out, const personal::MeansLattice& lattice,
                           const std::string& id, const personal::PersonRecord& r) {
   const personal::Observation& o = r.last_observation;
@@ -255,37 +256,33 @@ inline void append_person(std::string& out, const personal::MeansLattice& lattic
   append_number(out, r.rng_state);
   out += "\", \"answers\": [";
   bool first = true;
-  for (std::size_t k = 0; k < r.answers.size(); ++k) {
-    if (r.answers[k] == 0) continue;
+  for (const personal::PersonRecord::Tried& t : r.tried) {
     out += first ? "[" : ", [";
     first = false;
-    append_number(out, std::uint64_t{lattice.valid_state(k)});
+    append_number(out, std::uint64_t{lattice.valid_state(t.index)});
     out += ", ";
-    append_number(out, std::uint64_t{r.answers[k]});
+    append_number(out, std::uint64_t{t.answers});
     out += ", ";
-    append_number(out, r.mean[k]);
+    append_number(out, t.mean);
     out += ']';
   }
-  // The band posterior (band_posterior.hpp): its flags and the log-weights that are not 0 as
-  // [hypothesis, log-weight], hypothesis j * valid states + k for width j and valid state k.
+  // The band posterior (band_posterior.hpp): its flags and its weight codes (belief_text.hpp),
+  // null while it is the default prior.
   out += "], \"belief\": {\"structured\": ";
   out += r.structured ? "true" : "false";
   out += ", \"reacts\": ";
   out += r.reacts ? "true" : "false";
   out += ", \"informed\": ";
   out += r.informed ? "true" : "false";
-  out += ", \"log_weights\": [";
-  first = true;
-  for (std::size_t s = 0; s < r.log_weight.size(); ++s) {
-    if (r.log_weight[s] == 0.0) continue;
-    out += first ? "[" : ", [";
-    first = false;
-    append_number(out, std::uint64_t{s});
-    out += ", ";
-    append_number(out, r.log_weight[s]);
-    out += ']';
+  out += ", \"codes\": ";
+  if (r.belief.empty()) {
+    out += "null";
+  } else {
+    out += '"';
+    append_belief(out, r.belief);
+    out += '"';
   }
-  out += "]}, \"pending\": ";
+  out += "}, \"pending\": ";
   if (!r.pending) {
     out += "null}";
     return;
@@ -318,8 +315,8 @@ inline void check_person(const std::string& file, std::size_t i, const std::stri
   if (!std::isfinite(o.time) || !std::isfinite(o.relationship) || !o.position.allFinite() ||
       !std::isfinite(o.facing) || !o.velocity.allFinite() || !r.last_robot.allFinite())
     throw Error(file, P + ".last_seen", "holds a non-finite number: the memory cannot be saved");
-  for (double m : r.mean)
-    if (!(std::abs(m) <= personal::PersonalMemory::reward_limit))
+  for (const personal::PersonRecord::Tried& t : r.tried)
+    if (!(std::abs(t.mean) <= personal::PersonalMemory::reward_limit))
       throw Error(file, P + ".answers",
                   "holds a mean reward that is not finite or beyond the reward limit");
   if (r.pending &&
@@ -422,8 +419,7 @@ inline void read_person(JsonCursor& c, const std::string& P, std::uint64_t versi
   const personal::MeansLattice& lattice = memory.lattice();
   const std::size_t states = lattice.space().num_states();
   personal::PersonRecord r;
-  r.mean.assign(lattice.valid_states(), 0.0);
-  r.answers.assign(lattice.valid_states(), 0);
+  std::vector<bool> tried(lattice.valid_states(), false);
   std::string id;
   enum {
     id_,
@@ -482,28 +478,42 @@ inline void read_person(JsonCursor& c, const std::string& P, std::uint64_t versi
           const std::size_t v = lattice.valid_index(static_cast<std::size_t>(s));
           if (v == personal::MeansLattice::npos)
             c.fail(A(), "state " + std::to_string(s) + " is not strictly increasing");
-          if (r.answers[v] != 0) c.fail(A(), "state " + std::to_string(s) + " is given twice");
+          if (tried[v]) c.fail(A(), "state " + std::to_string(s) + " is given twice");
           if (n < 1 || n > std::numeric_limits<std::uint32_t>::max())
             c.fail(A(), "answers must be in [1, 2^32)");
           if (!(std::abs(mean) <= personal::PersonalMemory::reward_limit))
             c.fail(A(), "the mean reward must be within the reward limit (1e12)");
-          r.answers[v] = static_cast<std::uint32_t>(n);
-          r.mean[v] = mean;
+          tried[v] = true;
+          r.tried.push_back({static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(n), mean});
         });
+        std::sort(r.tried.begin(), r.tried.end(),
+                  [](const auto& x, const auto& y) { return x.index < y.index; });
         break;
       case belief: {  // optional: a file without it starts from the default prior
-        enum { b_structured, b_reacts, b_informed, b_weights };
-        KeySet bk(c, K, {"structured", "reacts", "informed", "log_weights"});
+        // Version 2 gave the log-weights that are not 0 as [hypothesis, log-weight] (read as the
+        // nearest codes), version 3 the codes as text (null: the default prior).
+        enum { b_structured, b_reacts, b_informed, b_weights, b_codes };
+        KeySet bk(c, K, {"structured", "reacts", "informed", "log_weights", "codes"});
         const std::size_t hypotheses = lattice.valid_states() * personal::band_widths;
-        r.log_weight.assign(hypotheses, 0.0);
-        std::vector<bool> seen(hypotheses, false);
+        std::vector<bool> seen;
         c.object(K, [&](const std::string& k2) {
           const std::string B = Reader::join(K, k2);
           switch (bk.see(k2)) {
             case b_structured: r.structured = c.boolean(B); break;
             case b_reacts: r.reacts = c.boolean(B); break;
             case b_informed: r.informed = c.boolean(B); break;
+            case b_codes:
+              if (version < 3) c.fail(B, "is not a known key in a version 2 file");
+              if (!c.null()) {
+                BeliefText t = parse_belief(c.string(B), hypotheses);
+                if (!t.error.empty()) c.fail(B, t.error);
+                r.belief = std::move(t.codes);
+              }
+              break;
             case b_weights:
+              if (version >= 3) c.fail(B, "is not a known key in a version 3 file (codes is)");
+              r.belief.assign(hypotheses, 0);
+              seen.assign(hypotheses, false);
               c.array(B, [&](std::size_t k) {
                 const auto W = [&] { return B + "[" + std::to_string(k) + "]"; };
                 if (k >= hypotheses)
@@ -529,12 +539,12 @@ inline void read_person(JsonCursor& c, const std::string& P, std::uint64_t versi
                   c.fail(W(), "the log-weight must be in [" + std::to_string(personal::log_floor) +
                                   ", 0]");
                 seen[h] = true;
-                r.log_weight[h] = w;
+                r.belief[h] = personal::code_of(w);
               });
               break;
           }
         });
-        bk.require({b_structured, b_reacts, b_informed, b_weights});
+        bk.require({b_structured, b_reacts, b_informed, version >= 3 ? b_codes : b_weights});
         break;
       }
       case pending: {
@@ -611,7 +621,7 @@ inline std::string memory_to_text(const personal::PersonalMemory& memory,
   return out;
 }
 
-/// @brief A memory from the text of its file (version 1 or 2); `file` names the source in errors.
+/// @brief A memory from the text of its file (version 1, 2 or 3); `file` names the source in errors.
 /// @throws io::Error naming the file and the key for anything malformed, missing, mistyped, out of
 ///   range, inconsistent with the parameters, or from a newer version.
 inline personal::PersonalMemory memory_from_text(std::string_view text, const std::string& file) {
@@ -698,7 +708,7 @@ inline void save_memory(const personal::PersonalMemory& memory, const std::strin
   detail::write_atomically(path, memory_to_text(memory, path));
 }
 
-/// @brief Loads a memory saved by save_memory (or a version 1 file), or nothing if `path` does
+/// @brief Loads a memory saved by save_memory (or a version 1 or 2 file), or nothing if `path` does
 /// not exist. Never writes.
 /// @throws io::Error naming the file (and the key) for every other failure: permissions, a
 ///   directory, a read error, a corrupt or newer file.
@@ -708,7 +718,7 @@ inline std::optional<personal::PersonalMemory> load_memory_if_exists(const std::
   return memory_from_text(*text, path);
 }
 
-/// @brief Loads a memory saved by save_memory (or a version 1 file). Never writes.
+/// @brief Loads a memory saved by save_memory (or a version 1 or 2 file). Never writes.
 /// @throws io::Error naming the file and the key; a missing file is "cannot open: No such file
 ///   or directory".
 inline personal::PersonalMemory load_memory(const std::string& path) {

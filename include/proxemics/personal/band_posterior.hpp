@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,37 @@ struct PosteriorParameters {
 /// The least log-weight of a hypothesis relative to the best (see posterior_update).
 inline constexpr double log_floor = -20.0;
 
+/// @brief A hypothesis' log-weight as a number of steps of `log_step` below the best (0 the best,
+/// floor_code at log_floor): the posterior's canonical form, 2 bytes a hypothesis, so that a saved
+/// memory reloads exactly and updates are integer sums (a step of 2^-11 is 0.05 % of a weight).
+using WeightCode = std::uint16_t;
+inline constexpr double log_step = 1.0 / 2048.0;
+inline constexpr WeightCode floor_code = 40960;  ///< −log_floor / log_step
+
+/// The log-weight of a code: −code · log_step.
+inline double log_weight_of(WeightCode q) { return -static_cast<double>(q) * log_step; }
+/// The code nearest a log-weight in [log_floor, 0] (clamped there).
+inline WeightCode code_of(double log_weight) {
+  const double q = std::round(-log_weight / log_step);
+  return static_cast<WeightCode>(std::clamp(q, 0.0, static_cast<double>(floor_code)));
+}
+/// @brief e^(log_weight_of(q)) from two tables of 161 and 256 entries (e^(−hi/8) · e^(−lo/2048)
+/// for q = 256 hi + lo): the posterior's sums need no std::exp.
+inline double weight_of(WeightCode q) {
+  struct Tables {
+    std::array<double, floor_code / 256 + 1> hi;
+    std::array<double, 256> lo;
+    Tables() {
+      for (std::size_t i = 0; i < hi.size(); ++i)
+        hi[i] = std::exp(-static_cast<double>(i * 256) * log_step);
+      for (std::size_t i = 0; i < lo.size(); ++i)
+        lo[i] = std::exp(-static_cast<double>(i) * log_step);
+    }
+  };
+  static const Tables t;
+  return t.hi[q >> 8] * t.lo[q & 255u];
+}
+
 /// @brief The band widths the posterior considers: B_i / B_p = 1 + (c − 1) · factor, c the
 /// model's ratio (band_ratio). A real person's band need not be the model's (the paper's subjects,
 /// Figs. 13–17, have B_i / B_p of 1.08–1.11 where the model gives 1.22): narrower and wider bands
@@ -91,66 +123,74 @@ inline std::array<double, band_widths> band_ratios(double c) {
   return r;
 }
 
-/// @brief The prior log-weights of a person never met, for `states` strictly increasing means
-/// states: uniform over the states, half the mass on the model's band width and the rest shared
-/// by the others (the largest weight is 0). Index: width j, state s at j · states +
-/// MeansLattice::valid_index(s).
-inline std::vector<double> default_belief(std::size_t states) {
-  std::vector<double> w(states * band_widths, std::log(0.5 / (band_widths - 1) / 0.5));
+/// @brief The prior of a person never met, for `states` strictly increasing means states: uniform
+/// over the states, half the mass on the model's band width and the rest shared by the others (the
+/// largest weight is 0, code 0). Index: width j, state s at j · states + MeansLattice::valid_index(s).
+inline std::vector<WeightCode> default_belief(std::size_t states) {
+  std::vector<WeightCode> w(states * band_widths, code_of(std::log(0.5 / (band_widths - 1) / 0.5)));
   std::fill(w.begin() + static_cast<std::ptrdiff_t>(model_band_width * states),
-            w.begin() + static_cast<std::ptrdiff_t>((model_band_width + 1) * states), 0.0);
+            w.begin() + static_cast<std::ptrdiff_t>((model_band_width + 1) * states),
+            WeightCode{0});
   return w;
 }
 
-/// @brief Adds the log-likelihood of one answer to `log_weight` (default_belief's layout). `approach` is where the robot stopped, `reacted` the reaction
-/// distance (NaN for a yes/no), `yes` the yes/no, `reacts` whether this person has reacted before
-/// (then a no inside B_p is unlikely: they would have reacted). `c` is the model's band ratio.
-inline void posterior_update(std::vector<double>& log_weight, const ApproachChain& chain, double c,
+/// @brief Adds the log-likelihood of one answer to `belief` (default_belief's layout). `approach`
+/// is where the robot stopped, `reacted` the reaction distance (NaN for a yes/no), `yes` the
+/// yes/no, `reacts` whether this person has reacted before (then a no inside B_p is unlikely: they
+/// would have reacted). `c` is the model's band ratio. Each (node, width)'s log-likelihood is
+/// rounded to a whole number of log_steps once, so the update is exact integer arithmetic.
+inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChain& chain, double c,
                              double approach, double reacted, bool yes, bool reacts,
                              const PosteriorParameters& p) {
-  const std::size_t states = log_weight.size() / band_widths;
+  const std::size_t states = belief.size() / band_widths;
   const auto ratios = band_ratios(c);
   const double lp = std::log(1.0 - p.flip), lq = std::log(p.flip);
   const double norm = 1.0 / (std::sqrt(2.0 * proxemics::pi) * p.reaction_sd);
-  double top = -std::numeric_limits<double>::infinity();
-  std::array<double, band_widths> ll{};
-  for (const auto& node : chain.nodes()) {
-    const double b = node.approach_distance;
+  const auto& nodes = chain.nodes();
+  // −log-likelihood in steps per (node, width); the new codes are q + step, shifted so the least
+  // is 0 (the largest weight 1).
+  std::vector<std::array<std::int64_t, band_widths>> steps(nodes.size());
+  const auto to_steps = [](double ll) {
+    return static_cast<std::int64_t>(std::llround(-ll / log_step));
+  };
+  for (std::size_t m = 0; m < nodes.size(); ++m) {
+    const double b = nodes[m].approach_distance;
+    // The reaction's Gaussian term depends on the node only. Bounded below, so that a reaction
+    // far from every hypothesis (no outliers allowed) leaves the weights finite.
+    double lr = 0.0;
+    if (!std::isnan(reacted)) {
+      const double z = (reacted - b) / p.reaction_sd;
+      lr = std::max(std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0),
+                    -700.0);
+    }
     for (std::size_t j = 0; j < band_widths; ++j) {
       const BandSide side = band_side(approach, b, ratios[j]);
+      double ll;
       if (std::isnan(reacted)) {
         const bool fits = (side == BandSide::band) == yes;
-        ll[j] = fits ? lp : lq;
-        if (!yes && reacts && side == BandSide::inside) ll[j] = lq;
+        ll = fits ? lp : lq;
+        if (!yes && reacts && side == BandSide::inside) ll = lq;
       } else {
-        const double z = (reacted - b) / p.reaction_sd;
-        // Bounded below, so that a reaction far from every hypothesis (no outliers allowed)
-        // leaves the weights finite.
-        ll[j] =
-            std::max(std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0),
-                     -700.0) +
-            (side == BandSide::inside ? lp : lq);
+        ll = lr + (side == BandSide::inside ? lp : lq);
       }
-    }
-    for (std::size_t s : node.states) {
-      const std::size_t k = chain.valid_index(s);
-      for (std::size_t j = 0; j < band_widths; ++j) {
-        double& w = log_weight[j * states + k];
-        w += ll[j];
-        top = std::max(top, w);
-      }
+      steps[m][j] = to_steps(ll);
     }
   }
+  std::int64_t least = std::numeric_limits<std::int64_t>::max();
+  for (std::size_t m = 0; m < nodes.size(); ++m)
+    for (std::size_t j = 0; j < band_widths; ++j) {
+      const WeightCode* row = belief.data() + j * states;
+      for (std::size_t k : nodes[m].indices) least = std::min(least, row[k] + steps[m][j]);
+    }
   // Renormalise (the largest is 0) and keep every hypothesis within e^log_floor of the best: no
   // history is final, a run of consistent answers (9 at the default flip) overturns any, so a
   // person who changes is followed.
-  for (const auto& node : chain.nodes())
-    for (std::size_t s : node.states) {
-      const std::size_t k = chain.valid_index(s);
-      for (std::size_t j = 0; j < band_widths; ++j) {
-        double& w = log_weight[j * states + k];
-        w = std::max(w - top, log_floor);
-      }
+  for (std::size_t m = 0; m < nodes.size(); ++m)
+    for (std::size_t j = 0; j < band_widths; ++j) {
+      WeightCode* row = belief.data() + j * states;
+      const std::int64_t shift = steps[m][j] - least;
+      for (std::size_t k : nodes[m].indices)
+        row[k] = static_cast<WeightCode>(std::min<std::int64_t>(row[k] + shift, floor_code));
     }
 }
 
@@ -159,52 +199,41 @@ struct NodeOdds {
   std::vector<double> band, inside;
 };
 
-inline NodeOdds node_odds(const std::vector<double>& log_weight, const ApproachChain& chain,
+inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachChain& chain,
                           double c) {
-  const std::size_t states = log_weight.size() / band_widths;
+  const std::size_t states = belief.size() / band_widths;
   const auto ratios = band_ratios(c);
   const auto& nodes = chain.nodes();
-  // Weight per (width, node): every state of a node predicts the same B_p.
-  std::vector<double> w(band_widths * nodes.size(), 0.0);
-  double total = 0.0;
-  for (std::size_t m = 0; m < nodes.size(); ++m)
-    for (std::size_t s : nodes[m].states) {
-      const std::size_t k = chain.valid_index(s);
-      for (std::size_t j = 0; j < band_widths; ++j)
-        w[j * nodes.size() + m] += std::exp(log_weight[j * states + k]);
-    }
-  for (double x : w) total += x;
+  const std::size_t n = nodes.size();
   NodeOdds o;
-  o.band.assign(nodes.size(), 0.0);
-  o.inside.assign(nodes.size(), 0.0);
-  // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
-  // (b ≤ d ≤ c b) of one width are two runs of nodes: prefix sums and two binary searches per
-  // width and node instead of a sum over every node (band_side's tests, the same sets).
-  std::vector<double> prefix(nodes.size() + 1);
+  o.band.assign(n, 0.0);
+  o.inside.assign(n, 0.0);
+  // prefix[m] = the weight of one width's nodes before m (every state of a node predicts the
+  // same B_p).
+  std::vector<double> prefix(n + 1);
+  double total = 0.0;
   for (std::size_t j = 0; j < band_widths; ++j) {
+    const WeightCode* row = belief.data() + j * states;
     prefix[0] = 0.0;
-    for (std::size_t m = 0; m < nodes.size(); ++m)
-      prefix[m + 1] = prefix[m] + w[j * nodes.size() + m];
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
+    for (std::size_t m = 0; m < n; ++m) {
+      double w = 0.0;
+      for (std::size_t k : nodes[m].indices) w += weight_of(row[k]);
+      prefix[m + 1] = prefix[m] + w;
+    }
+    total += prefix[n];
+    // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
+    // (b ≤ d ≤ c b) of one width are two runs of nodes whose ends only move up as d does
+    // (band_side's tests, the same sets): two pointers over the nodes per width.
+    std::size_t in = 0, near = 0;
+    for (std::size_t k = 0; k < n; ++k) {
       const double d = nodes[k].approach_distance;
-      const auto first = [&](auto&& holds) {  // the first node m where holds(b_m)
-        std::size_t lo = 0, hi = nodes.size();
-        while (lo < hi) {
-          const std::size_t mid = lo + (hi - lo) / 2;
-          if (holds(nodes[mid].approach_distance))
-            hi = mid;
-          else
-            lo = mid + 1;
-        }
-        return lo;
-      };
-      const std::size_t in = first([&](double b) { return d < b * (1.0 - 1e-9); });
-      const std::size_t near = first([&](double b) { return d <= ratios[j] * b * (1.0 + 1e-9); });
-      o.inside[k] += prefix[nodes.size()] - prefix[in];
+      while (in < n && !(d < nodes[in].approach_distance * (1.0 - 1e-9))) ++in;
+      while (near < n && !(d <= ratios[j] * nodes[near].approach_distance * (1.0 + 1e-9))) ++near;
+      o.inside[k] += prefix[n] - prefix[in];
       o.band[k] += prefix[in] - prefix[near];
     }
   }
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     o.band[k] /= total;
     o.inside[k] /= total;
   }
@@ -213,9 +242,9 @@ inline NodeOdds node_odds(const std::vector<double>& log_weight, const ApproachC
 
 /// @brief The node of largest P(band) − caution · P(inside B_p); ties go to the node nearest
 /// `here` (fewest changes for the person).
-inline std::size_t posterior_node(const std::vector<double>& log_weight, const ApproachChain& chain,
+inline std::size_t posterior_node(const std::vector<WeightCode>& belief, const ApproachChain& chain,
                                   double c, std::size_t here, const PosteriorParameters& p) {
-  const NodeOdds o = node_odds(log_weight, chain, c);
+  const NodeOdds o = node_odds(belief, chain, c);
   std::size_t best = here;
   double best_score = -std::numeric_limits<double>::infinity();
   const auto gap = [here](std::size_t k) { return k > here ? k - here : here - k; };

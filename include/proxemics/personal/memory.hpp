@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -97,36 +98,64 @@ inline const char* to_string(FeedbackStatus s) {
 /// @brief One person in the memory: what resuming needs and nothing derived (io/memory_json.hpp
 /// saves all of it; the approach chain is a cache of the memory, rebuilt when needed).
 ///
-/// The answer tables hold one entry per strictly increasing means state, numbered by
-/// MeansLattice::valid_index (165 at a step of 0.1): use `answers_at` / `mean_at` with a flat state.
+/// The answer table holds the tried strictly increasing means states only, numbered by
+/// MeansLattice::valid_index (of 165 at a step of 0.1): use `answers_at` / `mean_at` with a flat
+/// state.
 struct PersonRecord {
+  /// One tried state: its number (MeansLattice::valid_index), answers (≥ 1) and mean reward.
+  struct Tried {
+    std::uint32_t index = 0;
+    std::uint32_t answers = 0;
+    double mean = 0.0;
+    bool operator==(const Tried& o) const {
+      return index == o.index && answers == o.answers && mean == o.mean;
+    }
+  };
+
   /// The observation of the last proposal; its `time` is when the person was last seen.
   Observation last_observation;
   Eigen::Vector2d last_robot = Eigen::Vector2d::Zero();  ///< the robot position then
-  std::size_t state = 0;     ///< the current means state (flat grid index, strictly increasing)
-  std::vector<double> mean;  ///< mean reward per valid state (0 where never answered)
-  std::vector<std::uint32_t> answers;  ///< answers per valid state
-  std::uint64_t trials = 0;            ///< answers learned from (ε's t)
-  std::uint64_t next_trial = 0;     ///< the trial number of the next new proposal (withdrawn count)
-  std::uint64_t rng_state = 0;      ///< the person's SplitMix64 state
+  std::size_t state = 0;         ///< the current means state (flat grid index, strictly increasing)
+  std::vector<Tried> tried;      ///< the tried states, by ascending index (answers > 0)
+  std::uint64_t trials = 0;      ///< answers learned from (ε's t)
+  std::uint64_t next_trial = 0;  ///< the trial number of the next new proposal (withdrawn count)
+  std::uint64_t rng_state = 0;   ///< the person's SplitMix64 state
   std::optional<Proposal> pending;  ///< the proposal awaiting feedback
   std::size_t pending_action = 0;   ///< its move (ApproachMove)
-  /// The band posterior (band_posterior.hpp): a log-weight per (band width, valid state), the
-  /// largest 0, from the prior and the person's yes/no and reaction answers.
-  std::vector<double> log_weight;
+  /// The band posterior (band_posterior.hpp): a WeightCode per (band width, valid state), the
+  /// largest weight code 0, from the prior and the person's yes/no and reaction answers; empty
+  /// while it is default_belief (a person who gave rewards only and had no population prior).
+  std::vector<WeightCode> belief;
   bool structured = false;  ///< has answered yes/no or with a reaction: the posterior chooses
   bool reacts = false;      ///< has reacted at least once (a later no is then not "too close")
   bool informed = false;    ///< the prior came from people met (the first approach follows it)
 
   /// Answers at flat state `state` (0 for a state that is not strictly increasing).
   std::uint32_t answers_at(const MeansLattice& lattice, std::size_t flat) const {
-    const std::size_t k = lattice.valid_index(flat);
-    return k < answers.size() ? answers[k] : 0;
+    const Tried* t = find(lattice.valid_index(flat));
+    return t ? t->answers : 0;
   }
   /// Mean reward at flat state `state` (0 where never answered).
   double mean_at(const MeansLattice& lattice, std::size_t flat) const {
-    const std::size_t k = lattice.valid_index(flat);
-    return k < mean.size() ? mean[k] : 0.0;
+    const Tried* t = find(lattice.valid_index(flat));
+    return t ? t->mean : 0.0;
+  }
+  /// The entry of state number `index`, nullptr if never tried.
+  const Tried* find(std::size_t index) const {
+    const auto it = std::lower_bound(tried.begin(), tried.end(), index,
+                                     [](const Tried& t, std::size_t i) { return t.index < i; });
+    return it != tried.end() && it->index == index ? &*it : nullptr;
+  }
+  /// @brief The mean reward and answers of every one of `states` valid states (0 where never
+  /// tried): the dense tables plan_chain reads.
+  void dense_tables(std::size_t states, std::vector<double>& mean,
+                    std::vector<std::uint32_t>& answers) const {
+    mean.assign(states, 0.0);
+    answers.assign(states, 0);
+    for (const Tried& t : tried) {
+      mean.at(t.index) = t.mean;
+      answers[t.index] = t.answers;
+    }
   }
 };
 
@@ -142,6 +171,9 @@ class PersonalMemory {
  public:
   /// The most approach chains kept (the people proposed to most recently).
   static constexpr std::size_t chain_cache_size = 64;
+  /// The most people a newcomer's population prior pools: those who answered and were seen last
+  /// (band_posterior.hpp, PosteriorParameters::population).
+  static constexpr std::size_t population_pool = 64;
   /// The largest |R| a Reward may have: a mean reward is a weighted average of rewards, so no
   /// mean can overflow (to ±inf) and every memory can be saved and read back.
   static constexpr double reward_limit = 1e12;
@@ -216,10 +248,19 @@ class PersonalMemory {
       }
       next = evaluate(*chain, to, r.next_trial);
     }
+    // The (last seen, id) entry to move if the time changes (found before: finding may allocate).
+    auto met_entry = d.met.end();
+    if (known && known->trials > 0 && known->last_observation.time != person.time)
+      met_entry = d.met.find({known->last_observation.time, person.id});
     d.keep_chain(person.id, key, chain, entry);  // a cache: harmless if what follows throws
     PersonRecord& w =
         known ? it->second : d.people.emplace(person.id, std::move(*fresh)).first->second;
-    // From here nothing throws.
+    // From here nothing throws (a node of `met` is moved, not allocated).
+    if (met_entry != d.met.end()) {
+      auto node = d.met.extract(met_entry);
+      node.value().first = person.time;
+      d.met.insert(std::move(node));
+    }
     set_observation(w.last_observation, person);
     w.last_robot = robot;
     w.rng_state = rng;
@@ -235,14 +276,14 @@ class PersonalMemory {
   /// non-finite reward or one beyond ±reward_limit; std::out_of_range for an unknown id; std::logic_error with no pending
   /// proposal.
   void feedback(const std::string& id, Reward reward) {
-    learn(pending_record(id), signal(id, reward));
+    learn(id, pending_record(id), signal(id, reward));
   }
 
   /// @brief Yes/no: +1 / −1.
   void feedback(const std::string& id, Acceptable answer) {
     PersonRecord& r = pending_record(id);
     observe(id, r, std::numeric_limits<double>::quiet_NaN(), answer.yes);
-    learn(r, signal(answer));
+    learn(id, r, signal(answer));
   }
 
   /// @brief The person reacted `d.distance` metres away: −min(1, |approach − d| / reaction_scale).
@@ -250,7 +291,7 @@ class PersonalMemory {
     check_reaction(id, d);
     PersonRecord& r = pending_record(id);
     observe(id, r, d.distance, false);
-    learn(r, signal(r, d));
+    learn(id, r, signal(r, d));
   }
 
   /// @brief The reward R for trial `trial` of `id`: learned only if that trial is the pending one
@@ -346,7 +387,10 @@ class PersonalMemory {
   /// They are gone from the next save; seen again, they start anew.
   bool erase(const std::string& id) {
     d_->drop_chain(id);
-    return d_->people.erase(id) != 0;
+    const auto it = d_->people.find(id);
+    if (it == d_->people.end()) return false;
+    d_->forget(it);
+    return true;
   }
   /// @brief Forgets everyone last seen before `time` (strictly); returns how many.
   /// @throws std::invalid_argument for a NaN time.
@@ -358,7 +402,7 @@ class PersonalMemory {
     for (auto it = d_->people.begin(); it != d_->people.end();) {
       if (it->second.last_observation.time < time) {
         d_->drop_chain(it->first);
-        it = d_->people.erase(it);
+        it = d_->forget(it);
         ++n;
       } else {
         ++it;
@@ -399,29 +443,51 @@ class PersonalMemory {
       return d.lattice.valid_index(s) != MeansLattice::npos;
     };
     const std::string who = "proxemics::personal::PersonalMemory: the record of '" + id + "' ";
-    if (r.mean.size() != valid || r.answers.size() != valid || !proposable(r.state) ||
+    if (!proposable(r.state) ||
         (r.pending && (!proposable(r.pending->state) || r.pending_action >= approach_moves)))
       throw std::invalid_argument(who + "does not fit the memory's grid");
-    for (double m : r.mean)
-      if (!(std::abs(m) <= reward_limit))
+    for (std::size_t k = 0; k < r.tried.size(); ++k) {
+      const PersonRecord::Tried& t = r.tried[k];
+      if (t.index >= valid || (k > 0 && t.index <= r.tried[k - 1].index) || t.answers == 0)
+        throw std::invalid_argument(
+            who +
+            "has an answer table that does not fit the memory's grid "
+            "(state numbers ascending, below the valid states, answers > 0)");
+      if (!(std::abs(t.mean) <= reward_limit))
         throw std::invalid_argument(who +
                                     "holds a mean reward that is not finite or beyond "
                                     "reward_limit");
-    if (r.log_weight.empty()) r.log_weight = default_belief(valid);
-    if (r.log_weight.size() != valid * band_widths)
+    }
+    if (!r.belief.empty() && r.belief.size() != valid * band_widths)
       throw std::invalid_argument(who + "has a band posterior that does not fit the memory's grid");
-    for (double w : r.log_weight)
-      if (!(w >= log_floor && w <= 0.0))
-        throw std::invalid_argument(who + "has a log-weight outside [" + std::to_string(log_floor) +
-                                    ", 0]");
+    for (WeightCode q : r.belief)
+      if (q > floor_code)
+        throw std::invalid_argument(who + "has a weight code above floor_code (" +
+                                    std::to_string(floor_code) + ")");
+    if (r.belief == d.prior) r.belief = {};  // the default, kept implicitly
     if (r.pending &&
         (!std::isfinite(r.pending->sigma_si) || !std::isfinite(r.pending->approach_distance)))
       throw std::invalid_argument(who + "has a non-finite pending proposal");
     if (r.pending && r.pending->trial >= r.next_trial)
       throw std::invalid_argument(who + "has a pending trial number not below its next one");
     if (r.pending) r.pending->means = means_of(r.pending->state);
+    r.tried.shrink_to_fit();
+    // The (last seen, id) entry first, then the record: if either allocation fails the memory is
+    // unchanged.
+    const std::pair<double, std::string> key{r.last_observation.time, id};
+    const bool added = r.trials > 0 && d.met.insert(key).second;
+    auto it = d.people.end();
+    try {
+      it = d.people.try_emplace(id).first;
+    } catch (...) {
+      if (added) d.met.erase(key);
+      throw;
+    }
+    PersonRecord& old = it->second;
+    if (old.trials > 0 && !(r.trials > 0 && old.last_observation.time == key.first))
+      d.met.erase({old.last_observation.time, id});
     d.drop_chain(id);
-    d.people[id] = std::move(r);
+    old = std::move(r);
   }
 
  private:
@@ -440,14 +506,20 @@ class PersonalMemory {
     MeansLattice lattice;
     double band_ratio;  // B_i / B_p of the robot's model (band_posterior.hpp)
     std::size_t initial_state = 0;
+    std::vector<WeightCode>
+        prior;  // default_belief, the posterior of a record whose belief is empty
     std::map<std::string, PersonRecord> people;
+    // (last seen, id) of everyone who has answered (trials > 0): the population prior's pool is
+    // its last population_pool entries.
+    std::set<std::pair<double, std::string>> met;
     std::vector<CachedChain> chains;  // least recently used first
 
     Data(MemoryParameters p, std::uint64_t s)
         : parameters((p.validate(), std::move(p))),
           seed(s),
           lattice(parameters.geometry.lattice()),
-          band_ratio(personal::band_ratio(parameters.geometry)) {
+          band_ratio(personal::band_ratio(parameters.geometry)),
+          prior(default_belief(lattice.valid_states())) {
       const learning::GridSpace space = lattice.space();
       initial_state =
           space.encode(space.point_of({parameters.initial.familiar, parameters.initial.acquaintance,
@@ -471,10 +543,7 @@ class PersonalMemory {
     PersonRecord new_record(const std::string& id) const {
       PersonRecord r;
       r.state = initial_state;
-      r.mean.assign(lattice.valid_states(), 0.0);
-      r.answers.assign(lattice.valid_states(), 0);
       r.rng_state = seed ^ detail::hash_id(id);
-      r.log_weight = default_belief(lattice.valid_states());
       return r;
     }
 
@@ -507,6 +576,12 @@ class PersonalMemory {
         it->chain = std::move(chain);
         std::rotate(it, it + 1, chains.end());
       }
+    }
+    // Erases a person (and their entry in `met`); the next person.
+    std::map<std::string, PersonRecord>::iterator forget(
+        std::map<std::string, PersonRecord>::iterator it) {
+      if (it->second.trials > 0) met.erase({it->second.last_observation.time, it->first});
+      return people.erase(it);
     }
     void drop_chain(const std::string& id) {
       for (auto it = chains.begin(); it != chains.end(); ++it)
@@ -572,9 +647,17 @@ class PersonalMemory {
     if (eps > 0.0 && rng.uniform() < eps)
       a = rng.below(approach_moves);
     else
-      a = greedy_move(plan_chain(chain, r.mean, r.answers, l), chain.node_of(r.state));
+      a = greedy_move(plan_of(r, chain), chain.node_of(r.state));
     rng_state = rng.state;
     return a;
+  }
+
+  // The chain's values from the person's answers (plan_chain on their dense tables).
+  ChainValues plan_of(const PersonRecord& r, const ApproachChain& chain) const {
+    std::vector<double> mean;
+    std::vector<std::uint32_t> answers;
+    r.dense_tables(d_->lattice.valid_states(), mean, answers);
+    return plan_chain(chain, mean, answers, d_->parameters.learner);
   }
 
   PersonRecord& record(const std::string& id) {
@@ -627,50 +710,52 @@ class PersonalMemory {
   }
 
   // A newcomer's prior over (band width, means state): `population` of the pooled beliefs of the
-  // people met, the rest default_belief. A person who answered yes/no or reacted gives their
-  // posterior; one who gave rewards only gives the states of the node their R-learner rates best
-  // (with the default widths). Each belief counts once, normalised to sum 1.
+  // people met, the rest default_belief. The pool is the population_pool people who answered and
+  // were seen last (ties: the larger id), so a newcomer costs the same in a memory of any size. A
+  // person who answered yes/no or reacted gives their posterior; one who gave rewards only gives
+  // the states of the node their R-learner rates best (with the default widths). Each belief
+  // counts once, normalised to sum 1.
   void population_prior(PersonRecord& r) const {
     const double w = d_->parameters.posterior.population;
-    if (w <= 0.0) return;
+    if (w <= 0.0 || d_->met.empty()) return;
     const std::size_t states = d_->lattice.valid_states();
-    const std::vector<double> fallback = default_belief(states);
-    // exp(log-weights) of `belief` where `keep` (per valid state) holds, summing to 1.
-    const auto normalised = [&](const std::vector<double>& belief, const std::vector<bool>& keep) {
-      std::vector<double> x(belief.size(), 0.0);
+    const std::vector<WeightCode>& fallback = d_->prior;
+    // Adds the weights of `belief` where `keep` (per valid state) holds, normalised to sum 1.
+    const auto add = [&](std::vector<double>& to, const std::vector<WeightCode>& belief,
+                         const std::vector<bool>& keep) {
       double total = 0.0;
       for (std::size_t i = 0; i < belief.size(); ++i)
-        if (keep[i % states]) total += x[i] = std::exp(belief[i]);
-      for (double& v : x) v /= total;
-      return x;
+        if (keep[i % states]) total += weight_of(belief[i]);
+      for (std::size_t i = 0; i < belief.size(); ++i)
+        if (keep[i % states]) to[i] += weight_of(belief[i]) / total;
     };
     const std::vector<bool> all(states, true);
     std::vector<double> pooled(fallback.size(), 0.0);
     std::size_t met = 0;
-    for (const auto& [id, q] : d_->people) {
-      if (q.trials == 0) continue;
-      std::vector<double> x;
+    for (auto e = d_->met.rbegin(); e != d_->met.rend() && met < population_pool; ++e, ++met) {
+      const std::string& id = e->second;
+      const PersonRecord& q = d_->people.at(id);
       if (q.structured) {
-        x = normalised(q.log_weight, all);
+        add(pooled, q.belief.empty() ? fallback : q.belief, all);
       } else {
         const std::shared_ptr<const ApproachChain> chain = chain_of(id, q);
         std::vector<bool> best(states, false);
-        for (std::size_t s : chain->nodes()[chain->node_of(best_state_on(q, *chain))].states)
-          best[d_->lattice.valid_index(s)] = true;
-        x = normalised(fallback, best);
+        for (std::size_t k : chain->nodes()[chain->node_of(best_state_on(q, *chain))].indices)
+          best[k] = true;
+        add(pooled, fallback, best);
       }
-      for (std::size_t i = 0; i < x.size(); ++i) pooled[i] += x[i];
-      ++met;
     }
-    if (met == 0) return;
-    const std::vector<double> base = normalised(fallback, all);
+    std::vector<double> base(fallback.size(), 0.0);
+    add(base, fallback, all);
+    std::vector<double> log_weight(fallback.size());
     double top = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < pooled.size(); ++i) {
-      r.log_weight[i] = std::max(
+      log_weight[i] = std::max(
           std::log((1.0 - w) * base[i] + w * pooled[i] / static_cast<double>(met)), -700.0);
-      top = std::max(top, r.log_weight[i]);
+      top = std::max(top, log_weight[i]);
     }
-    for (double& v : r.log_weight) v = std::max(v - top, log_floor);
+    r.belief.resize(fallback.size());
+    for (std::size_t i = 0; i < pooled.size(); ++i) r.belief[i] = code_of(log_weight[i] - top);
     r.informed = true;
   }
 
@@ -678,7 +763,7 @@ class PersonalMemory {
   // does not build it again).
   std::size_t best_state_on(const PersonRecord& r, const ApproachChain& chain) const {
     if (r.structured) return posterior_state(r, chain);
-    const ChainValues v = plan_chain(chain, r.mean, r.answers, d_->parameters.learner);
+    const ChainValues v = plan_of(r, chain);
     const std::size_t here = chain.node_of(r.state);
     std::size_t best = here;
     for (std::size_t k = 0; k < v.mean.size(); ++k) {
@@ -695,15 +780,17 @@ class PersonalMemory {
   // one if the node does not change, else the member of the node nearest it.
   std::size_t posterior_state(const PersonRecord& r, const ApproachChain& chain) const {
     const std::size_t here = chain.node_of(r.state);
-    const std::size_t k =
-        posterior_node(r.log_weight, chain, d_->band_ratio, here, d_->parameters.posterior);
+    const std::size_t k = posterior_node(r.belief.empty() ? d_->prior : r.belief, chain,
+                                         d_->band_ratio, here, d_->parameters.posterior);
     return k == here ? r.state : chain.representative(k, r.state);
   }
 
   // A yes/no (reacted NaN) or reaction answer to the pending approach enters the posterior.
   void observe(const std::string& id, PersonRecord& r, double reacted, bool yes) const {
-    posterior_update(r.log_weight, *chain_of(id, r), d_->band_ratio, r.pending->approach_distance,
-                     reacted, yes, r.reacts, d_->parameters.posterior);
+    const std::shared_ptr<const ApproachChain> chain = chain_of(id, r);
+    if (r.belief.empty()) r.belief = d_->prior;
+    posterior_update(r.belief, *chain, d_->band_ratio, r.pending->approach_distance, reacted, yes,
+                     r.reacts, d_->parameters.posterior);
     r.structured = true;
     if (!std::isnan(reacted)) r.reacts = true;
   }
@@ -715,18 +802,31 @@ class PersonalMemory {
     PersonRecord& r = it->second;
     if (!r.pending) return FeedbackStatus::no_pending_trial;
     if (r.pending->trial != trial) return FeedbackStatus::other_trial;
-    learn(r, signal_of(r));
+    learn(id, r, signal_of(r));
     return FeedbackStatus::learned;
   }
 
   // The answer updates the running mean of the proposed state (step max(alpha_min, 1/n)).
-  void learn(PersonRecord& r, double reward) {
+  void learn(const std::string& id, PersonRecord& r, double reward) {
     const std::size_t s = r.pending->state;
-    const std::size_t k = d_->lattice.valid_index(s);
-    std::uint32_t& n = r.answers[k];
-    if (n < std::numeric_limits<std::uint32_t>::max()) ++n;
-    const double step = std::max(d_->parameters.learner.alpha_min, 1.0 / static_cast<double>(n));
-    r.mean[k] += step * (reward - r.mean[k]);
+    const std::uint32_t k = static_cast<std::uint32_t>(d_->lattice.valid_index(s));
+    auto at =
+        std::lower_bound(r.tried.begin(), r.tried.end(), k,
+                         [](const PersonRecord::Tried& t, std::uint32_t i) { return t.index < i; });
+    if (at == r.tried.end() || at->index != k) at = r.tried.insert(at, {k, 0, 0.0});
+    if (r.trials == 0) {
+      try {
+        d_->met.insert({r.last_observation.time, id});
+      } catch (...) {
+        if (at->answers == 0) r.tried.erase(at);
+        throw;
+      }
+    }
+    PersonRecord::Tried& t = *at;
+    if (t.answers < std::numeric_limits<std::uint32_t>::max()) ++t.answers;
+    const double step =
+        std::max(d_->parameters.learner.alpha_min, 1.0 / static_cast<double>(t.answers));
+    t.mean += step * (reward - t.mean);
     ++r.trials;
     r.state = s;
     r.pending.reset();
