@@ -195,18 +195,26 @@ TEST_CASE(
     std::string t = good;
     t.insert(at + key.size(), "!");
     refuse(t, "belief.codes: is not base64 (character '!')");
-    t = good;
-    t.insert(at + key.size(), codes);  // the posterior twice
-    refuse(t, "belief.codes: holds more than 1155 weight codes");
-    t = good;
-    t.replace(at + key.size(), codes.size(), "DwA");  // one run of 15 codes of 0
-    refuse(t, "belief.codes: holds 15 weight codes, not 1155");
-    t = good;
-    t.replace(at + key.size(), codes.size(), "AYCAAw");  // a run of 1 code of 49152
-    refuse(t, "belief.codes: holds a weight code above 40960");
-    t = good;
-    t.replace(at + key.size(), codes.size(), "AYC");  // a run whose code is cut off
-    refuse(t, "belief.codes: ends inside a run");
+    // Texts made of the file's bytes (belief_text.hpp): varints, then packed palette numbers.
+    const auto text_of = [](const std::string& bytes) {
+      std::string out;
+      proxemics::io::detail::append_base64(out, bytes);
+      return out;
+    };
+    const auto with_codes = [&](const std::string& text) {
+      std::string u = good;
+      return u.replace(at + key.size(), codes.size(), text);
+    };
+    refuse(with_codes(codes + codes), "belief.codes: holds more than 1155 weight codes");
+    refuse(with_codes(codes.substr(0, codes.size() / 2)), "belief.codes: ends early");
+    refuse(with_codes(text_of(std::string("\x01\x80\x80\x03", 4))),  // one code, 49152
+           "belief.codes: holds a weight code above 40960");
+    refuse(with_codes(text_of(std::string("\x02\x05\x00", 3) + std::string(145, '\0'))),
+           "belief.codes: has a palette that does not ascend");
+    // Three codes, 2 bits each, every number 3.
+    refuse(with_codes(text_of(std::string("\x03\x00\x01\x01", 4) + std::string(289, '\xff'))),
+           "belief.codes: holds a number beyond its palette of 3 codes");
+    refuse(with_codes(text_of(std::string("\x00", 1))), "belief.codes: has a palette of 0 codes");
     refuse(replace("\"codes\": ", "\"log_weights\": [], \"codes\": "),
            "belief.log_weights: is not a known key in a version 3 file");
     refuse(replace("\"reacts\": false", "\"reacts\": 0"), "reacts");

@@ -755,7 +755,10 @@ class PersonalMemory {
       top = std::max(top, log_weight[i]);
     }
     r.belief.resize(fallback.size());
-    for (std::size_t i = 0; i < pooled.size(); ++i) r.belief[i] = code_of(log_weight[i] - top);
+    // Kept to 1/16 of a nat (a weight within 3 %): a prior of a few dozen distinct codes, which
+    // the memory file holds in 6 bits each (io/detail/belief_text.hpp).
+    for (std::size_t i = 0; i < pooled.size(); ++i)
+      r.belief[i] = code_of(std::round((log_weight[i] - top) * 16.0) / 16.0);
     r.informed = true;
   }
 

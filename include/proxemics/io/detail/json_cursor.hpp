@@ -297,6 +297,18 @@ class JsonCursor {
       }
       if (static_cast<unsigned char>(c) < 0x20) syntax("a control character in a string");
       if (c != '\\') {
+        // A run of plain ASCII at once (most strings hold nothing else).
+        std::size_t j = i_;
+        while (j < t_.size()) {
+          const auto u = static_cast<unsigned char>(t_[j]);
+          if (u < 0x20 || u >= 0x80 || u == '"' || u == '\\') break;
+          ++j;
+        }
+        if (j > i_) {
+          out.append(t_.data() + i_, j - i_);
+          i_ = j;
+          continue;
+        }
         const std::size_t n = utf8_sequence(t_, i_);
         if (n == 0) syntax("a string that is not valid UTF-8");
         out.append(t_.data() + i_, n);
