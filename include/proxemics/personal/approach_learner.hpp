@@ -234,6 +234,7 @@ class ApproachChain {
     first.push_back(entries.size());
     sigma_of_.assign(space.num_states(), 0.0);
     distance_of_.assign(space.num_states(), 0.0);
+    node_of_index_.assign(lattice.valid_states(), 0);
     nodes_.resize(first.size() - 1);
     double distance = 0.0;
     for (std::size_t k = 0; k + 1 < first.size(); ++k) {
@@ -251,6 +252,7 @@ class ApproachChain {
         node.states.push_back(e.state);
         node.indices.push_back(lattice.valid_index(e.state));
         node_of_[e.state] = k;
+        node_of_index_[node.indices.back()] = static_cast<std::uint32_t>(k);
       }
       node.sigma_si = entries[first[k]].sigma;
       node.approach_distance = distance_of_[entries[first[k]].state];
@@ -277,6 +279,9 @@ class ApproachChain {
 
   /// The node of a flat state, npos for a state that is not strictly increasing.
   std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
+  /// The node of every strictly increasing state by its number (MeansLattice::valid_index): what
+  /// a pass over a person's tables in their order reads.
+  const std::vector<std::uint32_t>& node_of_index() const { return node_of_index_; }
   /// The number of a strictly increasing flat state in a person's answer tables
   /// (MeansLattice::valid_index).
   std::size_t valid_index(std::size_t state) const { return lattice_.valid_index(state); }
@@ -337,6 +342,7 @@ class ApproachChain {
   MeansLattice lattice_;
   std::vector<Node> nodes_;
   std::vector<std::size_t> node_of_;
+  std::vector<std::uint32_t> node_of_index_;
   std::vector<double> sigma_of_, distance_of_;
 };
 

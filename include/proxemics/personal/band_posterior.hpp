@@ -78,20 +78,24 @@ inline WeightCode code_of(double log_weight) {
 }
 /// @brief e^(log_weight_of(q)) from two tables of 161 and 256 entries (e^(−hi/8) · e^(−lo/2048)
 /// for q = 256 hi + lo): the posterior's sums need no std::exp.
-inline double weight_of(WeightCode q) {
-  struct Tables {
-    std::array<double, floor_code / 256 + 1> hi;
-    std::array<double, 256> lo;
-    Tables() {
-      for (std::size_t i = 0; i < hi.size(); ++i)
-        hi[i] = std::exp(-static_cast<double>(i * 256) * log_step);
-      for (std::size_t i = 0; i < lo.size(); ++i)
-        lo[i] = std::exp(-static_cast<double>(i) * log_step);
-    }
-  };
-  static const Tables t;
-  return t.hi[q >> 8] * t.lo[q & 255u];
+struct WeightTable {
+  std::array<double, floor_code / 256 + 1> hi;
+  std::array<double, 256> lo;
+  WeightTable() {
+    for (std::size_t i = 0; i < hi.size(); ++i)
+      hi[i] = std::exp(-static_cast<double>(i * 256) * log_step);
+    for (std::size_t i = 0; i < lo.size(); ++i)
+      lo[i] = std::exp(-static_cast<double>(i) * log_step);
+  }
+  double operator()(WeightCode q) const { return hi[q >> 8] * lo[q & 255u]; }
+};
+/// The one WeightTable (built on first use).
+inline const WeightTable& weight_table() {
+  static const WeightTable t;
+  return t;
 }
+/// e^(log_weight_of(q)).
+inline double weight_of(WeightCode q) { return weight_table()(q); }
 
 /// @brief The band widths the posterior considers: B_i / B_p = 1 + (c − 1) · factor, c the
 /// model's ratio (band_ratio). A real person's band need not be the model's (the paper's subjects,
@@ -147,12 +151,10 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
   const double lp = std::log(1.0 - p.flip), lq = std::log(p.flip);
   const double norm = 1.0 / (std::sqrt(2.0 * proxemics::pi) * p.reaction_sd);
   const auto& nodes = chain.nodes();
-  // −log-likelihood in steps per (node, width); the new codes are q + step, shifted so the least
-  // is 0 (the largest weight 1).
-  std::vector<std::array<std::int64_t, band_widths>> steps(nodes.size());
-  const auto to_steps = [](double ll) {
-    return static_cast<std::int64_t>(std::llround(-ll / log_step));
-  };
+  const std::vector<std::uint32_t>& node_of = chain.node_of_index();
+  // −log-likelihood in steps per (width, node): the new codes are q + steps, shifted so that the
+  // least is 0 (the largest weight 1).
+  std::vector<std::int32_t> steps(band_widths * nodes.size());
   for (std::size_t m = 0; m < nodes.size(); ++m) {
     const double b = nodes[m].approach_distance;
     // The reaction's Gaussian term depends on the node only. Bounded below, so that a reaction
@@ -173,25 +175,26 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
       } else {
         ll = lr + (side == BandSide::inside ? lp : lq);
       }
-      steps[m][j] = to_steps(ll);
+      steps[j * nodes.size() + m] = static_cast<std::int32_t>(std::lround(-ll / log_step));
     }
   }
-  std::int64_t least = std::numeric_limits<std::int64_t>::max();
-  for (std::size_t m = 0; m < nodes.size(); ++m)
-    for (std::size_t j = 0; j < band_widths; ++j) {
-      const WeightCode* row = belief.data() + j * states;
-      for (std::size_t k : nodes[m].indices) least = std::min(least, row[k] + steps[m][j]);
+  // One pass in the tables' order (each state reads its node's steps), then the shift. Renormalised
+  // (the largest is 0) and every hypothesis kept within e^log_floor of the best: no history is
+  // final, a run of consistent answers (9 at the default flip) overturns any, so a person who
+  // changes is followed.
+  std::vector<std::int32_t> next(belief.size());
+  std::int32_t least = std::numeric_limits<std::int32_t>::max();
+  for (std::size_t j = 0; j < band_widths; ++j) {
+    const WeightCode* row = belief.data() + j * states;
+    const std::int32_t* step = steps.data() + j * nodes.size();
+    std::int32_t* to = next.data() + j * states;
+    for (std::size_t k = 0; k < states; ++k) {
+      to[k] = row[k] + step[node_of[k]];
+      least = std::min(least, to[k]);
     }
-  // Renormalise (the largest is 0) and keep every hypothesis within e^log_floor of the best: no
-  // history is final, a run of consistent answers (9 at the default flip) overturns any, so a
-  // person who changes is followed.
-  for (std::size_t m = 0; m < nodes.size(); ++m)
-    for (std::size_t j = 0; j < band_widths; ++j) {
-      WeightCode* row = belief.data() + j * states;
-      const std::int64_t shift = steps[m][j] - least;
-      for (std::size_t k : nodes[m].indices)
-        row[k] = static_cast<WeightCode>(std::min<std::int64_t>(row[k] + shift, floor_code));
-    }
+  }
+  for (std::size_t i = 0; i < belief.size(); ++i)
+    belief[i] = static_cast<WeightCode>(std::min<std::int32_t>(next[i] - least, floor_code));
 }
 
 /// @brief P(band) and P(inside B_p) of each chain node's approach under the posterior.
@@ -210,6 +213,7 @@ inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachC
   o.inside.assign(n, 0.0);
   // prefix[m] = the weight of one width's nodes before m (every state of a node predicts the
   // same B_p).
+  const WeightTable& exp_of = weight_table();
   std::vector<double> prefix(n + 1);
   double total = 0.0;
   for (std::size_t j = 0; j < band_widths; ++j) {
@@ -217,7 +221,7 @@ inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachC
     prefix[0] = 0.0;
     for (std::size_t m = 0; m < n; ++m) {
       double w = 0.0;
-      for (std::size_t k : nodes[m].indices) w += weight_of(row[k]);
+      for (std::size_t k : nodes[m].indices) w += exp_of(row[k]);
       prefix[m + 1] = prefix[m] + w;
     }
     total += prefix[n];

@@ -721,13 +721,14 @@ class PersonalMemory {
     const std::size_t states = d_->lattice.valid_states();
     const std::vector<WeightCode>& fallback = d_->prior;
     // Adds the weights of `belief` where `keep` (per valid state) holds, normalised to sum 1.
+    const WeightTable& exp_of = weight_table();
     const auto add = [&](std::vector<double>& to, const std::vector<WeightCode>& belief,
                          const std::vector<bool>& keep) {
       double total = 0.0;
       for (std::size_t i = 0; i < belief.size(); ++i)
-        if (keep[i % states]) total += weight_of(belief[i]);
+        if (keep[i % states]) total += exp_of(belief[i]);
       for (std::size_t i = 0; i < belief.size(); ++i)
-        if (keep[i % states]) to[i] += weight_of(belief[i]) / total;
+        if (keep[i % states]) to[i] += exp_of(belief[i]) / total;
     };
     const std::vector<bool> all(states, true);
     std::vector<double> pooled(fallback.size(), 0.0);
