@@ -1,7 +1,8 @@
 // The robot-facing cost of personal proxemics (docs/benchmarks.md, "Personal memory"): one
 // learning step (propose + feedback) per person in a memory of 20 people, for people standing
 // still (the approach chain cached) and moving (the chain rebuilt every trial); saving and loading
-// memories of 1,000 and 10,000 people with 50 answers each (with file and heap bytes per person),
+// memories of 1,000 and 10,000 people with 50 answers each (with file and heap bytes per person,
+// and the deep copy a saver on another thread takes under its lock),
 // side by side with nlohmann::json building, dumping and parsing the same document; and, for
 // scale, one T-RRT leg of the experiment on the 5-person room over the field the memory
 // estimates. The ratios (step / leg, ours / nlohmann) go to stderr (stdout is Google
@@ -294,6 +295,15 @@ void BM_save(benchmark::State& state) {
       static_cast<double>(heap) / static_cast<double>(again.size());
   state.counters["people"] = static_cast<double>(m.size());
 }
+// A deep copy of the memory: what a caller that saves on another thread (the ROS node: a copy
+// under its lock, the write outside it) holds its hot loop for.
+void BM_copy(benchmark::State& state) {
+  const pe::PersonalMemory& m = memory_n(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) {
+    const pe::PersonalMemory copy(m);
+    benchmark::DoNotOptimize(copy.size());
+  }
+}
 // The peer: nlohmann::json built and dumped, the same durable replace.
 void BM_save_nlohmann(benchmark::State& state) {
   const pe::PersonalMemory& m = memory_n(static_cast<std::size_t>(state.range(0)));
@@ -461,6 +471,7 @@ BENCHMARK(BM_part_approach_distance_given_spread)->Unit(benchmark::kMicrosecond)
 BENCHMARK(BM_part_chain_build)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_plan_chain)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_save)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_copy)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_save_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_serialize)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_serialize_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using Catch::Matchers::Contains;
 using proxemics::personal::Acceptable;
@@ -174,6 +175,45 @@ TEST_CASE(
   const int prior = meetings_to_band(with), plain = meetings_to_band(without);
   CHECK(prior <= plain);
   CHECK(prior <= 3);
+}
+
+TEST_CASE(
+    "band posterior: a newcomer's prior pools the population_pool people seen last, and no one "
+    "seen before them",
+    "[personal]") {
+  // Records trained apart (no population prior, so each is only its own answers), then put back
+  // with restore into memories that differ in who else is there.
+  MemoryParameters alone;
+  alone.posterior.population = 0.0;
+  PersonalMemory trained(alone);
+  const double c = band_ratio(alone.geometry);
+  const std::size_t pool = PersonalMemory::population_pool;
+  std::vector<std::string> ids;
+  for (std::size_t k = 0; k <= pool; ++k) {
+    // Person 0, seen first, is comfortable far away; the others near.
+    Observation o = person("p" + std::to_string(k), 1.0 + 0.05 * static_cast<double>(k % 40),
+                           0.2 + 0.01 * static_cast<double>(k % 50), Gender::female);
+    o.time = static_cast<double>(k);
+    const std::size_t nodes = ApproachChain(alone.geometry, o, robot).nodes().size();
+    const Subject s{node_distance(alone, o, k == 0 ? nodes - 1 : 1), c, true};
+    for (int t = 0; t < 6; ++t)
+      s.answer(trained, o.id, trained.propose(o, robot).approach_distance);
+    ids.push_back(o.id);
+  }
+  // The newcomer's prior in a memory of `from` … `to` (indices into ids).
+  const auto prior_with = [&](std::size_t from, std::size_t to) {
+    PersonalMemory m;
+    for (std::size_t k = from; k <= to; ++k) m.restore(ids[k], trained.person(ids[k]));
+    Observation n = person("newcomer", 3.0, 0.5, Gender::male);
+    n.time = 1000.0;
+    m.propose(n, robot);
+    REQUIRE(m.person("newcomer").informed);
+    return m.person("newcomer").belief;
+  };
+  // With pool + 1 people met, person 0 (seen first) is left out: the same prior as without them.
+  CHECK(prior_with(0, pool) == prior_with(1, pool));
+  // With pool people met, person 0 is in the pool and changes the prior.
+  CHECK(prior_with(0, pool - 1) != prior_with(1, pool - 1));
 }
 
 TEST_CASE("band posterior: parameters are checked", "[personal]") {

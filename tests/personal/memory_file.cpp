@@ -442,12 +442,12 @@ TEST_CASE("memory file: a save killed at random points leaves the old file or th
           "[personal][io][crash]") {
   const std::string dir = temp_dir("crash");
   const std::string path = dir + "/m.json";
-  // Memories of different sizes (2 KB to about 1 MB), so that kills land before, during and after
-  // the writes.
+  // Memories of different sizes (1 person to all of them), so that kills land before, during and
+  // after the writes.
   std::vector<PersonalMemory> versions;
-  // (Training a new person pools everyone met before into their prior: quadratic in the people,
-  // so the sanitizer build trains fewer, and the long variant 1,000.)
-  const PersonalMemory all = learned_memory(long_tests() ? 1000 : sanitized ? 150 : 600);
+  // (A new person's prior pools at most PersonalMemory::population_pool people, so training is
+  // linear in the people; the sanitizer build trains fewer, the long variant 2,000.)
+  const PersonalMemory all = learned_memory(long_tests() ? 2000 : sanitized ? 150 : 600);
   for (const std::size_t n : {1, 20, 600, 5, 300, 60, 2000}) {
     PersonalMemory m = all;
     for (const std::string& id : all.ids())
