@@ -601,7 +601,7 @@ inline std::string memory_to_text(const personal::PersonalMemory& memory,
   std::size_t i = 0;
   for (const auto& [id, r] : memory.people()) detail::check_person(file, i++, id, r);
   std::string out;
-  out.reserve(1024 + memory.size() * 1024);
+  out.reserve(4096 + memory.size() * 2048);  // a person line is about 1.7 KB
   out += "{\"format\": \"";
   out += memory_format;
   out += "\", \"version\": ";

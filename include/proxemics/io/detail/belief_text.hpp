@@ -71,7 +71,11 @@ inline void append_belief(std::string& out, const std::vector<personal::WeightCo
   // per 64-bit word): no sort, no table as large as the codes.
   constexpr std::size_t words = personal::floor_code / 64 + 1;
   std::array<std::uint64_t, words> used{};
-  for (const personal::WeightCode q : codes) used[q >> 6] |= std::uint64_t{1} << (q & 63u);
+  for (const personal::WeightCode q : codes) {
+    // Most codes are in the set already: testing first spares a chain of dependent stores.
+    const std::uint64_t bit = std::uint64_t{1} << (q & 63u);
+    if (!(used[q >> 6] & bit)) used[q >> 6] |= bit;
+  }
   std::array<std::uint32_t, words> before{};
   std::size_t size = 0;
   for (std::size_t w = 0; w < words; ++w) {
