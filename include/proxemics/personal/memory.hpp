@@ -165,8 +165,9 @@ struct PersonRecord {
 ///
 /// The approach chains (about 33 KB a person at a step of 0.1) are a cache, not part of a person:
 /// kept for the `chain_cache_size` people proposed to most recently, rebuilt from the last
-/// observation otherwise, never saved. A person at rest costs their answer tables (12 bytes per
-/// valid state) and their observation.
+/// observation otherwise, never saved. A person at rest costs their tried states (16 bytes each),
+/// their posterior's weight codes once it differs from the default prior (2.3 KB at a step of
+/// 0.1), their observation and an entry of the population pool's index.
 class PersonalMemory {
  public:
   /// The most approach chains kept (the people proposed to most recently).
