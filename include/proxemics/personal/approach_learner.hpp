@@ -34,6 +34,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -148,10 +149,27 @@ struct ApproachGeometry {
                   const Eigen::Vector2d& robot) const {
     return model.sigma_si(o.gender, distance_cm(o.position, robot), o.relationship, m);
   }
+  /// @brief What σ_si of every means state depends on in an observation: the gender and
+  /// distance terms as the rules see them (RelationshipModel::person_terms) and r_i. Observations
+  /// with equal keys share their approach chain's order (ApproachChain).
+  struct SigmaKey {
+    social::RelationshipModel<double>::Engine::Memberships terms{};
+    double relationship = 0.0;
+    bool operator==(const SigmaKey& o) const {
+      return terms == o.terms && relationship == o.relationship;
+    }
+  };
+  SigmaKey sigma_key(const Observation& o, const Eigen::Vector2d& robot) const {
+    return {model.person_terms(o.gender, distance_cm(o.position, robot)), o.relationship};
+  }
   /// σ_si [m] for each of `means` (what sigma_si gives, the person's terms evaluated once).
   std::vector<double> sigma_si_for_each(const std::vector<social::RelationshipMeans<double>>& means,
                                         const Observation& o, const Eigen::Vector2d& robot) const {
-    return model.sigma_si_for_each(o.gender, distance_cm(o.position, robot), o.relationship, means);
+    return sigma_si_for_each(means, sigma_key(o, robot));
+  }
+  std::vector<double> sigma_si_for_each(const std::vector<social::RelationshipMeans<double>>& means,
+                                        const SigmaKey& key) const {
+    return model.sigma_si_for_each(key.terms, key.relationship, means);
   }
   /// The distance along the approach ray at which f_i falls to the private level, for σ_si
   /// (closed form, social/boundary.hpp).
@@ -194,22 +212,62 @@ struct ApproachGeometry {
 
 /// @brief The approach chain of one observation: the strictly increasing means states sorted by
 /// the σ_si (and so the approach distance) they give this person, states of equal σ_si merged.
+///
+/// What σ_si fixes (the nodes and their members) is shared, immutable, by the chains of every
+/// observation with the same ApproachGeometry::sigma_key; a chain adds the approach distances of
+/// its own observation (Eq. 3: they depend on the speed too). A copy is cheap.
 class ApproachChain {
+  struct Order;
+
  public:
+  /// A node's members: a view into the chain's shared storage, valid as long as a chain holding
+  /// it (or a copy) lives.
+  class Members {
+   public:
+    Members() = default;
+    Members(const std::size_t* first, const std::size_t* last) : first_(first), last_(last) {}
+    const std::size_t* begin() const { return first_; }
+    const std::size_t* end() const { return last_; }
+    std::size_t size() const { return static_cast<std::size_t>(last_ - first_); }
+    bool empty() const { return first_ == last_; }
+    std::size_t operator[](std::size_t i) const { return first_[i]; }
+    std::size_t front() const { return *first_; }
+    std::size_t back() const { return last_[-1]; }
+
+   private:
+    const std::size_t* first_ = nullptr;
+    const std::size_t* last_ = nullptr;
+  };
+
+  struct Node {
+    double sigma_si;           ///< metres
+    double approach_distance;  ///< metres
+    Members states;            ///< flat means states (ascending σ_si, then state)
+    /// The same states as numbers of a person's answer tables (MeansLattice::valid_index).
+    Members indices;
+  };
+
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
   ApproachChain() = default;
 
+  /// @brief The chain of observation `o` seen from `robot`: σ_si of every strictly increasing
+  /// means state (one inference each), sorted, then an approach distance per distinct σ_si.
   ApproachChain(const ApproachGeometry& g, const Observation& o, const Eigen::Vector2d& robot) {
-    const learning::GridSpace space = g.space();
-    const MeansLattice lattice = g.lattice();
+    auto order = std::make_shared<Order>();
+    order->key = g.sigma_key(o, robot);
+    order->space = g.space();
+    order->lattice = g.lattice();
+    const learning::GridSpace& space = order->space;
+    const MeansLattice& lattice = order->lattice;
     const std::size_t n = g.grid_size();
-    node_of_.assign(space.num_states(), npos);
     struct Entry {
       double sigma;
       std::size_t state;
     };
     std::vector<Entry> entries;
     std::vector<social::RelationshipMeans<double>> means;
-    entries.reserve(n * (n - 1) * (n - 2) / 6);
+    entries.reserve(lattice.valid_states());
     means.reserve(entries.capacity());
     learning::GridPoint p(
         3);  // one point for all states (a GridPoint is a vector: no allocation each)
@@ -219,72 +277,71 @@ class ApproachChain {
           means.push_back(g.means_of(p));
           entries.push_back({0.0, space.encode(p)});
         }
-    const std::vector<double> sigma = g.sigma_si_for_each(means, o, robot);
+    const std::vector<double> sigma = g.sigma_si_for_each(means, order->key);
     for (std::size_t i = 0; i < entries.size(); ++i) entries[i].sigma = sigma[i];
     std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
       return x.sigma < y.sigma || (x.sigma == y.sigma && x.state < y.state);
     });
+    Order& q = *order;
+    q.node_of.assign(space.num_states(), npos);
+    q.sigma_of.assign(space.num_states(), 0.0);
+    q.run_of.assign(space.num_states(), 0);
+    q.node_of_index.assign(lattice.valid_states(), 0);
+    q.states.reserve(entries.size());
+    q.indices.reserve(entries.size());
     // Node k is entries[first[k], first[k + 1]). Equal up to rounding: the same person experience
     // (the fuzzy engine ignores strengths below 1e-6, so moving a mean far from r_i often changes
-    // nothing at all).
-    std::vector<std::size_t> first;
-    for (std::size_t i = 0; i < entries.size(); ++i)
-      if (i == 0 || entries[i].sigma - entries[first.back()].sigma > 1e-12 * entries[i].sigma)
-        first.push_back(i);
-    first.push_back(entries.size());
-    sigma_of_.assign(space.num_states(), 0.0);
-    distance_of_.assign(space.num_states(), 0.0);
-    node_of_index_.assign(lattice.valid_states(), 0);
-    nodes_.resize(first.size() - 1);
-    double distance = 0.0;
-    for (std::size_t k = 0; k + 1 < first.size(); ++k) {
-      Node& node = nodes_[k];
-      node.states.reserve(first[k + 1] - first[k]);
-      node.indices.reserve(first[k + 1] - first[k]);
-      for (std::size_t i = first[k]; i < first[k + 1]; ++i) {
-        const Entry& e = entries[i];
-        // Many states give exactly the same σ_si (5 to 47 distinct values of 165 for 12 random
-        // people), and sorted they are adjacent: the distance, a function of σ_si, is computed once
-        // for each.
-        if (i == 0 || e.sigma != entries[i - 1].sigma) distance = g.approach_distance(e.sigma, o);
-        sigma_of_[e.state] = e.sigma;
-        distance_of_[e.state] = distance;
-        node.states.push_back(e.state);
-        node.indices.push_back(lattice.valid_index(e.state));
-        node_of_[e.state] = k;
-        node_of_index_[node.indices.back()] = static_cast<std::uint32_t>(k);
-      }
-      node.sigma_si = entries[first[k]].sigma;
-      node.approach_distance = distance_of_[entries[first[k]].state];
+    // nothing at all). Many states give exactly the same σ_si (5 to 47 distinct values of 165 for
+    // 12 random people), and sorted they are adjacent: the distance, a function of σ_si, is
+    // computed once for each such run.
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Entry& e = entries[i];
+      if (i == 0 || e.sigma - entries[q.first.back()].sigma > 1e-12 * e.sigma) q.first.push_back(i);
+      if (i == 0 || e.sigma != entries[i - 1].sigma) q.run_sigma.push_back(e.sigma);
+      const std::size_t k = q.first.size() - 1;
+      q.states.push_back(e.state);
+      q.indices.push_back(lattice.valid_index(e.state));
+      q.node_of[e.state] = k;
+      q.sigma_of[e.state] = e.sigma;
+      q.run_of[e.state] = static_cast<std::uint32_t>(q.run_sigma.size() - 1);
+      q.node_of_index[q.indices.back()] = static_cast<std::uint32_t>(k);
     }
-    space_ = space;
-    lattice_ = g.lattice();
+    q.first.push_back(entries.size());
+    order_ = std::move(order);
+    place(g, o);
   }
 
-  struct Node {
-    double sigma_si;                  ///< metres
-    double approach_distance;         ///< metres
-    std::vector<std::size_t> states;  ///< flat means states, ascending
-    /// The same states as numbers of a person's answer tables (MeansLattice::valid_index).
-    std::vector<std::size_t> indices;
-  };
-
-  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  /// @brief The chain of observation `o` when `same_sigma`'s σ_si are this observation's too
+  /// (`same_sigma.sigma_key() == g.sigma_key(o, robot)`): its nodes, with the approach distances
+  /// of `o` (one per distinct σ_si, no inference).
+  /// @throws std::invalid_argument if the keys differ.
+  ApproachChain(const ApproachChain& same_sigma, const ApproachGeometry& g, const Observation& o,
+                const Eigen::Vector2d& robot)
+      : order_(same_sigma.order_) {
+    if (!order_ || !(order_->key == g.sigma_key(o, robot)))
+      throw std::invalid_argument(
+          "proxemics::personal::ApproachChain: the observation's σ_si differ from the chain's");
+    place(g, o);
+  }
 
   const std::vector<Node>& nodes() const { return nodes_; }
   /// σ_si [m] and the approach distance [m] a flat state gives this observation (0 for a state
   /// that is not strictly increasing).
-  double sigma_si(std::size_t state) const { return sigma_of_.at(state); }
-  double approach_distance(std::size_t state) const { return distance_of_.at(state); }
+  double sigma_si(std::size_t state) const { return order().sigma_of.at(state); }
+  double approach_distance(std::size_t state) const {
+    return node_of(state) == npos ? 0.0 : run_distance_[order_->run_of[state]];
+  }
 
   /// The node of a flat state, npos for a state that is not strictly increasing.
-  std::size_t node_of(std::size_t state) const { return node_of_.at(state); }
+  std::size_t node_of(std::size_t state) const { return order().node_of.at(state); }
   /// The node of every strictly increasing state by its number (MeansLattice::valid_index): what
   /// a pass over a person's tables in their order reads.
-  const std::vector<std::uint32_t>& node_of_index() const { return node_of_index_; }
+  const std::vector<std::uint32_t>& node_of_index() const { return order().node_of_index; }
   /// The number of a strictly increasing flat state in a person's answer tables
   /// (MeansLattice::valid_index).
-  std::size_t valid_index(std::size_t state) const { return lattice_.valid_index(state); }
+  std::size_t valid_index(std::size_t state) const { return order().lattice.valid_index(state); }
+  /// What this chain's σ_si were computed from (ApproachGeometry::sigma_key).
+  const ApproachGeometry::SigmaKey& sigma_key() const { return order().key; }
 
   /// @brief The node an action leads to from node k: one node closer or farther, or the farthest
   /// node within `jump` metres (at least one node) for the long moves. A move past either end of
@@ -311,11 +368,12 @@ class ApproachChain {
   /// @brief The member of node `k` nearest `state` on the grid (L1; ties to the lower index), so
   /// that a move changes as few means as it can.
   std::size_t representative(std::size_t k, std::size_t state) const {
-    const learning::GridPoint from = space_.decode(state);
+    const learning::GridSpace& space = order().space;
+    const learning::GridPoint from = space.decode(state);
     std::size_t best = nodes_.at(k).states.front();
     std::size_t best_dist = std::numeric_limits<std::size_t>::max();
     for (std::size_t s : nodes_[k].states) {
-      const learning::GridPoint p = space_.decode(s);
+      const learning::GridPoint p = space.decode(s);
       std::size_t dist = 0;
       for (std::size_t i = 0; i < 3; ++i) dist += p[i] > from[i] ? p[i] - from[i] : from[i] - p[i];
       if (dist < best_dist) {
@@ -338,12 +396,43 @@ class ApproachChain {
   }
 
  private:
-  learning::GridSpace space_ = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
-  MeansLattice lattice_;
+  struct Order {
+    ApproachGeometry::SigmaKey key;
+    learning::GridSpace space = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
+    MeansLattice lattice;
+    std::vector<std::size_t> states, indices;  // every node's members, node after node
+    std::vector<std::size_t> first;            // node k is [first[k], first[k + 1])
+    std::vector<double> run_sigma;             // the distinct σ_si, ascending
+    std::vector<std::size_t> node_of;          // per flat state (npos: not increasing)
+    std::vector<double> sigma_of;              // per flat state
+    std::vector<std::uint32_t> run_of;         // per flat state: its run_sigma
+    std::vector<std::uint32_t> node_of_index;  // per valid index
+  };
+
+  const Order& order() const {
+    if (!order_)
+      throw std::logic_error("proxemics::personal::ApproachChain: a default-constructed chain");
+    return *order_;
+  }
+
+  // The approach distances of `o` for the shared order: one per distinct σ_si.
+  void place(const ApproachGeometry& g, const Observation& o) {
+    const Order& q = *order_;
+    run_distance_.resize(q.run_sigma.size());
+    for (std::size_t r = 0; r < q.run_sigma.size(); ++r)
+      run_distance_[r] = g.approach_distance(q.run_sigma[r], o);
+    nodes_.resize(q.first.size() - 1);
+    for (std::size_t k = 0; k + 1 < q.first.size(); ++k) {
+      const std::size_t head = q.states[q.first[k]];
+      nodes_[k] = Node{q.sigma_of[head], run_distance_[q.run_of[head]],
+                       Members(q.states.data() + q.first[k], q.states.data() + q.first[k + 1]),
+                       Members(q.indices.data() + q.first[k], q.indices.data() + q.first[k + 1])};
+    }
+  }
+
+  std::shared_ptr<const Order> order_;
   std::vector<Node> nodes_;
-  std::vector<std::size_t> node_of_;
-  std::vector<std::uint32_t> node_of_index_;
-  std::vector<double> sigma_of_, distance_of_;
+  std::vector<double> run_distance_;
 };
 
 /// @brief The values of the approach chain given a person's answers: average-reward relative

@@ -224,8 +224,7 @@ class PersonalMemory {
     // of the random stream) and a new record.
     const ChainKey key = key_of(person, robot);
     const std::size_t entry = d.chain_entry(person.id);
-    std::shared_ptr<const ApproachChain> chain = d.cached_chain(person.id, key, entry);
-    if (!chain) chain = std::make_shared<const ApproachChain>(d.parameters.geometry, person, robot);
+    std::shared_ptr<const ApproachChain> chain = d.chain_for(person.id, person, robot, key, entry);
     std::optional<PersonRecord> fresh;
     if (!known) {
       fresh = d.new_record(person.id);
@@ -347,12 +346,7 @@ class PersonalMemory {
     const auto it = d.people.find(id);
     if (it == d.people.end()) return d.initial_state;
     const PersonRecord& r = it->second;
-    std::shared_ptr<const ApproachChain> chain =
-        d.cached_chain(id, key_of(r.last_observation, r.last_robot));
-    if (!chain)
-      chain = std::make_shared<const ApproachChain>(d.parameters.geometry, r.last_observation,
-                                                    r.last_robot);
-    return best_state_on(r, *chain);
+    return best_state_on(r, *chain_of(id, r));
   }
 
   /// @brief σ_si [m] of a person with the means of `means(person.id)`, seen from `robot`: a
@@ -554,15 +548,27 @@ class PersonalMemory {
         if (chains[k].id == id) return k;
       return chains.size();
     }
-    std::shared_ptr<const ApproachChain> cached_chain(const std::string& id, const ChainKey& key,
-                                                      std::size_t entry) const {
-      if (entry >= chains.size() || chains[entry].id != id || chains[entry].key != key)
-        return nullptr;
-      return chains[entry].chain;
+    // The chain of `o` seen from `robot` (`key` = key_of(o, robot), `entry` = the cache entry of
+    // o.id): the cached one if its key is the same; the cached one's order with this
+    // observation's approach distances if the σ_si are the same (ApproachGeometry::sigma_key:
+    // the gender, r_i and the distance terms, which Eq. 6's sigmoids keep fixed below 1.95 m and
+    // above 4.05 m); else built (one inference per means state). Not cached here (keep_chain).
+    std::shared_ptr<const ApproachChain> chain_for(const std::string& id, const Observation& o,
+                                                   const Eigen::Vector2d& robot,
+                                                   const ChainKey& key, std::size_t entry) const {
+      const ApproachGeometry& g = parameters.geometry;
+      if (entry < chains.size() && chains[entry].id == id) {
+        const CachedChain& c = chains[entry];
+        if (c.key == key) return c.chain;
+        if (c.chain->sigma_key() == g.sigma_key(o, robot))
+          return c.key[3] == key[3] ? c.chain  // the same speed: the same distances too
+                                    : std::make_shared<const ApproachChain>(*c.chain, g, o, robot);
+      }
+      return std::make_shared<const ApproachChain>(g, o, robot);
     }
-    std::shared_ptr<const ApproachChain> cached_chain(const std::string& id,
-                                                      const ChainKey& key) const {
-      return cached_chain(id, key, chain_entry(id));
+    std::shared_ptr<const ApproachChain> chain_for(const std::string& id, const Observation& o,
+                                                   const Eigen::Vector2d& robot) const {
+      return chain_for(id, o, robot, key_of(o, robot), chain_entry(id));
     }
     // Makes `chain` the most recent entry of `id` (at `entry`, from chain_entry), dropping the
     // least recent beyond the limit.
@@ -702,12 +708,7 @@ class PersonalMemory {
   // The chain of the person's last observation: the cached one, else built (not cached).
   std::shared_ptr<const ApproachChain> chain_of(const std::string& id,
                                                 const PersonRecord& r) const {
-    std::shared_ptr<const ApproachChain> c =
-        d_->cached_chain(id, key_of(r.last_observation, r.last_robot));
-    if (!c)
-      c = std::make_shared<const ApproachChain>(d_->parameters.geometry, r.last_observation,
-                                                r.last_robot);
-    return c;
+    return d_->chain_for(id, r.last_observation, r.last_robot);
   }
 
   // A newcomer's prior over (band width, means state): `population` of the pooled beliefs of the

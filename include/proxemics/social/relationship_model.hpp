@@ -262,7 +262,26 @@ class RelationshipModel {
   /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
   std::vector<T> sigma_si_for_each(Gender g, T distance_cm, T relationship,
                                    const std::vector<RelationshipMeans<T>>& means) const {
-    const typename Engine::Memberships mu = person_memberships(g, distance_cm);
+    return sigma_si_for_each(person_terms(g, distance_cm), relationship, means);
+  }
+  /// @brief The memberships of the gender and distance terms (Eq. 5, 6) as the rules see them:
+  /// the relationship terms 0, and a term below the engine's firing tolerance (1e-6) 0 too. A
+  /// rule's strength is its weight (1) times a t-norm of its terms, so at most its smallest term:
+  /// such a term fires no rule whatever its value. σ_si is a function of these terms, r_i and the
+  /// means, so two observations with equal terms give the same σ_si for every means, bit for bit.
+  /// Eq. 6's sigmoids make that common: in double precision Near is 1 and Far below the tolerance
+  /// for r_r < 195 cm, the other way round above 405 cm (at the default slopes and inflection).
+  typename Engine::Memberships person_terms(Gender g, T distance_cm) const {
+    typename Engine::Memberships mu = person_memberships(g, distance_cm);
+    for (std::size_t k = 0; k < Engine::membership_offset(2); ++k)
+      if (mu[k] < fuzzy::tolerance<T>()) mu[k] = T(0);
+    return mu;
+  }
+  /// @brief `sigma_si_for_each` for the person's terms `person` (from `person_terms`).
+  /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
+  std::vector<T> sigma_si_for_each(const typename Engine::Memberships& person, T relationship,
+                                   const std::vector<RelationshipMeans<T>>& means) const {
+    const typename Engine::Memberships& mu = person;
     std::vector<std::pair<T, T>> seen;  // (mean, its Gaussian at r_i)
     const auto membership = [&](const char* name, T mean) {
       for (const auto& [m, v] : seen)
