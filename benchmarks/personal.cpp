@@ -71,17 +71,35 @@ struct Cast {
     }
     return o;
   }
+  // Where the robot stands for person i: the scenario's robot, or (near) 1.5 m from the centre
+  // of the person's circle, where Eq. 6's distance terms stay saturated as they walk.
+  ex::Point robot(std::size_t i, bool near) const {
+    return near ? referees[i].observation().position + ex::Point(1.5, 0.0) : referees[i].robot();
+  }
   // One learning step of person i: the proposal and the person's yes/no answer.
-  void step(pe::PersonalMemory& memory, std::size_t i, std::uint64_t t, bool moving) const {
-    const pe::Proposal& p = memory.propose(observation(i, t, moving), referees[i].robot());
+  void step(pe::PersonalMemory& memory, std::size_t i, std::uint64_t t, bool moving,
+            bool near = false) const {
+    const pe::Proposal& p = memory.propose(observation(i, t, moving), robot(i, near));
     const bool yes = referees[i].in_band_distance(p.approach_distance);
     memory.feedback(referees[i].observation().id, pe::Acceptable{yes});
   }
-  pe::PersonalMemory trained(bool moving) const {
+  pe::PersonalMemory trained(bool moving, bool near = false) const {
     pe::PersonalMemory memory;
     for (std::uint64_t t = 0; t < trained_trials; ++t)
-      for (std::size_t i = 0; i < referees.size(); ++i) step(memory, i, t, moving);
+      for (std::size_t i = 0; i < referees.size(); ++i) step(memory, i, t, moving, near);
     return memory;
+  }
+  // The share of a walker's steps whose σ_si are those of their previous step (the same
+  // ApproachGeometry::sigma_key: the memory then keeps the chain's order and recomputes only the
+  // approach distances), over 50 trials of everyone.
+  double same_order_share(bool near) const {
+    const pe::ApproachGeometry g = pe::MemoryParameters{}.geometry;
+    std::size_t same = 0, steps = 0;
+    for (std::uint64_t t = trained_trials; t < 2 * trained_trials; ++t)
+      for (std::size_t i = 0; i < referees.size(); ++i, ++steps)
+        same += g.sigma_key(observation(i, t, true), robot(i, near)) ==
+                g.sigma_key(observation(i, t - 1, true), robot(i, near));
+    return static_cast<double>(same) / static_cast<double>(steps);
   }
 };
 
@@ -186,20 +204,24 @@ void BM_part_plan_chain(benchmark::State& state) {
 }
 
 // propose + feedback, one person per iteration, cycling through the 20.
-void personal_step(benchmark::State& state, bool moving) {
+void personal_step(benchmark::State& state, bool moving, bool near = false) {
   const Cast& cast = cast_20();
-  static const pe::PersonalMemory still = cast.trained(false), walking = cast.trained(true);
-  pe::PersonalMemory memory = moving ? walking : still;  // trained once: each run starts alike
+  static const pe::PersonalMemory still = cast.trained(false), walking = cast.trained(true),
+                                  walking_near = cast.trained(true, true);
+  // trained once: each run starts alike
+  pe::PersonalMemory memory = !moving ? still : near ? walking_near : walking;
   std::uint64_t t = trained_trials;
   std::size_t i = 0;
   for (auto _ : state) {
-    cast.step(memory, i, t, moving);
+    cast.step(memory, i, t, moving, near);
     if (++i == cast.referees.size()) i = 0, ++t;
   }
   state.SetItemsProcessed(state.iterations());
+  if (moving) state.counters["same_order"] = cast.same_order_share(near);
 }
 void BM_personal_step_still(benchmark::State& state) { personal_step(state, false); }
 void BM_personal_step_moving(benchmark::State& state) { personal_step(state, true); }
+void BM_personal_step_moving_near(benchmark::State& state) { personal_step(state, true, true); }
 
 // A memory of 1,000 people (ten random casts of 100), 50 answers each, every person trained in
 // turn (so that each trial finds their chain in the memory's cache); built once.
@@ -417,7 +439,8 @@ class RecordingReporter : public benchmark::BenchmarkReporter {
     const auto leg = times_.find("BM_trrt_leg");
     if (leg == times_.end()) return;
     bool header = false;
-    for (const char* name : {"BM_personal_step_still", "BM_personal_step_moving"}) {
+    for (const char* name :
+         {"BM_personal_step_still", "BM_personal_step_moving", "BM_personal_step_moving_near"}) {
       const auto step = times_.find(name);
       if (step == times_.end()) continue;
       if (!header)
@@ -463,6 +486,7 @@ std::unique_ptr<benchmark::BenchmarkReporter> display_reporter(int argc, char** 
 
 BENCHMARK(BM_personal_step_still)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_personal_step_moving)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_personal_step_moving_near)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_sigma_si)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_sigma_si_with_means)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_sigma_si_model_built)->Unit(benchmark::kMicrosecond);

@@ -62,6 +62,90 @@ TEST_CASE(
   CHECK_THROWS_WITH(c.move(0, ApproachMove::closer, 0.03), Contains("not strictly increasing"));
 }
 
+namespace {
+// Everything a chain tells, state by state and node by node, the same bit for bit.
+void check_same_chain(const ApproachChain& a, const ApproachChain& b) {
+  REQUIRE(a.nodes().size() == b.nodes().size());
+  for (std::size_t k = 0; k < a.nodes().size(); ++k) {
+    const auto &x = a.nodes()[k], &y = b.nodes()[k];
+    CHECK(x.sigma_si == y.sigma_si);
+    CHECK(x.approach_distance == y.approach_distance);
+    CHECK(std::vector<std::size_t>(x.states.begin(), x.states.end()) ==
+          std::vector<std::size_t>(y.states.begin(), y.states.end()));
+    CHECK(std::vector<std::size_t>(x.indices.begin(), x.indices.end()) ==
+          std::vector<std::size_t>(y.indices.begin(), y.indices.end()));
+  }
+  for (std::size_t s = 0; s < 1331; ++s) {
+    CHECK(a.sigma_si(s) == b.sigma_si(s));
+    CHECK(a.approach_distance(s) == b.approach_distance(s));
+    CHECK(a.node_of(s) == b.node_of(s));
+  }
+  CHECK(a.node_of_index() == b.node_of_index());
+}
+}  // namespace
+
+TEST_CASE(
+    "approach chain: a person who moves where the distance terms saturate keeps the chain's order, "
+    "with their own approach distances",
+    "[personal]") {
+  const MemoryParameters p;
+  const auto& g = p.geometry;
+  // 1.2 m and 1.8 m from the robot (Near 1, Far below the firing tolerance), then walking.
+  Observation here = ann(), there = ann();
+  here.position = robot + Eigen::Vector2d(0.0, 1.2);
+  there.position = robot + Eigen::Vector2d(1.8, 0.0);
+  there.velocity = Eigen::Vector2d(0.4, 0.1);
+  REQUIRE(g.sigma_key(here, robot) == g.sigma_key(there, robot));
+  const ApproachChain built(g, there, robot);
+  const ApproachChain derived(ApproachChain(g, here, robot), g, there, robot);
+  check_same_chain(derived, built);
+  // The walker's distances are their own (Eq. 3), not the standing person's.
+  CHECK(derived.nodes()[0].approach_distance !=
+        ApproachChain(g, here, robot).nodes()[0].approach_distance);
+  // 5 m and 7 m: Far 1, Near not firing.
+  Observation far = ann(), farther = ann();
+  far.position = robot + Eigen::Vector2d(0.0, 5.0);
+  farther.position = robot + Eigen::Vector2d(7.0, 0.0);
+  CHECK(g.sigma_key(far, robot) == g.sigma_key(farther, robot));
+  check_same_chain(ApproachChain(ApproachChain(g, far, robot), g, farther, robot),
+                   ApproachChain(g, farther, robot));
+  // Between 1.95 and 4.05 m the sigmoids change the rule strengths: other keys, and a chain of
+  // another key is refused.
+  Observation mid = ann();
+  mid.position = robot + Eigen::Vector2d(0.0, 3.0);
+  CHECK_FALSE(g.sigma_key(mid, robot) == g.sigma_key(here, robot));
+  CHECK_FALSE(g.sigma_key(mid, robot) == g.sigma_key(far, robot));
+  Observation other = here;
+  other.relationship = 0.2;
+  CHECK_FALSE(g.sigma_key(other, robot) == g.sigma_key(here, robot));
+  CHECK_THROWS_WITH(ApproachChain(built, g, mid, robot), Contains("differ from the chain's"));
+  CHECK_THROWS_AS(ApproachChain().node_of(0), std::logic_error);
+}
+
+TEST_CASE(
+    "memory: proposals for a person who walks near the robot are those of a fresh memory at each "
+    "step",
+    "[personal]") {
+  // The memory derives the walker's chain from the cached one (same sigma_key); a memory restored
+  // from the same record before each step has no chain cached and builds it.
+  PersonalMemory walked;
+  for (int t = 0; t < 12; ++t) {
+    Observation o = ann();
+    const double phase = 0.7 * t;
+    o.position = robot + Eigen::Vector2d(1.2 + 0.25 * std::cos(phase), 0.25 * std::sin(phase));
+    o.velocity = (0.3 + 0.01 * (t % 5)) * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
+    PersonalMemory fresh;
+    if (walked.contains("ann")) fresh.restore("ann", walked.person("ann"));
+    const auto a = walked.propose(o, robot);
+    const auto b = fresh.propose(o, robot);
+    CHECK(a.state == b.state);
+    CHECK(a.sigma_si == b.sigma_si);
+    CHECK(a.approach_distance == b.approach_distance);
+    const bool yes = a.approach_distance > 0.45;
+    walked.feedback("ann", Acceptable{yes});
+  }
+}
+
 TEST_CASE(
     "approach chain: moves go one node, or about a jump, closer or farther; past the ends they "
     "stay",

@@ -122,3 +122,38 @@ TEST_CASE("sigma_si_for_each equals with_means(m).sigma_si for each m, bit for b
   CHECK_THROWS_AS(base.sigma_si_for_each(Gender::male, 100, 0.5, {{std::nan(""), 0.5, 1.0}}),
                   std::invalid_argument);
 }
+
+TEST_CASE(
+    "person_terms: the gender and distance terms as the rules see them; sigma_si is a "
+    "function of them",
+    "[social][relationship_model]") {
+  const RelationshipModeld model;
+  // Eq. 6's sigmoids (inflection 300 cm, slopes ∓0.35/cm): in double precision Near is exactly 1
+  // below 195 cm and Far below the firing tolerance there, so their terms are equal.
+  const auto near = model.person_terms(Gender::female, 40.0);
+  CHECK(near == model.person_terms(Gender::female, 120.0));
+  CHECK(near == model.person_terms(Gender::female, 194.0));
+  const auto far = model.person_terms(Gender::female, 406.0);
+  CHECK(far == model.person_terms(Gender::female, 900.0));
+  CHECK_FALSE(near == far);
+  CHECK_FALSE(model.person_terms(Gender::female, 250.0) ==
+              model.person_terms(Gender::female, 260.0));
+  CHECK_FALSE(near == model.person_terms(Gender::male, 40.0));
+  // The relationship terms are left to the means: 0 here.
+  for (std::size_t k = RelationshipModeld::Engine::membership_offset(2); k < near.size(); ++k)
+    CHECK(near[k] == 0.0);
+  // Equal terms, equal sigma_si for every means, bit for bit; and each is the model's own.
+  std::vector<RelationshipMeans<double>> means;
+  for (int a = 0; a <= 10; ++a)
+    for (int b = a + 1; b <= 10; ++b)
+      for (int c = b + 1; c <= 10; ++c) means.push_back({0.1 * a, 0.1 * b, 0.1 * c});
+  for (double r : {0.0, 0.5, 0.58, 1.0}) {
+    const std::vector<double> at40 = model.sigma_si_for_each(Gender::female, 40.0, r, means);
+    CHECK(model.sigma_si_for_each(Gender::female, 190.0, r, means) == at40);
+    CHECK(model.sigma_si_for_each(near, r, means) == at40);
+    CHECK(model.sigma_si_for_each(Gender::female, 500.0, r, means) ==
+          model.sigma_si_for_each(Gender::female, 1000.0, r, means));
+    for (std::size_t k = 0; k < means.size(); k += 7)
+      CHECK(at40[k] == model.with_means(means[k]).sigma_si(Gender::female, 190.0, r));
+  }
+}

@@ -174,17 +174,22 @@ struct ApproachGeometry {
   /// The distance along the approach ray at which f_i falls to the private level, for σ_si
   /// (closed form, social/boundary.hpp).
   double approach_distance(double sigma_si, const Observation& o) const {
+    return approach_distances({sigma_si}, o)[0];
+  }
+  /// approach_distance for each of `sigmas` (one field; social::level_set_distances).
+  std::vector<double> approach_distances(const std::vector<double>& sigmas,
+                                         const Observation& o) const {
     social::Person<double> p;
     p.position = o.position;
     p.velocity = o.velocity;
     p.facing = o.facing;
     p.gender = o.gender;
     p.relationship = o.relationship;
-    p.sigma_si = sigma_si;
     // σ_si is given: a fixed lateral spread, so that building the field builds no fuzzy model.
+    p.sigma_si = sigmas.empty() ? 1.0 : sigmas.front();
     const social::SocialField<double> f({p}, field, Eigen::Vector2d::Zero(),
-                                        social::FixedLateralSpread<double>{sigma_si});
-    return social::level_set_distance(f, 0, approach_angle, private_level);
+                                        social::FixedLateralSpread<double>{*p.sigma_si});
+    return social::level_set_distances(f, 0, approach_angle, private_level, sigmas);
   }
 
   /// r_r [cm] of Eq. 6: the person's distance from the robot.
@@ -418,9 +423,7 @@ class ApproachChain {
   // The approach distances of `o` for the shared order: one per distinct σ_si.
   void place(const ApproachGeometry& g, const Observation& o) {
     const Order& q = *order_;
-    run_distance_.resize(q.run_sigma.size());
-    for (std::size_t r = 0; r < q.run_sigma.size(); ++r)
-      run_distance_[r] = g.approach_distance(q.run_sigma[r], o);
+    run_distance_ = g.approach_distances(q.run_sigma, o);
     nodes_.resize(q.first.size() - 1);
     for (std::size_t k = 0; k + 1 < q.first.size(); ++k) {
       const std::size_t head = q.states[q.first[k]];

@@ -109,6 +109,29 @@ T level_set_distance(const SocialField<T>& field, std::size_t i, T relative_angl
   return detail::ray_distance(t, level, cos(relative_angle), sin(relative_angle));
 }
 
+/// @brief level_set_distance of person i as if their lateral spread σ_si were each of
+/// `lateral_spreads` in turn (metres): what a learner that varies σ_si alone asks, from one field.
+/// @throws std::invalid_argument for a bad threshold or a spread that is not positive and finite.
+template <class T>
+std::vector<T> level_set_distances(const SocialField<T>& field, std::size_t i, T relative_angle,
+                                   T threshold, const std::vector<T>& lateral_spreads) {
+  PersonTerms<T> t = field.terms(i);
+  const T level = detail::level_of(field, threshold, "level_set_distances");
+  using std::cos;
+  using std::sin;
+  const T ca = cos(relative_angle), sa = sin(relative_angle);
+  std::vector<T> d;
+  d.reserve(lateral_spreads.size());
+  for (const T sigma : lateral_spreads) {
+    if (!detail::usable_spread(sigma))
+      detail::fail("level_set_distances", "a lateral spread must be positive and finite", sigma);
+    t.sigma_si = sigma;
+    t.k_lateral = detail::spread_coefficient(sigma);
+    d.push_back(detail::ray_distance(t, level, ca, sa));
+  }
+  return d;
+}
+
 /// @brief The level set f_i = threshold as a closed polygon (the last vertex joins the first):
 /// `vertices` points, counter-clockwise, vertex 0 straight ahead of the person, at equal angle
 /// steps; each vertex lies exactly on the level set.

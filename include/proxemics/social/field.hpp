@@ -83,6 +83,12 @@ template <class T>
   proxemics::detail::fail("social", name, what);
 }
 
+/// 1 / (2 σ²): the coefficient of a spread σ in the exponent of Eq. 2 and 4.
+template <class T>
+T spread_coefficient(T sigma) {
+  return T(1) / (T(2) * sigma * sigma);
+}
+
 inline std::string person_label(std::size_t index, const std::string& id) {
   std::string label = "person " + std::to_string(index);
   if (!id.empty()) label += " ('" + id + "')";
@@ -273,9 +279,9 @@ class SocialField {
                          const FrontalLaw& frontal_law) const {
     using detail::format_value;
     using detail::is_finite_value;
-    const std::string who = detail::person_label(i, person.id) + ": ";
+    // The label is made only for an error (a field of many people is built often).
     auto fail = [&](const std::string& what, const auto& value) {
-      detail::fail("SocialField", who + what, value);
+      detail::fail("SocialField", detail::person_label(i, person.id) + ": " + what, value);
     };
     if (!is_finite_value(person.position.x()) || !is_finite_value(person.position.y()))
       fail("'position' must be finite", detail::format_point(person.position));
@@ -314,9 +320,9 @@ class SocialField {
             "in metres",
             t.sigma_si);
     }
-    t.k_front = T(1) / (T(2) * t.sigma_front * t.sigma_front);
-    t.k_behind = T(1) / (T(2) * t.sigma_behind * t.sigma_behind);
-    t.k_lateral = T(1) / (T(2) * t.sigma_si * t.sigma_si);
+    t.k_front = detail::spread_coefficient(t.sigma_front);
+    t.k_behind = detail::spread_coefficient(t.sigma_behind);
+    t.k_lateral = detail::spread_coefficient(t.sigma_si);
     return t;
   }
 
