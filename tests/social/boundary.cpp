@@ -150,3 +150,27 @@ TEST_CASE("bad boundary requests are rejected", "[social][boundary]") {
   CHECK_THROWS_WITH(approach_pose(field, 0, 0.0, 1.5), Contains("'threshold'"));
   CHECK_THROWS_AS(private_area_boundary(field, 9), std::out_of_range);
 }
+
+TEST_CASE("level_set_distances: each lateral spread as a field of its own gives it, bit for bit",
+          "[social][boundary]") {
+  const auto field = walkers<double>(1.0);
+  const std::vector<double> spreads{0.05, 0.2, 0.35, 1.0, 2.5};
+  for (std::size_t i = 0; i < field.size(); ++i)
+    for (double angle : {0.0, 0.7, 1.6, 3.0}) {
+      const std::vector<double> d =
+          proxemics::social::level_set_distances(field, i, angle, 0.2, spreads);
+      REQUIRE(d.size() == spreads.size());
+      for (std::size_t k = 0; k < spreads.size(); ++k) {
+        Person<double> p = field.people()[i];
+        p.sigma_si = spreads[k];
+        const SocialField<double> alone({p}, field.parameters(), Eigen::Vector2d::Zero(),
+                                        FixedLateralSpread<double>{});
+        CHECK(d[k] == level_set_distance(alone, 0, angle, 0.2));
+      }
+    }
+  CHECK(proxemics::social::level_set_distances(field, 0, 0.5, 0.2, {}).empty());
+  CHECK_THROWS_WITH(proxemics::social::level_set_distances(field, 0, 0.5, 0.2, {0.3, 0.0}),
+                    Contains("lateral spread must be positive"));
+  CHECK_THROWS_WITH(proxemics::social::level_set_distances(field, 0, 0.5, 1.5, {0.3}),
+                    Contains("threshold"));
+}
