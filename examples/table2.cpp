@@ -1,6 +1,6 @@
 // Table 2 of the paper: learning the social model with 3, 4 and 5 people (docs/reproduction.md).
 // Prints the paper's numbers beside ours; --json writes them, --data DIR the figures' data.
-#include "common/reproduction.hpp"
+#include "common/tables.hpp"
 
 int main(int argc, char** argv) {
   return proxemics::examples::main_for(

@@ -1,6 +1,6 @@
 // Table 3 of the paper: 4 people facing into vs out of the group's centre (docs/reproduction.md).
 // Prints the paper's numbers beside ours; --json writes them, --data DIR the figures' data.
-#include "common/reproduction.hpp"
+#include "common/tables.hpp"
 
 int main(int argc, char** argv) {
   return proxemics::examples::main_for(
