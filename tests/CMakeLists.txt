@@ -44,10 +44,11 @@ foreach(_area IN LISTS _areas)
   # their anonymous namespaces) and tests/planning/ (a file-scope `Point` that another file's
   # class-scope `Point` shadows, an error under -Wshadow -Werror).
   if(PROXEMICS_UNITY_TESTS AND NOT _area MATCHES "^(personal|planning)$")
-    # Batches of 4 files: an area's files share their headers and most of their template
-    # instantiations, which a batch parses and instantiates once (docs/benchmarks.md, "Build");
-    # several batches per area keep both cores busy.
-    set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+    # One batch per area: an area's files share their headers and most of their template
+    # instantiations (T-RRT over the social field, the experiment, the engines), which the batch
+    # parses, instantiates and optimizes once; the areas' batches keep both cores busy
+    # (docs/benchmarks.md, "Build").
+    set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   catch_discover_tests(${_t} TEST_PREFIX "${_area}: " WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -14,19 +14,19 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 template <class T>
-T tol() {
+T norm_tol() {
   return std::is_same_v<T, float> ? T(1e-6) : T(1e-12);
 }
 template <class N, class T>
 void check_norm(T a, T b, double expected) {
   INFO(N::fll_name << "(" << a << ", " << b << ")");
-  CHECK_THAT(double(N{}(a, b)), WithinAbs(expected, double(tol<T>())));
-  CHECK_THAT(double(N{}(b, a)), WithinAbs(expected, double(tol<T>())));  // commutative
+  CHECK_THAT(double(N{}(a, b)), WithinAbs(expected, double(norm_tol<T>())));
+  CHECK_THAT(double(N{}(b, a)), WithinAbs(expected, double(norm_tol<T>())));  // commutative
 }
 template <class H, class T>
 void check_hedge(T mu, double expected) {
   INFO(H::fll_name << "(" << mu << ")");
-  CHECK_THAT(double(H{}(mu)), WithinAbs(expected, double(tol<T>())));
+  CHECK_THAT(double(H{}(mu)), WithinAbs(expected, double(norm_tol<T>())));
 }
 }  // namespace
 
