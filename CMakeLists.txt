@@ -117,6 +117,10 @@ if(PROXEMICS_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(PROXEMICS_BUILD_BENCHMARKS)
+  # The benchmarks are not part of `all` (the test command's build): `--target
+  # proxemics_benchmarks` builds every one (CI's second tier, scripts/ci_tier2.sh), `--target
+  # <name>` one of them.
+  add_custom_target(proxemics_benchmarks)
   add_subdirectory(benchmarks)
 endif()
 if(PROXEMICS_BUILD_FUZZERS)

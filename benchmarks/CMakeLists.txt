@@ -1,4 +1,6 @@
-# Benchmarks: every benchmarks/<name>.cpp becomes the program <name>, linked with Google Benchmark.
+# Benchmarks: every benchmarks/<name>.cpp becomes the program <name>, linked with Google Benchmark,
+# outside `all`: `--target <name>`, or `--target proxemics_benchmarks` for every one (with the ROS
+# node's, ros/bench/).
 # The peers are optional and compiled in only when found, for comparison in the same binary:
 #   fuzzylite (GPL; benchmarks only, never linked into the library) -> PROXEMICS_HAVE_FUZZYLITE
 #   OMPL                                                             -> PROXEMICS_HAVE_OMPL
@@ -14,7 +16,8 @@ find_library(PROXEMICS_FUZZYLITE_LIBRARY fuzzylite)
 file(GLOB _benchmarks CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(_src IN LISTS _benchmarks)
   get_filename_component(_name "${_src}" NAME_WE)
-  add_executable(${_name} "${_src}")
+  add_executable(${_name} EXCLUDE_FROM_ALL "${_src}")
+  add_dependencies(proxemics_benchmarks ${_name})
   target_link_libraries(${_name} PRIVATE proxemics::proxemics benchmark::benchmark Threads::Threads)
   if(TARGET proxemics::io)
     target_link_libraries(${_name} PRIVATE proxemics::io)

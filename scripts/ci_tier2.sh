@@ -9,6 +9,7 @@
 #      those components switched on: the unit tests it built are not compiled again, and the
 #      tests it already ran are not run again.
 #   1b. The memory file's long fault tests (PROXEMICS_LONG_TESTS=1), on the Release build.
+#   1c. The benchmarks (benchmarks/, ros/bench/), compiled on the Release build.
 #   2. ThreadSanitizer (scripts/tsan.sh): the concurrency tests and the engines' thread-safety
 #      tests, table2 --threads 2.
 #   3. The fuzzers for PROXEMICS_FUZZ_LONG_SECONDS (default 300 s in all; the test command's
@@ -86,6 +87,14 @@ long_fault_tests() {
   end "memory file: long fault tests"
 }
 
+# The benchmarks (benchmarks/, ros/bench/), compiled with warnings as errors on the test
+# command's Release build: not part of its `all` (docs/benchmarks.md, "Build").
+benchmarks_build() {
+  begin "benchmarks build"
+  cmake --build build/release -j "$jobs" --target proxemics_benchmarks
+  end "benchmarks build"
+}
+
 thread_sanitizer() {
   begin "ThreadSanitizer"
   bash scripts/tsan.sh
@@ -120,6 +129,7 @@ compilers() {
 
 sanitizer_components
 long_fault_tests
+benchmarks_build
 thread_sanitizer
 long_fuzz
 fuzzy_reference
