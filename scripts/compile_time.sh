@@ -6,7 +6,9 @@
 # relationship model's engine, the social field and T-RRT for double. Each file is compiled
 # PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported.
 # Usage: scripts/compile_time.sh [INCLUDE_DIR ...] (default: this tree's include/); several
-# directories (e.g. an older checkout's include/) are measured in the same run, side by side.
+# directories (e.g. an older checkout's include/) are measured in the same run, side by side,
+# each with the README program of the tree it belongs to (INCLUDE_DIR/../README.md, else this
+# tree's).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cxx="${CXX:-g++}"
@@ -18,8 +20,12 @@ trap 'rm -rf "$work"' EXIT
 
 printf '#include <Eigen/Dense>\n\nint main() { return 0; }\n' >"$work/eigen_dense.cpp"
 printf '#include <proxemics/proxemics.hpp>\n\nint main() { return 0; }\n' >"$work/umbrella.cpp"
-awk '/^```cpp$/ { if (seen++) exit; inside = 1; next } /^```$/ { if (inside) exit } inside' \
-  "$root/README.md" >"$work/readme.cpp"
+for i in "${!includes[@]}"; do
+  readme="${includes[$i]}/../README.md"
+  [ -f "$readme" ] || readme="$root/README.md"
+  awk '/^```cpp$/ { if (seen++) exit; inside = 1; next } /^```$/ { if (inside) exit } inside' \
+    "$readme" >"$work/readme_$i.cpp"
+done
 cat >"$work/instantiate.cpp" <<'CPP'
 #include <proxemics/proxemics.hpp>
 
@@ -44,8 +50,10 @@ files=(eigen_dense readme umbrella instantiate)
 for ((r = 0; r < repeat; ++r)); do
   for i in "${!includes[@]}"; do
     for f in "${files[@]}"; do
+      src="$work/$f.cpp"
+      [ "$f" = readme ] && src="$work/readme_$i.cpp"
       /usr/bin/time -f "%U %S" -o "$work/t" "$cxx" -std=c++17 -O2 -I"${includes[$i]}" $eigen_flags \
-        -c "$work/$f.cpp" -o "$work/$f.o"
+        -c "$src" -o "$work/$f.o"
       echo "$i $f $(awk '{ print $1 + $2 }' "$work/t")" >>"$work/times"
     done
   done
