@@ -4,7 +4,8 @@
 # on (a) the README's opening program (its first ```cpp block), (b) a file that includes
 # <proxemics/proxemics.hpp> and does nothing, (c) a program that instantiates the fuzzy
 # relationship model's engine, the social field and T-RRT for double. Each file is compiled
-# PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported.
+# PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported (the
+# <Eigen/Dense> file's over all its compiles, whatever the include directory).
 # Usage: scripts/compile_time.sh [INCLUDE_DIR ...] (default: this tree's include/); several
 # directories (e.g. an older checkout's include/) are measured in the same run, side by side,
 # each with the README program of the tree it belongs to (INCLUDE_DIR/../README.md, else this
@@ -61,7 +62,8 @@ done
 echo "$cxx -std=c++17 -O2 -c, CPU seconds (user + sys), median of $repeat; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 for i in "${!includes[@]}"; do
   echo "-- ${includes[$i]}"
-  awk -v i="$i" '$1 == i { t[$2] = t[$2] " " $3 }
+  # The <Eigen/Dense> file includes nothing of the library: its median is over all its compiles.
+  awk -v i="$i" '$1 == i || $2 == "eigen_dense" { t[$2] = t[$2] " " $3 }
     END {
       n = split("eigen_dense readme umbrella instantiate", names, " ")
       for (k = 1; k <= n; ++k) {
