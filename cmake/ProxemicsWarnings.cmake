@@ -17,3 +17,11 @@ function(proxemics_strict target)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
+
+# A program that only drives tests (the Python tests' reference program, the ROS integration
+# test's client): -O1 in Release builds, where -O3 would double its compile for a speed no test
+# needs. The library code it runs gives the same doubles (no -ffast-math, no FMA at either level),
+# which the bit-for-bit tests check.
+function(proxemics_test_driver target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()

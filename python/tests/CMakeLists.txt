@@ -11,6 +11,7 @@ endif()
 add_executable(proxemics_python_reference reference.cpp)
 target_link_libraries(proxemics_python_reference PRIVATE proxemics::proxemics proxemics::io)
 proxemics_strict(proxemics_python_reference)
+proxemics_test_driver(proxemics_python_reference)
 
 file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(_test IN LISTS _tests)

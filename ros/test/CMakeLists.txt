@@ -1,6 +1,7 @@
 # The ROS integration test: rosmaster, proxemics_node and the client, under CTest.
 add_executable(proxemics_ros_client client.cpp)
 proxemics_ros_program(proxemics_ros_client)
+proxemics_test_driver(proxemics_ros_client)
 if(PROXEMICS_ROSMASTER)
   add_test(NAME "ros: node against a real rosmaster (people, grid, markers, make_plan, memory)"
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/integration.sh" $<TARGET_FILE:proxemics_node>
