@@ -10,6 +10,11 @@ add_library(proxemics_catch_main OBJECT catch_main.cpp)
 set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-g0")
 target_link_libraries(proxemics_catch_main PUBLIC Catch2::Catch2)
 proxemics_strict(proxemics_catch_main)
+if(PROXEMICS_SANITIZE)
+  # Nor the sanitizers' instrumentation, which doubled its compile: the runner is Catch2's code,
+  # not the library's, and ASan and UBSan check the instrumented tests it links with.
+  target_compile_options(proxemics_catch_main PRIVATE -fno-sanitize=all)
+endif()
 
 
 file(GLOB _areas LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
