@@ -4,9 +4,12 @@
 # on (a) the README's opening program (its first ```cpp block), (b) a file that includes
 # <proxemics/proxemics.hpp> and does nothing, (c) a program that instantiates the fuzzy
 # relationship model's engine, the social field and T-RRT for double. Each file is compiled
-# PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported.
+# PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported (the
+# <Eigen/Dense> file's over all its compiles, whatever the include directory).
 # Usage: scripts/compile_time.sh [INCLUDE_DIR ...] (default: this tree's include/); several
-# directories (e.g. an older checkout's include/) are measured in the same run, side by side.
+# directories (e.g. an older checkout's include/) are measured in the same run, side by side,
+# each with the README program of the tree it belongs to (INCLUDE_DIR/../README.md, else this
+# tree's).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cxx="${CXX:-g++}"
@@ -18,8 +21,12 @@ trap 'rm -rf "$work"' EXIT
 
 printf '#include <Eigen/Dense>\n\nint main() { return 0; }\n' >"$work/eigen_dense.cpp"
 printf '#include <proxemics/proxemics.hpp>\n\nint main() { return 0; }\n' >"$work/umbrella.cpp"
-awk '/^```cpp$/ { if (seen++) exit; inside = 1; next } /^```$/ { if (inside) exit } inside' \
-  "$root/README.md" >"$work/readme.cpp"
+for i in "${!includes[@]}"; do
+  readme="${includes[$i]}/../README.md"
+  [ -f "$readme" ] || readme="$root/README.md"
+  awk '/^```cpp$/ { if (seen++) exit; inside = 1; next } /^```$/ { if (inside) exit } inside' \
+    "$readme" >"$work/readme_$i.cpp"
+done
 cat >"$work/instantiate.cpp" <<'CPP'
 #include <proxemics/proxemics.hpp>
 
@@ -44,8 +51,10 @@ files=(eigen_dense readme umbrella instantiate)
 for ((r = 0; r < repeat; ++r)); do
   for i in "${!includes[@]}"; do
     for f in "${files[@]}"; do
+      src="$work/$f.cpp"
+      [ "$f" = readme ] && src="$work/readme_$i.cpp"
       /usr/bin/time -f "%U %S" -o "$work/t" "$cxx" -std=c++17 -O2 -I"${includes[$i]}" $eigen_flags \
-        -c "$work/$f.cpp" -o "$work/$f.o"
+        -c "$src" -o "$work/$f.o"
       echo "$i $f $(awk '{ print $1 + $2 }' "$work/t")" >>"$work/times"
     done
   done
@@ -53,7 +62,8 @@ done
 echo "$cxx -std=c++17 -O2 -c, CPU seconds (user + sys), median of $repeat; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 for i in "${!includes[@]}"; do
   echo "-- ${includes[$i]}"
-  awk -v i="$i" '$1 == i { t[$2] = t[$2] " " $3 }
+  # The <Eigen/Dense> file includes nothing of the library: its median is over all its compiles.
+  awk -v i="$i" '$1 == i || $2 == "eigen_dense" { t[$2] = t[$2] " " $3 }
     END {
       n = split("eigen_dense readme umbrella instantiate", names, " ")
       for (k = 1; k <= n; ++k) {

@@ -10,6 +10,11 @@ add_library(proxemics_catch_main OBJECT catch_main.cpp)
 set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "-O0;-g0")
 target_link_libraries(proxemics_catch_main PUBLIC Catch2::Catch2)
 proxemics_strict(proxemics_catch_main)
+if(PROXEMICS_SANITIZE)
+  # Nor the sanitizers' instrumentation, which doubled its compile: the runner is Catch2's code,
+  # not the library's, and ASan and UBSan check the instrumented tests it links with.
+  target_compile_options(proxemics_catch_main PRIVATE -fno-sanitize=all)
+endif()
 
 
 file(GLOB _areas LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
@@ -44,10 +49,11 @@ foreach(_area IN LISTS _areas)
   # their anonymous namespaces) and tests/planning/ (a file-scope `Point` that another file's
   # class-scope `Point` shadows, an error under -Wshadow -Werror).
   if(PROXEMICS_UNITY_TESTS AND NOT _area MATCHES "^(personal|planning)$")
-    # Batches of 4 files: an area's files share their headers and most of their template
-    # instantiations, which a batch parses and instantiates once (docs/benchmarks.md, "Build");
-    # several batches per area keep both cores busy.
-    set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+    # One batch per area: an area's files share their headers and most of their template
+    # instantiations (T-RRT over the social field, the experiment, the engines), which the batch
+    # parses, instantiates and optimizes once; the areas' batches keep both cores busy
+    # (docs/benchmarks.md, "Build").
+    set_target_properties(${_t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   catch_discover_tests(${_t} TEST_PREFIX "${_area}: " WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endforeach()
