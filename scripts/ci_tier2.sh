@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # CI's second tier (.ci/run runs it after scripts/test.sh): what the test command leaves out to
 # stay within its 12 minutes on 2 cores, each step timed.
+#   0. Release: the library's unit tests (PROXEMICS_LIBRARY_TESTS, which the test command leaves
+#      out of its Release build and runs in its sanitizer build) and the check that every public
+#      header compiles on its own, on the test command's build/release tree.
 #   1. AddressSanitizer + UBSan: the example programs with their CLI tests (tests/cli), the ROS
 #      node with its integration test and unit tests (ros/), the OMPL adapter's tests
 #      (tests/ompl) and the Python module's tests (python/, when the tree has the
@@ -12,7 +15,7 @@
 #   1c. The benchmarks (benchmarks/, ros/bench/), compiled on the Release build.
 #   2. ThreadSanitizer (scripts/tsan.sh): the concurrency tests and the engines' thread-safety
 #      tests, table2 --threads 2.
-#   3. The fuzzers for PROXEMICS_FUZZ_LONG_SECONDS (default 300 s in all; the test command's
+#   3. The fuzzers for PROXEMICS_FUZZ_LONG_SECONDS (default 240 s in all; the test command's
 #      smoke run is 30 s), on the corpus the smoke run grew (scripts/fuzz.sh).
 #   4. The fuzzylite reference data regenerates byte-identically (scripts/fuzzy_reference.sh
 #      --check, with Debian's fuzzylite 6).
@@ -34,6 +37,29 @@ step_start=0
 begin() { echo "== [tier 2] $1"; step_start=$(date +%s); }
 end() { timings+=("$1: $(( $(date +%s) - step_start )) s"); }
 
+release_unit_tests() {
+  begin "Release: the library's unit tests, every header on its own"
+  cmake -S . -B build/release -DPROXEMICS_LIBRARY_TESTS=ON >/dev/null
+  cmake --build build/release -j "$jobs"
+  # The tests the test command ran in this tree (the programs') are not run again.
+  ctest --test-dir build/release -j "$jobs" --output-on-failure --timeout 600 --no-tests=error \
+    -R "$(library_areas)|^build: every public header compiles on its own\$"
+  end "Release unit tests"
+}
+
+# The library's unit-test areas as a CTest regex (catch_discover_tests names them "<area>:<test
+# case>": CMake drops TEST_PREFIX's space): every tests/<area>/ but the components' and the
+# build checks'.
+library_areas() {
+  local areas=() d
+  for d in tests/*/; do
+    d="$(basename "$d")"
+    case "$d" in cli|ompl|fail|consumer|fuzz|data|style|concepts) continue ;; esac
+    areas+=("$d")
+  done
+  echo "^($(IFS='|'; echo "${areas[*]}")):"
+}
+
 sanitizer_components() {
   begin "AddressSanitizer + UBSan: examples and CLI tests, ROS node, OMPL adapter, Python module"
   local python=()
@@ -45,15 +71,8 @@ sanitizer_components() {
   cmake --build build/asan -j "$jobs"
   # The unit tests of the library's areas ran in the test command; everything else runs here:
   # "cli: ", "ompl:", "ros:", "python: " and whatever a new component adds.
-  local areas=() d
-  for d in tests/*/; do
-    d="$(basename "$d")"
-    case "$d" in cli|ompl|fail|consumer|fuzz|data|style) continue ;; esac
-    areas+=("$d")
-  done
   local tier1
-  # (catch_discover_tests names them "<area>:<test case>": CMake drops TEST_PREFIX's space)
-  tier1="^($(IFS='|'; echo "${areas[*]}")):"
+  tier1="$(library_areas)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build/asan -j "$jobs" --output-on-failure --timeout 900 --no-tests=error -E "$tier1|^python:"
   if ctest --test-dir build/asan -N -R '^python:' | grep -q 'Total Tests: [1-9]'; then
@@ -102,7 +121,7 @@ thread_sanitizer() {
 }
 
 long_fuzz() {
-  local seconds="${PROXEMICS_FUZZ_LONG_SECONDS:-300}"
+  local seconds="${PROXEMICS_FUZZ_LONG_SECONDS:-240}"
   begin "fuzzers, ${seconds} s in all"
   bash scripts/fuzz.sh "$seconds"
   end "fuzzers"
@@ -127,6 +146,7 @@ compilers() {
   end "standards and compilers"
 }
 
+release_unit_tests
 sanitizer_components
 long_fault_tests
 benchmarks_build

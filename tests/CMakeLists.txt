@@ -32,6 +32,11 @@ foreach(_area IN LISTS _areas)
   if((_area STREQUAL "ompl" AND NOT PROXEMICS_HAVE_OMPL) OR (_area STREQUAL "io" AND NOT PROXEMICS_HAVE_IO))
     continue()
   endif()
+  # PROXEMICS_LIBRARY_TESTS=OFF: the test command's Release build, whose unit tests of the library
+  # run in its sanitizer build (and in Release in CI's second tier); the OMPL adapter's stay.
+  if(NOT PROXEMICS_LIBRARY_TESTS AND NOT _area STREQUAL "ompl")
+    continue()
+  endif()
   set(_t test_${_area})
   add_executable(${_t} ${_sources} $<TARGET_OBJECTS:proxemics_catch_main>)
   target_link_libraries(${_t} PRIVATE proxemics::proxemics Catch2::Catch2)
