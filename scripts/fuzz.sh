@@ -4,7 +4,7 @@
 # kept in build/fuzz/corpus/<name> and seeded from tests/fuzz/corpus/<name>. A crash, leak,
 # timeout (10 s an input) or sanitizer report fails the run, with the log's tail.
 #   scripts/fuzz.sh 30    the test command's smoke run (scripts/test.sh)
-#   scripts/fuzz.sh 300   CI's second tier (scripts/ci_tier2.sh), on the corpus the smoke run grew
+#   scripts/fuzz.sh 240   CI's second tier (scripts/ci_tier2.sh), on the corpus the smoke run grew
 # Installs missing Debian packages first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
