@@ -51,9 +51,9 @@ foreach(_area IN LISTS _areas)
     PROXEMICS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   proxemics_strict(${_t})
   # Not where the files' own names collide in one batch: tests/personal/ (the same helpers in
-  # their anonymous namespaces) and tests/planning/ (a file-scope `Point` that another file's
-  # class-scope `Point` shadows, an error under -Wshadow -Werror).
-  if(PROXEMICS_UNITY_TESTS AND NOT _area MATCHES "^(personal|planning)$")
+  # their anonymous namespaces). tests/planning/ is one batch since its files' helpers have names
+  # of their own (in the sanitizer build 56 -> 30 CPU s).
+  if(PROXEMICS_UNITY_TESTS AND NOT _area STREQUAL "personal")
     # One batch per area: an area's files share their headers and most of their template
     # instantiations (T-RRT over the social field, the experiment, the engines), which the batch
     # parses, instantiates and optimizes once; the areas' batches keep both cores busy

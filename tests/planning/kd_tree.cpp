@@ -13,20 +13,20 @@ using proxemics::planning::detail::LinearNearest;
 TEMPLATE_TEST_CASE_SIG("the k-d tree finds the same nearest point as a linear scan", "",
                        ((int D, bool W), D, W), (1, false), (2, false), (3, false), (5, false),
                        (1, true), (2, true), (3, true), (5, true)) {
-  using Point = Eigen::Matrix<double, D, 1>;
+  using Vec = Eigen::Matrix<double, D, 1>;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   KdTree<D, W> tree;
   LinearNearest<D> scan;
   for (int n = 0; n < 3000; ++n) {
     // Clustered, RRT-like insertions: each point near the previous one, plus some jumps.
-    Point p = Point::NullaryExpr([&](Eigen::Index) { return u(rng); });
+    Vec p = Vec::NullaryExpr([&](Eigen::Index) { return u(rng); });
     if (n > 0 && n % 7 != 0) p = tree.point(static_cast<std::size_t>(n - 1)) + 0.05 * p;
     tree.insert(p);
     scan.insert(p);
     if (n % 13 == 0) {
       for (int q = 0; q < 5; ++q) {
-        const Point query = Point::NullaryExpr([&](Eigen::Index) { return 2.0 * u(rng); });
+        const Vec query = Vec::NullaryExpr([&](Eigen::Index) { return 2.0 * u(rng); });
         REQUIRE(tree.nearest(query) == scan.nearest(query));
       }
     }
