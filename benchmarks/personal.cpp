@@ -319,6 +319,31 @@ void BM_save(benchmark::State& state) {
 }
 // A deep copy of the memory: what a caller that saves on another thread (the ROS node: a copy
 // under its lock, the write outside it) holds its hot loop for.
+// Training N newcomers, one after another, 3 reward answers each (people at random in the 7.5 m
+// room): a newcomer's population prior pools at most PersonalMemory::population_pool people, so
+// the time is linear in N (docs/benchmarks.md, "Training N newcomers").
+void BM_train_newcomers(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state) {
+    pe::PersonalMemory memory;
+    for (std::size_t i = 0; i < n; ++i) {
+      pe::Observation o;
+      o.id = "newcomer " + std::to_string(i);
+      o.relationship = static_cast<double>(i % 11) / 10.0;
+      o.gender = i % 2 ? proxemics::social::Gender::female : proxemics::social::Gender::male;
+      o.position = ex::Point(0.8 + static_cast<double>(i % 59) * 0.1,
+                             0.8 + static_cast<double>(i % 53) * 0.11);
+      o.facing = 0.1 * static_cast<double>(i % 63);
+      for (int a = 0; a < 3; ++a) {
+        const pe::Proposal& p = memory.propose(o, ex::Point(0.5, 0.5));
+        memory.feedback(o.id, pe::Reward{-std::abs(p.approach_distance - 0.6)});
+      }
+    }
+    benchmark::DoNotOptimize(memory.size());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+
 void BM_copy(benchmark::State& state) {
   const pe::PersonalMemory& m = memory_n(static_cast<std::size_t>(state.range(0)));
   for (auto _ : state) {
@@ -496,6 +521,7 @@ BENCHMARK(BM_part_chain_build)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_plan_chain)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_save)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_copy)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_train_newcomers)->Arg(1000)->Arg(4000)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_save_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_serialize)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_serialize_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);

@@ -174,22 +174,26 @@ struct ApproachGeometry {
   /// The distance along the approach ray at which f_i falls to the private level, for σ_si
   /// (closed form, social/boundary.hpp).
   double approach_distance(double sigma_si, const Observation& o) const {
-    return approach_distances({sigma_si}, o)[0];
+    return social::level_set_distance(field_of(sigma_si, o), 0, approach_angle, private_level);
   }
   /// approach_distance for each of `sigmas` (one field; social::level_set_distances).
   std::vector<double> approach_distances(const std::vector<double>& sigmas,
                                          const Observation& o) const {
+    return social::level_set_distances(field_of(sigmas.empty() ? 1.0 : sigmas.front(), o), 0,
+                                       approach_angle, private_level, sigmas);
+  }
+  /// The field of the person of `o` alone, with σ_si given (a fixed lateral spread, so that
+  /// building the field builds no fuzzy model).
+  social::SocialField<double> field_of(double sigma_si, const Observation& o) const {
     social::Person<double> p;
     p.position = o.position;
     p.velocity = o.velocity;
     p.facing = o.facing;
     p.gender = o.gender;
     p.relationship = o.relationship;
-    // σ_si is given: a fixed lateral spread, so that building the field builds no fuzzy model.
-    p.sigma_si = sigmas.empty() ? 1.0 : sigmas.front();
-    const social::SocialField<double> f({p}, field, Eigen::Vector2d::Zero(),
-                                        social::FixedLateralSpread<double>{*p.sigma_si});
-    return social::level_set_distances(f, 0, approach_angle, private_level, sigmas);
+    p.sigma_si = sigma_si;
+    return social::SocialField<double>({p}, field, Eigen::Vector2d::Zero(),
+                                       social::FixedLateralSpread<double>{sigma_si});
   }
 
   /// r_r [cm] of Eq. 6: the person's distance from the robot.
