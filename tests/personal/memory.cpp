@@ -2,12 +2,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using Catch::Matchers::Contains;
@@ -123,17 +125,49 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "memory: proposals for a person who walks near the robot are those of a fresh memory at each "
-    "step",
+    "approach chain: the states sorted by (sigma_si, state), each sigma_si the model's own; a memo "
+    "of sigma_si changes nothing",
     "[personal]") {
-  // The memory derives the walker's chain from the cached one (same sigma_key); a memory restored
-  // from the same record before each step has no chain cached and builds it.
-  PersonalMemory walked;
-  for (int t = 0; t < 12; ++t) {
+  const MemoryParameters p;
+  const auto& g = p.geometry;
+  ApproachChain::SigmaMemo memo;
+  for (int t = 0; t < 24; ++t) {
+    // A walker 1.5-4.5 m from the robot: the distance terms mostly do not saturate.
     Observation o = ann();
-    const double phase = 0.7 * t;
-    o.position = robot + Eigen::Vector2d(1.2 + 0.25 * std::cos(phase), 0.25 * std::sin(phase));
-    o.velocity = (0.3 + 0.01 * (t % 5)) * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
+    o.gender = t % 2 ? Gender::male : Gender::female;
+    o.relationship = 0.05 + 0.04 * t;
+    o.position = robot + Eigen::Vector2d(0.3 * std::cos(t), 1.5 + 0.13 * t);
+    const ApproachChain plain(g, o, robot), remembered(g, o, robot, &memo);
+    check_same_chain(plain, remembered);
+    // The reference: every strictly increasing state's sigma_si from the model, sorted.
+    std::vector<std::pair<double, std::size_t>> each;
+    for (std::size_t c = 2; c < 11; ++c)
+      for (std::size_t b = 1; b < c; ++b)
+        for (std::size_t a = 0; a < b; ++a)
+          each.emplace_back(g.sigma_si({0.1 * static_cast<double>(a), 0.1 * static_cast<double>(b),
+                                        0.1 * static_cast<double>(c)},
+                                       o, robot),
+                            a + 11 * (b + 11 * c));
+    std::sort(each.begin(), each.end());
+    std::vector<std::size_t> order;
+    for (const auto& n : plain.nodes()) order.insert(order.end(), n.states.begin(), n.states.end());
+    REQUIRE(order.size() == each.size());
+    for (std::size_t k = 0; k < each.size(); ++k) {
+      CHECK(order[k] == each[k].second);
+      CHECK(plain.sigma_si(each[k].second) == each[k].first);
+    }
+  }
+  CHECK(memo.size() > 0);
+}
+
+namespace {
+// A walker's proposals over `steps` trials (observation(t), yes(approach distance, t)) equal those
+// of a memory restored from the same record before each step (no chain cached, no memo).
+template <class Seen, class Yes>
+void check_walker_as_fresh(int steps, Seen&& observation, Yes&& yes) {
+  PersonalMemory walked;
+  for (int t = 0; t < steps; ++t) {
+    const Observation o = observation(t);
     PersonalMemory fresh;
     if (walked.contains("ann")) fresh.restore("ann", walked.person("ann"));
     const auto a = walked.propose(o, robot);
@@ -141,9 +175,44 @@ TEST_CASE(
     CHECK(a.state == b.state);
     CHECK(a.sigma_si == b.sigma_si);
     CHECK(a.approach_distance == b.approach_distance);
-    const bool yes = a.approach_distance > 0.45;
-    walked.feedback("ann", Acceptable{yes});
+    walked.feedback("ann", Acceptable{yes(a.approach_distance, t)});
   }
+}
+}  // namespace
+
+TEST_CASE(
+    "memory: proposals for a person who walks near the robot are those of a fresh memory at each "
+    "step",
+    "[personal]") {
+  // The memory derives the walker's chain from the cached one (same sigma_key).
+  check_walker_as_fresh(
+      12,
+      [](int t) {
+        Observation o = ann();
+        const double phase = 0.7 * t;
+        o.position = robot + Eigen::Vector2d(1.2 + 0.25 * std::cos(phase), 0.25 * std::sin(phase));
+        o.velocity = (0.3 + 0.01 * (t % 5)) * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
+        return o;
+      },
+      [](double d, int) { return d > 0.45; });
+}
+
+TEST_CASE(
+    "memory: proposals for a person who walks 2-4 m from the robot are those of a fresh memory at "
+    "each step",
+    "[personal]") {
+  // There every step changes the distance terms, so the chain is built anew: from the memory's
+  // memo of sigma_si in the walked memory, from nothing in the fresh one.
+  check_walker_as_fresh(
+      20,
+      [](int t) {
+        Observation o = ann();
+        const double phase = 0.7 * t;
+        o.position = robot + Eigen::Vector2d(3.0 + 0.8 * std::cos(phase), 0.5 * std::sin(phase));
+        o.velocity = 0.3 * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
+        return o;
+      },
+      [](double d, int t) { return t % 3 ? d > 0.5 : d > 0.7; });
 }
 
 TEST_CASE(

@@ -4,8 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -156,4 +160,160 @@ TEST_CASE(
     for (std::size_t k = 0; k < means.size(); k += 7)
       CHECK(at40[k] == model.with_means(means[k]).sigma_si(Gender::female, 190.0, r));
   }
+}
+
+TEST_CASE("term_degrees then output_of_degrees: outputs_of in two steps, bit for bit",
+          "[social][relationship_model]") {
+  const RelationshipModeld model;
+  const auto& engine = model.engine();
+  using Engine = RelationshipModeld::Engine;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int t = 0; t < 2000; ++t) {
+    Engine::Strengths s{};
+    for (double& v : s) {
+      const double u = unit(rng);  // exact zeros, strengths below the firing tolerance, others
+      v = u < 0.2 ? 0.0 : u < 0.35 ? 1e-7 * unit(rng) : unit(rng);
+    }
+    const auto d = engine.term_degrees<0>(s);
+    for (std::size_t k = 0; k < d.size(); ++k) CHECK((d[k] == 0.0 || d[k] > 1e-6));
+    CHECK(engine.output_of_degrees<0>(d) == engine.outputs_of(s)[0]);
+  }
+  // No term fired: the output's default (the model's fallback).
+  CHECK(engine.output_of_degrees<0>({}) == model.parameters().fallback_output);
+}
+
+namespace {
+// The learner's 0.1 grid by number: values 0, 0.1, ..., 1 and the 165 strictly increasing means.
+struct NumberedGrid {
+  std::vector<double> values;
+  std::vector<std::array<std::size_t, 3>> index;
+  NumberedGrid() {
+    for (int i = 0; i <= 10; ++i) values.push_back(0.1 * i);
+    for (std::size_t c = 2; c < 11; ++c)
+      for (std::size_t b = 1; b < c; ++b)
+        for (std::size_t a = 0; a < b; ++a) index.push_back({a, b, c});
+  }
+  RelationshipMeans<double> means(std::size_t k) const {
+    return {values[index[k][0]], values[index[k][1]], values[index[k][2]]};
+  }
+};
+// The paper's model, the grid, a memo and random people (seeded).
+struct ClassesCase {
+  const RelationshipModeld model;
+  const NumberedGrid grid;
+  RelationshipModeld::SigmaMemo memo;
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> unit{0.0, 1.0};
+  explicit ClassesCase(std::uint64_t seed) : rng(seed) {}
+  double draw() { return unit(rng); }
+};
+}  // namespace
+
+TEST_CASE(
+    "sigma_si_classes: one inference per class, sigma_si of every means bit for bit, with or "
+    "without a memo",
+    "[social][relationship_model]") {
+  ClassesCase c(11);
+  const RelationshipModeld& model = c.model;
+  const NumberedGrid& grid = c.grid;
+  RelationshipModeld::SigmaMemo& memo = c.memo;
+  std::size_t differ = 0, fewer = 0;
+  for (int t = 0; t < 300; ++t) {
+    const Gender g = c.draw() < 0.5 ? Gender::male : Gender::female;
+    // Mostly where Eq. 6's sigmoids do not saturate (195-405 cm), r_i in and outside [0, 1].
+    const double d = t % 5 == 0 ? 600.0 * c.draw() : 195.0 + 210.0 * c.draw();
+    const double r = t % 7 == 0 ? -0.3 + 1.6 * c.draw() : c.draw();
+    std::vector<double> sigma, remembered;
+    std::vector<std::uint32_t> classes, remembered_classes;
+    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, sigma, classes);
+    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, remembered,
+                           remembered_classes, &memo);
+    REQUIRE(classes.size() == grid.index.size());
+    REQUIRE(remembered_classes.size() == grid.index.size());
+    fewer += sigma.size() < grid.index.size() ? 1 : 0;
+    for (std::size_t k = 0; k < grid.index.size(); ++k) {
+      const double each = model.sigma_si(g, d, r, grid.means(k));
+      differ += sigma.at(classes[k]) == each ? 0 : 1;
+      differ += remembered.at(remembered_classes[k]) == each ? 0 : 1;
+    }
+  }
+  CHECK(differ == 0);
+  CHECK(fewer == 300);  // every person's 165 means fall into fewer classes
+  CHECK(memo.size() > 0);
+  CHECK(memo.size() <= RelationshipModeld::SigmaMemo::capacity);
+  // Asked again, the memo has every class: it does not grow.
+  const std::size_t known = memo.size();
+  std::vector<double> sigma;
+  std::vector<std::uint32_t> classes;
+  model.sigma_si_classes(model.person_terms(Gender::male, 250.0), 0.4, grid.values, grid.index,
+                         sigma, classes, &memo);
+  const std::size_t after = memo.size();
+  model.sigma_si_classes(model.person_terms(Gender::male, 250.0), 0.4, grid.values, grid.index,
+                         sigma, classes, &memo);
+  CHECK(memo.size() == after);
+  CHECK(after >= known);
+  // A memo filled by a model of other parameters is cleared before use, so it gives that
+  // model's own values.
+  RelationshipModeld::Parameters other;
+  other.resolution = 40;
+  const RelationshipModeld coarse(other);
+  coarse.sigma_si_classes(coarse.person_terms(Gender::male, 250.0), 0.4, grid.values, grid.index,
+                          sigma, classes, &memo);
+  CHECK(memo.size() <= sigma.size());
+  for (std::size_t k = 0; k < grid.index.size(); ++k)
+    CHECK(sigma[classes[k]] == coarse.sigma_si(Gender::male, 250.0, 0.4, grid.means(k)));
+  // A NaN r_i takes the engine's path: still each means' own sigma_si (the fallback).
+  model.sigma_si_classes(model.person_terms(Gender::female, 250.0), std::nan(""), grid.values,
+                         grid.index, sigma, classes, &memo);
+  for (std::size_t k = 0; k < grid.index.size(); k += 20)
+    CHECK(sigma[classes[k]] == model.sigma_si(Gender::female, 250.0, std::nan(""), grid.means(k)));
+}
+
+TEST_CASE("sigma_si_classes: a memo holds at most its capacity and stays exact",
+          "[social][relationship_model]") {
+  ClassesCase c(13);
+  const RelationshipModeld& model = c.model;
+  const NumberedGrid& grid = c.grid;
+  RelationshipModeld::SigmaMemo& memo = c.memo;
+  std::size_t largest = 0, differ = 0, before = 0;
+  bool restarted = false;
+  for (int t = 0; t < 400; ++t) {  // ~40 new classes a person: past the capacity
+    const Gender g = t % 2 ? Gender::male : Gender::female;
+    const double d = 195.0 + 210.0 * c.draw(), r = c.draw();
+    std::vector<double> sigma;
+    std::vector<std::uint32_t> classes;
+    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, sigma, classes,
+                           &memo);
+    largest = std::max(largest, memo.size());
+    restarted = restarted || memo.size() < before;
+    before = memo.size();
+    for (std::size_t k = 0; k < grid.index.size(); k += 11)
+      differ += sigma[classes[k]] == model.sigma_si(g, d, r, grid.means(k)) ? 0 : 1;
+  }
+  CHECK(largest <= RelationshipModeld::SigmaMemo::capacity);
+  CHECK(largest > RelationshipModeld::SigmaMemo::capacity - 200);
+  CHECK(restarted);
+  CHECK(differ == 0);
+  memo.clear();
+  CHECK(memo.size() == 0);
+}
+
+TEST_CASE("sigma_si_classes: bad values and numbers are errors naming them",
+          "[social][relationship_model]") {
+  const RelationshipModeld model;
+  const auto terms = model.person_terms(Gender::male, 250.0);
+  std::vector<double> sigma;
+  std::vector<std::uint32_t> classes;
+  CHECK_THROWS_WITH(model.sigma_si_classes(terms, 0.5, {0.0, 1.5}, {{0, 1, 1}}, sigma, classes),
+                    Catch::Contains("a means value must be in [0, 1]"));
+  CHECK_THROWS_WITH(
+      model.sigma_si_classes(terms, 0.5, {0.0, std::nan("")}, {{0, 1, 1}}, sigma, classes),
+      Catch::Contains("a means value must be in [0, 1]"));
+  CHECK_THROWS_WITH(
+      model.sigma_si_classes(terms, 0.5, {0.0, 0.5, 1.0}, {{0, 1, 3}}, sigma, classes),
+      Catch::Contains("a means index must be below the number of values (3), got 3"));
+  model.sigma_si_classes(terms, 0.5, {0.0, 0.5, 1.0}, {}, sigma, classes);
+  CHECK(sigma.empty());
+  CHECK(classes.empty());
 }

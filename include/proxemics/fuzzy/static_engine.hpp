@@ -573,6 +573,54 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     fill_outputs(strengths, out, std::index_sequence_for<Outs...>{});
     return out;
   }
+  /// @brief One degree per term of output `O`.
+  template <std::size_t O>
+  using TermDegrees = std::array<T, std::tuple_element_t<O, std::tuple<Outs...>>::term_count>;
+  /// @brief Step 3's degrees of output `O`'s terms: each term's largest fired strength, 0 for a
+  /// term no rule fired. Only for the norms that merge degrees (aggregation Maximum, implication
+  /// Minimum or AlgebraicProduct), where they fix the output: `outputs_of(s)[O]` is
+  /// `output_of_degrees<O>(term_degrees<O>(s))`, bit for bit.
+  template <std::size_t O>
+  TermDegrees<O> term_degrees(const Strengths& s) const {
+    static_assert(detail::merges_degrees_v<Implication, Aggregation>,
+                  "proxemics::fuzzy::StaticEngine::term_degrees needs aggregation Maximum over "
+                  "implication Minimum or AlgebraicProduct");
+    TermDegrees<O> degree{};
+    for_fired_consequents<O>(s, [&](std::size_t k, T d) {
+      if (degree[k] < d) degree[k] = d;
+    });
+    return degree;
+  }
+  /// @brief Step 3's aggregate and step 4 of output `O` from its terms' degrees (`term_degrees`);
+  /// the output's default when no degree is above 0.
+  template <std::size_t O>
+  T output_of_degrees(const TermDegrees<O>& degree) const {
+    static_assert(detail::merges_degrees_v<Implication, Aggregation>,
+                  "proxemics::fuzzy::StaticEngine::output_of_degrees needs aggregation Maximum "
+                  "over implication Minimum or AlgebraicProduct");
+    const auto& var = std::get<O>(outputs_);
+    using Impl = typename detail::Kernel<Implication>::type;
+    using Agg = typename detail::Kernel<Aggregation>::type;
+    // One pass per fired term; the first starts from the aggregation of 0 and its implication,
+    // so that the aggregate need not be cleared first.
+    const std::size_t n = var.resolution();
+    std::array<T, static_engine_max_resolution> agg;
+    bool any = false;
+    for (std::size_t k = 0; k < degree.size(); ++k) {
+      if (!(degree[k] > T(0))) continue;
+      const T d = degree[k];
+      const T* samples = var.samples(k);
+      if (any) {
+        for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(agg[i], Impl{}(samples[i], d));
+      } else {
+        for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(T(0), Impl{}(samples[i], d));
+      }
+      any = true;
+    }
+    if (!any) return var.default_value();
+    return defuzzified(var, agg.data());
+  }
+
   /// @brief Evaluates every row of `rows` (one column per input); returns one column per output.
   template <class Derived>
   Eigen::Matrix<T, Eigen::Dynamic, static_cast<int>(output_count)> evaluate_rows(
@@ -675,35 +723,30 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
 
   template <std::size_t O>
   T output_value(const Strengths& s) const {
-    const auto& var = std::get<O>(outputs_);
-    using Var = std::tuple_element_t<O, std::tuple<Outs...>>;
-    const std::size_t n = var.resolution();
-    using Impl = typename detail::Kernel<Implication>::type;
-    using Agg = typename detail::Kernel<Aggregation>::type;
-    std::array<T, static_engine_max_resolution> agg;
-    for (std::size_t i = 0; i < n; ++i) agg[i] = T(0);
-    bool any_fired = false;
     if constexpr (detail::merges_degrees_v<Implication, Aggregation>) {
-      std::array<T, Var::term_count> degree{};
-      for_fired_consequents<O>(s, [&](std::size_t k, T d) {
-        any_fired = true;
-        if (degree[k] < d) degree[k] = d;
-      });
-      for (std::size_t k = 0; k < Var::term_count; ++k) {
-        if (!(degree[k] > T(0))) continue;
-        const T d = degree[k];
-        const T* samples = var.samples(k);
-        for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(agg[i], Impl{}(samples[i], d));
-      }
+      return output_of_degrees<O>(term_degrees<O>(s));
     } else {
+      const auto& var = std::get<O>(outputs_);
+      const std::size_t n = var.resolution();
+      using Impl = typename detail::Kernel<Implication>::type;
+      using Agg = typename detail::Kernel<Aggregation>::type;
+      std::array<T, static_engine_max_resolution> agg;
+      for (std::size_t i = 0; i < n; ++i) agg[i] = T(0);
+      bool any_fired = false;
       for_fired_consequents<O>(s, [&](std::size_t k, T d) {
         any_fired = true;
         const T* samples = var.samples(k);
         for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(agg[i], Impl{}(samples[i], d));
       });
+      if (!any_fired) return var.default_value();
+      return defuzzified(var, agg.data());
     }
-    if (!any_fired) return var.default_value();
-    const T value = var.defuzzifier().from_samples(agg.data(), n, var.minimum(), var.maximum());
+  }
+  // Step 4 of an aggregate; the default for a NaN.
+  template <class Var>
+  static T defuzzified(const Var& var, const T* agg) {
+    const T value =
+        var.defuzzifier().from_samples(agg, var.resolution(), var.minimum(), var.maximum());
     return detail::is_nan(value) ? var.default_value() : value;
   }
 

@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -120,6 +121,34 @@ inline std::uint64_t hash_id(const std::string& id) {
     h *= 0x100000001b3ull;
   }
   return h;
+}
+
+/// The strictly increasing states of a grid of n values per mean in ascending flat order
+/// (a + n (b + n c), a < b < c; the k-th is MeansLattice::valid_index k): their three numbers
+/// into the grid's values, and their flat states.
+struct GridStates {
+  std::vector<std::array<std::size_t, 3>> index;
+  std::vector<std::size_t> flat;
+};
+/// The GridStates of `n` values per mean (3 ≤ n ≤ MeansLattice::max_steps + 1), built on first
+/// use (safely from several threads) and kept.
+inline const GridStates& grid_states(std::size_t n) {
+  constexpr std::size_t sizes = MeansLattice::max_steps + 2;
+  static std::array<std::once_flag, sizes> once;
+  static std::array<GridStates, sizes> tables;
+  if (n >= sizes)
+    throw std::out_of_range("proxemics::personal::detail::grid_states: " + std::to_string(n) +
+                            " values per mean");
+  std::call_once(once[n], [n] {
+    GridStates& t = tables[n];
+    for (std::size_t c = 2; c < n; ++c)
+      for (std::size_t b = 1; b < c; ++b)
+        for (std::size_t a = 0; a < b; ++a) {
+          t.index.push_back({a, b, c});
+          t.flat.push_back(a + n * (b + n * c));
+        }
+  });
+  return tables[n];
 }
 
 }  // namespace detail
@@ -260,62 +289,69 @@ class ApproachChain {
 
   ApproachChain() = default;
 
+  /// @brief A cache of σ_si by the fuzzy aggregate's degrees (RelationshipModel::SigmaMemo).
+  using SigmaMemo = social::RelationshipModel<double>::SigmaMemo;
+
   /// @brief The chain of observation `o` seen from `robot`: σ_si of every strictly increasing
-  /// means state (one inference each), sorted, then an approach distance per distinct σ_si.
-  ApproachChain(const ApproachGeometry& g, const Observation& o, const Eigen::Vector2d& robot) {
+  /// means state (one inference per class of states with the same fuzzy aggregate, none for a
+  /// class `memo` knows), sorted, then an approach distance per distinct σ_si.
+  ApproachChain(const ApproachGeometry& g, const Observation& o, const Eigen::Vector2d& robot,
+                SigmaMemo* memo = nullptr) {
     auto order = std::make_shared<Order>();
     order->key = g.sigma_key(o, robot);
-    order->space = g.space();
     order->lattice = g.lattice();
-    const learning::GridSpace& space = order->space;
     const MeansLattice& lattice = order->lattice;
-    const std::size_t n = g.grid_size();
-    struct Entry {
-      double sigma;
-      std::size_t state;
-    };
-    std::vector<Entry> entries;
-    std::vector<social::RelationshipMeans<double>> means;
-    entries.reserve(lattice.valid_states());
-    means.reserve(entries.capacity());
-    learning::GridPoint p(
-        3);  // one point for all states (a GridPoint is a vector: no allocation each)
-    for (p[0] = 0; p[0] < n; ++p[0])
-      for (p[1] = p[0] + 1; p[1] < n; ++p[1])
-        for (p[2] = p[1] + 1; p[2] < n; ++p[2]) {
-          means.push_back(g.means_of(p));
-          entries.push_back({0.0, space.encode(p)});
-        }
-    const std::vector<double> sigma = g.sigma_si_for_each(means, order->key);
-    for (std::size_t i = 0; i < entries.size(); ++i) entries[i].sigma = sigma[i];
-    std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
-      return x.sigma < y.sigma || (x.sigma == y.sigma && x.state < y.state);
+    const std::size_t n = order->n = lattice.size();
+    std::vector<double> values(n);
+    for (std::size_t i = 0; i < n; ++i) values[i] = lattice.value_of(i);
+    const detail::GridStates& grid = detail::grid_states(n);
+    const std::vector<std::size_t>& flat = grid.flat;
+    const std::vector<std::array<std::size_t, 3>>& index = grid.index;
+    std::vector<double> sigma;
+    std::vector<std::uint32_t> class_of;
+    g.model.sigma_si_classes(order->key.terms, order->key.relationship, values, index, sigma,
+                             class_of, memo);
+    // The classes by σ_si, then the states of each run of equal σ_si in ascending order (a
+    // counting sort: the states come ascending): the states sorted by (σ_si, state).
+    std::vector<std::uint32_t> by_sigma(sigma.size());
+    for (std::uint32_t k = 0; k < by_sigma.size(); ++k) by_sigma[k] = k;
+    std::sort(by_sigma.begin(), by_sigma.end(), [&](std::uint32_t x, std::uint32_t y) {
+      return sigma[x] < sigma[y] || (sigma[x] == sigma[y] && x < y);
     });
     Order& q = *order;
-    q.node_of.assign(space.num_states(), npos);
-    q.sigma_of.assign(space.num_states(), 0.0);
-    q.run_of.assign(space.num_states(), 0);
-    q.node_of_index.assign(lattice.valid_states(), 0);
-    q.states.reserve(entries.size());
-    q.indices.reserve(entries.size());
-    // Node k is entries[first[k], first[k + 1]). Equal up to rounding: the same person experience
-    // (the fuzzy engine ignores strengths below 1e-6, so moving a mean far from r_i often changes
-    // nothing at all). Many states give exactly the same σ_si (5 to 47 distinct values of 165 for
-    // 12 random people), and sorted they are adjacent: the distance, a function of σ_si, is
-    // computed once for each such run.
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const Entry& e = entries[i];
-      if (i == 0 || e.sigma - entries[q.first.back()].sigma > 1e-12 * e.sigma) q.first.push_back(i);
-      if (i == 0 || e.sigma != entries[i - 1].sigma) q.run_sigma.push_back(e.sigma);
-      const std::size_t k = q.first.size() - 1;
-      q.states.push_back(e.state);
-      q.indices.push_back(lattice.valid_index(e.state));
-      q.node_of[e.state] = k;
-      q.sigma_of[e.state] = e.sigma;
-      q.run_of[e.state] = static_cast<std::uint32_t>(q.run_sigma.size() - 1);
-      q.node_of_index[q.indices.back()] = static_cast<std::uint32_t>(k);
+    std::vector<std::uint32_t> run_of_class(sigma.size());
+    for (std::size_t k = 0; k < by_sigma.size(); ++k) {
+      const double v = sigma[by_sigma[k]];
+      if (k == 0 || v != q.run_sigma.back()) q.run_sigma.push_back(v);
+      run_of_class[by_sigma[k]] = static_cast<std::uint32_t>(q.run_sigma.size() - 1);
     }
-    q.first.push_back(entries.size());
+    std::vector<std::size_t> start(q.run_sigma.size() + 1, 0);
+    for (const std::uint32_t c : class_of) ++start[run_of_class[c] + 1];
+    for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
+    q.states.resize(flat.size());
+    q.indices.resize(flat.size());
+    q.run_of_index.resize(flat.size());
+    q.node_of_index.resize(flat.size());
+    for (std::size_t k = 0; k < flat.size(); ++k) {
+      const std::uint32_t r = run_of_class[class_of[k]];
+      const std::size_t at = start[r]++;
+      q.states[at] = flat[k];
+      q.indices[at] = k;  // the k-th state in ascending flat order is valid index k
+      q.run_of_index[k] = r;
+    }
+    // Node k is states[first[k], first[k + 1]): runs equal up to rounding merged (the same
+    // person experience). Many states give exactly the same σ_si (5 to 47 distinct values of 165
+    // for 12 random people: the fuzzy engine ignores strengths below 1e-6, so moving a mean far
+    // from r_i often changes nothing at all), and the distance, a function of σ_si, is computed
+    // once for each run.
+    for (std::size_t r = 0, at = 0; r < q.run_sigma.size(); ++r) {
+      const double v = q.run_sigma[r];
+      if (r == 0 || v - q.run_sigma[q.run_of_index[q.indices[q.first.back()]]] > 1e-12 * v)
+        q.first.push_back(at);
+      for (; at < start[r]; ++at)  // start[r] has moved to the run's end
+        q.node_of_index[q.indices[at]] = static_cast<std::uint32_t>(q.first.size() - 1);
+    }
+    q.first.push_back(flat.size());
     order_ = std::move(order);
     place(g, o);
   }
@@ -336,13 +372,20 @@ class ApproachChain {
   const std::vector<Node>& nodes() const { return nodes_; }
   /// σ_si [m] and the approach distance [m] a flat state gives this observation (0 for a state
   /// that is not strictly increasing).
-  double sigma_si(std::size_t state) const { return order().sigma_of.at(state); }
+  double sigma_si(std::size_t state) const {
+    const std::size_t i = index_of(state);
+    return i == npos ? 0.0 : order_->run_sigma[order_->run_of_index[i]];
+  }
   double approach_distance(std::size_t state) const {
-    return node_of(state) == npos ? 0.0 : run_distance_[order_->run_of[state]];
+    const std::size_t i = index_of(state);
+    return i == npos ? 0.0 : run_distance_[order_->run_of_index[i]];
   }
 
   /// The node of a flat state, npos for a state that is not strictly increasing.
-  std::size_t node_of(std::size_t state) const { return order().node_of.at(state); }
+  std::size_t node_of(std::size_t state) const {
+    const std::size_t i = index_of(state);
+    return i == npos ? npos : order_->node_of_index[i];
+  }
   /// The node of every strictly increasing state by its number (MeansLattice::valid_index): what
   /// a pass over a person's tables in their order reads.
   const std::vector<std::uint32_t>& node_of_index() const { return order().node_of_index; }
@@ -377,12 +420,16 @@ class ApproachChain {
   /// @brief The member of node `k` nearest `state` on the grid (L1; ties to the lower index), so
   /// that a move changes as few means as it can.
   std::size_t representative(std::size_t k, std::size_t state) const {
-    const learning::GridSpace& space = order().space;
-    const learning::GridPoint from = space.decode(state);
+    index_of(state);  // throws past the grid
+    const std::size_t n = order_->n;
+    const auto point = [n](std::size_t s) {
+      return std::array<std::size_t, 3>{s % n, (s / n) % n, s / (n * n)};
+    };
+    const std::array<std::size_t, 3> from = point(state);
     std::size_t best = nodes_.at(k).states.front();
     std::size_t best_dist = std::numeric_limits<std::size_t>::max();
     for (std::size_t s : nodes_[k].states) {
-      const learning::GridPoint p = space.decode(s);
+      const std::array<std::size_t, 3> p = point(s);
       std::size_t dist = 0;
       for (std::size_t i = 0; i < 3; ++i) dist += p[i] > from[i] ? p[i] - from[i] : from[i] - p[i];
       if (dist < best_dist) {
@@ -407,14 +454,12 @@ class ApproachChain {
  private:
   struct Order {
     ApproachGeometry::SigmaKey key;
-    learning::GridSpace space = learning::GridSpace::uniform(1, learning::GridAxis{0.0, 1.0, 1});
     MeansLattice lattice;
     std::vector<std::size_t> states, indices;  // every node's members, node after node
     std::vector<std::size_t> first;            // node k is [first[k], first[k + 1])
     std::vector<double> run_sigma;             // the distinct σ_si, ascending
-    std::vector<std::size_t> node_of;          // per flat state (npos: not increasing)
-    std::vector<double> sigma_of;              // per flat state
-    std::vector<std::uint32_t> run_of;         // per flat state: its run_sigma
+    std::vector<std::uint32_t> run_of_index;   // per valid index: its run_sigma
+    std::size_t n = 0;                         // the grid's values per mean
     std::vector<std::uint32_t> node_of_index;  // per valid index
   };
 
@@ -424,14 +469,26 @@ class ApproachChain {
     return *order_;
   }
 
+  // The valid index of a flat state (npos if it is not strictly increasing); throws
+  // std::out_of_range past the grid, as a table lookup would.
+  std::size_t index_of(std::size_t state) const {
+    const std::size_t n = order().n;
+    if (state >= n * n * n)
+      throw std::out_of_range("proxemics::personal::ApproachChain: state " + std::to_string(state) +
+                              " is not below " + std::to_string(n * n * n));
+    const std::size_t a = state % n, b = (state / n) % n, c = state / (n * n);
+    if (!(a < b && b < c)) return npos;
+    return a + b * (b - 1) / 2 + c * (c - 1) * (c - 2) / 6;  // MeansLattice::valid_index
+  }
+
   // The approach distances of `o` for the shared order: one per distinct σ_si.
   void place(const ApproachGeometry& g, const Observation& o) {
     const Order& q = *order_;
     run_distance_ = g.approach_distances(q.run_sigma, o);
     nodes_.resize(q.first.size() - 1);
     for (std::size_t k = 0; k + 1 < q.first.size(); ++k) {
-      const std::size_t head = q.states[q.first[k]];
-      nodes_[k] = Node{q.sigma_of[head], run_distance_[q.run_of[head]],
+      const std::size_t head = q.indices[q.first[k]];
+      nodes_[k] = Node{q.run_sigma[q.run_of_index[head]], run_distance_[q.run_of_index[head]],
                        Members(q.states.data() + q.first[k], q.states.data() + q.first[k + 1]),
                        Members(q.indices.data() + q.first[k], q.indices.data() + q.first[k + 1])};
     }

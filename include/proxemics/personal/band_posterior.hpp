@@ -154,47 +154,56 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
   const std::vector<std::uint32_t>& node_of = chain.node_of_index();
   // −log-likelihood in steps per (width, node): the new codes are q + steps, shifted so that the
   // least is 0 (the largest weight 1).
+  // Each (width, node)'s log-likelihood is one of two per node (a yes/no's: lp or lq; a
+  // reaction's: lr + lp or lr + lq), so each is rounded once.
+  const auto steps_of = [](double ll) {
+    return static_cast<std::int32_t>(std::lround(-ll / log_step));
+  };
+  const std::int32_t sp = steps_of(lp), sq = steps_of(lq);
   std::vector<std::int32_t> steps(band_widths * nodes.size());
   for (std::size_t m = 0; m < nodes.size(); ++m) {
     const double b = nodes[m].approach_distance;
     // The reaction's Gaussian term depends on the node only. Bounded below, so that a reaction
     // far from every hypothesis (no outliers allowed) leaves the weights finite.
-    double lr = 0.0;
+    std::int32_t inside = sp, other = sq;
     if (!std::isnan(reacted)) {
       const double z = (reacted - b) / p.reaction_sd;
-      lr = std::max(std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0),
-                    -700.0);
+      const double lr = std::max(
+          std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0), -700.0);
+      inside = steps_of(lr + lp);
+      other = steps_of(lr + lq);
     }
     for (std::size_t j = 0; j < band_widths; ++j) {
       const BandSide side = band_side(approach, b, ratios[j]);
-      double ll;
+      std::int32_t s;
       if (std::isnan(reacted)) {
         const bool fits = (side == BandSide::band) == yes;
-        ll = fits ? lp : lq;
-        if (!yes && reacts && side == BandSide::inside) ll = lq;
+        s = fits ? sp : sq;
+        if (!yes && reacts && side == BandSide::inside) s = sq;
       } else {
-        ll = lr + (side == BandSide::inside ? lp : lq);
+        s = side == BandSide::inside ? inside : other;
       }
-      steps[j * nodes.size() + m] = static_cast<std::int32_t>(std::lround(-ll / log_step));
+      steps[j * nodes.size() + m] = s;
     }
   }
-  // One pass in the tables' order (each state reads its node's steps), then the shift. Renormalised
+  // Two passes in the tables' order (each state reads its node's steps): the least, then the
+  // shifted codes. Renormalised
   // (the largest is 0) and every hypothesis kept within e^log_floor of the best: no history is
   // final, a run of consistent answers (9 at the default flip) overturns any, so a person who
   // changes is followed.
-  std::vector<std::int32_t> next(belief.size());
   std::int32_t least = std::numeric_limits<std::int32_t>::max();
   for (std::size_t j = 0; j < band_widths; ++j) {
     const WeightCode* row = belief.data() + j * states;
     const std::int32_t* step = steps.data() + j * nodes.size();
-    std::int32_t* to = next.data() + j * states;
-    for (std::size_t k = 0; k < states; ++k) {
-      to[k] = row[k] + step[node_of[k]];
-      least = std::min(least, to[k]);
-    }
+    for (std::size_t k = 0; k < states; ++k) least = std::min(least, row[k] + step[node_of[k]]);
   }
-  for (std::size_t i = 0; i < belief.size(); ++i)
-    belief[i] = static_cast<WeightCode>(std::min<std::int32_t>(next[i] - least, floor_code));
+  for (std::size_t j = 0; j < band_widths; ++j) {
+    WeightCode* row = belief.data() + j * states;
+    const std::int32_t* step = steps.data() + j * nodes.size();
+    for (std::size_t k = 0; k < states; ++k)
+      row[k] = static_cast<WeightCode>(
+          std::min<std::int32_t>(row[k] + step[node_of[k]] - least, floor_code));
+  }
 }
 
 /// @brief P(band) and P(inside B_p) of each chain node's approach under the posterior.
@@ -211,30 +220,38 @@ inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachC
   NodeOdds o;
   o.band.assign(n, 0.0);
   o.inside.assign(n, 0.0);
-  // prefix[m] = the weight of one width's nodes before m (every state of a node predicts the
-  // same B_p).
+  // weight[m · widths + j] = the weight of width j's states of node m (every state of a node
+  // predicts the same B_p), summed member by member in the node's order; the widths side by side,
+  // so that their sums do not wait on each other.
   const WeightTable& exp_of = weight_table();
-  std::vector<double> prefix(n + 1);
+  std::vector<double> weight(n * band_widths), prefix(n + 1);
+  for (std::size_t m = 0; m < n; ++m) {
+    std::array<double, band_widths> w{};
+    for (std::size_t k : nodes[m].indices)
+      for (std::size_t j = 0; j < band_widths; ++j) w[j] += exp_of(belief[j * states + k]);
+    std::copy(w.begin(), w.end(), weight.begin() + static_cast<std::ptrdiff_t>(m * band_widths));
+  }
+  // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
+  // (b ≤ d ≤ c b) of one width are two runs of nodes whose ends only move up as d does
+  // (band_side's tests, the same sets): two pointers over the nodes. The first, in_of[k] (the
+  // first node whose B_p is beyond node k's approach), is the same for every width.
+  std::vector<std::size_t> in_of(n);
+  for (std::size_t k = 0, in = 0; k < n; ++k) {
+    const double d = nodes[k].approach_distance;
+    while (in < n && !(d < nodes[in].approach_distance * (1.0 - 1e-9))) ++in;
+    in_of[k] = in;
+  }
   double total = 0.0;
   for (std::size_t j = 0; j < band_widths; ++j) {
-    const WeightCode* row = belief.data() + j * states;
-    prefix[0] = 0.0;
-    for (std::size_t m = 0; m < n; ++m) {
-      double w = 0.0;
-      for (std::size_t k : nodes[m].indices) w += exp_of(row[k]);
-      prefix[m + 1] = prefix[m] + w;
-    }
+    prefix[0] = 0.0;  // prefix[m] = width j's weight of the nodes before m
+    for (std::size_t m = 0; m < n; ++m) prefix[m + 1] = prefix[m] + weight[m * band_widths + j];
     total += prefix[n];
-    // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
-    // (b ≤ d ≤ c b) of one width are two runs of nodes whose ends only move up as d does
-    // (band_side's tests, the same sets): two pointers over the nodes per width.
-    std::size_t in = 0, near = 0;
+    std::size_t near = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const double d = nodes[k].approach_distance;
-      while (in < n && !(d < nodes[in].approach_distance * (1.0 - 1e-9))) ++in;
       while (near < n && !(d <= ratios[j] * nodes[near].approach_distance * (1.0 + 1e-9))) ++near;
-      o.inside[k] += prefix[n] - prefix[in];
-      o.band[k] += prefix[in] - prefix[near];
+      o.inside[k] += prefix[n] - prefix[in_of[k]];
+      o.band[k] += prefix[in_of[k]] - prefix[near];
     }
   }
   for (std::size_t k = 0; k < n; ++k) {

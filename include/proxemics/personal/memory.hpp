@@ -224,7 +224,8 @@ class PersonalMemory {
     // of the random stream) and a new record.
     const ChainKey key = key_of(person, robot);
     const std::size_t entry = d.chain_entry(person.id);
-    std::shared_ptr<const ApproachChain> chain = d.chain_for(person.id, person, robot, key, entry);
+    std::shared_ptr<const ApproachChain> chain =
+        d.chain_for(person.id, person, robot, key, entry, &d.memo);
     std::optional<PersonRecord> fresh;
     if (!known) {
       fresh = d.new_record(person.id);
@@ -508,6 +509,9 @@ class PersonalMemory {
     // its last population_pool entries.
     std::set<std::pair<double, std::string>> met;
     std::vector<CachedChain> chains;  // least recently used first
+    // σ_si the chains have inferred (a walker's chain is rebuilt at every step, mostly from
+    // aggregates seen before); extended by propose only (const members leave it alone).
+    ApproachChain::SigmaMemo memo;
 
     Data(MemoryParameters p, std::uint64_t s)
         : parameters((p.validate(), std::move(p))),
@@ -553,9 +557,9 @@ class PersonalMemory {
     // observation's approach distances if the σ_si are the same (ApproachGeometry::sigma_key:
     // the gender, r_i and the distance terms, which Eq. 6's sigmoids keep fixed below 1.95 m and
     // above 4.05 m); else built (one inference per means state). Not cached here (keep_chain).
-    std::shared_ptr<const ApproachChain> chain_for(const std::string& id, const Observation& o,
-                                                   const Eigen::Vector2d& robot,
-                                                   const ChainKey& key, std::size_t entry) const {
+    std::shared_ptr<const ApproachChain> chain_for(
+        const std::string& id, const Observation& o, const Eigen::Vector2d& robot,
+        const ChainKey& key, std::size_t entry, ApproachChain::SigmaMemo* learn = nullptr) const {
       const ApproachGeometry& g = parameters.geometry;
       if (entry < chains.size() && chains[entry].id == id) {
         const CachedChain& c = chains[entry];
@@ -564,7 +568,7 @@ class PersonalMemory {
           return c.key[3] == key[3] ? c.chain  // the same speed: the same distances too
                                     : std::make_shared<const ApproachChain>(*c.chain, g, o, robot);
       }
-      return std::make_shared<const ApproachChain>(g, o, robot);
+      return std::make_shared<const ApproachChain>(g, o, robot, learn);
     }
     std::shared_ptr<const ApproachChain> chain_for(const std::string& id, const Observation& o,
                                                    const Eigen::Vector2d& robot) const {

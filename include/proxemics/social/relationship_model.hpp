@@ -15,12 +15,16 @@
 #include <proxemics/fuzzy/static_engine.hpp>
 #include <proxemics/social/gender.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -147,6 +151,23 @@ void validate(const RelationshipModelParameters<T>& p) {
   if (!proxemics::detail::is_finite(p.fallback_output))
     fail_model("fallback_output must be finite", p.fallback_output);
   positive("output_to_metres", p.output_to_metres);
+}
+
+// Whether two parameter sets are the same, field by field.
+template <class T>
+bool same_parameters(const RelationshipModelParameters<T>& a,
+                     const RelationshipModelParameters<T>& b) {
+  const auto same = [](const GaussianParameters<T>& x, const GaussianParameters<T>& y) {
+    return x.mean == y.mean && x.standard_deviation == y.standard_deviation;
+  };
+  return a.means.familiar == b.means.familiar && a.means.acquaintance == b.means.acquaintance &&
+         a.means.stranger == b.means.stranger && a.relationship_sd == b.relationship_sd &&
+         a.near_slope == b.near_slope && a.far_slope == b.far_slope &&
+         a.distance_inflection_cm == b.distance_inflection_cm && same(a.pa, b.pa) &&
+         same(a.sa, b.sa) && same(a.fpa, b.fpa) && same(a.npa, b.npa) &&
+         a.output_minimum == b.output_minimum && a.output_maximum == b.output_maximum &&
+         a.resolution == b.resolution && a.fallback_output == b.fallback_output &&
+         a.output_to_metres == b.output_to_metres;
 }
 
 /// Table 1 as compile-time rules. Inputs: 0 gender (M, Fe), 1 distance (Near, Far),
@@ -281,25 +302,220 @@ class RelationshipModel {
   /// @throws std::invalid_argument for means outside [0, 1], as `with_means`.
   std::vector<T> sigma_si_for_each(const typename Engine::Memberships& person, T relationship,
                                    const std::vector<RelationshipMeans<T>>& means) const {
-    const typename Engine::Memberships& mu = person;
-    std::vector<std::pair<T, T>> seen;  // (mean, its Gaussian at r_i)
-    const auto membership = [&](const char* name, T mean) {
-      for (const auto& [m, v] : seen)
-        if (m == mean) return v;
-      detail::require_in(name, mean, T(0), T(1));  // as validate_means (a value seen has passed)
-      seen.emplace_back(mean, relationship_membership(mean, relationship));
-      return seen.back().second;
+    std::vector<T> values;  // the distinct mean values, and each means' three by number
+    std::vector<std::array<std::size_t, 3>> index;
+    index.reserve(means.size());
+    const auto number = [&](T v) {
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (values[i] == v) return i;
+      values.push_back(v);
+      return values.size() - 1;
     };
-    std::vector<T> sigma;
-    sigma.reserve(means.size());
     for (const RelationshipMeans<T>& m : means) {
-      const T fam = membership("means.familiar", m.familiar);
-      const T acq = membership("means.acquaintance", m.acquaintance);
-      const T str = membership("means.stranger", m.stranger);
-      sigma.push_back(sigma_si_of(strengths_with(mu, fam, acq, str)));
+      detail::validate_means(m);
+      index.push_back({number(m.familiar), number(m.acquaintance), number(m.stranger)});
     }
-    return sigma;
+    std::vector<T> sigma;
+    std::vector<std::uint32_t> class_of;
+    sigma_si_classes(person, relationship, values, index, sigma, class_of);
+    std::vector<T> each(means.size());
+    for (std::size_t k = 0; k < means.size(); ++k) each[k] = sigma[class_of[k]];
+    return each;
   }
+  /// @brief The degrees of the output's terms that fix its aggregate (Engine::term_degrees).
+  using TermDegrees = typename Engine::template TermDegrees<0>;
+
+  /// @brief σ_si already inferred, by the degrees of the output's terms: a cache that
+  /// `sigma_si_classes` reads and extends, so that a person seen again (a walker whose distance
+  /// terms change at every step, whose other degrees do not) costs few inferences. It holds at
+  /// most `capacity` values (then starts again) and belongs to one model: a model of other
+  /// parameters clears it before use.
+  class SigmaMemo {
+   public:
+    static constexpr std::size_t capacity = 2048;
+    std::size_t size() const { return size_; }
+    void clear() {
+      slots_.clear();
+      size_ = 0;
+    }
+
+   private:
+    friend class RelationshipModel;
+    struct Slot {
+      std::uint64_t hash = 0;
+      TermDegrees key{};
+      T sigma{};
+      bool used = false;
+    };
+    // Open addressing in a power of two of slots, at most half full.
+    const T* find(const TermDegrees& d, std::uint64_t h) const {
+      if (slots_.empty()) return nullptr;
+      for (std::size_t i = static_cast<std::size_t>(h);; ++i) {
+        const Slot& s = slots_[i & (slots_.size() - 1)];
+        if (!s.used) return nullptr;
+        if (s.hash == h && s.key == d) return &s.sigma;
+      }
+    }
+    void insert(const TermDegrees& d, std::uint64_t h, T sigma) {
+      if (size_ >= capacity) clear();
+      if (2 * (size_ + 1) > slots_.size()) {
+        std::vector<Slot> old = std::move(slots_);
+        slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+        size_ = 0;
+        for (const Slot& s : old)
+          if (s.used) insert(s.key, s.hash, s.sigma);
+      }
+      for (std::size_t i = static_cast<std::size_t>(h);; ++i) {
+        Slot& s = slots_[i & (slots_.size() - 1)];
+        if (!s.used) {
+          s = Slot{h, d, sigma, true};
+          ++size_;
+          return;
+        }
+      }
+    }
+    std::vector<Slot> slots_;
+    std::size_t size_ = 0;
+    Parameters owner_{};  // the parameters of the model that filled it
+  };
+
+  /// @brief σ_si [m] of one person for means given by number: means k is (values[index[k][0]],
+  /// values[index[k][1]], values[index[k][2]]) (familiar, acquaintance, stranger), e.g. a
+  /// learner's grid. Writes one σ_si per class to `sigma` and means k's class to `class_of[k]`:
+  /// sigma[class_of[k]] is `sigma_si(g, distance_cm, relationship, means k)` bit for bit. The
+  /// means of one class give the same fuzzy aggregate, sample by sample (classes of different
+  /// aggregates may still have equal σ_si), and each class costs one inference, unless `memo`
+  /// knows it (it learns the others): a grid of 165 means has 8 to 45 classes for one person.
+  /// @throws std::invalid_argument for a value outside [0, 1] or a number past `values`.
+  void sigma_si_classes(const typename Engine::Memberships& person, T relationship,
+                        const std::vector<T>& values,
+                        const std::vector<std::array<std::size_t, 3>>& index, std::vector<T>& sigma,
+                        std::vector<std::uint32_t>& class_of, SigmaMemo* memo = nullptr) const {
+    for (const T& v : values) detail::require_in("a means value", v, T(0), T(1));
+    for (const std::array<std::size_t, 3>& i : index)
+      if (!(i[0] < values.size() && i[1] < values.size() && i[2] < values.size()))
+        fail_model("a means index must be below the number of values (" +
+                       std::to_string(values.size()) + ")",
+                   std::max(i[0], std::max(i[1], i[2])));
+    std::vector<T> g(values.size());  // Eq. 7's Gaussian of each value at r_i
+    for (std::size_t i = 0; i < values.size(); ++i)
+      g[i] = relationship_membership(values[i], relationship);
+    sigma.clear();
+    class_of.clear();
+    class_of.reserve(index.size());
+    const auto by_engine = [&] {
+      for (const std::array<std::size_t, 3>& i : index) {
+        class_of.push_back(static_cast<std::uint32_t>(sigma.size()));
+        sigma.push_back(sigma_si_of(strengths_with(person, g[i[0]], g[i[1]], g[i[2]])));
+      }
+    };
+    // The engine's own path for scalar types other than the built-in floating-point ones (the
+    // classes are found by hashing bits) and for a NaN (not ordered as the classes assume).
+    if constexpr (!std::is_floating_point_v<T>) {
+      by_engine();
+    } else {
+      bool finite = proxemics::detail::is_finite(relationship);
+      for (const T& v : person) finite = finite && !proxemics::detail::is_nan(v);
+      if (finite) {
+        if (memo && !detail::same_parameters(memo->owner_, parameters_)) {
+          memo->clear();
+          memo->owner_ = parameters_;
+        }
+        by_classes(person, g, index, sigma, class_of, memo);
+      } else {
+        by_engine();
+      }
+    }
+  }
+
+ private:
+  using Degrees = TermDegrees;
+
+  static void fail_model(const std::string& what, std::size_t value) {
+    detail::fail_model(what, value);
+  }
+
+  // sigma_si_classes for finite floating-point inputs.
+  //
+  // Every rule of Table 1 is (gender ∧ distance ∧ one relationship term) under min, weight 1: its
+  // strength is min(p_r, G_t), p_r its person part and G_t its relationship term t (Eq. 7). So an
+  // output term's degree is max_t min(P[t][k], G_t), P[t][k] the largest fired p_r of the rules of
+  // term k and relationship term t (min and max distribute exactly; a rule whose p_r does not fire
+  // fires with no G_t). P comes from the engine, one relationship term at 1 and the others at 0.
+  // The degrees are then put in a form with the same aggregate (DegreeOrder) and looked up in an
+  // open-addressing table.
+  void by_classes(const typename Engine::Memberships& person, const std::vector<T>& g,
+                  const std::vector<std::array<std::size_t, 3>>& index, std::vector<T>& sigma,
+                  std::vector<std::uint32_t>& class_of, SigmaMemo* memo) const {
+    constexpr std::size_t terms = std::tuple_size_v<Degrees>;
+    std::array<Degrees, 3> bound;
+    for (std::size_t t = 0; t < 3; ++t) {
+      std::array<T, 3> unit{};
+      unit[t] = T(1);
+      bound[t] =
+          engine_.template term_degrees<0>(strengths_with(person, unit[0], unit[1], unit[2]));
+    }
+    // rows[t · values + v]: the degrees a relationship term t of value g[v] gives, each fired
+    // one only, capped at its term's peak (DegreeOrder::cap). A means' degrees are the largest of
+    // its three rows, term by term (the firing test and the cap commute with max).
+    const std::size_t values = g.size();
+    std::vector<Degrees> rows(3 * values);
+    for (std::size_t t = 0; t < 3; ++t)
+      for (std::size_t v = 0; v < values; ++v) {
+        Degrees& r = rows[t * values + v];
+        for (std::size_t k = 0; k < terms; ++k) {
+          const T y = bound[t][k] < g[v] ? bound[t][k] : g[v];
+          r[k] = fuzzy::detail::fl_gt(y, T(0)) ? y : T(0);
+        }
+        order_.cap(r);
+      }
+    constexpr std::size_t slots = 512, limit = 400;  // the table at most 80 % full
+    std::array<std::uint32_t, slots> table{};        // 0 empty, else 1 + class
+    std::array<std::uint64_t, slots> hashes;
+    std::vector<Degrees> keys;
+    keys.reserve(64);
+    sigma.reserve(64);
+    const auto infer = [&](const Degrees& d, std::uint64_t h) {
+      class_of.push_back(static_cast<std::uint32_t>(sigma.size()));
+      const T* known = memo ? memo->find(d, h) : nullptr;
+      if (known) {
+        sigma.push_back(*known);
+        return;
+      }
+      sigma.push_back(parameters_.output_to_metres * engine_.template output_of_degrees<0>(d));
+      if (memo) memo->insert(d, h, sigma.back());
+    };
+    for (const std::array<std::size_t, 3>& i : index) {
+      const Degrees& a = rows[i[0]];
+      const Degrees& b = rows[values + i[1]];
+      const Degrees& c = rows[2 * values + i[2]];
+      Degrees d;
+      for (std::size_t k = 0; k < terms; ++k) {
+        const T x = a[k] < b[k] ? b[k] : a[k];
+        d[k] = x < c[k] ? c[k] : x;
+      }
+      order_.drop_dominated(d);
+      const std::uint64_t h = DegreeOrder::hash(d);
+      for (std::size_t slot = static_cast<std::size_t>(h);; ++slot) {
+        slot &= slots - 1;
+        if (table[slot] == 0) {
+          if (keys.size() < limit) {
+            table[slot] = static_cast<std::uint32_t>(sigma.size() + 1);
+            hashes[slot] = h;
+            keys.push_back(d);
+          }
+          infer(d, h);  // past the limit, a class of its own
+          break;
+        }
+        if (hashes[slot] == h && DegreeOrder::same(keys[table[slot] - 1u], d)) {
+          class_of.push_back(table[slot] - 1u);
+          break;
+        }
+      }
+    }
+  }
+
+ public:
   /// @brief A copy with new relationship means (what the learner changes).
   RelationshipModel with_means(const RelationshipMeans<T>& means) const {
     Parameters p = parameters_;
@@ -343,8 +559,74 @@ class RelationshipModel {
     return s;
   }
 
+  // When two degree vectors of the output give the same aggregate (min implication, max
+  // aggregation), from the output terms' samples.
+  struct DegreeOrder {
+    static constexpr std::size_t terms = std::tuple_size_v<Degrees>;
+    Degrees peak{}, floor{};                           // each term's largest and smallest sample
+    std::array<std::array<bool, terms>, terms> below;  // below[k][j]: term k ≤ term j everywhere
+    explicit DegreeOrder(const Engine& engine) {
+      const auto& out = std::get<0>(engine.outputs());
+      const std::size_t n = out.resolution();
+      for (std::size_t k = 0; k < terms; ++k) {
+        const T* s = out.samples(k);
+        peak[k] = floor[k] = s[0];
+        for (std::size_t i = 1; i < n; ++i) {
+          if (peak[k] < s[i]) peak[k] = s[i];
+          if (s[i] < floor[k]) floor[k] = s[i];
+        }
+        for (std::size_t j = 0; j < terms; ++j) {
+          const T* o = out.samples(j);
+          bool all = true;
+          for (std::size_t i = 0; i < n && all; ++i) all = s[i] <= o[i];
+          below[k][j] = all;
+        }
+      }
+    }
+    // A degree vector with the same aggregate: min(d, s_i) = s_i for every sample when d ≥ the
+    // term's peak, so d is capped there (cap); a term whose min(d_k, s_k) is at most another live
+    // term's at every sample adds nothing to the max, so it is dropped (one at a time, each
+    // with a live term above it: what is dropped stays below what is left; drop_dominated).
+    void cap(Degrees& d) const {
+      for (std::size_t k = 0; k < terms; ++k)
+        if (peak[k] < d[k]) d[k] = peak[k];
+    }
+    void drop_dominated(Degrees& d) const {
+      for (std::size_t k = 0; k < terms; ++k) {
+        if (!(d[k] > T(0))) continue;
+        for (std::size_t j = 0; j < terms; ++j) {
+          if (j == k || !(d[j] > T(0))) continue;
+          const T low = d[j] < floor[j] ? d[j] : floor[j];
+          if ((below[k][j] && d[k] <= d[j]) || d[k] <= low) {
+            d[k] = T(0);
+            break;
+          }
+        }
+      }
+    }
+    // The bits of each degree times its own odd constant, summed (independent products), mixed.
+    static std::uint64_t hash(const Degrees& d) {
+      constexpr std::uint64_t odd[4] = {0x9E3779B97F4A7C15ull, 0xBF58476D1CE4E5B9ull,
+                                        0x94D049BB133111EBull, 0xD6E8FEB86659FD93ull};
+      std::uint64_t h = 0;
+      for (std::size_t k = 0; k < terms; ++k) {
+        std::uint64_t b = 0;
+        std::memcpy(&b, &d[k], sizeof(T) < sizeof(b) ? sizeof(T) : sizeof(b));
+        h += b * (odd[k % 4] + 2 * (k / 4));
+      }
+      return h ^ (h >> 31);
+    }
+    // d == e, every term compared (no early exit: a hashed probe almost always matches).
+    static bool same(const Degrees& d, const Degrees& e) {
+      bool all = true;
+      for (std::size_t k = 0; k < terms; ++k) all &= d[k] == e[k];
+      return all;
+    }
+  };
+
   Parameters parameters_;
   Engine engine_;
+  DegreeOrder order_{engine_};
 };
 
 using RelationshipModeld = RelationshipModel<double>;
