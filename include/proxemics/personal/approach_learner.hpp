@@ -302,30 +302,40 @@ class ApproachChain {
     order->lattice = g.lattice();
     const MeansLattice& lattice = order->lattice;
     const std::size_t n = order->n = lattice.size();
-    std::vector<double> values(n);
+    // Working arrays, one set per thread (no allocation once grown).
+    thread_local struct {
+      std::vector<double> values, sigma;
+      std::vector<std::uint32_t> class_of, by_sigma, run_of_class;
+      std::vector<std::size_t> start;
+    } w;
+    std::vector<double>& values = w.values;
+    values.resize(n);
     for (std::size_t i = 0; i < n; ++i) values[i] = lattice.value_of(i);
     const detail::GridStates& grid = detail::grid_states(n);
     const std::vector<std::size_t>& flat = grid.flat;
     const std::vector<std::array<std::size_t, 3>>& index = grid.index;
-    std::vector<double> sigma;
-    std::vector<std::uint32_t> class_of;
+    std::vector<double>& sigma = w.sigma;
+    std::vector<std::uint32_t>& class_of = w.class_of;
     g.model.sigma_si_classes(order->key.terms, order->key.relationship, values, index, sigma,
                              class_of, memo);
     // The classes by σ_si, then the states of each run of equal σ_si in ascending order (a
     // counting sort: the states come ascending): the states sorted by (σ_si, state).
-    std::vector<std::uint32_t> by_sigma(sigma.size());
+    std::vector<std::uint32_t>& by_sigma = w.by_sigma;
+    by_sigma.resize(sigma.size());
     for (std::uint32_t k = 0; k < by_sigma.size(); ++k) by_sigma[k] = k;
     std::sort(by_sigma.begin(), by_sigma.end(), [&](std::uint32_t x, std::uint32_t y) {
       return sigma[x] < sigma[y] || (sigma[x] == sigma[y] && x < y);
     });
     Order& q = *order;
-    std::vector<std::uint32_t> run_of_class(sigma.size());
+    std::vector<std::uint32_t>& run_of_class = w.run_of_class;
+    run_of_class.resize(sigma.size());
     for (std::size_t k = 0; k < by_sigma.size(); ++k) {
       const double v = sigma[by_sigma[k]];
       if (k == 0 || v != q.run_sigma.back()) q.run_sigma.push_back(v);
       run_of_class[by_sigma[k]] = static_cast<std::uint32_t>(q.run_sigma.size() - 1);
     }
-    std::vector<std::size_t> start(q.run_sigma.size() + 1, 0);
+    std::vector<std::size_t>& start = w.start;
+    start.assign(q.run_sigma.size() + 1, 0);
     for (const std::uint32_t c : class_of) ++start[run_of_class[c] + 1];
     for (std::size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
     q.states.resize(flat.size());

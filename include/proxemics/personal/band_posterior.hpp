@@ -138,6 +138,26 @@ inline std::vector<WeightCode> default_belief(std::size_t states) {
   return w;
 }
 
+/// @brief P(band) and P(inside B_p) of each chain node's approach under the posterior.
+struct NodeOdds {
+  std::vector<double> band, inside;
+};
+
+namespace detail {
+// The working arrays of node_odds and posterior_update, one set per thread: a learning step
+// allocates none once they have grown (neither function calls the other).
+struct PosteriorScratch {
+  std::vector<double> weight, prefix;
+  std::vector<std::size_t> in_of;
+  std::vector<std::int32_t> steps;
+  NodeOdds odds;
+};
+inline PosteriorScratch& posterior_scratch() {
+  thread_local PosteriorScratch s;
+  return s;
+}
+}  // namespace detail
+
 /// @brief Adds the log-likelihood of one answer to `belief` (default_belief's layout). `approach`
 /// is where the robot stopped, `reacted` the reaction distance (NaN for a yes/no), `yes` the
 /// yes/no, `reacts` whether this person has reacted before (then a no inside B_p is unlikely: they
@@ -160,7 +180,8 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
     return static_cast<std::int32_t>(std::lround(-ll / log_step));
   };
   const std::int32_t sp = steps_of(lp), sq = steps_of(lq);
-  std::vector<std::int32_t> steps(band_widths * nodes.size());
+  std::vector<std::int32_t>& steps = detail::posterior_scratch().steps;
+  steps.resize(band_widths * nodes.size());
   for (std::size_t m = 0; m < nodes.size(); ++m) {
     const double b = nodes[m].approach_distance;
     // The reaction's Gaussian term depends on the node only. Bounded below, so that a reaction
@@ -206,25 +227,25 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
   }
 }
 
-/// @brief P(band) and P(inside B_p) of each chain node's approach under the posterior.
-struct NodeOdds {
-  std::vector<double> band, inside;
-};
-
-inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachChain& chain,
-                          double c) {
+/// @brief node_odds into `o` (its vectors reused).
+inline void node_odds(const std::vector<WeightCode>& belief, const ApproachChain& chain, double c,
+                      NodeOdds& o) {
   const std::size_t states = belief.size() / band_widths;
   const auto ratios = band_ratios(c);
   const auto& nodes = chain.nodes();
   const std::size_t n = nodes.size();
-  NodeOdds o;
   o.band.assign(n, 0.0);
   o.inside.assign(n, 0.0);
+  detail::PosteriorScratch& scratch = detail::posterior_scratch();
+  std::vector<double>&weight = scratch.weight, &prefix = scratch.prefix;
+  std::vector<std::size_t>& in_of = scratch.in_of;
+  weight.resize(n * band_widths);
+  prefix.resize(n + 1);
+  in_of.resize(n);
   // weight[m · widths + j] = the weight of width j's states of node m (every state of a node
   // predicts the same B_p), summed member by member in the node's order; the widths side by side,
   // so that their sums do not wait on each other.
   const WeightTable& exp_of = weight_table();
-  std::vector<double> weight(n * band_widths), prefix(n + 1);
   for (std::size_t m = 0; m < n; ++m) {
     std::array<double, band_widths> w{};
     for (std::size_t k : nodes[m].indices)
@@ -235,7 +256,6 @@ inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachC
   // (b ≤ d ≤ c b) of one width are two runs of nodes whose ends only move up as d does
   // (band_side's tests, the same sets): two pointers over the nodes. The first, in_of[k] (the
   // first node whose B_p is beyond node k's approach), is the same for every width.
-  std::vector<std::size_t> in_of(n);
   for (std::size_t k = 0, in = 0; k < n; ++k) {
     const double d = nodes[k].approach_distance;
     while (in < n && !(d < nodes[in].approach_distance * (1.0 - 1e-9))) ++in;
@@ -258,6 +278,11 @@ inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachC
     o.band[k] /= total;
     o.inside[k] /= total;
   }
+}
+inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachChain& chain,
+                          double c) {
+  NodeOdds o;
+  node_odds(belief, chain, c, o);
   return o;
 }
 
@@ -265,7 +290,8 @@ inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachC
 /// `here` (fewest changes for the person).
 inline std::size_t posterior_node(const std::vector<WeightCode>& belief, const ApproachChain& chain,
                                   double c, std::size_t here, const PosteriorParameters& p) {
-  const NodeOdds o = node_odds(belief, chain, c);
+  NodeOdds& o = detail::posterior_scratch().odds;
+  node_odds(belief, chain, c, o);
   std::size_t best = here;
   double best_score = -std::numeric_limits<double>::infinity();
   const auto gap = [here](std::size_t k) { return k > here ? k - here : here - k; };

@@ -397,7 +397,9 @@ class RelationshipModel {
         fail_model("a means index must be below the number of values (" +
                        std::to_string(values.size()) + ")",
                    std::max(i[0], std::max(i[1], i[2])));
-    std::vector<T> g(values.size());  // Eq. 7's Gaussian of each value at r_i
+    // Eq. 7's Gaussian of each value at r_i (a per-thread array: no allocation once grown).
+    thread_local std::vector<T> g;
+    g.resize(values.size());
     for (std::size_t i = 0; i < values.size(); ++i)
       g[i] = relationship_membership(values[i], relationship);
     sigma.clear();
@@ -459,7 +461,9 @@ class RelationshipModel {
     // one only, capped at its term's peak (DegreeOrder::cap). A means' degrees are the largest of
     // its three rows, term by term (the firing test and the cap commute with max).
     const std::size_t values = g.size();
-    std::vector<Degrees> rows(3 * values);
+    thread_local std::vector<Degrees> rows, keys;  // per thread: no allocation once grown
+    rows.resize(3 * values);
+    keys.clear();
     for (std::size_t t = 0; t < 3; ++t)
       for (std::size_t v = 0; v < values; ++v) {
         Degrees& r = rows[t * values + v];
@@ -472,8 +476,6 @@ class RelationshipModel {
     constexpr std::size_t slots = 512, limit = 400;  // the table at most 80 % full
     std::array<std::uint32_t, slots> table{};        // 0 empty, else 1 + class
     std::array<std::uint64_t, slots> hashes;
-    std::vector<Degrees> keys;
-    keys.reserve(64);
     sigma.reserve(64);
     const auto infer = [&](const Degrees& d, std::uint64_t h) {
       class_of.push_back(static_cast<std::uint32_t>(sigma.size()));
