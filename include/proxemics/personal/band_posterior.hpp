@@ -76,8 +76,9 @@ inline WeightCode code_of(double log_weight) {
   const double q = std::round(-log_weight / log_step);
   return static_cast<WeightCode>(std::clamp(q, 0.0, static_cast<double>(floor_code)));
 }
-/// @brief e^(log_weight_of(q)) from two tables of 161 and 256 entries (e^(−hi/8) · e^(−lo/2048)
-/// for q = 256 hi + lo): the posterior's sums need no std::exp.
+/// @brief e^(log_weight_of(q)) as the product of two tables of 161 and 256 entries (e^(−hi/8) ·
+/// e^(−lo/2048) for q = 256 hi + lo), tabulated for every code: the posterior's sums need no
+/// std::exp.
 struct WeightTable {
   std::array<double, floor_code / 256 + 1> hi;
   std::array<double, 256> lo;
@@ -86,8 +87,13 @@ struct WeightTable {
       hi[i] = std::exp(-static_cast<double>(i * 256) * log_step);
     for (std::size_t i = 0; i < lo.size(); ++i)
       lo[i] = std::exp(-static_cast<double>(i) * log_step);
+    // Their products for every code (320 KB, one table a process): one load a weight in the
+    // posterior's sums, which read every hypothesis at every step.
+    all.resize(floor_code + 1u);
+    for (std::size_t q = 0; q < all.size(); ++q) all[q] = hi[q >> 8] * lo[q & 255u];
   }
-  double operator()(WeightCode q) const { return hi[q >> 8] * lo[q & 255u]; }
+  double operator()(WeightCode q) const { return all[q]; }
+  std::vector<double> all;  ///< hi[q / 256] · lo[q % 256] for every code q
 };
 /// The one WeightTable (built on first use).
 inline const WeightTable& weight_table() {
