@@ -214,22 +214,65 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
     }
   }
   // Two passes in the tables' order (each state reads its node's steps): the least, then the
-  // shifted codes. Renormalised
-  // (the largest is 0) and every hypothesis kept within e^log_floor of the best: no history is
-  // final, a run of consistent answers (9 at the default flip) overturns any, so a person who
-  // changes is followed.
+  // shifted codes. Renormalised (the largest is 0) and every hypothesis kept within e^log_floor
+  // of the best: no history is final, a run of consistent answers (9 at the default flip)
+  // overturns any, so a person who changes is followed.
+  //
+  // A width whose steps are one value on a run of nodes [first, last) and another elsewhere (a
+  // yes/no's always are: the nodes' B_p ascend, so its band is a run) gives each state its step
+  // by comparing its node with the run, not by reading a table (no gather).
+  const std::size_t n = nodes.size();
+  struct Run {
+    std::uint32_t first = 0, length = 0;
+    std::int32_t in = 0, out = 0;
+    bool two_valued = false;
+  };
+  std::array<Run, band_widths> runs{};
+  for (std::size_t j = 0; j < band_widths && n > 0; ++j) {
+    const std::int32_t* step = steps.data() + j * n;
+    Run& r = runs[j];
+    std::size_t m = 0;
+    while (m < n && step[m] == step[0]) ++m;  // [0, m) the first value
+    if (m == n) {
+      r = {0, static_cast<std::uint32_t>(n), step[0], step[0], true};
+      continue;
+    }
+    std::size_t e = m;
+    while (e < n && step[e] == step[m]) ++e;  // [m, e) the second
+    std::size_t t = e;
+    while (t < n && step[t] == step[0]) ++t;  // then the first again, to the end
+    if (t == n)
+      r = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(e - m), step[m], step[0],
+           true};
+  }
+  const auto step_of = [&](std::size_t j, std::size_t k) {
+    const Run& r = runs[j];
+    if (r.two_valued) return node_of[k] - r.first < r.length ? r.in : r.out;
+    return steps[j * n + node_of[k]];
+  };
   std::int32_t least = std::numeric_limits<std::int32_t>::max();
   for (std::size_t j = 0; j < band_widths; ++j) {
     const WeightCode* row = belief.data() + j * states;
-    const std::int32_t* step = steps.data() + j * nodes.size();
-    for (std::size_t k = 0; k < states; ++k) least = std::min(least, row[k] + step[node_of[k]]);
+    if (runs[j].two_valued) {
+      const Run r = runs[j];
+      for (std::size_t k = 0; k < states; ++k)
+        least = std::min(least, row[k] + (node_of[k] - r.first < r.length ? r.in : r.out));
+    } else {
+      for (std::size_t k = 0; k < states; ++k) least = std::min(least, row[k] + step_of(j, k));
+    }
   }
   for (std::size_t j = 0; j < band_widths; ++j) {
     WeightCode* row = belief.data() + j * states;
-    const std::int32_t* step = steps.data() + j * nodes.size();
-    for (std::size_t k = 0; k < states; ++k)
-      row[k] = static_cast<WeightCode>(
-          std::min<std::int32_t>(row[k] + step[node_of[k]] - least, floor_code));
+    if (runs[j].two_valued) {
+      const Run r = runs[j];
+      for (std::size_t k = 0; k < states; ++k)
+        row[k] = static_cast<WeightCode>(std::min<std::int32_t>(
+            row[k] + (node_of[k] - r.first < r.length ? r.in : r.out) - least, floor_code));
+    } else {
+      for (std::size_t k = 0; k < states; ++k)
+        row[k] = static_cast<WeightCode>(
+            std::min<std::int32_t>(row[k] + step_of(j, k) - least, floor_code));
+    }
   }
 }
 
