@@ -68,7 +68,8 @@ class PlannerCore {
   std::string query_problem(const Point& p, const char* which, PlanStatistics& stats,
                             double& c) const {
     const std::string w(which);
-    if (!p.allFinite()) return w + " has a non-finite coordinate";
+    for (int i = 0; i < Dim; ++i)
+      if (!std::isfinite(p[i])) return w + " has a non-finite coordinate";
     if (!bounds_.contains(p)) return w + " lies outside the bounds";
     if (!check_validity(validity_, p))
       return w + " is in an obstacle (the validity checker rejects it)";
@@ -92,10 +93,23 @@ class PlannerCore {
       const auto n = static_cast<std::size_t>(std::ceil(length / resolution));
       for (std::size_t k = 1; k < n; ++k) {
         const double t = static_cast<double>(k) / static_cast<double>(n);
-        if (!check_validity(validity_, Point(a + t * (b - a)))) return false;
+        if (!check_validity(validity_, along(a, b, t))) return false;
       }
       return true;
     }
+  }
+
+  /// @brief a + t (b − a), coordinate by coordinate (Eigen's expression computes the same, but costs
+  /// every program that plans many more instantiations).
+  static Point along(const Point& a, const Point& b, double t) {
+    Point p;
+    for (int i = 0; i < Dim; ++i) p[i] = a[i] + (b[i] - a[i]) * t;
+    return p;
+  }
+  static bool equal(const Point& a, const Point& b) {
+    for (int i = 0; i < Dim; ++i)
+      if (a[i] != b[i]) return false;
+    return true;
   }
 
   /// @brief Whether this iteration samples the goal (probability goal_bias).
@@ -146,9 +160,8 @@ class PlannerCore {
     const double distance = (target - from).norm();
     if (!(distance > 0.0)) return Extension::degenerate;
     const double length = std::min(distance, settings_.step);
-    const Point to = distance > settings_.step
-                         ? Point(from + (target - from) * (settings_.step / distance))
-                         : target;
+    const Point to =
+        distance > settings_.step ? along(from, target, settings_.step / distance) : target;
     const bool repeat = memo != nullptr && memo->from == near;
     if (!repeat) {
       const bool valid = check_validity(validity_, to) && edge_valid(from, to);
@@ -242,7 +255,7 @@ class PlannerCore {
 
   /// @brief Appends the exact goal to a solved path when requested and the last segment is valid.
   void finish_path(std::vector<Point>& path, const Point& goal) const {
-    if (settings_.append_goal && !path.empty() && path.back() != goal &&
+    if (settings_.append_goal && !path.empty() && !equal(path.back(), goal) &&
         edge_valid(path.back(), goal))
       path.push_back(goal);
   }

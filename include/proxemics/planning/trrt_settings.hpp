@@ -39,14 +39,21 @@ struct Box {
   Point upper;  ///< upper corner (inclusive); every upper[i] > lower[i]
   /// @brief True if `p` lies inside the box (borders included).
   bool contains(const Point& p) const {
-    return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all();
+    // Coordinate loops here and in validate(): the same tests as Eigen's array comparisons, with
+    // far less for the compiler to instantiate in every program that plans.
+    for (int i = 0; i < Dim; ++i)
+      if (!(p[i] >= lower[i] && p[i] <= upper[i])) return false;
+    return true;
   }
   /// @brief Length of the diagonal.
   double extent() const { return (upper - lower).norm(); }
   /// @brief Throws std::invalid_argument unless both corners are finite and upper > lower in
   /// every dimension.
   void validate() const {
-    if (lower.allFinite() && upper.allFinite() && (upper.array() > lower.array()).all()) return;
+    bool valid = true;
+    for (int i = 0; i < Dim; ++i)
+      valid = valid && std::isfinite(lower[i]) && std::isfinite(upper[i]) && upper[i] > lower[i];
+    if (valid) return;
     const auto text = [](const Point& p) {
       std::string s = "(";
       for (int i = 0; i < Dim; ++i) s += (i > 0 ? ", " : "") + std::to_string(p[i]);

@@ -83,8 +83,7 @@ class KdTree {
     for (;;) {
       path_.push_back(n);
       Node& node = nodes_[n];
-      node.lower = node.lower.cwiseMin(p);
-      node.upper = node.upper.cwiseMax(p);
+      grow(node.lower, node.upper, p);
       ++node.count;
       if (node.leaf != none) break;
       n = p[node.dim] < node.split ? node.left : node.right;
@@ -263,8 +262,27 @@ class KdTree {
     return node.leaf != none ? 1 : 1 + std::max(height(node.left), height(node.right));
   }
 
+  // Eigen's packet form: a coordinate loop (what grow() and widest() are, for less to
+  // instantiate) made the planner's queries some 8 % slower here.
   static double box_distance(const Node& node, const Point& q) {
     return (node.lower - q).cwiseMax(q - node.upper).cwiseMax(0.0).squaredNorm();
+  }
+
+  // Extends the box [lower, upper] to hold p: a loop over the coordinates, the same values as
+  // Eigen's cwiseMin/cwiseMax with less for the compiler to instantiate in every program.
+  static void grow(Point& lower, Point& upper, const Point& p) {
+    for (int i = 0; i < Dim; ++i) {
+      lower[i] = std::min(lower[i], p[i]);
+      upper[i] = std::max(upper[i], p[i]);
+    }
+  }
+
+  // The dimension of the box's largest extent (the first of equal ones).
+  static int widest(const Point& lower, const Point& upper) {
+    int dim = 0;
+    for (int i = 1; i < Dim; ++i)
+      if (upper[i] - lower[i] > upper[dim] - lower[dim]) dim = i;
+    return dim;
   }
 
   // 2·⌈log₂(n / bucket_size + 1)⌉ + 4, in integers (every insertion asks).
@@ -292,8 +310,7 @@ class KdTree {
   // bucket of identical points (left half empty) takes the general rebuild.
   void split_leaf(std::uint32_t n) {
     const std::uint32_t old_leaf = nodes_[n].leaf;
-    int dim = 0;
-    (nodes_[n].upper - nodes_[n].lower).maxCoeff(&dim);
+    const int dim = widest(nodes_[n].lower, nodes_[n].upper);
     const auto& axis = leaves_[old_leaf].coords[static_cast<std::size_t>(dim)];
     // The middle of the box, not the median: no selection, and both halves are non-empty
     // unless every point has the same coordinate; the scapegoat rebuilds bound the depth.
@@ -331,10 +348,7 @@ class KdTree {
       Node child;
       child.lower = leaf.point(0);
       child.upper = child.lower;
-      for (std::size_t k = 1; k < leaf.size; ++k) {
-        child.lower = child.lower.cwiseMin(leaf.point(k));
-        child.upper = child.upper.cwiseMax(leaf.point(k));
-      }
+      for (std::size_t k = 1; k < leaf.size; ++k) grow(child.lower, child.upper, leaf.point(k));
       for (std::size_t k = leaf.size; k < leaf_capacity; ++k)  // empty slots sit at infinity
         for (auto& c : leaf.coords) c[k] = std::numeric_limits<double>::infinity();
       child.count = static_cast<std::uint32_t>(leaf.size);
@@ -347,6 +361,32 @@ class KdTree {
     node.split = split;
     node.left = children[0];
     node.right = children[1];
+  }
+
+  // Reorders scratch_[lo, hi) so that scratch_[k] holds the entry of the k-th smallest coordinate
+  // `dim`, with none larger before it and none smaller after it (what std::nth_element does; a
+  // quickselect with three-way partitions, so that equal coordinates end it early).
+  void select(std::size_t lo, std::size_t k, std::size_t hi, int dim) {
+    const auto at = [&](std::size_t i) { return scratch_[i].point[dim]; };
+    while (hi - lo > 1) {
+      const double a = at(lo), b = at(lo + (hi - lo) / 2), c = at(hi - 1);
+      const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));  // median
+      std::size_t less = lo, i = lo, greater = hi;  // [lo, less) < pivot, [greater, hi) > pivot
+      while (i < greater) {
+        if (at(i) < pivot)
+          std::swap(scratch_[less++], scratch_[i++]);
+        else if (pivot < at(i))
+          std::swap(scratch_[i], scratch_[--greater]);
+        else
+          ++i;
+      }
+      if (k < less)
+        hi = less;
+      else if (k >= greater)
+        lo = greater;
+      else
+        return;
+    }
   }
 
   // Rebuilds the subtree at `n` balanced, in place (the node keeps its index).
@@ -389,10 +429,7 @@ class KdTree {
     const std::uint32_t n = slot == none ? allocate(nodes_, free_nodes_) : slot;
     Point lower = scratch_[lo].point;
     Point upper = lower;
-    for (std::size_t k = lo + 1; k < hi; ++k) {
-      lower = lower.cwiseMin(scratch_[k].point);
-      upper = upper.cwiseMax(scratch_[k].point);
-    }
+    for (std::size_t k = lo + 1; k < hi; ++k) grow(lower, upper, scratch_[k].point);
     Node node;
     node.lower = lower;
     node.upper = upper;
@@ -402,21 +439,18 @@ class KdTree {
       Leaf& leaf = leaves_[node.leaf];
       leaf.reset();  // a recycled bucket
       leaf.size = hi - lo;
-      // Slots in id order (insert() appends ever larger ids), which nearest() relies on for ties.
-      std::sort(scratch_.begin() + static_cast<std::ptrdiff_t>(lo),
-                scratch_.begin() + static_cast<std::ptrdiff_t>(hi),
-                [](const Entry& a, const Entry& b) { return a.id < b.id; });
+      // Slots in id order (insert() appends ever larger ids), which nearest() relies on for ties:
+      // an insertion sort, as the bucket holds at most bucket_size / 2 entries.
+      for (std::size_t k = lo + 1; k < hi; ++k)
+        for (std::size_t j = k; j > lo && scratch_[j].id < scratch_[j - 1].id; --j)
+          std::swap(scratch_[j], scratch_[j - 1]);
       for (std::size_t k = lo; k < hi; ++k) leaf.set(k - lo, scratch_[k].point, scratch_[k].id);
     } else {
       // Split on the dimension of largest spread, at the median.
-      (upper - lower).maxCoeff(&node.dim);
+      node.dim = widest(lower, upper);
       const int dim = node.dim;
       const std::size_t mid = lo + (hi - lo) / 2;
-      const auto first = scratch_.begin();
-      std::nth_element(
-          first + static_cast<std::ptrdiff_t>(lo), first + static_cast<std::ptrdiff_t>(mid),
-          first + static_cast<std::ptrdiff_t>(hi),
-          [dim](const Entry& a, const Entry& b) { return a.point[dim] < b.point[dim]; });
+      select(lo, mid, hi, dim);
       node.split = scratch_[mid].point[dim];
       node.left = build(lo, mid, none);
       node.right = build(mid, hi, none);
