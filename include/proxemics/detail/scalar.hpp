@@ -44,19 +44,32 @@ struct is_streamable<
     T, std::void_t<decltype(std::declval<std::ostream&>() << std::declval<const T&>())>>
     : std::true_type {};
 
+/// Formats a number for an error message ("-1", "0.15", "inf", "nan"). Not a template, so that
+/// a program builds one string stream for its messages, not one per type of value.
+inline std::string format_number(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
 /// Formats a value for an error message ("-1", "0.15", "inf", "nan").
 template <class T>
 std::string format_value(const T& x) {
-  std::ostringstream os;
-  os.precision(10);
   if constexpr (std::is_arithmetic_v<T>) {
-    os << static_cast<double>(x);
-  } else if constexpr (is_streamable<T>::value) {
-    os << x;
+    return format_number(static_cast<double>(x));
+  } else if constexpr (std::is_convertible_v<const T&, std::string_view>) {
+    return std::string(std::string_view(x));  // what a stream would write
   } else {
-    os << "(value)";
+    std::ostringstream os;
+    os.precision(10);
+    if constexpr (is_streamable<T>::value) {
+      os << x;
+    } else {
+      os << "(value)";
+    }
+    return os.str();
   }
-  return os.str();
 }
 
 /// "proxemics::<area>::<name>: <what>" (the prefix of every library message).

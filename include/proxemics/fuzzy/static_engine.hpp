@@ -54,6 +54,33 @@ namespace proxemics::fuzzy {
 /// @brief Largest resolution of a StaticEngine output (its aggregate lives on the stack).
 inline constexpr std::size_t static_engine_max_resolution = 1024;
 
+namespace detail {
+/// Checks a variable's name, range and term names: one function per scalar type, not one per
+/// variable type (StaticEngine's variables differ in their terms alone).
+template <class T>
+void validate_variable(const char* kind, const std::string& name, T minimum, T maximum,
+                       const std::string* names, std::size_t count) {
+  const std::string where = std::string(kind) + " '" + name + "'";
+  if (name.empty()) fail_message(kind, "the name must not be empty");
+  if (!is_finite(minimum) || !is_finite(maximum) || !(minimum < maximum))
+    fail(where, "range minimum must be < maximum (" + format_value(maximum) + "), both finite",
+         minimum);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (names[i].empty()) fail_message(where, "term " + std::to_string(i) + " has an empty name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[i] == names[j]) fail_message(where, "duplicate term name '" + names[i] + "'");
+  }
+}
+
+/// Throws for the first name of `names[0 .. count)` that repeats an earlier one.
+inline void require_distinct_variables(const std::string* const* names, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (*names[i] == *names[j])
+        fail_message("StaticEngine", "duplicate variable name '" + *names[i] + "'");
+}
+}  // namespace detail
+
 /// @brief A membership function with its linguistic name (e.g. "Near").
 template <class F>
 struct NamedTerm {
@@ -86,7 +113,8 @@ class InputVariable {
         maximum_(maximum),
         terms_(std::move(terms.function)...),
         term_names_{std::move(terms.name)...} {
-    validate_variable("InputVariable", name_, minimum_, maximum_, term_names_);
+    detail::validate_variable("InputVariable", name_, minimum_, maximum_, term_names_.data(),
+                              term_count);
   }
   const std::string& name() const { return name_; }
   T minimum() const { return minimum_; }
@@ -96,26 +124,6 @@ class InputVariable {
 
   /// @brief Writes the membership of `x` in every term to `out[0 .. term_count)`.
   void memberships(T x, T* out) const { fill(x, out, std::index_sequence_for<Terms...>{}); }
-
-  /// Shared by input and output variables.
-  template <std::size_t N>
-  static void validate_variable(const char* kind, const std::string& name, T minimum, T maximum,
-                                const std::array<std::string, N>& names) {
-    const std::string where = std::string(kind) + " '" + name + "'";
-    if (name.empty()) detail::fail_message(kind, "the name must not be empty");
-    if (!detail::is_finite(minimum) || !detail::is_finite(maximum) || !(minimum < maximum))
-      detail::fail(
-          where,
-          "range minimum must be < maximum (" + detail::format_value(maximum) + "), both finite",
-          minimum);
-    for (std::size_t i = 0; i < N; ++i) {
-      if (names[i].empty())
-        detail::fail_message(where, "term " + std::to_string(i) + " has an empty name");
-      for (std::size_t j = 0; j < i; ++j)
-        if (names[i] == names[j])
-          detail::fail_message(where, "duplicate term name '" + names[i] + "'");
-    }
-  }
 
  private:
   template <std::size_t... K>
@@ -159,8 +167,8 @@ class OutputVariable {
         defuzzifier_(defuzzifier),
         terms_(std::move(terms.function)...),
         term_names_{std::move(terms.name)...} {
-    InputVariable<T, Terms...>::validate_variable("OutputVariable", name_, minimum_, maximum_,
-                                                  term_names_);
+    detail::validate_variable("OutputVariable", name_, minimum_, maximum_, term_names_.data(),
+                              term_count);
     resample();
   }
   /// @brief A copy with `resolution` samples (default 100).
@@ -531,13 +539,17 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
         rules_(std::move(rule_set)) {
     (Rs::antecedent_type::template check<StaticEngine>(), ...);
     (check_consequents<Rs>(typename std::tuple_size<typename Rs::consequents>::type{}), ...);
-    std::vector<std::string> names;
-    std::apply([&](const auto&... v) { (names.push_back(v.name()), ...); }, inputs_);
-    std::apply([&](const auto&... v) { (names.push_back(v.name()), ...); }, outputs_);
-    for (std::size_t i = 0; i < names.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (names[i] == names[j])
-          detail::fail_message("StaticEngine", "duplicate variable name '" + names[i] + "'");
+    const std::array<const std::string*, input_count + output_count> names = std::apply(
+        [&](const auto&... in) {
+          return std::apply(
+              [&](const auto&... out) {
+                return std::array<const std::string*, input_count + output_count>{&in.name()...,
+                                                                                  &out.name()...};
+              },
+              outputs_);
+        },
+        inputs_);
+    detail::require_distinct_variables(names.data(), names.size());
   }
 
   /// @brief Evaluates the engine on one row of input values (one per input, declaration order).
