@@ -50,10 +50,9 @@ foreach(_area IN LISTS _areas)
     PROXEMICS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PROXEMICS_BINARY_DIR="${PROJECT_BINARY_DIR}")
   proxemics_strict(${_t})
-  # Not where the files' own names collide in one batch: tests/personal/ (the same helpers in
-  # their anonymous namespaces). tests/planning/ is one batch since its files' helpers have names
-  # of their own (in the sanitizer build 56 -> 30 CPU s).
-  if(PROXEMICS_UNITY_TESTS AND NOT _area STREQUAL "personal")
+  # Each area's files give their helpers names of their own (or share them, as
+  # tests/personal/common.hpp), so that an area compiles as one batch.
+  if(PROXEMICS_UNITY_TESTS)
     # One batch per area: an area's files share their headers and most of their template
     # instantiations (T-RRT over the social field, the experiment, the engines), which the batch
     # parses, instantiates and optimizes once; the areas' batches keep both cores busy

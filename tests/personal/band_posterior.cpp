@@ -2,6 +2,8 @@
 // distances do to the next approach, recovery from wrong answers, and the population prior.
 #include <proxemics/personal.hpp>
 
+#include "common.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -19,9 +21,9 @@ using proxemics::personal::PersonalMemory;
 using proxemics::personal::PosteriorParameters;
 using proxemics::personal::ReactedAt;
 using proxemics::social::Gender;
+using test_personal::robot;
 
 namespace {
-const Eigen::Vector2d robot(3.75, 0.5);
 
 Observation person(const std::string& id, double x, double r, Gender g) {
   Observation o;

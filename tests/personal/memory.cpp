@@ -1,5 +1,7 @@
 #include <proxemics/personal.hpp>
 
+#include "common.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -21,6 +23,7 @@ using proxemics::personal::PersonalMemory;
 using proxemics::personal::ReactedAt;
 using proxemics::personal::Reward;
 using proxemics::social::Gender;
+using test_personal::robot;
 
 namespace {
 Observation ann() {
@@ -32,7 +35,6 @@ Observation ann() {
   o.facing = 0.3;
   return o;
 }
-const Eigen::Vector2d robot(3.75, 0.5);
 
 // A person whose satisfaction peaks where the robot stops `preferred` metres away: unimodal in
 // the approach distance, as the band reward of Eq. 11 is.

@@ -5,6 +5,8 @@
 #include <proxemics/io/memory_json.hpp>
 #include <proxemics/personal.hpp>
 
+#include "common.hpp"
+
 #include <catch2/catch.hpp>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -36,9 +38,10 @@ using proxemics::personal::PersonalMemory;
 using proxemics::personal::PersonRecord;
 using proxemics::personal::Reward;
 namespace fs = std::filesystem;
+using test_personal::robot;
+using test_personal::slurp;
 
 namespace {
-const Eigen::Vector2d robot(3.75, 0.5);
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool sanitized = true;
@@ -58,13 +61,6 @@ std::string temp_dir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::size_t temporaries(const std::string& dir) {

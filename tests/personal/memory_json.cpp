@@ -1,6 +1,8 @@
 #include <proxemics/io/memory_json.hpp>
 #include <proxemics/personal.hpp>
 
+#include "common.hpp"
+
 #include <catch2/catch.hpp>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -24,6 +26,8 @@ using proxemics::personal::Observation;
 using proxemics::personal::PersonalMemory;
 using proxemics::personal::Reward;
 using proxemics::social::Gender;
+using test_personal::robot;
+using test_personal::slurp;
 
 namespace {
 std::string temp_path(const std::string& name) {
@@ -31,15 +35,8 @@ std::string temp_path(const std::string& name) {
          std::to_string(::getpid()) + ".json";
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The temporary files of saves to `path` in its directory (".<name>.tmp.XXXXXX").
-std::size_t temporaries(const std::string& path) {
+std::size_t save_temporaries(const std::string& path) {
   const std::filesystem::path p(path);
   const std::string prefix = "." + p.filename().string() + ".tmp.";
   std::size_t n = 0;
@@ -71,7 +68,6 @@ std::vector<Observation> cast() {
   }
   return people;
 }
-const Eigen::Vector2d robot(3.75, 0.5);
 
 // One trial for everyone: propose, answer (a reward peaked 0.8 m away, or yes/no for person 2).
 void trial(PersonalMemory& m, std::vector<double>& log) {
@@ -297,9 +293,9 @@ TEST_CASE("memory file: a write that fails (a full disk) throws and leaves the p
   int status = 0;
   ::waitpid(child, &status, 0);
   REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 3);  // it threw io::Error
-  CHECK(slurp(path) == before);     // the previous file is whole
-  CHECK(temporaries(path) == 0);    // and the temporary file is gone
+  CHECK(WEXITSTATUS(status) == 3);     // it threw io::Error
+  CHECK(slurp(path) == before);        // the previous file is whole
+  CHECK(save_temporaries(path) == 0);  // and the temporary file is gone
   CHECK_THROWS_WITH(save_memory(m, "/nonexistent-dir/memory.json"), Contains("cannot create"));
   cleanup(path);
 }
