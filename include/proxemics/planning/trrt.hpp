@@ -63,20 +63,19 @@ class PlannerCore {
     return static_cast<double>(evaluate_cost(field_, p));
   }
 
-  /// @brief Empty if `p` is a valid query state, else the reason it is not.
+  /// @brief Null if `p` is a valid query state, else what is wrong with it (the reason
+  /// check_query gives follows "start" or "goal": one string built, and only for a bad query).
   /// @param[out] c the field at `p`, once evaluated (the planners keep it for the root).
-  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats,
-                            double& c) const {
-    const std::string w(which);
+  const char* query_problem(const Point& p, PlanStatistics& stats, double& c) const {
     for (int i = 0; i < Dim; ++i)
-      if (!std::isfinite(p[i])) return w + " has a non-finite coordinate";
-    if (!bounds_.contains(p)) return w + " lies outside the bounds";
+      if (!std::isfinite(p[i])) return " has a non-finite coordinate";
+    if (!bounds_.contains(p)) return " lies outside the bounds";
     if (!check_validity(validity_, p))
-      return w + " is in an obstacle (the validity checker rejects it)";
+      return " is in an obstacle (the validity checker rejects it)";
     c = cost(p, stats);
-    if (!std::isfinite(c)) return w + " has a non-finite cost";
-    if (c > settings_.cost_max) return w + " has a cost above cost_max";
-    return {};
+    if (!std::isfinite(c)) return " has a non-finite cost";
+    if (c > settings_.cost_max) return " has a cost above cost_max";
+    return nullptr;
   }
 
   /// @brief Validity of the inner points of the segment a→b, at the collision resolution.
@@ -240,14 +239,14 @@ class PlannerCore {
   /// @param[out] start_cost, goal_cost the field at start and goal, when both are valid.
   bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result,
                    double& start_cost, double& goal_cost) const {
-    if (auto why = query_problem(start, "start", result.stats, start_cost); !why.empty()) {
+    if (const char* why = query_problem(start, result.stats, start_cost)) {
       result.status = PlanStatus::start_invalid;
-      result.reason = why;
+      result.reason = std::string("start") + why;
       return false;
     }
-    if (auto why = query_problem(goal, "goal", result.stats, goal_cost); !why.empty()) {
+    if (const char* why = query_problem(goal, result.stats, goal_cost)) {
       result.status = PlanStatus::goal_invalid;
-      result.reason = why;
+      result.reason = std::string("goal") + why;
       return false;
     }
     return true;
