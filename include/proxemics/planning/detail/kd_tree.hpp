@@ -364,28 +364,32 @@ class KdTree {
   }
 
   // Reorders scratch_[lo, hi) so that scratch_[k] holds the entry of the k-th smallest coordinate
-  // `dim`, with none larger before it and none smaller after it (what std::nth_element does; a
-  // quickselect with three-way partitions, so that equal coordinates end it early).
+  // `dim`, with none larger before it and none smaller after it (what std::nth_element does): a
+  // quickselect with Hoare's partition around the median of three, which it first moves to the
+  // start of the range, so that every partition ends inside the range.
   void select(std::size_t lo, std::size_t k, std::size_t hi, int dim) {
     const auto at = [&](std::size_t i) { return scratch_[i].point[dim]; };
     while (hi - lo > 1) {
-      const double a = at(lo), b = at(lo + (hi - lo) / 2), c = at(hi - 1);
-      const double pivot = std::max(std::min(a, b), std::min(std::max(a, b), c));  // median
-      std::size_t less = lo, i = lo, greater = hi;  // [lo, less) < pivot, [greater, hi) > pivot
-      while (i < greater) {
-        if (at(i) < pivot)
-          std::swap(scratch_[less++], scratch_[i++]);
-        else if (pivot < at(i))
-          std::swap(scratch_[i], scratch_[--greater]);
-        else
-          ++i;
+      const std::size_t mid = lo + (hi - lo) / 2, last = hi - 1;
+      if (at(mid) < at(lo)) std::swap(scratch_[mid], scratch_[lo]);
+      if (at(last) < at(lo)) std::swap(scratch_[last], scratch_[lo]);
+      if (at(last) < at(mid)) std::swap(scratch_[last], scratch_[mid]);
+      std::swap(scratch_[lo], scratch_[mid]);
+      const double pivot = at(lo);
+      std::size_t i = lo, j = hi;  // [lo, i) <= pivot, [j, hi) >= pivot
+      for (;;) {
+        while (at(i) < pivot) ++i;
+        do --j;
+        while (pivot < at(j));
+        if (i >= j) break;
+        std::swap(scratch_[i], scratch_[j]);
+        ++i;
       }
-      if (k < less)
-        hi = less;
-      else if (k >= greater)
-        lo = greater;
+      // [lo, j] <= pivot <= [j + 1, hi), lo <= j < last.
+      if (k <= j)
+        hi = j + 1;
       else
-        return;
+        lo = j + 1;
     }
   }
 
