@@ -63,19 +63,19 @@ class PlannerCore {
     return static_cast<double>(evaluate_cost(field_, p));
   }
 
-  /// @brief Empty if `p` is a valid query state, else the reason it is not.
+  /// @brief Null if `p` is a valid query state, else what is wrong with it (the reason
+  /// check_query gives follows "start" or "goal": one string built, and only for a bad query).
   /// @param[out] c the field at `p`, once evaluated (the planners keep it for the root).
-  std::string query_problem(const Point& p, const char* which, PlanStatistics& stats,
-                            double& c) const {
-    const std::string w(which);
-    if (!p.allFinite()) return w + " has a non-finite coordinate";
-    if (!bounds_.contains(p)) return w + " lies outside the bounds";
+  const char* query_problem(const Point& p, PlanStatistics& stats, double& c) const {
+    for (int i = 0; i < Dim; ++i)
+      if (!std::isfinite(p[i])) return " has a non-finite coordinate";
+    if (!bounds_.contains(p)) return " lies outside the bounds";
     if (!check_validity(validity_, p))
-      return w + " is in an obstacle (the validity checker rejects it)";
+      return " is in an obstacle (the validity checker rejects it)";
     c = cost(p, stats);
-    if (!std::isfinite(c)) return w + " has a non-finite cost";
-    if (c > settings_.cost_max) return w + " has a cost above cost_max";
-    return {};
+    if (!std::isfinite(c)) return " has a non-finite cost";
+    if (c > settings_.cost_max) return " has a cost above cost_max";
+    return nullptr;
   }
 
   /// @brief Validity of the inner points of the segment a→b, at the collision resolution.
@@ -92,10 +92,23 @@ class PlannerCore {
       const auto n = static_cast<std::size_t>(std::ceil(length / resolution));
       for (std::size_t k = 1; k < n; ++k) {
         const double t = static_cast<double>(k) / static_cast<double>(n);
-        if (!check_validity(validity_, Point(a + t * (b - a)))) return false;
+        if (!check_validity(validity_, along(a, b, t))) return false;
       }
       return true;
     }
+  }
+
+  /// @brief a + t (b − a), coordinate by coordinate (Eigen's expression computes the same, but costs
+  /// every program that plans many more instantiations).
+  static Point along(const Point& a, const Point& b, double t) {
+    Point p;
+    for (int i = 0; i < Dim; ++i) p[i] = a[i] + (b[i] - a[i]) * t;
+    return p;
+  }
+  static bool equal(const Point& a, const Point& b) {
+    for (int i = 0; i < Dim; ++i)
+      if (a[i] != b[i]) return false;
+    return true;
   }
 
   /// @brief Whether this iteration samples the goal (probability goal_bias).
@@ -146,9 +159,8 @@ class PlannerCore {
     const double distance = (target - from).norm();
     if (!(distance > 0.0)) return Extension::degenerate;
     const double length = std::min(distance, settings_.step);
-    const Point to = distance > settings_.step
-                         ? Point(from + (target - from) * (settings_.step / distance))
-                         : target;
+    const Point to =
+        distance > settings_.step ? along(from, target, settings_.step / distance) : target;
     const bool repeat = memo != nullptr && memo->from == near;
     if (!repeat) {
       const bool valid = check_validity(validity_, to) && edge_valid(from, to);
@@ -227,14 +239,14 @@ class PlannerCore {
   /// @param[out] start_cost, goal_cost the field at start and goal, when both are valid.
   bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result,
                    double& start_cost, double& goal_cost) const {
-    if (auto why = query_problem(start, "start", result.stats, start_cost); !why.empty()) {
+    if (const char* why = query_problem(start, result.stats, start_cost)) {
       result.status = PlanStatus::start_invalid;
-      result.reason = why;
+      result.reason = std::string("start") + why;
       return false;
     }
-    if (auto why = query_problem(goal, "goal", result.stats, goal_cost); !why.empty()) {
+    if (const char* why = query_problem(goal, result.stats, goal_cost)) {
       result.status = PlanStatus::goal_invalid;
-      result.reason = why;
+      result.reason = std::string("goal") + why;
       return false;
     }
     return true;
@@ -242,7 +254,7 @@ class PlannerCore {
 
   /// @brief Appends the exact goal to a solved path when requested and the last segment is valid.
   void finish_path(std::vector<Point>& path, const Point& goal) const {
-    if (settings_.append_goal && !path.empty() && path.back() != goal &&
+    if (settings_.append_goal && !path.empty() && !equal(path.back(), goal) &&
         edge_valid(path.back(), goal))
       path.push_back(goal);
   }
