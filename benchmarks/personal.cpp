@@ -21,6 +21,7 @@
 #include <malloc.h>  // mallinfo2
 #include <unistd.h>  // isatty
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -189,6 +190,40 @@ void BM_part_chain_build(benchmark::State& state) {
     benchmark::DoNotOptimize(chain.nodes().data());
   }
   state.counters["nodes"] = static_cast<double>(nodes);
+}
+// The classes of a walker's 165 means (RelationshipModel::sigma_si_classes), for each of the 20
+// people walking 30 steps between 1.96 and 4.04 m from the robot (where the distance terms change
+// at every step), one memo for all: time per step; counters the fewest and most classes of a
+// step and the share of classes the memo already knew (a walker's degrees mostly repeat).
+void BM_part_sigma_classes(benchmark::State& state) {
+  const pe::ApproachGeometry g;
+  const pe::MeansLattice lattice = g.lattice();
+  std::vector<double> values(lattice.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = lattice.value_of(i);
+  const auto& index = lattice.increasing_states().index;
+  std::vector<double> sigma;
+  std::vector<std::uint32_t> class_of;
+  std::size_t fewest = index.size(), most = 0, classes = 0, known = 0, steps = 0;
+  for (auto _ : state) {
+    pe::ApproachChain::SigmaMemo memo;
+    for (std::size_t i = 0; i < cast_20().referees.size(); ++i) {
+      const pe::Observation o = cast_20().observation(i, 0, false);
+      for (int t = 0; t < 30; ++t, ++steps) {
+        const double d = 300.0 + 104.0 * std::sin(0.7 * t + static_cast<double>(i));
+        const std::size_t before = memo.size();
+        g.model.sigma_si_classes(g.model.person_terms(o.gender, d), o.relationship, values, index,
+                                 sigma, class_of, &memo);
+        fewest = std::min(fewest, sigma.size());
+        most = std::max(most, sigma.size());
+        classes += sigma.size();
+        known += sigma.size() - (memo.size() - before);
+      }
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(steps));
+  state.counters["classes_min"] = static_cast<double>(fewest);
+  state.counters["classes_max"] = static_cast<double>(most);
+  state.counters["known"] = static_cast<double>(known) / static_cast<double>(classes);
 }
 void BM_part_plan_chain(benchmark::State& state) {
   const pe::PersonalMemory memory = cast_20().trained(false);
@@ -519,6 +554,7 @@ BENCHMARK(BM_part_approach_distance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_approach_distance_given_spread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_chain_build)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_plan_chain)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_part_sigma_classes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_save)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_copy)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_train_newcomers)->Arg(1000)->Arg(4000)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -180,6 +180,17 @@ void check_walker_as_fresh(int steps, Seen&& observation, Yes&& yes) {
     walked.feedback("ann", Acceptable{yes(a.approach_distance, t)});
   }
 }
+// Ann at trial t on an ellipse (radii rx, ry) centred `ahead` metres from the robot along x,
+// walking at speed + gain · (t mod 5) m/s.
+auto circle_walker(double ahead, double rx, double ry, double speed, double gain) {
+  return [=](int t) {
+    Observation o = ann();
+    const double phase = 0.7 * t;
+    o.position = robot + Eigen::Vector2d(ahead + rx * std::cos(phase), ry * std::sin(phase));
+    o.velocity = (speed + gain * (t % 5)) * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
+    return o;
+  };
+}
 }  // namespace
 
 TEST_CASE(
@@ -187,16 +198,8 @@ TEST_CASE(
     "step",
     "[personal]") {
   // The memory derives the walker's chain from the cached one (same sigma_key).
-  check_walker_as_fresh(
-      12,
-      [](int t) {
-        Observation o = ann();
-        const double phase = 0.7 * t;
-        o.position = robot + Eigen::Vector2d(1.2 + 0.25 * std::cos(phase), 0.25 * std::sin(phase));
-        o.velocity = (0.3 + 0.01 * (t % 5)) * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
-        return o;
-      },
-      [](double d, int) { return d > 0.45; });
+  check_walker_as_fresh(12, circle_walker(1.2, 0.25, 0.25, 0.3, 0.01),
+                        [](double d, int) { return d > 0.45; });
 }
 
 TEST_CASE(
@@ -205,16 +208,8 @@ TEST_CASE(
     "[personal]") {
   // There every step changes the distance terms, so the chain is built anew: from the memory's
   // memo of sigma_si in the walked memory, from nothing in the fresh one.
-  check_walker_as_fresh(
-      20,
-      [](int t) {
-        Observation o = ann();
-        const double phase = 0.7 * t;
-        o.position = robot + Eigen::Vector2d(3.0 + 0.8 * std::cos(phase), 0.5 * std::sin(phase));
-        o.velocity = 0.3 * Eigen::Vector2d(-std::sin(phase), std::cos(phase));
-        return o;
-      },
-      [](double d, int t) { return t % 3 ? d > 0.5 : d > 0.7; });
+  check_walker_as_fresh(20, circle_walker(3.0, 0.8, 0.5, 0.3, 0.0),
+                        [](double d, int t) { return t % 3 ? d > 0.5 : d > 0.7; });
 }
 
 TEST_CASE(

@@ -613,21 +613,16 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     const auto& var = std::get<O>(outputs_);
     using Impl = typename detail::Kernel<Implication>::type;
     using Agg = typename detail::Kernel<Aggregation>::type;
-    // One pass per fired term; the first starts from the aggregation of 0 and its implication,
-    // so that the aggregate need not be cleared first.
     const std::size_t n = var.resolution();
     std::array<T, static_engine_max_resolution> agg;
+    for (std::size_t i = 0; i < n; ++i) agg[i] = T(0);
     bool any = false;
     for (std::size_t k = 0; k < degree.size(); ++k) {
       if (!(degree[k] > T(0))) continue;
+      any = true;
       const T d = degree[k];
       const T* samples = var.samples(k);
-      if (any) {
-        for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(agg[i], Impl{}(samples[i], d));
-      } else {
-        for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(T(0), Impl{}(samples[i], d));
-      }
-      any = true;
+      for (std::size_t i = 0; i < n; ++i) agg[i] = Agg{}(agg[i], Impl{}(samples[i], d));
     }
     if (!any) return var.default_value();
     return defuzzified(var, agg.data());

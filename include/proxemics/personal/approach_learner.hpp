@@ -35,7 +35,6 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -123,34 +122,6 @@ inline std::uint64_t hash_id(const std::string& id) {
   return h;
 }
 
-/// The strictly increasing states of a grid of n values per mean in ascending flat order
-/// (a + n (b + n c), a < b < c; the k-th is MeansLattice::valid_index k): their three numbers
-/// into the grid's values, and their flat states.
-struct GridStates {
-  std::vector<std::array<std::size_t, 3>> index;
-  std::vector<std::size_t> flat;
-};
-/// The GridStates of `n` values per mean (3 ≤ n ≤ MeansLattice::max_steps + 1), built on first
-/// use (safely from several threads) and kept.
-inline const GridStates& grid_states(std::size_t n) {
-  constexpr std::size_t sizes = MeansLattice::max_steps + 2;
-  static std::array<std::once_flag, sizes> once;
-  static std::array<GridStates, sizes> tables;
-  if (n >= sizes)
-    throw std::out_of_range("proxemics::personal::detail::grid_states: " + std::to_string(n) +
-                            " values per mean");
-  std::call_once(once[n], [n] {
-    GridStates& t = tables[n];
-    for (std::size_t c = 2; c < n; ++c)
-      for (std::size_t b = 1; b < c; ++b)
-        for (std::size_t a = 0; a < b; ++a) {
-          t.index.push_back({a, b, c});
-          t.flat.push_back(a + n * (b + n * c));
-        }
-  });
-  return tables[n];
-}
-
 }  // namespace detail
 
 /// @brief The means grid and how a means state becomes σ_si and an approach distance for one
@@ -190,15 +161,6 @@ struct ApproachGeometry {
   };
   SigmaKey sigma_key(const Observation& o, const Eigen::Vector2d& robot) const {
     return {model.person_terms(o.gender, distance_cm(o.position, robot)), o.relationship};
-  }
-  /// σ_si [m] for each of `means` (what sigma_si gives, the person's terms evaluated once).
-  std::vector<double> sigma_si_for_each(const std::vector<social::RelationshipMeans<double>>& means,
-                                        const Observation& o, const Eigen::Vector2d& robot) const {
-    return sigma_si_for_each(means, sigma_key(o, robot));
-  }
-  std::vector<double> sigma_si_for_each(const std::vector<social::RelationshipMeans<double>>& means,
-                                        const SigmaKey& key) const {
-    return model.sigma_si_for_each(key.terms, key.relationship, means);
   }
   /// The distance along the approach ray at which f_i falls to the private level, for σ_si
   /// (closed form, social/boundary.hpp).
@@ -311,7 +273,7 @@ class ApproachChain {
     std::vector<double>& values = w.values;
     values.resize(n);
     for (std::size_t i = 0; i < n; ++i) values[i] = lattice.value_of(i);
-    const detail::GridStates& grid = detail::grid_states(n);
+    const MeansLattice::IncreasingStates& grid = lattice.increasing_states();
     const std::vector<std::size_t>& flat = grid.flat;
     const std::vector<std::array<std::size_t, 3>>& index = grid.index;
     std::vector<double>& sigma = w.sigma;
@@ -469,7 +431,7 @@ class ApproachChain {
     std::vector<std::size_t> first;            // node k is [first[k], first[k + 1])
     std::vector<double> run_sigma;             // the distinct σ_si, ascending
     std::vector<std::uint32_t> run_of_index;   // per valid index: its run_sigma
-    std::size_t n = 0;                         // the grid's values per mean
+    std::size_t n = 0;  // lattice.size(), kept: index_of runs on every lookup
     std::vector<std::uint32_t> node_of_index;  // per valid index
   };
 
@@ -486,9 +448,7 @@ class ApproachChain {
     if (state >= n * n * n)
       throw std::out_of_range("proxemics::personal::ApproachChain: state " + std::to_string(state) +
                               " is not below " + std::to_string(n * n * n));
-    const std::size_t a = state % n, b = (state / n) % n, c = state / (n * n);
-    if (!(a < b && b < c)) return npos;
-    return a + b * (b - 1) / 2 + c * (c - 1) * (c - 2) / 6;  // MeansLattice::valid_index
+    return MeansLattice::valid_index(state, n);
   }
 
   // The approach distances of `o` for the shared order: one per distinct σ_si.

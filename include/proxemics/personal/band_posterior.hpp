@@ -76,24 +76,21 @@ inline WeightCode code_of(double log_weight) {
   const double q = std::round(-log_weight / log_step);
   return static_cast<WeightCode>(std::clamp(q, 0.0, static_cast<double>(floor_code)));
 }
-/// @brief e^(log_weight_of(q)) as the product of two tables of 161 and 256 entries (e^(−hi/8) ·
-/// e^(−lo/2048) for q = 256 hi + lo), tabulated for every code: the posterior's sums need no
-/// std::exp.
+/// @brief e^(log_weight_of(q)) for every code q, tabulated (320 KB, one table a process) as
+/// e^(−hi/8) · e^(−lo/2048) for q = 256 hi + lo: the posterior's sums read every hypothesis at
+/// every step, with no std::exp and one load each.
 struct WeightTable {
-  std::array<double, floor_code / 256 + 1> hi;
-  std::array<double, 256> lo;
-  WeightTable() {
+  std::vector<double> all;  ///< the weight of every code
+  WeightTable() : all(floor_code + 1u) {
+    std::array<double, floor_code / 256 + 1> hi;
+    std::array<double, 256> lo;
     for (std::size_t i = 0; i < hi.size(); ++i)
       hi[i] = std::exp(-static_cast<double>(i * 256) * log_step);
     for (std::size_t i = 0; i < lo.size(); ++i)
       lo[i] = std::exp(-static_cast<double>(i) * log_step);
-    // Their products for every code (320 KB, one table a process): one load a weight in the
-    // posterior's sums, which read every hypothesis at every step.
-    all.resize(floor_code + 1u);
     for (std::size_t q = 0; q < all.size(); ++q) all[q] = hi[q >> 8] * lo[q & 255u];
   }
   double operator()(WeightCode q) const { return all[q]; }
-  std::vector<double> all;  ///< hi[q / 256] · lo[q % 256] for every code q
 };
 /// The one WeightTable (built on first use).
 inline const WeightTable& weight_table() {
@@ -245,35 +242,28 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
       r = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(e - m), step[m], step[0],
            true};
   }
-  const auto step_of = [&](std::size_t j, std::size_t k) {
-    const Run& r = runs[j];
-    if (r.two_valued) return node_of[k] - r.first < r.length ? r.in : r.out;
-    return steps[j * n + node_of[k]];
+  // Calls visit(row, k, step) for every state k of every width's row, the step from the width's
+  // run or, for a width without one, from the steps' table.
+  const auto each_state = [&](auto&& visit) {
+    for (std::size_t j = 0; j < band_widths; ++j) {
+      WeightCode* row = belief.data() + j * states;
+      const Run r = runs[j];
+      const std::int32_t* step = steps.data() + j * n;
+      if (r.two_valued) {
+        for (std::size_t k = 0; k < states; ++k)
+          visit(row, k, node_of[k] - r.first < r.length ? r.in : r.out);
+      } else {
+        for (std::size_t k = 0; k < states; ++k) visit(row, k, step[node_of[k]]);
+      }
+    }
   };
   std::int32_t least = std::numeric_limits<std::int32_t>::max();
-  for (std::size_t j = 0; j < band_widths; ++j) {
-    const WeightCode* row = belief.data() + j * states;
-    if (runs[j].two_valued) {
-      const Run r = runs[j];
-      for (std::size_t k = 0; k < states; ++k)
-        least = std::min(least, row[k] + (node_of[k] - r.first < r.length ? r.in : r.out));
-    } else {
-      for (std::size_t k = 0; k < states; ++k) least = std::min(least, row[k] + step_of(j, k));
-    }
-  }
-  for (std::size_t j = 0; j < band_widths; ++j) {
-    WeightCode* row = belief.data() + j * states;
-    if (runs[j].two_valued) {
-      const Run r = runs[j];
-      for (std::size_t k = 0; k < states; ++k)
-        row[k] = static_cast<WeightCode>(std::min<std::int32_t>(
-            row[k] + (node_of[k] - r.first < r.length ? r.in : r.out) - least, floor_code));
-    } else {
-      for (std::size_t k = 0; k < states; ++k)
-        row[k] = static_cast<WeightCode>(
-            std::min<std::int32_t>(row[k] + step_of(j, k) - least, floor_code));
-    }
-  }
+  each_state([&](const WeightCode* row, std::size_t k, std::int32_t s) {
+    least = std::min(least, row[k] + s);
+  });
+  each_state([&](WeightCode* row, std::size_t k, std::int32_t s) {
+    row[k] = static_cast<WeightCode>(std::min<std::int32_t>(row[k] + s - least, floor_code));
+  });
 }
 
 /// @brief node_odds into `o` (its vectors reused).

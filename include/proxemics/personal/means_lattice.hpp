@@ -8,11 +8,14 @@
 #include <proxemics/learning/grid_space.hpp>
 #include <proxemics/social/relationship_model.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace proxemics::personal {
 
@@ -79,12 +82,39 @@ struct MeansLattice {
   /// combinatorial number system: C(a, 1) + C(b, 2) + C(c, 3) for indices a < b < c), npos for any
   /// other flat state. Numbers grow with the flat state of the same c, b; a bijection onto
   /// [0, valid_states()).
-  std::size_t valid_index(std::size_t flat) const {
-    const std::size_t n = size();
+  std::size_t valid_index(std::size_t flat) const { return valid_index(flat, size()); }
+  /// valid_index on a grid of `n` values per mean (size()), for callers that keep n.
+  static std::size_t valid_index(std::size_t flat, std::size_t n) {
     if (flat >= n * n * n) return npos;
     const std::size_t a = flat % n, b = (flat / n) % n, c = flat / (n * n);
     if (!(a < b && b < c)) return npos;
     return a + b * (b - 1) / 2 + c * (c - 1) * (c - 2) / 6;
+  }
+  /// @brief The strictly increasing states in ascending flat order (the k-th has valid_index k):
+  /// their three indices (a < b < c) and their flat states a + n (b + n c). Built once per grid
+  /// size, on first use (safely from several threads), and kept.
+  struct IncreasingStates {
+    std::vector<std::array<std::size_t, 3>> index;
+    std::vector<std::size_t> flat;
+  };
+  const IncreasingStates& increasing_states() const {
+    constexpr std::size_t sizes = max_steps + 2;
+    static std::array<std::once_flag, sizes> once;
+    static std::array<IncreasingStates, sizes> tables;
+    const std::size_t n = size();
+    if (n >= sizes)
+      throw std::out_of_range("proxemics::personal::MeansLattice: " + std::to_string(n) +
+                              " values per mean (a step below " + std::to_string(min_step) + ")");
+    std::call_once(once[n], [n] {
+      IncreasingStates& t = tables[n];
+      for (std::size_t c = 2; c < n; ++c)
+        for (std::size_t b = 1; b < c; ++b)
+          for (std::size_t a = 0; a < b; ++a) {
+            t.index.push_back({a, b, c});
+            t.flat.push_back(a + n * (b + n * c));
+          }
+    });
+    return tables[n];
   }
   /// @brief The flat state of dense number `index` (< valid_states()): the inverse of
   /// valid_index.

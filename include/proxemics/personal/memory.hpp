@@ -556,7 +556,8 @@ class PersonalMemory {
     // o.id): the cached one if its key is the same; the cached one's order with this
     // observation's approach distances if the σ_si are the same (ApproachGeometry::sigma_key:
     // the gender, r_i and the distance terms, which Eq. 6's sigmoids keep fixed below 1.95 m and
-    // above 4.05 m); else built (one inference per means state). Not cached here (keep_chain).
+    // above 4.05 m); else built (one inference per class of means with the same fuzzy aggregate,
+    // none for a class `learn` knows, which learns the others). Not cached here (keep_chain).
     std::shared_ptr<const ApproachChain> chain_for(
         const std::string& id, const Observation& o, const Eigen::Vector2d& robot,
         const ChainKey& key, std::size_t entry, ApproachChain::SigmaMemo* learn = nullptr) const {

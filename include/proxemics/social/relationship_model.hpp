@@ -170,6 +170,61 @@ bool same_parameters(const RelationshipModelParameters<T>& a,
          a.output_to_metres == b.output_to_metres;
 }
 
+// A map from fixed-size keys (a degree vector) to values, by open addressing in a power of two
+// of slots kept at most half full; the caller gives each key's hash. clear() keeps the slots.
+template <class Key, class Value>
+class HashedTable {
+ public:
+  std::size_t size() const { return size_; }
+  void clear() {
+    if (size_ == 0) return;
+    for (Slot& s : slots_) s.used = false;
+    size_ = 0;
+  }
+  const Value* find(const Key& key, std::uint64_t hash) const {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t i = static_cast<std::size_t>(hash);; ++i) {
+      const Slot& s = slots_[i & (slots_.size() - 1)];
+      if (!s.used) return nullptr;
+      if (s.hash == hash && same(s.key, key)) return &s.value;
+    }
+  }
+  // `key` must not be in the table.
+  void insert(const Key& key, std::uint64_t hash, Value value) {
+    if (2 * (size_ + 1) > slots_.size()) {
+      std::vector<Slot> old = std::move(slots_);
+      slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+      size_ = 0;
+      for (const Slot& s : old)
+        if (s.used) insert(s.key, s.hash, s.value);
+    }
+    for (std::size_t i = static_cast<std::size_t>(hash);; ++i) {
+      Slot& s = slots_[i & (slots_.size() - 1)];
+      if (!s.used) {
+        s = Slot{hash, key, value, true};
+        ++size_;
+        return;
+      }
+    }
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t hash = 0;
+    Key key{};
+    Value value{};
+    bool used = false;
+  };
+  // Every element compared (no early exit: a probe whose hash matches almost always matches).
+  static bool same(const Key& a, const Key& b) {
+    bool all = true;
+    for (std::size_t k = 0; k < a.size(); ++k) all &= a[k] == b[k];
+    return all;
+  }
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
 /// Table 1 as compile-time rules. Inputs: 0 gender (M, Fe), 1 distance (Near, Far),
 /// 2 relationship (Fam, Acq, Str); output 0 area (PA, SA, FPA, NPA).
 template <class T>
@@ -333,49 +388,12 @@ class RelationshipModel {
   class SigmaMemo {
    public:
     static constexpr std::size_t capacity = 2048;
-    std::size_t size() const { return size_; }
-    void clear() {
-      slots_.clear();
-      size_ = 0;
-    }
+    std::size_t size() const { return known_.size(); }
+    void clear() { known_.clear(); }
 
    private:
     friend class RelationshipModel;
-    struct Slot {
-      std::uint64_t hash = 0;
-      TermDegrees key{};
-      T sigma{};
-      bool used = false;
-    };
-    // Open addressing in a power of two of slots, at most half full.
-    const T* find(const TermDegrees& d, std::uint64_t h) const {
-      if (slots_.empty()) return nullptr;
-      for (std::size_t i = static_cast<std::size_t>(h);; ++i) {
-        const Slot& s = slots_[i & (slots_.size() - 1)];
-        if (!s.used) return nullptr;
-        if (s.hash == h && s.key == d) return &s.sigma;
-      }
-    }
-    void insert(const TermDegrees& d, std::uint64_t h, T sigma) {
-      if (size_ >= capacity) clear();
-      if (2 * (size_ + 1) > slots_.size()) {
-        std::vector<Slot> old = std::move(slots_);
-        slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
-        size_ = 0;
-        for (const Slot& s : old)
-          if (s.used) insert(s.key, s.hash, s.sigma);
-      }
-      for (std::size_t i = static_cast<std::size_t>(h);; ++i) {
-        Slot& s = slots_[i & (slots_.size() - 1)];
-        if (!s.used) {
-          s = Slot{h, d, sigma, true};
-          ++size_;
-          return;
-        }
-      }
-    }
-    std::vector<Slot> slots_;
-    std::size_t size_ = 0;
+    detail::HashedTable<TermDegrees, T> known_;
     Parameters owner_{};  // the parameters of the model that filled it
   };
 
@@ -385,7 +403,8 @@ class RelationshipModel {
   /// sigma[class_of[k]] is `sigma_si(g, distance_cm, relationship, means k)` bit for bit. The
   /// means of one class give the same fuzzy aggregate, sample by sample (classes of different
   /// aggregates may still have equal σ_si), and each class costs one inference, unless `memo`
-  /// knows it (it learns the others): a grid of 165 means has 8 to 45 classes for one person.
+  /// knows it (it learns the others): a grid of 165 means has 9 to 46 classes for one person
+  /// (benchmarks/personal.cpp, BM_part_sigma_classes).
   /// @throws std::invalid_argument for a value outside [0, 1] or a number past `values`.
   void sigma_si_classes(const typename Engine::Memberships& person, T relationship,
                         const std::vector<T>& values,
@@ -394,9 +413,9 @@ class RelationshipModel {
     for (const T& v : values) detail::require_in("a means value", v, T(0), T(1));
     for (const std::array<std::size_t, 3>& i : index)
       if (!(i[0] < values.size() && i[1] < values.size() && i[2] < values.size()))
-        fail_model("a means index must be below the number of values (" +
-                       std::to_string(values.size()) + ")",
-                   std::max(i[0], std::max(i[1], i[2])));
+        detail::fail_model("a means index must be below the number of values (" +
+                               std::to_string(values.size()) + ")",
+                           std::max(i[0], std::max(i[1], i[2])));
     // Eq. 7's Gaussian of each value at r_i (a per-thread array: no allocation once grown).
     thread_local std::vector<T> g;
     g.resize(values.size());
@@ -433,10 +452,6 @@ class RelationshipModel {
  private:
   using Degrees = TermDegrees;
 
-  static void fail_model(const std::string& what, std::size_t value) {
-    detail::fail_model(what, value);
-  }
-
   // sigma_si_classes for finite floating-point inputs.
   //
   // Every rule of Table 1 is (gender ∧ distance ∧ one relationship term) under min, weight 1: its
@@ -461,9 +476,8 @@ class RelationshipModel {
     // one only, capped at its term's peak (DegreeOrder::cap). A means' degrees are the largest of
     // its three rows, term by term (the firing test and the cap commute with max).
     const std::size_t values = g.size();
-    thread_local std::vector<Degrees> rows, keys;  // per thread: no allocation once grown
+    thread_local std::vector<Degrees> rows;  // per thread: no allocation once grown
     rows.resize(3 * values);
-    keys.clear();
     for (std::size_t t = 0; t < 3; ++t)
       for (std::size_t v = 0; v < values; ++v) {
         Degrees& r = rows[t * values + v];
@@ -473,20 +487,9 @@ class RelationshipModel {
         }
         order_.cap(r);
       }
-    constexpr std::size_t slots = 512, limit = 400;  // the table at most 80 % full
-    std::array<std::uint32_t, slots> table{};        // 0 empty, else 1 + class
-    std::array<std::uint64_t, slots> hashes;
+    thread_local detail::HashedTable<Degrees, std::uint32_t> classes;  // degrees -> class
+    classes.clear();
     sigma.reserve(64);
-    const auto infer = [&](const Degrees& d, std::uint64_t h) {
-      class_of.push_back(static_cast<std::uint32_t>(sigma.size()));
-      const T* known = memo ? memo->find(d, h) : nullptr;
-      if (known) {
-        sigma.push_back(*known);
-        return;
-      }
-      sigma.push_back(parameters_.output_to_metres * engine_.template output_of_degrees<0>(d));
-      if (memo) memo->insert(d, h, sigma.back());
-    };
     for (const std::array<std::size_t, 3>& i : index) {
       const Degrees& a = rows[i[0]];
       const Degrees& b = rows[values + i[1]];
@@ -498,21 +501,23 @@ class RelationshipModel {
       }
       order_.drop_dominated(d);
       const std::uint64_t h = DegreeOrder::hash(d);
-      for (std::size_t slot = static_cast<std::size_t>(h);; ++slot) {
-        slot &= slots - 1;
-        if (table[slot] == 0) {
-          if (keys.size() < limit) {
-            table[slot] = static_cast<std::uint32_t>(sigma.size() + 1);
-            hashes[slot] = h;
-            keys.push_back(d);
-          }
-          infer(d, h);  // past the limit, a class of its own
-          break;
-        }
-        if (hashes[slot] == h && DegreeOrder::same(keys[table[slot] - 1u], d)) {
-          class_of.push_back(table[slot] - 1u);
-          break;
-        }
+      if (const std::uint32_t* known = classes.find(d, h)) {
+        class_of.push_back(*known);
+        continue;
+      }
+      // A new class: its σ_si from the memo, else one inference (which the memo learns).
+      const auto k = static_cast<std::uint32_t>(sigma.size());
+      classes.insert(d, h, k);
+      class_of.push_back(k);
+      const T* remembered = memo ? memo->known_.find(d, h) : nullptr;
+      if (remembered) {
+        sigma.push_back(*remembered);
+        continue;
+      }
+      sigma.push_back(parameters_.output_to_metres * engine_.template output_of_degrees<0>(d));
+      if (memo) {
+        if (memo->size() >= SigmaMemo::capacity) memo->clear();
+        memo->known_.insert(d, h, sigma.back());
       }
     }
   }
@@ -522,7 +527,7 @@ class RelationshipModel {
   RelationshipModel with_means(const RelationshipMeans<T>& means) const {
     Parameters p = parameters_;
     p.means = means;
-    return RelationshipModel(p);
+    return RelationshipModel(p, order_);  // the output terms, so their order, are this model's
   }
   const RelationshipMeans<T>& means() const { return parameters_.means; }
   const Parameters& parameters() const { return parameters_; }
@@ -618,13 +623,12 @@ class RelationshipModel {
       }
       return h ^ (h >> 31);
     }
-    // d == e, every term compared (no early exit: a hashed probe almost always matches).
-    static bool same(const Degrees& d, const Degrees& e) {
-      bool all = true;
-      for (std::size_t k = 0; k < terms; ++k) all &= d[k] == e[k];
-      return all;
-    }
   };
+
+  RelationshipModel(const Parameters& parameters, const DegreeOrder& order)
+      : parameters_((detail::validate(parameters), parameters)),
+        engine_(detail::make_relationship_engine(parameters_)),
+        order_(order) {}
 
   Parameters parameters_;
   Engine engine_;
