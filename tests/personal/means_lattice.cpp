@@ -21,6 +21,20 @@ TEST_CASE("the means lattice: the paper's 0.1 grid has 11 values per mean and 11
   CHECK(MeansLattice{0.25}.value_of(4) == 1.0);
 }
 
+TEST_CASE("the means lattice decodes a flat state as its space does", "[personal][lattice]") {
+  for (const double step : {0.1, 0.25, 0.05}) {
+    const MeansLattice l{step};
+    const auto space = l.space();
+    for (std::size_t s = 0; s < space.num_states(); ++s) {
+      const auto a = l.means_of_state(s), b = l.means_of(space.decode(s));
+      CHECK(a.familiar == b.familiar);
+      CHECK(a.acquaintance == b.acquaintance);
+      CHECK(a.stranger == b.stranger);
+    }
+    CHECK_THROWS_AS(l.means_of_state(space.num_states()), std::out_of_range);
+  }
+}
+
 TEST_CASE("the memory's and the experiment's grids are the same lattice", "[personal][lattice]") {
   for (const double step : {0.1, 0.2, 0.25, 0.5}) {
     proxemics::personal::ApproachGeometry g;

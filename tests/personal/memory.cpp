@@ -203,6 +203,39 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "memory: a crowd larger than the chain cache gets the proposals of memories that cache "
+    "nothing",
+    "[personal]") {
+  // 70 people (the cache keeps 64 chains) met in turn, a few twice in a row and some skipped, so
+  // that entries are kept, refreshed and replaced; every proposal to a person met before must be
+  // what a memory restored from their record (no chain, no memo) proposes.
+  constexpr int people = static_cast<int>(PersonalMemory::chain_cache_size) + 6;
+  PersonalMemory crowd;
+  for (int round = 0; round < 3; ++round)
+    for (int i = 0; i < people; ++i) {
+      if (round == 1 && i % 7 == 3) continue;
+      for (int again = 0; again < (i % 11 == 0 ? 2 : 1); ++again) {
+        Observation o = ann();
+        o.id = "p" + std::to_string(i);
+        o.time = 100.0 * round + i;
+        o.position = robot + Eigen::Vector2d(1.0 + 0.04 * i, 0.3 * std::sin(0.5 * i + round));
+        // (A newcomer is not compared: the crowd gives them its population prior.)
+        const bool known = crowd.contains(o.id);
+        PersonalMemory fresh;
+        if (known) fresh.restore(o.id, crowd.person(o.id));
+        const auto a = crowd.propose(o, robot);
+        const auto b = fresh.propose(o, robot);
+        if (known) {
+          CHECK(a.state == b.state);
+          CHECK(a.approach_distance == b.approach_distance);
+        }
+        crowd.feedback(o.id, Acceptable{a.approach_distance > 0.6});
+      }
+    }
+  CHECK(crowd.size() == static_cast<std::size_t>(people));
+}
+
+TEST_CASE(
     "memory: proposals for a person who walks 2-4 m from the robot are those of a fresh memory at "
     "each step",
     "[personal]") {

@@ -151,7 +151,6 @@ namespace detail {
 // allocates none once they have grown (neither function calls the other).
 struct PosteriorScratch {
   std::vector<double> weight, prefix;
-  std::vector<std::size_t> in_of;
   std::vector<std::int32_t> steps;
   NodeOdds odds;
 };
@@ -273,14 +272,12 @@ inline void node_odds(const std::vector<WeightCode>& belief, const ApproachChain
   const auto ratios = band_ratios(c);
   const auto& nodes = chain.nodes();
   const std::size_t n = nodes.size();
-  o.band.assign(n, 0.0);
-  o.inside.assign(n, 0.0);
+  o.band.resize(n);
+  o.inside.resize(n);
   detail::PosteriorScratch& scratch = detail::posterior_scratch();
   std::vector<double>&weight = scratch.weight, &prefix = scratch.prefix;
-  std::vector<std::size_t>& in_of = scratch.in_of;
   weight.resize(n * band_widths);
-  prefix.resize(n + 1);
-  in_of.resize(n);
+  prefix.resize((n + 1) * band_widths);
   // weight[m · widths + j] = the weight of width j's states of node m (every state of a node
   // predicts the same B_p), summed member by member in the node's order; the widths side by side,
   // so that their sums do not wait on each other.
@@ -291,31 +288,32 @@ inline void node_odds(const std::vector<WeightCode>& belief, const ApproachChain
       for (std::size_t j = 0; j < band_widths; ++j) w[j] += exp_of(belief[j * states + k]);
     std::copy(w.begin(), w.end(), weight.begin() + static_cast<std::ptrdiff_t>(m * band_widths));
   }
+  // prefix[m · widths + j] = width j's weight of the nodes before m, every width in one pass
+  // (their sums do not wait on each other); run[j] = width j's total.
+  std::array<double, band_widths> run{};
+  std::fill(prefix.begin(), prefix.begin() + band_widths, 0.0);
+  for (std::size_t m = 0; m < n; ++m)
+    for (std::size_t j = 0; j < band_widths; ++j)
+      prefix[(m + 1) * band_widths + j] = run[j] = run[j] + weight[m * band_widths + j];
+  double total = 0.0;
+  for (std::size_t j = 0; j < band_widths; ++j) total += run[j];
   // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
   // (b ≤ d ≤ c b) of one width are two runs of nodes whose ends only move up as d does
-  // (band_side's tests, the same sets): two pointers over the nodes. The first, in_of[k] (the
-  // first node whose B_p is beyond node k's approach), is the same for every width.
+  // (band_side's tests, the same sets): pointers over the nodes, `in` (the first node whose B_p
+  // is beyond node k's approach) the same for every width, near[j] one per width.
+  std::array<std::size_t, band_widths> near{};
   for (std::size_t k = 0, in = 0; k < n; ++k) {
     const double d = nodes[k].approach_distance;
     while (in < n && !(d < nodes[in].approach_distance * (1.0 - 1e-9))) ++in;
-    in_of[k] = in;
-  }
-  double total = 0.0;
-  for (std::size_t j = 0; j < band_widths; ++j) {
-    prefix[0] = 0.0;  // prefix[m] = width j's weight of the nodes before m
-    for (std::size_t m = 0; m < n; ++m) prefix[m + 1] = prefix[m] + weight[m * band_widths + j];
-    total += prefix[n];
-    std::size_t near = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double d = nodes[k].approach_distance;
-      while (near < n && !(d <= ratios[j] * nodes[near].approach_distance * (1.0 + 1e-9))) ++near;
-      o.inside[k] += prefix[n] - prefix[in_of[k]];
-      o.band[k] += prefix[in_of[k]] - prefix[near];
+    double inside = 0.0, band = 0.0;
+    for (std::size_t j = 0; j < band_widths; ++j) {
+      std::size_t& nr = near[j];
+      while (nr < n && !(d <= ratios[j] * nodes[nr].approach_distance * (1.0 + 1e-9))) ++nr;
+      inside += run[j] - prefix[in * band_widths + j];
+      band += prefix[in * band_widths + j] - prefix[nr * band_widths + j];
     }
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    o.band[k] /= total;
-    o.inside[k] /= total;
+    o.band[k] = band / total;
+    o.inside[k] = inside / total;
   }
 }
 inline NodeOdds node_odds(const std::vector<WeightCode>& belief, const ApproachChain& chain,

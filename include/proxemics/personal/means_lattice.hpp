@@ -64,6 +64,15 @@ struct MeansLattice {
   social::RelationshipMeans<double> means_of(const learning::GridPoint& p) const {
     return {value_of(p.at(0)), value_of(p.at(1)), value_of(p.at(2))};
   }
+  /// @brief The means of flat state `s` of space() (familiar the fastest index), without building
+  /// the space. @throws std::out_of_range for a state past the grid.
+  social::RelationshipMeans<double> means_of_state(std::size_t s) const {
+    const std::size_t n = size();
+    if (s >= n * n * n)
+      throw std::out_of_range("proxemics::personal::MeansLattice: state must be below " +
+                              std::to_string(n * n * n) + ", got " + std::to_string(s));
+    return {value_of(s % n), value_of(s / n % n), value_of(s / (n * n))};
+  }
   /// @brief The grid index of a value in [0, 1] that lies on the grid (within 1e-9 of step · i),
   /// npos otherwise: the one test of "on the grid".
   std::size_t index_of(double v) const {

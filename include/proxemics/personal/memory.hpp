@@ -491,6 +491,8 @@ class PersonalMemory {
 
   struct CachedChain {
     std::string id;
+    std::uint64_t id_hash = 0;  // detail::hash_id(id): a scan compares it before the id
+    std::uint64_t used = 0;     // Data::chain_clock when last kept: the least is dropped first
     ChainKey key;
     std::shared_ptr<const ApproachChain> chain;
   };
@@ -508,7 +510,8 @@ class PersonalMemory {
     // (last seen, id) of everyone who has answered (trials > 0): the population prior's pool is
     // its last population_pool entries.
     std::set<std::pair<double, std::string>> met;
-    std::vector<CachedChain> chains;  // least recently used first
+    std::vector<CachedChain> chains;  // in no order (CachedChain::used)
+    std::uint64_t chain_clock = 0;
     // σ_si the chains have inferred (a walker's chain is rebuilt at every step, mostly from
     // aggregates seen before); extended by propose only (const members leave it alone).
     ApproachChain::SigmaMemo memo;
@@ -526,7 +529,7 @@ class PersonalMemory {
     }
 
     social::RelationshipMeans<double> means_of(std::size_t state) const {
-      return lattice.means_of(lattice.space().decode(state));
+      return lattice.means_of_state(state);
     }
     social::RelationshipMeans<double> means(const std::string& id) const {
       const auto it = people.find(id);
@@ -546,10 +549,11 @@ class PersonalMemory {
       return r;
     }
 
-    // The cache entry of `id` (the most recent first), chains.size() if none.
+    // The cache entry of `id`, chains.size() if none.
     std::size_t chain_entry(const std::string& id) const {
-      for (std::size_t k = chains.size(); k-- > 0;)
-        if (chains[k].id == id) return k;
+      const std::uint64_t h = detail::hash_id(id);
+      for (std::size_t k = 0; k < chains.size(); ++k)
+        if (chains[k].id_hash == h && chains[k].id == id) return k;
       return chains.size();
     }
     // The chain of `o` seen from `robot` (`key` = key_of(o, robot), `entry` = the cache entry of
@@ -575,19 +579,27 @@ class PersonalMemory {
                                                    const Eigen::Vector2d& robot) const {
       return chain_for(id, o, robot, key_of(o, robot), chain_entry(id));
     }
-    // Makes `chain` the most recent entry of `id` (at `entry`, from chain_entry), dropping the
-    // least recent beyond the limit.
+    // Makes `chain` the most recent entry of `id` (at `entry`, from chain_entry), in place of
+    // the least recent one beyond the limit (a stamp, not a move of the entries: a person's step
+    // costs the same whatever their place in the cache).
     void keep_chain(const std::string& id, const ChainKey& key,
                     std::shared_ptr<const ApproachChain> chain, std::size_t entry) {
-      auto it = chains.begin() + static_cast<std::ptrdiff_t>(std::min(entry, chains.size()));
-      if (it == chains.end()) {
-        if (chains.size() >= chain_cache_size) chains.erase(chains.begin());
-        chains.push_back({id, key, std::move(chain)});
-      } else {
-        it->key = key;
-        it->chain = std::move(chain);
-        std::rotate(it, it + 1, chains.end());
+      if (entry >= chains.size()) {
+        if (chains.size() < chain_cache_size) {
+          chains.push_back({id, detail::hash_id(id), 0, key, nullptr});
+          entry = chains.size() - 1;
+        } else {
+          entry = 0;
+          for (std::size_t k = 1; k < chains.size(); ++k)
+            if (chains[k].used < chains[entry].used) entry = k;
+          chains[entry].id = id;
+          chains[entry].id_hash = detail::hash_id(id);
+        }
       }
+      CachedChain& c = chains[entry];
+      c.key = key;
+      c.chain = std::move(chain);
+      c.used = ++chain_clock;
     }
     // Erases a person (and their entry in `met`); the next person.
     std::map<std::string, PersonRecord>::iterator forget(
@@ -615,16 +627,19 @@ class PersonalMemory {
   }
 
   static void check(const Observation& o, const Eigen::Vector2d& robot) {
-    const std::string who = "proxemics::personal::PersonalMemory: person '" + o.id + "': ";
+    // The message is built only for a bad observation (every propose checks).
+    const auto fail = [&o](const std::string& what) {
+      throw std::invalid_argument("proxemics::personal::PersonalMemory: person '" + o.id +
+                                  "': " + what);
+    };
     if (o.id.empty())
       throw std::invalid_argument("proxemics::personal::PersonalMemory: empty person id");
     if (!(o.relationship >= 0.0 && o.relationship <= 1.0))
-      throw std::invalid_argument(who + "relationship must be in [0, 1], got " +
-                                  std::to_string(o.relationship));
+      fail("relationship must be in [0, 1], got " + std::to_string(o.relationship));
     if (!o.position.allFinite() || !std::isfinite(o.facing) || !o.velocity.allFinite())
-      throw std::invalid_argument(who + "position, facing and velocity must be finite");
-    if (!std::isfinite(o.time)) throw std::invalid_argument(who + "the time must be finite");
-    if (!robot.allFinite()) throw std::invalid_argument(who + "the robot position must be finite");
+      fail("position, facing and velocity must be finite");
+    if (!std::isfinite(o.time)) fail("the time must be finite");
+    if (!robot.allFinite()) fail("the robot position must be finite");
   }
 
   // The chain depends on the observation through gender, r_i, r_r and the speed (σ_front): it is

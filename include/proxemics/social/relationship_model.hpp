@@ -490,6 +490,8 @@ class RelationshipModel {
     thread_local detail::HashedTable<Degrees, std::uint32_t> classes;  // degrees -> class
     classes.clear();
     sigma.reserve(64);
+    class_of.resize(index.size());
+    std::uint32_t* out = class_of.data();
     for (const std::array<std::size_t, 3>& i : index) {
       const Degrees& a = rows[i[0]];
       const Degrees& b = rows[values + i[1]];
@@ -502,13 +504,13 @@ class RelationshipModel {
       order_.drop_dominated(d);
       const std::uint64_t h = DegreeOrder::hash(d);
       if (const std::uint32_t* known = classes.find(d, h)) {
-        class_of.push_back(*known);
+        *out++ = *known;
         continue;
       }
       // A new class: its σ_si from the memo, else one inference (which the memo learns).
       const auto k = static_cast<std::uint32_t>(sigma.size());
       classes.insert(d, h, k);
-      class_of.push_back(k);
+      *out++ = k;
       const T* remembered = memo ? memo->known_.find(d, h) : nullptr;
       if (remembered) {
         sigma.push_back(*remembered);
@@ -572,6 +574,12 @@ class RelationshipModel {
     static constexpr std::size_t terms = std::tuple_size_v<Degrees>;
     Degrees peak{}, floor{};                           // each term's largest and smallest sample
     std::array<std::array<bool, terms>, terms> below;  // below[k][j]: term k ≤ term j everywhere
+    // The tests drop_dominated makes, term k's from first[k] to first[k + 1]: against term
+    // other[i], d_k ≤ min(d_j, limit[i]) (limit: +∞ where term k lies below term j, else j's
+    // floor). A pair whose limit is below every live degree can never drop k and is left out.
+    std::array<std::size_t, terms + 1> first{};
+    std::array<std::size_t, terms * terms> other{};
+    std::array<T, terms * terms> limit{};
     explicit DegreeOrder(const Engine& engine) {
       const auto& out = std::get<0>(engine.outputs());
       const std::size_t n = out.resolution();
@@ -589,6 +597,20 @@ class RelationshipModel {
           below[k][j] = all;
         }
       }
+      // A live degree passed fuzzy::detail::fl_gt(y, 0) (so y ≥ the tolerance), then the cap.
+      T least_live = fuzzy::tolerance<T>();
+      for (std::size_t k = 0; k < terms; ++k)
+        if (peak[k] < least_live) least_live = peak[k];
+      std::size_t at = 0;
+      for (std::size_t k = 0; k < terms; ++k) {
+        first[k] = at;
+        for (std::size_t j = 0; j < terms; ++j) {
+          if (j == k || (!below[k][j] && floor[j] < least_live)) continue;
+          other[at] = j;
+          limit[at++] = below[k][j] ? std::numeric_limits<T>::infinity() : floor[j];
+        }
+      }
+      first[terms] = at;
     }
     // A degree vector with the same aggregate: min(d, s_i) = s_i for every sample when d ≥ the
     // term's peak, so d is capped there (cap); a term whose min(d_k, s_k) is at most another live
@@ -598,13 +620,14 @@ class RelationshipModel {
       for (std::size_t k = 0; k < terms; ++k)
         if (peak[k] < d[k]) d[k] = peak[k];
     }
+    // Term k is dropped when some live term j has d_k ≤ d_j and either k lies below j or d_k ≤
+    // j's floor (then min(d_k, s_k) ≤ d_k ≤ min(d_j, s_j) at every sample).
     void drop_dominated(Degrees& d) const {
       for (std::size_t k = 0; k < terms; ++k) {
         if (!(d[k] > T(0))) continue;
-        for (std::size_t j = 0; j < terms; ++j) {
-          if (j == k || !(d[j] > T(0))) continue;
-          const T low = d[j] < floor[j] ? d[j] : floor[j];
-          if ((below[k][j] && d[k] <= d[j]) || d[k] <= low) {
+        for (std::size_t i = first[k]; i < first[k + 1]; ++i) {
+          const T dj = d[other[i]];
+          if (dj > T(0) && d[k] <= (dj < limit[i] ? dj : limit[i])) {
             d[k] = T(0);
             break;
           }
