@@ -270,6 +270,51 @@ TEST_CASE(
     CHECK(sigma[classes[k]] == model.sigma_si(Gender::female, 250.0, std::nan(""), grid.means(k)));
 }
 
+TEST_CASE(
+    "sigma_si_classes: a memo's partitions give the classes and sigma_si of a memo-less call, bit "
+    "for bit",
+    "[social][relationship_model]") {
+  // Walkers pacing 2-4 m from the robot (their distance terms change at every step but keep
+  // their order among the numbers that decide the classes for several steps), each step with and
+  // without the memo: the same classes (numbered alike) and the same sigma_si.
+  ClassesCase c(17);
+  const RelationshipModeld& model = c.model;
+  const NumberedGrid& grid = c.grid;
+  RelationshipModeld::SigmaMemo& memo = c.memo;
+  std::size_t differ = 0, calls = 0;
+  for (int person = 0; person < 12; ++person) {
+    const Gender g = person % 2 ? Gender::male : Gender::female;
+    const double r = person == 0 ? 0.5 : c.draw(), centre = 220.0 + 160.0 * c.draw();
+    for (int t = 0; t < 40; ++t, ++calls) {
+      // The last steps stand where Eq. 6's two sigmoids are equal (300 cm: M Near = Far).
+      const double d = t >= 36 ? 300.0 : centre + 25.0 * std::sin(0.7 * t);
+      std::vector<double> sigma, remembered;
+      std::vector<std::uint32_t> classes, remembered_classes;
+      model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, sigma, classes);
+      model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, remembered,
+                             remembered_classes, &memo);
+      differ += remembered_classes == classes ? 0 : 1;
+      differ += remembered == sigma ? 0 : 1;
+    }
+  }
+  CHECK(differ == 0);
+  CHECK(memo.partitions() > 12);         // several orders per walker
+  CHECK(memo.partitions() < calls / 2);  // and most steps found one
+  // Other means (a coarser list) are other partitions: the memo starts them again.
+  NumberedGrid coarse;
+  coarse.index.resize(40);
+  std::vector<double> sigma;
+  std::vector<std::uint32_t> classes;
+  model.sigma_si_classes(model.person_terms(Gender::male, 260.0), 0.4, coarse.values, coarse.index,
+                         sigma, classes, &memo);
+  CHECK(memo.partitions() == 1);
+  REQUIRE(classes.size() == 40);
+  for (std::size_t k = 0; k < 40; ++k)
+    CHECK(sigma[classes[k]] == model.sigma_si(Gender::male, 260.0, 0.4, coarse.means(k)));
+  memo.clear();
+  CHECK(memo.partitions() == 0);
+}
+
 TEST_CASE("sigma_si_classes: a memo holds at most its capacity and stays exact",
           "[social][relationship_model]") {
   ClassesCase c(13);

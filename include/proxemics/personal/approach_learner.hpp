@@ -289,6 +289,8 @@ class ApproachChain {
       return sigma[x] < sigma[y] || (sigma[x] == sigma[y] && x < y);
     });
     Order& q = *order;
+    q.run_sigma.reserve(sigma.size());
+    q.first.reserve(sigma.size() + 1);
     std::vector<std::uint32_t>& run_of_class = w.run_of_class;
     run_of_class.resize(sigma.size());
     for (std::size_t k = 0; k < by_sigma.size(); ++k) {
@@ -394,19 +396,19 @@ class ApproachChain {
   std::size_t representative(std::size_t k, std::size_t state) const {
     index_of(state);  // throws past the grid
     const std::size_t n = order_->n;
-    const auto point = [n](std::size_t s) {
-      return std::array<std::size_t, 3>{s % n, (s / n) % n, s / (n * n)};
-    };
-    const std::array<std::size_t, 3> from = point(state);
-    std::size_t best = nodes_.at(k).states.front();
+    const std::array<std::size_t, 3> from{state % n, (state / n) % n, state / (n * n)};
+    // The members' grid indices by their numbers (no division per member).
+    const auto& point = order_->lattice.increasing_states().index;
+    const Node& node = nodes_.at(k);
+    std::size_t best = node.states.front();
     std::size_t best_dist = std::numeric_limits<std::size_t>::max();
-    for (std::size_t s : nodes_[k].states) {
-      const std::array<std::size_t, 3> p = point(s);
+    for (std::size_t i = 0; i < node.states.size(); ++i) {
+      const std::array<std::size_t, 3>& p = point[node.indices[i]];
       std::size_t dist = 0;
-      for (std::size_t i = 0; i < 3; ++i) dist += p[i] > from[i] ? p[i] - from[i] : from[i] - p[i];
+      for (std::size_t c = 0; c < 3; ++c) dist += p[c] > from[c] ? p[c] - from[c] : from[c] - p[c];
       if (dist < best_dist) {
         best_dist = dist;
-        best = s;
+        best = node.states[i];
       }
     }
     return best;

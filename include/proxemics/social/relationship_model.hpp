@@ -380,21 +380,57 @@ class RelationshipModel {
   /// @brief The degrees of the output's terms that fix its aggregate (Engine::term_degrees).
   using TermDegrees = typename Engine::template TermDegrees<0>;
 
+ private:
+  // The person's terms that the rules see (the gender and distance memberships).
+  static constexpr std::size_t person_entries = Engine::membership_offset(2);
+  // by_classes' key to a partition: for each person term, how many of the numbers that decide
+  // the classes lie below it and how many equal it; the order of each pair of terms; r_i's bits
+  // (which fix g).
+  using TermsOrder = std::array<std::uint64_t, person_entries + 2>;
+
+ public:
   /// @brief σ_si already inferred, by the degrees of the output's terms: a cache that
   /// `sigma_si_classes` reads and extends, so that a person seen again (a walker whose distance
   /// terms change at every step, whose other degrees do not) costs few inferences. It holds at
   /// most `capacity` values (then starts again) and belongs to one model: a model of other
   /// parameters clears it before use.
+  ///
+  /// It also keeps how means fell into classes (at most `partition_capacity` means in all, then
+  /// it starts again), by the order of the person's terms among the numbers that decide it: a
+  /// person whose terms keep their order (a walker pacing about) has their means' classes found
+  /// again from one member each (see by_classes).
   class SigmaMemo {
    public:
     static constexpr std::size_t capacity = 2048;
+    static constexpr std::size_t partition_capacity = std::size_t{1} << 16;
     std::size_t size() const { return known_.size(); }
-    void clear() { known_.clear(); }
+    /// The partitions of means into classes it holds.
+    std::size_t partitions() const { return partitions_.size(); }
+    void clear() {
+      known_.clear();
+      clear_partitions();
+    }
 
    private:
     friend class RelationshipModel;
+    void clear_partitions() {
+      partitions_.clear();
+      entries_.clear();
+      stored_ = 0;
+    }
+    struct Partition {
+      std::vector<std::uint32_t> class_of;  // as sigma_si_classes writes it
+      std::vector<std::uint32_t> first;     // each class's first means
+    };
     detail::HashedTable<TermDegrees, T> known_;
     Parameters owner_{};  // the parameters of the model that filled it
+    // The means and values the partitions are of, the partitions by TermsOrder, their means in
+    // all.
+    std::vector<std::array<std::size_t, 3>> index_;
+    std::vector<T> values_;
+    detail::HashedTable<TermsOrder, std::uint32_t> partitions_;
+    std::vector<Partition> entries_;
+    std::size_t stored_ = 0;
   };
 
   /// @brief σ_si [m] of one person for means given by number: means k is (values[index[k][0]],
@@ -442,7 +478,7 @@ class RelationshipModel {
           memo->clear();
           memo->owner_ = parameters_;
         }
-        by_classes(person, g, index, sigma, class_of, memo);
+        by_classes(person, relationship, values, g, index, sigma, class_of, memo);
       } else {
         by_engine();
       }
@@ -461,7 +497,16 @@ class RelationshipModel {
   // fires with no G_t). P comes from the engine, one relationship term at 1 and the others at 0.
   // The degrees are then put in a form with the same aggregate (DegreeOrder) and looked up in an
   // open-addressing table.
-  void by_classes(const typename Engine::Memberships& person, const std::vector<T>& g,
+  //
+  // Every comparison made on the way (the engine's min and max and firing test, the rows' min,
+  // firing test and cap, the max of three rows, drop_dominated's tests, the classes' equality)
+  // is between two numbers of the person's terms (the gender and distance memberships), the
+  // relationship Gaussians g, the output terms' peaks and floors, the firing tolerance, 0 and 1.
+  // The order of the person's terms among those numbers and among themselves (TermsOrder) fixes
+  // every outcome, hence the classes: with a memo that knows a TermsOrder for these means, each
+  // class's degrees are computed from its first member alone.
+  void by_classes(const typename Engine::Memberships& person, T relationship,
+                  const std::vector<T>& values_in, const std::vector<T>& g,
                   const std::vector<std::array<std::size_t, 3>>& index, std::vector<T>& sigma,
                   std::vector<std::uint32_t>& class_of, SigmaMemo* memo) const {
     constexpr std::size_t terms = std::tuple_size_v<Degrees>;
@@ -487,12 +532,8 @@ class RelationshipModel {
         }
         order_.cap(r);
       }
-    thread_local detail::HashedTable<Degrees, std::uint32_t> classes;  // degrees -> class
-    classes.clear();
-    sigma.reserve(64);
-    class_of.resize(index.size());
-    std::uint32_t* out = class_of.data();
-    for (const std::array<std::size_t, 3>& i : index) {
+    // Means i's degrees, in the form with the same aggregate.
+    const auto degrees_of = [&](const std::array<std::size_t, 3>& i) {
       const Degrees& a = rows[i[0]];
       const Degrees& b = rows[values + i[1]];
       const Degrees& c = rows[2 * values + i[2]];
@@ -502,26 +543,106 @@ class RelationshipModel {
         d[k] = x < c[k] ? c[k] : x;
       }
       order_.drop_dominated(d);
+      return d;
+    };
+    // A new class's σ_si: from the memo, else one inference (which the memo learns).
+    const auto add_class = [&](const Degrees& d, std::uint64_t h) {
+      const T* remembered = memo ? memo->known_.find(d, h) : nullptr;
+      if (remembered) {
+        sigma.push_back(*remembered);
+        return;
+      }
+      sigma.push_back(parameters_.output_to_metres * engine_.template output_of_degrees<0>(d));
+      if (memo) {
+        if (memo->known_.size() >= SigmaMemo::capacity) memo->known_.clear();
+        memo->known_.insert(d, h, sigma.back());
+      }
+    };
+    sigma.reserve(64);
+    TermsOrder key{};
+    std::uint64_t key_hash = 0;
+    if (memo) {
+      if (memo->index_.size() != index.size() || memo->values_ != values_in ||
+          (!index.empty() &&
+           std::memcmp(memo->index_.data(), index.data(), index.size() * sizeof(index[0])) != 0)) {
+        memo->clear_partitions();
+        memo->index_ = index;
+        memo->values_ = values_in;
+      }
+      key = order_of(person, relationship, g);
+      key_hash = hash_order(key);
+      if (const std::uint32_t* e = memo->partitions_.find(key, key_hash)) {
+        const typename SigmaMemo::Partition& p = memo->entries_[*e];
+        class_of = p.class_of;
+        for (const std::uint32_t first : p.first) {
+          const Degrees d = degrees_of(index[first]);
+          add_class(d, DegreeOrder::hash(d));
+        }
+        return;
+      }
+    }
+    thread_local detail::HashedTable<Degrees, std::uint32_t> classes;  // degrees -> class
+    thread_local std::vector<std::uint32_t> first;                     // each class's first means
+    classes.clear();
+    first.clear();
+    class_of.resize(index.size());
+    std::uint32_t* out = class_of.data();
+    for (std::size_t m = 0; m < index.size(); ++m) {
+      const Degrees d = degrees_of(index[m]);
       const std::uint64_t h = DegreeOrder::hash(d);
       if (const std::uint32_t* known = classes.find(d, h)) {
         *out++ = *known;
         continue;
       }
-      // A new class: its σ_si from the memo, else one inference (which the memo learns).
       const auto k = static_cast<std::uint32_t>(sigma.size());
       classes.insert(d, h, k);
       *out++ = k;
-      const T* remembered = memo ? memo->known_.find(d, h) : nullptr;
-      if (remembered) {
-        sigma.push_back(*remembered);
-        continue;
-      }
-      sigma.push_back(parameters_.output_to_metres * engine_.template output_of_degrees<0>(d));
-      if (memo) {
-        if (memo->size() >= SigmaMemo::capacity) memo->clear();
-        memo->known_.insert(d, h, sigma.back());
-      }
+      first.push_back(static_cast<std::uint32_t>(m));
+      add_class(d, h);
     }
+    if (memo && index.size() <= SigmaMemo::partition_capacity) {
+      if (memo->stored_ + index.size() > SigmaMemo::partition_capacity) memo->clear_partitions();
+      memo->partitions_.insert(key, key_hash, static_cast<std::uint32_t>(memo->entries_.size()));
+      memo->entries_.push_back({class_of, first});
+      memo->stored_ += index.size();
+    }
+  }
+
+  TermsOrder order_of(const typename Engine::Memberships& person, T relationship,
+                      const std::vector<T>& g) const {
+    static_assert(person_entries * (person_entries - 1) <= 64, "two bits per pair of terms");
+    TermsOrder key{};
+    const auto place = [&](T x) {
+      std::uint64_t below = 0, equal = 0;
+      const auto count = [&](T c) {
+        below += c < x ? 1u : 0u;
+        equal += c == x ? 1u : 0u;
+      };
+      for (const T& v : g) count(v);
+      for (std::size_t k = 0; k < DegreeOrder::terms; ++k) {
+        count(order_.peak[k]);
+        count(order_.floor[k]);
+      }
+      count(fuzzy::tolerance<T>());
+      count(T(0));
+      count(T(1));
+      return below | equal << 32;
+    };
+    std::uint64_t pairs = 0;
+    for (std::size_t i = 0; i < person_entries; ++i) {
+      key[i] = place(person[i]);
+      for (std::size_t j = i + 1; j < person_entries; ++j)
+        pairs = pairs << 2 | (person[i] < person[j] ? 1u : 0u) | (person[j] < person[i] ? 2u : 0u);
+    }
+    key[person_entries] = pairs;
+    std::memcpy(&key[person_entries + 1], &relationship,
+                sizeof(T) < sizeof(std::uint64_t) ? sizeof(T) : sizeof(std::uint64_t));
+    return key;
+  }
+  static std::uint64_t hash_order(const TermsOrder& key) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (const std::uint64_t w : key) h = (h ^ w) * 0xBF58476D1CE4E5B9ull;
+    return h ^ (h >> 31);
   }
 
  public:
@@ -574,12 +695,11 @@ class RelationshipModel {
     static constexpr std::size_t terms = std::tuple_size_v<Degrees>;
     Degrees peak{}, floor{};                           // each term's largest and smallest sample
     std::array<std::array<bool, terms>, terms> below;  // below[k][j]: term k ≤ term j everywhere
-    // The tests drop_dominated makes, term k's from first[k] to first[k + 1]: against term
-    // other[i], d_k ≤ min(d_j, limit[i]) (limit: +∞ where term k lies below term j, else j's
-    // floor). A pair whose limit is below every live degree can never drop k and is left out.
-    std::array<std::size_t, terms + 1> first{};
-    std::array<std::size_t, terms * terms> other{};
-    std::array<T, terms * terms> limit{};
+    // The tests drop_dominated makes: term k against term j (bit j of tests[k]) is
+    // d_k ≤ min(d_j, limit[k][j]) (limit: +∞ where term k lies below term j, else j's floor). A
+    // pair whose limit is below every live degree can never drop k and is left out.
+    std::array<unsigned, terms> tests{};
+    std::array<std::array<T, terms>, terms> limit{};
     explicit DegreeOrder(const Engine& engine) {
       const auto& out = std::get<0>(engine.outputs());
       const std::size_t n = out.resolution();
@@ -601,16 +721,13 @@ class RelationshipModel {
       T least_live = fuzzy::tolerance<T>();
       for (std::size_t k = 0; k < terms; ++k)
         if (peak[k] < least_live) least_live = peak[k];
-      std::size_t at = 0;
-      for (std::size_t k = 0; k < terms; ++k) {
-        first[k] = at;
+      static_assert(terms <= 8 * sizeof(unsigned), "one bit per term");
+      for (std::size_t k = 0; k < terms; ++k)
         for (std::size_t j = 0; j < terms; ++j) {
           if (j == k || (!below[k][j] && floor[j] < least_live)) continue;
-          other[at] = j;
-          limit[at++] = below[k][j] ? std::numeric_limits<T>::infinity() : floor[j];
+          tests[k] |= 1u << j;
+          limit[k][j] = below[k][j] ? std::numeric_limits<T>::infinity() : floor[j];
         }
-      }
-      first[terms] = at;
     }
     // A degree vector with the same aggregate: min(d, s_i) = s_i for every sample when d ≥ the
     // term's peak, so d is capped there (cap); a term whose min(d_k, s_k) is at most another live
@@ -625,9 +742,10 @@ class RelationshipModel {
     void drop_dominated(Degrees& d) const {
       for (std::size_t k = 0; k < terms; ++k) {
         if (!(d[k] > T(0))) continue;
-        for (std::size_t i = first[k]; i < first[k + 1]; ++i) {
-          const T dj = d[other[i]];
-          if (dj > T(0) && d[k] <= (dj < limit[i] ? dj : limit[i])) {
+        for (std::size_t j = 0; j < terms; ++j) {
+          if (!(tests[k] >> j & 1u)) continue;
+          const T dj = d[j], lim = limit[k][j];
+          if (dj > T(0) && d[k] <= (dj < lim ? dj : lim)) {
             d[k] = T(0);
             break;
           }
