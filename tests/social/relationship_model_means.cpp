@@ -207,6 +207,17 @@ struct ClassesCase {
   std::uniform_real_distribution<double> unit{0.0, 1.0};
   explicit ClassesCase(std::uint64_t seed) : rng(seed) {}
   double draw() { return unit(rng); }
+  // The grid's classes of a person without the memo (into `plain`) and with it (`remembered`).
+  struct Classes {
+    std::vector<double> sigma;
+    std::vector<std::uint32_t> of;
+  };
+  void both(Gender g, double d, double r, Classes& plain, Classes& remembered) {
+    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, plain.sigma,
+                           plain.of);
+    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, remembered.sigma,
+                           remembered.of, &memo);
+  }
 };
 }  // namespace
 
@@ -224,18 +235,15 @@ TEST_CASE(
     // Mostly where Eq. 6's sigmoids do not saturate (195-405 cm), r_i in and outside [0, 1].
     const double d = t % 5 == 0 ? 600.0 * c.draw() : 195.0 + 210.0 * c.draw();
     const double r = t % 7 == 0 ? -0.3 + 1.6 * c.draw() : c.draw();
-    std::vector<double> sigma, remembered;
-    std::vector<std::uint32_t> classes, remembered_classes;
-    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, sigma, classes);
-    model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, remembered,
-                           remembered_classes, &memo);
-    REQUIRE(classes.size() == grid.index.size());
-    REQUIRE(remembered_classes.size() == grid.index.size());
-    fewer += sigma.size() < grid.index.size() ? 1 : 0;
+    ClassesCase::Classes plain, remembered;
+    c.both(g, d, r, plain, remembered);
+    REQUIRE(plain.of.size() == grid.index.size());
+    REQUIRE(remembered.of.size() == grid.index.size());
+    fewer += plain.sigma.size() < grid.index.size() ? 1 : 0;
     for (std::size_t k = 0; k < grid.index.size(); ++k) {
       const double each = model.sigma_si(g, d, r, grid.means(k));
-      differ += sigma.at(classes[k]) == each ? 0 : 1;
-      differ += remembered.at(remembered_classes[k]) == each ? 0 : 1;
+      differ += plain.sigma.at(plain.of[k]) == each ? 0 : 1;
+      differ += remembered.sigma.at(remembered.of[k]) == each ? 0 : 1;
     }
   }
   CHECK(differ == 0);
@@ -279,7 +287,6 @@ TEST_CASE(
   // without the memo: the same classes (numbered alike) and the same sigma_si.
   ClassesCase c(17);
   const RelationshipModeld& model = c.model;
-  const NumberedGrid& grid = c.grid;
   RelationshipModeld::SigmaMemo& memo = c.memo;
   std::size_t differ = 0, calls = 0;
   for (int person = 0; person < 12; ++person) {
@@ -288,13 +295,10 @@ TEST_CASE(
     for (int t = 0; t < 40; ++t, ++calls) {
       // The last steps stand where Eq. 6's two sigmoids are equal (300 cm: M Near = Far).
       const double d = t >= 36 ? 300.0 : centre + 25.0 * std::sin(0.7 * t);
-      std::vector<double> sigma, remembered;
-      std::vector<std::uint32_t> classes, remembered_classes;
-      model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, sigma, classes);
-      model.sigma_si_classes(model.person_terms(g, d), r, grid.values, grid.index, remembered,
-                             remembered_classes, &memo);
-      differ += remembered_classes == classes ? 0 : 1;
-      differ += remembered == sigma ? 0 : 1;
+      ClassesCase::Classes plain, remembered;
+      c.both(g, d, r, plain, remembered);
+      differ += remembered.of == plain.of ? 0 : 1;
+      differ += remembered.sigma == plain.sigma ? 0 : 1;
     }
   }
   CHECK(differ == 0);
