@@ -192,10 +192,14 @@ void BM_part_chain_build(benchmark::State& state) {
   state.counters["nodes"] = static_cast<double>(nodes);
 }
 // The classes of a walker's 165 means (RelationshipModel::sigma_si_classes), for each of the 20
-// people walking 30 steps between 1.96 and 4.04 m from the robot (where the distance terms change
-// at every step), one memo for all: time per step; counters the fewest and most classes of a
-// step and the share of classes the memo already knew (a walker's degrees mostly repeat).
+// people walking 30 steps where Eq. 6's distance terms change at every step, one memo for all:
+// pacing between 1.96 and 4.04 m from the robot (argument 0), or straight from 4.05 to 1.95 m in
+// steps of 5 cm, 42 steps (argument 1). Time per step; counters the fewest and most classes of a
+// step, the share of classes the memo already knew (a walker's degrees mostly repeat) and the
+// share of steps whose partition into classes it knew (SigmaMemo::partitions).
 void BM_part_sigma_classes(benchmark::State& state) {
+  const bool straight = state.range(0) == 1;
+  const int walk = straight ? 42 : 30;
   const pe::ApproachGeometry g;
   const pe::MeansLattice lattice = g.lattice();
   std::vector<double> values(lattice.size());
@@ -203,20 +207,22 @@ void BM_part_sigma_classes(benchmark::State& state) {
   const auto& index = lattice.increasing_states().index;
   std::vector<double> sigma;
   std::vector<std::uint32_t> class_of;
-  std::size_t fewest = index.size(), most = 0, classes = 0, known = 0, steps = 0;
+  std::size_t fewest = index.size(), most = 0, classes = 0, known = 0, steps = 0, found = 0;
   for (auto _ : state) {
     pe::ApproachChain::SigmaMemo memo;
     for (std::size_t i = 0; i < cast_20().referees.size(); ++i) {
       const pe::Observation o = cast_20().observation(i, 0, false);
-      for (int t = 0; t < 30; ++t, ++steps) {
-        const double d = 300.0 + 104.0 * std::sin(0.7 * t + static_cast<double>(i));
-        const std::size_t before = memo.size();
+      for (int t = 0; t < walk; ++t, ++steps) {
+        const double d =
+            straight ? 405.0 - 5.0 * t : 300.0 + 104.0 * std::sin(0.7 * t + static_cast<double>(i));
+        const std::size_t before = memo.size(), partitions = memo.partitions();
         g.model.sigma_si_classes(g.model.person_terms(o.gender, d), o.relationship, values, index,
                                  sigma, class_of, &memo);
         fewest = std::min(fewest, sigma.size());
         most = std::max(most, sigma.size());
         classes += sigma.size();
         known += sigma.size() - (memo.size() - before);
+        found += memo.partitions() == partitions ? 1 : 0;
       }
     }
   }
@@ -224,6 +230,7 @@ void BM_part_sigma_classes(benchmark::State& state) {
   state.counters["classes_min"] = static_cast<double>(fewest);
   state.counters["classes_max"] = static_cast<double>(most);
   state.counters["known"] = static_cast<double>(known) / static_cast<double>(classes);
+  state.counters["found"] = static_cast<double>(found) / static_cast<double>(steps);
 }
 void BM_part_plan_chain(benchmark::State& state) {
   const pe::PersonalMemory memory = cast_20().trained(false);
@@ -554,7 +561,7 @@ BENCHMARK(BM_part_approach_distance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_approach_distance_given_spread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_chain_build)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_part_plan_chain)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_part_sigma_classes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_part_sigma_classes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_save)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_copy)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_train_newcomers)->Arg(1000)->Arg(4000)->Iterations(1)->Unit(benchmark::kMillisecond);
