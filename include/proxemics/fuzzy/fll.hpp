@@ -61,8 +61,9 @@ void fll_common(const FllVariableDescription& v, Variable& out) {
   out.lock_range = v.lock_range;
 }
 
-inline RuntimeDefuzzifier fll_defuzzifier(const FllVariableDescription& v,
-                                          std::size_t max_resolution) {
+// A template (of the engine's scalar type) so that only a file that reads FLL compiles it.
+template <class T>
+RuntimeDefuzzifier fll_defuzzifier(const FllVariableDescription& v, std::size_t max_resolution) {
   const std::size_t line = v.defuzzifier_line ? v.defuzzifier_line : v.line;
   if (v.defuzzifier.empty())
     throw FllError(
@@ -135,7 +136,7 @@ template <class T = double>
         throw FllError(v.aggregation_line, "unknown aggregation operator '" + v.aggregation +
                                                "' (expected an s-norm such as Maximum, or none)");
     }
-    out.defuzzifier = detail::fll_defuzzifier(v, RuntimeEngine<T>::max_resolution);
+    out.defuzzifier = detail::fll_defuzzifier<T>(v, RuntimeEngine<T>::max_resolution);
     out.terms = detail::fll_terms<T>(v, fll.inputs.size(), false);
     try {
       engine.add_output(std::move(out));

@@ -143,6 +143,10 @@ inline bool parse_number(std::string_view t, double& out) noexcept {
   return r.ec == std::errc() && r.ptr == last;
 }
 
+// A template (of nothing) so that only a file that parses a rule compiles the parser: a
+// non-template inline class is compiled in every file that includes it (docs/benchmarks.md,
+// "A user's program").
+template <class = void>
 class RuleParser {
  public:
   RuleParser(std::string_view text, const RuleParserLimits& limits) : text_(text), limits_(limits) {
@@ -316,9 +320,9 @@ class RuleParser {
 /// @param text e.g. `if gender is Fe and distance is very Near then area is FPA with 0.5`.
 /// @param limits bounds on nesting depth and length.
 /// @throws RuleError naming the position, the token and what was expected.
-[[nodiscard]] inline RuleSyntax parse_rule(std::string_view text,
-                                           const RuleParserLimits& limits = {}) {
-  return detail::RuleParser(text, limits).parse();
+template <class Unused = void>
+[[nodiscard]] RuleSyntax parse_rule(std::string_view text, const RuleParserLimits& limits = {}) {
+  return detail::RuleParser<Unused>(text, limits).parse();
 }
 
 }  // namespace proxemics::fuzzy

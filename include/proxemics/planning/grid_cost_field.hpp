@@ -31,7 +31,12 @@ using GridValues = Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 /// non-finite cell value (NaN, ±inf) propagates to the points around it, and the planner treats
 /// those as invalid: NaN cells act as obstacles. The grid is shared between copies (immutable),
 /// so copies are cheap and const calls are thread-safe.
-class GridCostField {
+///
+/// A class template of nothing (`GridCostField` is `BasicGridCostField<>`), as GridObstacles, so
+/// that a file including this header compiles the members it calls, not all of them
+/// (docs/benchmarks.md, "A user's program").
+template <class = void>
+class BasicGridCostField {
  public:
   using Point = Eigen::Vector2d;
 
@@ -41,7 +46,7 @@ class GridCostField {
   /// @param resolution R, the cell size (distance units). > 0.
   /// @param origin (X0, Y0), the lower-left corner of the grid.
   /// @throws std::invalid_argument naming the argument.
-  GridCostField(GridValues values, double resolution, const Point& origin = Point::Zero())
+  BasicGridCostField(GridValues values, double resolution, const Point& origin = Point::Zero())
       : values_(std::make_shared<const GridValues>(std::move(values))),
         resolution_(resolution),
         origin_(origin) {
@@ -50,9 +55,9 @@ class GridCostField {
 
   /// @brief A field from any Eigen matrix or array expression (copied into row-major storage).
   template <class Derived>
-  GridCostField(const Eigen::DenseBase<Derived>& values, double resolution,
-                const Point& origin = Point::Zero())
-      : GridCostField(GridValues(values.derived()), resolution, origin) {}
+  BasicGridCostField(const Eigen::DenseBase<Derived>& values, double resolution,
+                     const Point& origin = Point::Zero())
+      : BasicGridCostField(GridValues(values.derived()), resolution, origin) {}
 
   /// @brief The bilinearly interpolated cost at `p` (NaN if `p` is not finite).
   double cost(const Point& p) const {
@@ -110,6 +115,8 @@ class GridCostField {
   Point origin_;
 };
 
+using GridCostField = BasicGridCostField<>;
+
 /// @brief The obstacles of a GridCostField, as a ValidityChecker: a point is valid where the
 /// field's cost is finite, so that non-finite (NaN) cells are obstacles along every edge, not
 /// only at nodes.
@@ -119,11 +126,14 @@ class GridCostField {
 /// marks, once, every square between four cell centres that touches a non-finite cell, so that a
 /// point inside a square costs one byte lookup instead of an interpolation; a grid without
 /// non-finite cells answers true at once. Points on a centre line (a zero weight) or in the
-/// clamped border band take the exact test. Copies share the marks.
-class GridObstacles {
+/// clamped border band take the exact test. Copies share the marks. (`GridObstacles` is
+/// `BasicGridObstacles<>`, a class template for the reason BasicGridCostField is.)
+template <class Unused = void>
+class BasicGridObstacles {
  public:
+  using Field = BasicGridCostField<Unused>;
   /// @brief The obstacles of `field` (O(cells) once).
-  explicit GridObstacles(GridCostField field) : field_(std::move(field)) {
+  explicit BasicGridObstacles(Field field) : field_(std::move(field)) {
     const GridValues& v = field_.values();
     const Eigen::Index rows = v.rows(), cols = v.cols();
     if (v.allFinite() || rows < 2 || cols < 2) {
@@ -161,12 +171,14 @@ class GridObstacles {
     return std::isfinite(field_.cost(p));
   }
 
-  const GridCostField& field() const noexcept { return field_; }
+  const Field& field() const noexcept { return field_; }
 
  private:
-  GridCostField field_;
+  Field field_;
   bool any_ = false;                                           // some cell is not finite
   std::shared_ptr<const std::vector<unsigned char>> blocked_;  // per square, row-major
 };
+
+using GridObstacles = BasicGridObstacles<>;
 
 }  // namespace proxemics::planning

@@ -121,7 +121,11 @@ Eigen::MatrixXd cost_matrix(const Cost& cost, std::size_t nodes) {
   return m;
 }
 
-inline void check_square(const Eigen::MatrixXd& m) {
+// The solvers on a cost matrix are templates (of the matrix type, always Eigen::MatrixXd), as are
+// the public overloads on a matrix (of nothing): only a file that calls them compiles them
+// (docs/benchmarks.md, "A user's program").
+template <class Matrix>
+void check_square(const Matrix& m) {
   if (m.rows() != m.cols() || m.rows() == 0) {
     throw std::invalid_argument(
         "proxemics::planning::visit_order: the cost matrix must be square and non-empty, got " +
@@ -142,11 +146,13 @@ inline void check_people(std::size_t people, std::size_t most, const char* who) 
   }
 }
 
-inline double at(const Eigen::MatrixXd& m, std::size_t a, std::size_t b) {
+template <class Matrix>
+double at(const Matrix& m, std::size_t a, std::size_t b) {
   return m(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
 }
 
-inline double tour_cost(const Eigen::MatrixXd& m, const Permutation& order, bool closed) {
+template <class Matrix>
+double tour_cost(const Matrix& m, const Permutation& order, bool closed) {
   double c = 0.0;
   std::size_t here = 0;
   for (std::size_t next : order) {
@@ -159,7 +165,8 @@ inline double tour_cost(const Eigen::MatrixXd& m, const Permutation& order, bool
   return c;
 }
 
-inline VisitOrderResult genetic(const Eigen::MatrixXd& m, const VisitOrderParameters& p) {
+template <class Matrix>
+VisitOrderResult genetic(const Matrix& m, const VisitOrderParameters& p) {
   p.validate();
   check_square(m);
   const std::size_t people = static_cast<std::size_t>(m.rows()) - 1;
@@ -208,7 +215,8 @@ inline VisitOrderResult genetic(const Eigen::MatrixXd& m, const VisitOrderParame
   return {pop[best], costs[best]};
 }
 
-inline VisitOrderResult held_karp(const Eigen::MatrixXd& m, bool closed) {
+template <class Matrix>
+VisitOrderResult held_karp(const Matrix& m, bool closed) {
   check_square(m);
   const std::size_t n = static_cast<std::size_t>(m.rows()) - 1;
   check_people(n, held_karp_max_people, "visit_order_held_karp");
@@ -264,7 +272,8 @@ inline VisitOrderResult held_karp(const Eigen::MatrixXd& m, bool closed) {
   return {order, cost};
 }
 
-inline VisitOrderResult brute_force(const Eigen::MatrixXd& m, bool closed) {
+template <class Matrix>
+VisitOrderResult brute_force(const Matrix& m, bool closed) {
   check_square(m);
   const std::size_t n = static_cast<std::size_t>(m.rows()) - 1;
   check_people(n, brute_force_max_people, "visit_order_brute_force");
@@ -301,8 +310,9 @@ double visit_order_cost(const Cost& cost, const std::vector<std::size_t>& order,
 
 /// The cost of visiting `order` on a square cost matrix; throws std::out_of_range for a node
 /// outside the matrix.
-inline double visit_order_cost(const Eigen::MatrixXd& cost, const std::vector<std::size_t>& order,
-                               bool closed = false) {
+template <class Unused = void>
+double visit_order_cost(const Eigen::MatrixXd& cost, const std::vector<std::size_t>& order,
+                        bool closed = false) {
   detail::check_square(cost);
   for (std::size_t node : order) {
     if (node >= static_cast<std::size_t>(cost.rows())) {
@@ -324,8 +334,9 @@ VisitOrderResult visit_order_genetic(const Cost& cost, std::size_t nodes,
 }
 
 /// The genetic algorithm on a square cost matrix (row = from, column = to; node 0 the start).
-inline VisitOrderResult visit_order_genetic(const Eigen::MatrixXd& cost,
-                                            const VisitOrderParameters& params = {}) {
+template <class Unused = void>
+VisitOrderResult visit_order_genetic(const Eigen::MatrixXd& cost,
+                                     const VisitOrderParameters& params = {}) {
   return detail::genetic(cost, params);
 }
 
@@ -338,7 +349,8 @@ VisitOrderResult visit_order_held_karp(const Cost& cost, std::size_t nodes, bool
 }
 
 /// Held–Karp on a square cost matrix.
-inline VisitOrderResult visit_order_held_karp(const Eigen::MatrixXd& cost, bool closed = false) {
+template <class Unused = void>
+VisitOrderResult visit_order_held_karp(const Eigen::MatrixXd& cost, bool closed = false) {
   return detail::held_karp(cost, closed);
 }
 
@@ -352,12 +364,14 @@ VisitOrderResult visit_order_brute_force(const Cost& cost, std::size_t nodes, bo
 }
 
 /// Brute force on a square cost matrix.
-inline VisitOrderResult visit_order_brute_force(const Eigen::MatrixXd& cost, bool closed = false) {
+template <class Unused = void>
+VisitOrderResult visit_order_brute_force(const Eigen::MatrixXd& cost, bool closed = false) {
   return detail::brute_force(cost, closed);
 }
 
 /// @brief The Euclidean cost matrix of points (one per row: x, y; row 0 the start).
-inline Eigen::MatrixXd euclidean_cost_matrix(const Eigen::Ref<const Eigen::MatrixX2d>& points) {
+template <class Unused = void>
+Eigen::MatrixXd euclidean_cost_matrix(const Eigen::Ref<const Eigen::MatrixX2d>& points) {
   const Eigen::Index n = points.rows();
   Eigen::MatrixXd m(n, n);
   for (Eigen::Index a = 0; a < n; ++a) {

@@ -97,26 +97,6 @@ struct FllDescription {
 
 namespace detail {
 
-inline std::string_view fll_trim(std::string_view s) noexcept {
-  const char* ws = " \t\r\f\v";
-  const auto b = s.find_first_not_of(ws);
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
-
-inline std::vector<std::string_view> fll_split(std::string_view s) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-    const std::size_t b = i;
-    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-    if (i > b) out.push_back(s.substr(b, i - b));
-  }
-  return out;
-}
-
 /// Names as fuzzylite writes them: letters, digits, '_' and '.', not starting with a digit.
 inline bool fll_valid_name(std::string_view s) noexcept {
   if (s.empty() || std::isdigit(static_cast<unsigned char>(s.front()))) return false;
@@ -125,6 +105,8 @@ inline bool fll_valid_name(std::string_view s) noexcept {
   return true;
 }
 
+// A template (of nothing), as detail::RuleParser, so that only a file that reads FLL compiles it.
+template <class = void>
 class FllSyntaxReader {
  public:
   explicit FllSyntaxReader(std::string_view text) : text_(text) {}
@@ -144,6 +126,26 @@ class FllSyntaxReader {
   }
 
  private:
+  static std::string_view fll_trim(std::string_view s) noexcept {
+    const char* ws = " \t\r\f\v";
+    const auto b = s.find_first_not_of(ws);
+    if (b == std::string_view::npos) return {};
+    const auto e = s.find_last_not_of(ws);
+    return s.substr(b, e - b + 1);
+  }
+
+  static std::vector<std::string_view> fll_split(std::string_view s) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < s.size()) {
+      while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+      const std::size_t b = i;
+      while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+      if (i > b) out.push_back(s.substr(b, i - b));
+    }
+    return out;
+  }
+
   enum class Section { None, Engine, Input, Output, RuleBlock };
 
   [[noreturn]] void fail(const std::string& message) const { throw FllError(line_, message); }
@@ -376,8 +378,9 @@ class FllSyntaxReader {
 
 /// @brief Reads the FLL text into a description (syntax only: names, numbers, rule texts).
 /// @throws FllError naming the line and what was expected.
-[[nodiscard]] inline FllDescription read_fll_description(std::string_view text) {
-  return detail::FllSyntaxReader(text).read();
+template <class Unused = void>
+[[nodiscard]] FllDescription read_fll_description(std::string_view text) {
+  return detail::FllSyntaxReader<Unused>(text).read();
 }
 
 }  // namespace proxemics::fuzzy

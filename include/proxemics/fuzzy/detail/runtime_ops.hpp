@@ -38,13 +38,16 @@ std::optional<V> norm_by_name(std::string_view name, std::index_sequence<I...>) 
 }  // namespace detail
 
 /// @brief The t-norm named `name` in FLL ("Minimum", "AlgebraicProduct", …), or nullopt.
-[[nodiscard]] inline std::optional<RuntimeTNorm> make_tnorm(std::string_view name) {
+/// (A template of nothing, as make_snorm: only a file that calls it compiles it.)
+template <class Unused = void>
+[[nodiscard]] std::optional<RuntimeTNorm> make_tnorm(std::string_view name) {
   return detail::norm_by_name<RuntimeTNorm>(
       name, std::make_index_sequence<std::variant_size_v<RuntimeTNorm>>{});
 }
 
 /// @brief The s-norm named `name` in FLL ("Maximum", "AlgebraicSum", …), or nullopt.
-[[nodiscard]] inline std::optional<RuntimeSNorm> make_snorm(std::string_view name) {
+template <class Unused = void>
+[[nodiscard]] std::optional<RuntimeSNorm> make_snorm(std::string_view name) {
   return detail::norm_by_name<RuntimeSNorm>(
       name, std::make_index_sequence<std::variant_size_v<RuntimeSNorm>>{});
 }

@@ -33,10 +33,11 @@ std::pair<std::size_t, std::size_t> cut_points(Rng& rng, std::size_t n) {
 /// @brief Order crossover OX1 (Davis 1985): the child keeps p1's genes at positions i … j and
 /// takes the rest in the order they appear in p2, starting after j and wrapping around.
 /// @pre p1 and p2 are permutations of the same set, of equal size n ≥ 1, and i ≤ j < n.
-inline Permutation order_crossover(const Permutation& p1, const Permutation& p2, std::size_t i,
-                                   std::size_t j) {
+/// (A template of the permutation type, always Permutation: compiled only where it is called.)
+template <class P>
+P order_crossover(const P& p1, const P& p2, std::size_t i, std::size_t j) {
   const std::size_t n = p1.size();
-  Permutation child(n);
+  P child(n);
   std::size_t largest = 0;
   for (std::size_t g : p1) {
     largest = std::max(largest, g);
