@@ -46,7 +46,11 @@ struct is_streamable<
 
 /// Formats a number for an error message ("-1", "0.15", "inf", "nan"). Not a template, so that
 /// a program builds one string stream for its messages, not one per type of value.
-inline std::string format_number(double x) {
+///
+/// The library's message builders and one-time parameter checks are `[[gnu::cold]]`: optimized
+/// for size, they take less of the compile of every program that includes them
+/// (docs/benchmarks.md, "A user's program"), and they run once per construction or on an error.
+[[gnu::cold]] inline std::string format_number(double x) {
   std::ostringstream os;
   os.precision(10);
   os << x;
@@ -73,8 +77,8 @@ std::string format_value(const T& x) {
 }
 
 /// "proxemics::<area>::<name>: <what>" (the prefix of every library message).
-inline std::string error_message(std::string_view area, std::string_view name,
-                                 std::string_view what) {
+[[gnu::cold]] inline std::string error_message(std::string_view area, std::string_view name,
+                                               std::string_view what) {
   std::string msg = "proxemics::";
   msg.append(area).append("::").append(name).append(": ").append(what);
   return msg;
@@ -82,8 +86,8 @@ inline std::string error_message(std::string_view area, std::string_view name,
 
 /// "proxemics::<area>::<name>: <what>, got <value>".
 template <class T>
-std::string error_message(std::string_view area, std::string_view name, std::string_view what,
-                          const T& value) {
+[[gnu::cold]] std::string error_message(std::string_view area, std::string_view name,
+                                        std::string_view what, const T& value) {
   return error_message(area, name, what).append(", got ").append(format_value(value));
 }
 

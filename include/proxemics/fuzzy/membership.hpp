@@ -61,6 +61,18 @@ void require(std::string_view type, const ParameterRule& rule, const T& value) {
   }
 }
 
+/// FixedArityTerm's checks: one function per scalar type, not one per term type.
+template <class T>
+[[gnu::cold]] void check_parameters(const char* type, const T* values, const T& height,
+                                    const ParameterRule* rules, std::size_t n, Order order) {
+  require_height(type, height);
+  for (std::size_t i = 0; i < n; ++i) require(type, rules[i], values[i]);
+  if (order == Order::ascending) {
+    for (std::size_t i = 1; i < n; ++i)
+      require_ordered(type, rules[i - 1].name, values[i - 1], rules[i].name, values[i]);
+  }
+}
+
 /// 2 * u^2, the quadratic pieces of the S-, Z- and Pi-shapes.
 template <class T>
 T twice_square(T u) {
@@ -134,13 +146,7 @@ class FixedArityTerm {
                  const std::array<detail::ParameterRule, N>& rules,
                  detail::Order order = detail::Order::any)
       : values_(values), height_(height) {
-    detail::require_height(Derived::fll_name, height_);
-    for (std::size_t i = 0; i < N; ++i) detail::require(Derived::fll_name, rules[i], values_[i]);
-    if (order == detail::Order::ascending) {
-      for (std::size_t i = 1; i < N; ++i)
-        detail::require_ordered(Derived::fll_name, rules[i - 1].name, values_[i - 1], rules[i].name,
-                                values_[i]);
-    }
+    detail::check_parameters(Derived::fll_name, values_.data(), height_, rules.data(), N, order);
   }
 
   std::array<T, N> values_;  // FLL order

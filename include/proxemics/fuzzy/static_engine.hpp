@@ -58,8 +58,8 @@ namespace detail {
 /// Checks a variable's name, range and term names: one function per scalar type, not one per
 /// variable type (StaticEngine's variables differ in their terms alone).
 template <class T>
-void validate_variable(const char* kind, const std::string& name, T minimum, T maximum,
-                       const std::string* names, std::size_t count) {
+[[gnu::cold]] void validate_variable(const char* kind, const std::string& name, T minimum,
+                                     T maximum, const std::string* names, std::size_t count) {
   const std::string where = std::string(kind) + " '" + name + "'";
   if (name.empty()) fail_message(kind, "the name must not be empty");
   if (!is_finite(minimum) || !is_finite(maximum) || !(minimum < maximum))
@@ -92,6 +92,11 @@ struct NamedTerm {
 template <class F>
 NamedTerm<F> term(std::string name, F function) {
   return NamedTerm<F>{std::move(name), std::move(function)};
+}
+/// @brief The same for a name given as a C string, built in place (one string, not two).
+template <class F>
+NamedTerm<F> term(const char* name, F function) {
+  return NamedTerm<F>{std::string(name), std::move(function)};
 }
 
 /// @brief An input linguistic variable: a name, a range and named terms (any MembershipFunction).
@@ -536,19 +541,10 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
                std::tuple<Rs...> rule_set)
       : inputs_(std::move(input_variables)),
         outputs_(std::move(output_variables)),
-        rules_(std::move(rule_set)) {
-    (Rs::antecedent_type::template check<StaticEngine>(), ...);
-    (check_consequents<Rs>(typename std::tuple_size<typename Rs::consequents>::type{}), ...);
-    const std::array<const std::string*, input_count + output_count> names = std::apply(
-        [&](const auto&... in) {
-          return std::apply(
-              [&](const auto&... out) {
-                return std::array<const std::string*, input_count + output_count>{&in.name()...,
-                                                                                  &out.name()...};
-              },
-              outputs_);
-        },
-        inputs_);
+        weights_(weights_of(rule_set, std::index_sequence_for<Rs...>{})) {
+    static_assert(rules_checked());
+    const std::array<const std::string*, input_count + output_count> names =
+        variable_names(std::index_sequence_for<Ins...>{}, std::index_sequence_for<Outs...>{});
     detail::require_distinct_variables(names.data(), names.size());
   }
 
@@ -650,7 +646,8 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
 
   const std::tuple<Ins...>& inputs() const { return inputs_; }
   const std::tuple<Outs...>& outputs() const { return outputs_; }
-  const std::tuple<Rs...>& rules() const { return rules_; }
+  /// @brief The rules, with their weights (rebuilt: the engine keeps only the weights).
+  std::tuple<Rs...> rules() const { return rules_of(std::index_sequence_for<Rs...>{}); }
 
  private:
   struct Context {
@@ -663,6 +660,29 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
     T disjunction(T a, T b) const { return Disjunction{}(a, b); }
   };
   static constexpr std::array<std::size_t, input_count> input_offsets = InputCounts::offsets();
+
+  // The rules' indices, checked at compile time (a constant expression: nothing is compiled for
+  // the running program).
+  static constexpr bool rules_checked() {
+    (Rs::antecedent_type::template check<StaticEngine>(), ...);
+    (check_consequents<Rs>(typename std::tuple_size<typename Rs::consequents>::type{}), ...);
+    return true;
+  }
+  template <std::size_t... R>
+  static std::array<double, rule_count> weights_of(const std::tuple<Rs...>& rules,
+                                                   std::index_sequence<R...>) {
+    (void)rules;  // no rules: nothing to read
+    return {std::get<R>(rules).weight()...};
+  }
+  template <std::size_t... R>
+  std::tuple<Rs...> rules_of(std::index_sequence<R...>) const {
+    return std::tuple<Rs...>(Rs{}.with(weights_[R])...);
+  }
+  template <std::size_t... I, std::size_t... O>
+  std::array<const std::string*, input_count + output_count> variable_names(
+      std::index_sequence<I...>, std::index_sequence<O...>) const {
+    return {&std::get<I>(inputs_).name()..., &std::get<O>(outputs_).name()...};
+  }
 
   template <class R, std::size_t... C>
   static constexpr void check_consequents_impl(std::index_sequence<C...>) {
@@ -692,7 +712,7 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
   template <std::size_t... R>
   void fill_strengths(const Context& ctx, Strengths& s, std::index_sequence<R...>) const {
     ((s[R] =
-          static_cast<T>(std::get<R>(rules_).weight()) *
+          static_cast<T>(weights_[R]) *
           static_cast<T>(std::tuple_element_t<R, std::tuple<Rs...>>::antecedent_type::eval(ctx))),
      ...);
   }
@@ -759,7 +779,7 @@ class StaticEngine<T, NormSet, std::tuple<Ins...>, std::tuple<Outs...>, std::tup
 
   std::tuple<Ins...> inputs_;
   std::tuple<Outs...> outputs_;
-  std::tuple<Rs...> rules_;
+  std::array<double, rule_count> weights_;  // each rule's weight (the rules are types)
 };
 
 template <class... Ins, class... Outs, class... Rs>

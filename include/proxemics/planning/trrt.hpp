@@ -294,7 +294,7 @@ class PlannerCore {
   bool out_of_time(Clock::time_point t0, std::size_t iteration) const {
     return iteration % clock_interval == 0 && out_of_time(t0);
   }
-  std::string budget_reason(Clock::time_point t0, std::size_t iterations) const {
+  [[gnu::cold]] std::string budget_reason(Clock::time_point t0, std::size_t iterations) const {
     if (out_of_time(t0))
       return "time budget of " + std::to_string(settings_.max_time) + " s exhausted";
     return "iteration budget of " + std::to_string(iterations) + " iterations exhausted";

@@ -49,7 +49,7 @@ struct Box {
   double extent() const { return (upper - lower).norm(); }
   /// @brief Throws std::invalid_argument unless both corners are finite and upper > lower in
   /// every dimension.
-  void validate() const {
+  [[gnu::cold]] void validate() const {
     bool valid = true;
     for (int i = 0; i < Dim; ++i)
       valid = valid && std::isfinite(lower[i]) && std::isfinite(upper[i]) && upper[i] > lower[i];
@@ -154,7 +154,7 @@ struct TrrtSettings {
 
   /// @brief Throws std::invalid_argument naming the first setting out of its range and its value
   /// ("proxemics::planning::TrrtSettings: step must be finite and > 0, got -1").
-  void validate() const {
+  [[gnu::cold]] void validate() const {
     auto fail = [](const char* name, const char* range, double value) {
       std::ostringstream got;
       got << value;

@@ -69,7 +69,7 @@ using proxemics::detail::format_value;
 
 /// "(x, y)" for an error message.
 template <class V>
-std::string format_point(const V& p) {
+[[gnu::cold]] std::string format_point(const V& p) {
   return "(" + format_value(p.x()) + ", " + format_value(p.y()) + ")";
 }
 
@@ -89,14 +89,14 @@ T spread_coefficient(T sigma) {
   return T(1) / (T(2) * sigma * sigma);
 }
 
-inline std::string person_label(std::size_t index, const std::string& id) {
+[[gnu::cold]] inline std::string person_label(std::size_t index, const std::string& id) {
   std::string label = "person " + std::to_string(index);
   if (!id.empty()) label += " ('" + id + "')";
   return label;
 }
 
 template <class T>
-void check_field_parameters(const FieldParameters<T>& p) {
+[[gnu::cold]] void check_field_parameters(const FieldParameters<T>& p) {
   if (!(p.amplitude > T(0)) || !is_finite_value(p.amplitude))
     fail("SocialField", "parameter 'amplitude' must be positive and finite", p.amplitude);
   if (!(p.sigma_f0 > T(0)) || !is_finite_value(p.sigma_f0))

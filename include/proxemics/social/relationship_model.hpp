@@ -100,7 +100,7 @@ template <class T>
 }
 
 template <class T>
-void require_in(const char* name, T value, T lo, T hi) {
+[[gnu::cold]] void require_in(const char* name, T value, T lo, T hi) {
   if (!(value >= lo && value <= hi))
     fail_model(std::string(name) + " must be in [" + proxemics::detail::format_value(lo) + ", " +
                    proxemics::detail::format_value(hi) + "]",
@@ -115,7 +115,7 @@ void validate_means(const RelationshipMeans<T>& m) {
 }
 
 template <class T>
-void validate(const RelationshipModelParameters<T>& p) {
+[[gnu::cold]] void validate(const RelationshipModelParameters<T>& p) {
   const T inf = std::numeric_limits<T>::infinity();
   validate_means(p.means);
   auto positive = [](const char* name, T v) {
