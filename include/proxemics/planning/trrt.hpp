@@ -237,8 +237,8 @@ class PlannerCore {
   /// @brief Shared start of a query: checks start and goal; returns false (with the status set)
   /// if the query ends before any search.
   /// @param[out] start_cost, goal_cost the field at start and goal, when both are valid.
-  bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result,
-                   double& start_cost, double& goal_cost) const {
+  [[gnu::cold]] bool check_query(const Point& start, const Point& goal, PlanResult<Dim>& result,
+                                 double& start_cost, double& goal_cost) const {
     if (const char* why = query_problem(start, result.stats, start_cost)) {
       result.status = PlanStatus::start_invalid;
       result.reason = std::string("start") + why;
@@ -270,9 +270,10 @@ class PlannerCore {
   }
 
   /// @brief Fills in status, reason and the final statistics.
-  static PlanResult<Dim> finish(PlanResult<Dim>& result, PlanStatus status, std::string reason,
-                                std::size_t nodes, const TransitionControl& control,
-                                Clock::time_point t0, const Point& goal) {
+  [[gnu::cold]] static PlanResult<Dim> finish(PlanResult<Dim>& result, PlanStatus status,
+                                              std::string reason, std::size_t nodes,
+                                              const TransitionControl& control,
+                                              Clock::time_point t0, const Point& goal) {
     result.status = status;
     if (!result.path.empty()) result.goal_distance = (result.path.back() - goal).norm();
     result.reason = std::move(reason);
