@@ -257,11 +257,13 @@ class Gaussian : public FixedArityTerm<Gaussian<T>, T, 2> {
   Gaussian(T mean, T standard_deviation, T height = T(1))
       : Base({mean, standard_deviation}, height,
              {detail::finite("mean"), detail::positive("standard deviation")}) {}
-  T operator()(T x) const {
+  T operator()(T x) const { return value(x, mean(), standard_deviation(), this->height_); }
+  /// @brief `Gaussian(mu, sd, height)(x)`, bit for bit, without building the
+  /// term (nor checking its parameters: the caller's), for code that evaluates many means.
+  static T value(T x, T mu, T sd, T height = T(1)) {
     using std::exp;
-    const T mu = mean(), sd = standard_deviation();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return this->height_ * exp(-(x - mu) * (x - mu) / (T(2) * sd * sd));
+    return height * exp(-(x - mu) * (x - mu) / (T(2) * sd * sd));
   }
   T mean() const { return this->values_[0]; }
   T standard_deviation() const { return this->values_[1]; }

@@ -672,9 +672,10 @@ class RelationshipModel {
         .memberships(distance_cm, mu.data() + Engine::membership_offset(1));
     return mu;
   }
-  // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds.
+  // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds
+  // (its mean checked by the callers, its sd with the parameters).
   T relationship_membership(T mean, T relationship) const {
-    return fuzzy::Gaussian<T>(mean, parameters_.relationship_sd)(relationship);
+    return fuzzy::Gaussian<T>::value(relationship, mean, parameters_.relationship_sd);
   }
   // The rule strengths with the relationship terms Fam, Acq, Str (input 2) at the given
   // memberships.
