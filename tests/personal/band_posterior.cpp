@@ -6,7 +6,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -231,4 +233,65 @@ TEST_CASE("band posterior: parameters are checked", "[personal]") {
   MemoryParameters p;
   p.geometry.interaction_level = p.geometry.private_level;
   CHECK_THROWS_WITH(p.validate(), Contains("interaction_level"));
+}
+
+TEST_CASE("posterior_update: each hypothesis gains its answer's likelihood, state by state",
+          "[personal]") {
+  // The update against its definition written out per (band width, state): a yes fits the band,
+  // a no the rest (a no inside B_p from a person who reacts does not), a reaction is a Gaussian
+  // measurement of B_p; each weight code gains -log-likelihood / log_step (rounded), then all are
+  // shifted so the least is 0 and capped at floor_code.
+  namespace pe = proxemics::personal;
+  const MemoryParameters p;
+  const double c = band_ratio(p.geometry);
+  const auto ratios = pe::band_ratios(c);
+  const pe::PosteriorParameters& q = p.posterior;
+  const std::size_t states = p.geometry.lattice().valid_states();
+  const auto steps_of = [](double ll) {
+    return static_cast<std::int32_t>(std::lround(-ll / pe::log_step));
+  };
+  std::size_t cases = 0;
+  for (int o_k = 0; o_k < 4; ++o_k) {
+    const Observation o =
+        person("a", 1.2 + 0.9 * o_k, 0.15 + 0.25 * o_k, o_k % 2 ? Gender::female : Gender::male);
+    const ApproachChain chain(p.geometry, o, robot);
+    const auto& nodes = chain.nodes();
+    const auto& node_of = chain.node_of_index();
+    std::vector<pe::WeightCode> belief = pe::default_belief(states);
+    for (int t = 0; t < 24; ++t, ++cases) {
+      const double approach =
+          nodes[static_cast<std::size_t>(t * 7) % nodes.size()].approach_distance *
+          (t % 3 == 0 ? 1.0 : 1.05 + 0.01 * t);
+      const bool yes = t % 2 == 0, reacts = t % 4 == 1;
+      const double reacted = t % 5 == 4 ? approach * 0.9 : std::nan("");
+      std::vector<std::int32_t> gained(belief.size());
+      for (std::size_t j = 0; j < pe::band_widths; ++j)
+        for (std::size_t k = 0; k < states; ++k) {
+          const double b = nodes[node_of[k]].approach_distance;
+          const pe::BandSide side = pe::band_side(approach, b, ratios[j]);
+          const double lp = std::log(1.0 - q.flip), lq = std::log(q.flip);
+          std::int32_t s;
+          if (std::isnan(reacted)) {
+            const bool fits = (side == pe::BandSide::band) == yes;
+            s = steps_of(fits && !(!yes && reacts && side == pe::BandSide::inside) ? lp : lq);
+          } else {
+            const double z = (reacted - b) / q.reaction_sd;
+            const double norm = 1.0 / (std::sqrt(2.0 * proxemics::pi) * q.reaction_sd);
+            const double lr = std::max(
+                std::log((1.0 - q.outlier) * norm * std::exp(-0.5 * z * z) + q.outlier / 10.0),
+                -700.0);
+            s = steps_of(lr + (side == pe::BandSide::inside ? lp : lq));
+          }
+          gained[j * states + k] = belief[j * states + k] + s;
+        }
+      const std::int32_t least = *std::min_element(gained.begin(), gained.end());
+      std::vector<pe::WeightCode> expected(belief.size());
+      for (std::size_t i = 0; i < belief.size(); ++i)
+        expected[i] =
+            static_cast<pe::WeightCode>(std::min<std::int32_t>(gained[i] - least, pe::floor_code));
+      pe::posterior_update(belief, chain, c, approach, reacted, yes, reacts, q);
+      REQUIRE(belief == expected);
+    }
+  }
+  CHECK(cases == 96);
 }

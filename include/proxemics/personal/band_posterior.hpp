@@ -182,41 +182,9 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
     return static_cast<std::int32_t>(std::lround(-ll / log_step));
   };
   const std::int32_t sp = steps_of(lp), sq = steps_of(lq);
-  std::vector<std::int32_t>& steps = detail::posterior_scratch().steps;
-  steps.resize(band_widths * nodes.size());
-  for (std::size_t m = 0; m < nodes.size(); ++m) {
-    const double b = nodes[m].approach_distance;
-    // The reaction's Gaussian term depends on the node only. Bounded below, so that a reaction
-    // far from every hypothesis (no outliers allowed) leaves the weights finite.
-    std::int32_t inside = sp, other = sq;
-    if (!std::isnan(reacted)) {
-      const double z = (reacted - b) / p.reaction_sd;
-      const double lr = std::max(
-          std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0), -700.0);
-      inside = steps_of(lr + lp);
-      other = steps_of(lr + lq);
-    }
-    for (std::size_t j = 0; j < band_widths; ++j) {
-      const BandSide side = band_side(approach, b, ratios[j]);
-      std::int32_t s;
-      if (std::isnan(reacted)) {
-        const bool fits = (side == BandSide::band) == yes;
-        s = fits ? sp : sq;
-        if (!yes && reacts && side == BandSide::inside) s = sq;
-      } else {
-        s = side == BandSide::inside ? inside : other;
-      }
-      steps[j * nodes.size() + m] = s;
-    }
-  }
-  // Two passes in the tables' order (each state reads its node's steps): the least, then the
-  // shifted codes. Renormalised (the largest is 0) and every hypothesis kept within e^log_floor
-  // of the best: no history is final, a run of consistent answers (9 at the default flip)
-  // overturns any, so a person who changes is followed.
-  //
-  // A width whose steps are one value on a run of nodes [first, last) and another elsewhere (a
-  // yes/no's always are: the nodes' B_p ascend, so its band is a run) gives each state its step
-  // by comparing its node with the run, not by reading a table (no gather).
+  // A width whose steps are one value on a run of nodes [first, first + length) and another
+  // elsewhere gives each state its step by comparing its node with the run, not by reading a
+  // table (no gather).
   const std::size_t n = nodes.size();
   struct Run {
     std::uint32_t first = 0, length = 0;
@@ -224,34 +192,91 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
     bool two_valued = false;
   };
   std::array<Run, band_widths> runs{};
-  for (std::size_t j = 0; j < band_widths && n > 0; ++j) {
-    const std::int32_t* step = steps.data() + j * n;
-    Run& r = runs[j];
-    std::size_t m = 0;
-    while (m < n && step[m] == step[0]) ++m;  // [0, m) the first value
-    if (m == n) {
-      r = {0, static_cast<std::uint32_t>(n), step[0], step[0], true};
-      continue;
+  std::vector<std::int32_t>& steps = detail::posterior_scratch().steps;
+  // A yes/no's steps are such runs when the nodes' B_p ascend (as they do: σ_si ascends, and
+  // B_p with it): band_side is then outside, band, inside along the nodes, each a run (maybe
+  // empty), found by band_side's own tests.
+  bool ascending = std::isnan(reacted);
+  for (std::size_t m = 1; ascending && m < n; ++m)
+    ascending = !(nodes[m].approach_distance < nodes[m - 1].approach_distance);
+  if (ascending) {
+    std::size_t first_inside = 0;
+    while (first_inside < n && band_side(approach, nodes[first_inside].approach_distance,
+                                         ratios[0]) != BandSide::inside)
+      ++first_inside;
+    // The steps of the three sides, as below: a yes fits the band, a no the rest (a no inside
+    // B_p from a person who reacts, unlikely: they would have reacted).
+    const std::int32_t outside = yes ? sq : sp, band = yes ? sp : sq,
+                       inside = yes || reacts ? sq : sp;
+    for (std::size_t j = 0; j < band_widths; ++j) {
+      std::size_t first_band = 0;
+      while (first_band < first_inside && band_side(approach, nodes[first_band].approach_distance,
+                                                    ratios[j]) == BandSide::outside)
+        ++first_band;
+      const std::size_t last = inside == outside ? first_inside : n;  // inside joins the band's
+      runs[j] = {static_cast<std::uint32_t>(first_band),
+                 static_cast<std::uint32_t>(last - first_band), band, outside, true};
     }
-    std::size_t e = m;
-    while (e < n && step[e] == step[m]) ++e;  // [m, e) the second
-    std::size_t t = e;
-    while (t < n && step[t] == step[0]) ++t;  // then the first again, to the end
-    if (t == n)
-      r = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(e - m), step[m], step[0],
-           true};
+  } else {
+    steps.resize(band_widths * n);
+    for (std::size_t m = 0; m < n; ++m) {
+      const double b = nodes[m].approach_distance;
+      // The reaction's Gaussian term depends on the node only. Bounded below, so that a reaction
+      // far from every hypothesis (no outliers allowed) leaves the weights finite.
+      std::int32_t inside = sp, other = sq;
+      if (!std::isnan(reacted)) {
+        const double z = (reacted - b) / p.reaction_sd;
+        const double lr = std::max(
+            std::log((1.0 - p.outlier) * norm * std::exp(-0.5 * z * z) + p.outlier / 10.0), -700.0);
+        inside = steps_of(lr + lp);
+        other = steps_of(lr + lq);
+      }
+      for (std::size_t j = 0; j < band_widths; ++j) {
+        const BandSide side = band_side(approach, b, ratios[j]);
+        std::int32_t s;
+        if (std::isnan(reacted)) {
+          const bool fits = (side == BandSide::band) == yes;
+          s = fits ? sp : sq;
+          if (!yes && reacts && side == BandSide::inside) s = sq;
+        } else {
+          s = side == BandSide::inside ? inside : other;
+        }
+        steps[j * n + m] = s;
+      }
+    }
+    for (std::size_t j = 0; j < band_widths && n > 0; ++j) {
+      const std::int32_t* step = steps.data() + j * n;
+      Run& r = runs[j];
+      std::size_t m = 0;
+      while (m < n && step[m] == step[0]) ++m;  // [0, m) the first value
+      if (m == n) {
+        r = {0, static_cast<std::uint32_t>(n), step[0], step[0], true};
+        continue;
+      }
+      std::size_t e = m;
+      while (e < n && step[e] == step[m]) ++e;  // [m, e) the second
+      std::size_t t = e;
+      while (t < n && step[t] == step[0]) ++t;  // then the first again, to the end
+      if (t == n)
+        r = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(e - m), step[m], step[0],
+             true};
+    }
   }
+  // Two passes in the tables' order (each state reads its node's steps): the least, then the
+  // shifted codes. Renormalised (the largest is 0) and every hypothesis kept within e^log_floor
+  // of the best: no history is final, a run of consistent answers (9 at the default flip)
+  // overturns any, so a person who changes is followed.
   // Calls visit(row, k, step) for every state k of every width's row, the step from the width's
   // run or, for a width without one, from the steps' table.
   const auto each_state = [&](auto&& visit) {
     for (std::size_t j = 0; j < band_widths; ++j) {
       WeightCode* row = belief.data() + j * states;
       const Run r = runs[j];
-      const std::int32_t* step = steps.data() + j * n;
       if (r.two_valued) {
         for (std::size_t k = 0; k < states; ++k)
           visit(row, k, node_of[k] - r.first < r.length ? r.in : r.out);
       } else {
+        const std::int32_t* step = steps.data() + j * n;
         for (std::size_t k = 0; k < states; ++k) visit(row, k, step[node_of[k]]);
       }
     }
