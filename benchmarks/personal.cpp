@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -572,7 +573,50 @@ BENCHMARK(BM_load)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_load_nlohmann)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_trrt_leg)->Unit(benchmark::kMillisecond);
 
+namespace {
+// --count-steps=N,KIND (KIND still, moving or near): trains the 20 people of the step benchmarks,
+// runs N of their learning steps and exits, for instruction counts that a host's load does not
+// change: `valgrind --tool=callgrind personal --count-steps=N,KIND` on a build without
+// -march=native (-DPROXEMICS_BENCH_NATIVE=OFF), less the same with N = 0, over N.
+constexpr const char* count_steps_flag = "--count-steps=";
+int count_steps(const std::string& arg) {
+  const std::size_t comma = arg.find(',');
+  const std::string count = arg.substr(0, comma),
+                    kind = comma == std::string::npos ? "" : arg.substr(comma + 1);
+  char* end = nullptr;
+  const unsigned long long n = std::strtoull(count.c_str(), &end, 10);
+  if (count.empty() || *end != '\0' || n > 10'000'000 || count[0] == '-' ||
+      (kind != "still" && kind != "moving" && kind != "near")) {
+    std::fprintf(stderr,
+                 "personal: --count-steps=N,KIND needs N in [0, 10000000] and KIND still, moving "
+                 "or near, got '%s'\n",
+                 arg.c_str());
+    return 2;
+  }
+  const bool moving = kind != "still", near = kind == "near";
+  const Cast& cast = cast_20();
+  pe::PersonalMemory memory = cast.trained(moving, near);
+  std::uint64_t t = trained_trials;
+  std::size_t i = 0;
+  for (unsigned long long k = 0; k < n; ++k) {
+    cast.step(memory, i, t, moving, near);
+    if (++i == cast.referees.size()) i = 0, ++t;
+  }
+  std::fprintf(stderr, "personal: %llu %s steps\n", n, kind.c_str());
+  return 0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind(count_steps_flag, 0) == 0)
+      return count_steps(a.substr(std::strlen(count_steps_flag)));
+    if (a == "--help" || a == "-h")
+      std::fprintf(stderr,
+                   "personal: also --count-steps=N,KIND (KIND still, moving or near): N learning "
+                   "steps and no benchmark, for instruction counts\n");
+  }
   auto display = display_reporter(argc, argv);
   if (!display) return 1;
   RecordingReporter reporter(std::move(display));

@@ -61,10 +61,11 @@ void require(std::string_view type, const ParameterRule& rule, const T& value) {
   }
 }
 
-/// FixedArityTerm's checks: one function per scalar type, not one per term type.
+/// FixedArityTerm's checks: one function per scalar type, not one per term type. Not cold: a
+/// term is built wherever a caller evaluates many means; only its failures are.
 template <class T>
-[[gnu::cold]] void check_parameters(const char* type, const T* values, const T& height,
-                                    const ParameterRule* rules, std::size_t n, Order order) {
+void check_parameters(const char* type, const T* values, const T& height,
+                      const ParameterRule* rules, std::size_t n, Order order) {
   require_height(type, height);
   for (std::size_t i = 0; i < n; ++i) require(type, rules[i], values[i]);
   if (order == Order::ascending) {
@@ -257,13 +258,11 @@ class Gaussian : public FixedArityTerm<Gaussian<T>, T, 2> {
   Gaussian(T mean, T standard_deviation, T height = T(1))
       : Base({mean, standard_deviation}, height,
              {detail::finite("mean"), detail::positive("standard deviation")}) {}
-  T operator()(T x) const { return value(x, mean(), standard_deviation(), this->height_); }
-  /// @brief `Gaussian(mu, sd, height)(x)`, bit for bit, without building the
-  /// term (nor checking its parameters: the caller's), for code that evaluates many means.
-  static T value(T x, T mu, T sd, T height = T(1)) {
+  T operator()(T x) const {
     using std::exp;
+    const T mu = mean(), sd = standard_deviation();
     if (detail::is_nan(x)) return detail::quiet_nan<T>();
-    return height * exp(-(x - mu) * (x - mu) / (T(2) * sd * sd));
+    return this->height_ * exp(-(x - mu) * (x - mu) / (T(2) * sd * sd));
   }
   T mean() const { return this->values_[0]; }
   T standard_deviation() const { return this->values_[1]; }

@@ -395,8 +395,7 @@ class ApproachChain {
   /// that a move changes as few means as it can.
   std::size_t representative(std::size_t k, std::size_t state) const {
     index_of(state);  // throws past the grid
-    const std::size_t n = order_->n;
-    const std::array<std::size_t, 3> from{state % n, (state / n) % n, state / (n * n)};
+    const std::array<std::size_t, 3> from = MeansLattice::indices_of(state, order_->n);
     // The members' grid indices by their numbers (no division per member).
     const auto& point = order_->lattice.increasing_states().index;
     const Node& node = nodes_.at(k);

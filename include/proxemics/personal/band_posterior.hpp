@@ -182,32 +182,34 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
     return static_cast<std::int32_t>(std::lround(-ll / log_step));
   };
   const std::int32_t sp = steps_of(lp), sq = steps_of(lq);
-  // A width whose steps are one value on a run of nodes [first, first + length) and another
-  // elsewhere gives each state its step by comparing its node with the run, not by reading a
-  // table (no gather).
+  // A yes/no's step by the side of the band the approach fell on: a yes fits the band, a no the
+  // rest (but a no inside B_p from a person who reacts is unlikely: they would have reacted).
+  const std::int32_t yes_no_step[3] = {yes || reacts ? sq : sp,  // inside
+                                       yes ? sp : sq,            // band
+                                       yes ? sq : sp};           // outside
+  static_assert(static_cast<int>(BandSide::inside) == 0 && static_cast<int>(BandSide::band) == 1 &&
+                static_cast<int>(BandSide::outside) == 2);
   const std::size_t n = nodes.size();
+  // A yes/no along nodes whose B_p ascend (as they do: σ_si ascends, and B_p with it) falls
+  // outside, then in the band, then inside, each a run of nodes (maybe empty) found by
+  // band_side's own tests: a width's steps are one value on a run of nodes [first, first +
+  // length) and another elsewhere, and each state gets its step by comparing its node with the
+  // run (no table, no gather). A reaction's steps differ node by node: a table.
   struct Run {
     std::uint32_t first = 0, length = 0;
     std::int32_t in = 0, out = 0;
-    bool two_valued = false;
   };
   std::array<Run, band_widths> runs{};
+  bool by_runs = std::isnan(reacted);
+  for (std::size_t m = 1; by_runs && m < n; ++m)
+    by_runs = !(nodes[m].approach_distance < nodes[m - 1].approach_distance);
   std::vector<std::int32_t>& steps = detail::posterior_scratch().steps;
-  // A yes/no's steps are such runs when the nodes' B_p ascend (as they do: σ_si ascends, and
-  // B_p with it): band_side is then outside, band, inside along the nodes, each a run (maybe
-  // empty), found by band_side's own tests.
-  bool ascending = std::isnan(reacted);
-  for (std::size_t m = 1; ascending && m < n; ++m)
-    ascending = !(nodes[m].approach_distance < nodes[m - 1].approach_distance);
-  if (ascending) {
+  if (by_runs) {
     std::size_t first_inside = 0;
     while (first_inside < n && band_side(approach, nodes[first_inside].approach_distance,
                                          ratios[0]) != BandSide::inside)
       ++first_inside;
-    // The steps of the three sides, as below: a yes fits the band, a no the rest (a no inside
-    // B_p from a person who reacts, unlikely: they would have reacted).
-    const std::int32_t outside = yes ? sq : sp, band = yes ? sp : sq,
-                       inside = yes || reacts ? sq : sp;
+    const std::int32_t inside = yes_no_step[0], band = yes_no_step[1], outside = yes_no_step[2];
     for (std::size_t j = 0; j < band_widths; ++j) {
       std::size_t first_band = 0;
       while (first_band < first_inside && band_side(approach, nodes[first_band].approach_distance,
@@ -215,7 +217,7 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
         ++first_band;
       const std::size_t last = inside == outside ? first_inside : n;  // inside joins the band's
       runs[j] = {static_cast<std::uint32_t>(first_band),
-                 static_cast<std::uint32_t>(last - first_band), band, outside, true};
+                 static_cast<std::uint32_t>(last - first_band), band, outside};
     }
   } else {
     steps.resize(band_widths * n);
@@ -233,33 +235,9 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
       }
       for (std::size_t j = 0; j < band_widths; ++j) {
         const BandSide side = band_side(approach, b, ratios[j]);
-        std::int32_t s;
-        if (std::isnan(reacted)) {
-          const bool fits = (side == BandSide::band) == yes;
-          s = fits ? sp : sq;
-          if (!yes && reacts && side == BandSide::inside) s = sq;
-        } else {
-          s = side == BandSide::inside ? inside : other;
-        }
-        steps[j * n + m] = s;
+        steps[j * n + m] = !std::isnan(reacted) ? (side == BandSide::inside ? inside : other)
+                                                : yes_no_step[static_cast<int>(side)];
       }
-    }
-    for (std::size_t j = 0; j < band_widths && n > 0; ++j) {
-      const std::int32_t* step = steps.data() + j * n;
-      Run& r = runs[j];
-      std::size_t m = 0;
-      while (m < n && step[m] == step[0]) ++m;  // [0, m) the first value
-      if (m == n) {
-        r = {0, static_cast<std::uint32_t>(n), step[0], step[0], true};
-        continue;
-      }
-      std::size_t e = m;
-      while (e < n && step[e] == step[m]) ++e;  // [m, e) the second
-      std::size_t t = e;
-      while (t < n && step[t] == step[0]) ++t;  // then the first again, to the end
-      if (t == n)
-        r = {static_cast<std::uint32_t>(m), static_cast<std::uint32_t>(e - m), step[m], step[0],
-             true};
     }
   }
   // Two passes in the tables' order (each state reads its node's steps): the least, then the
@@ -267,12 +245,12 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
   // of the best: no history is final, a run of consistent answers (9 at the default flip)
   // overturns any, so a person who changes is followed.
   // Calls visit(row, k, step) for every state k of every width's row, the step from the width's
-  // run or, for a width without one, from the steps' table.
+  // run or from the steps' table.
   const auto each_state = [&](auto&& visit) {
     for (std::size_t j = 0; j < band_widths; ++j) {
       WeightCode* row = belief.data() + j * states;
       const Run r = runs[j];
-      if (r.two_valued) {
+      if (by_runs) {
         for (std::size_t k = 0; k < states; ++k)
           visit(row, k, node_of[k] - r.first < r.length ? r.in : r.out);
       } else {

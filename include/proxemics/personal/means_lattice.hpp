@@ -64,14 +64,20 @@ struct MeansLattice {
   social::RelationshipMeans<double> means_of(const learning::GridPoint& p) const {
     return {value_of(p.at(0)), value_of(p.at(1)), value_of(p.at(2))};
   }
-  /// @brief The means of flat state `s` of space() (familiar the fastest index), without building
-  /// the space. @throws std::out_of_range for a state past the grid.
+  /// @brief The grid indices of flat state `flat` < n³ of a grid of `n` values per mean (space()'s
+  /// order: familiar the fastest), without building the space.
+  static std::array<std::size_t, 3> indices_of(std::size_t flat, std::size_t n) {
+    return {flat % n, (flat / n) % n, flat / (n * n)};
+  }
+  /// @brief The means of flat state `s` of space(). @throws std::out_of_range for a state past
+  /// the grid.
   social::RelationshipMeans<double> means_of_state(std::size_t s) const {
     const std::size_t n = size();
     if (s >= n * n * n)
       throw std::out_of_range("proxemics::personal::MeansLattice: state must be below " +
                               std::to_string(n * n * n) + ", got " + std::to_string(s));
-    return {value_of(s % n), value_of(s / n % n), value_of(s / (n * n))};
+    const std::array<std::size_t, 3> i = indices_of(s, n);
+    return {value_of(i[0]), value_of(i[1]), value_of(i[2])};
   }
   /// @brief The grid index of a value in [0, 1] that lies on the grid (within 1e-9 of step · i),
   /// npos otherwise: the one test of "on the grid".
@@ -95,7 +101,7 @@ struct MeansLattice {
   /// valid_index on a grid of `n` values per mean (size()), for callers that keep n.
   static std::size_t valid_index(std::size_t flat, std::size_t n) {
     if (flat >= n * n * n) return npos;
-    const std::size_t a = flat % n, b = (flat / n) % n, c = flat / (n * n);
+    const auto [a, b, c] = indices_of(flat, n);
     if (!(a < b && b < c)) return npos;
     return a + b * (b - 1) / 2 + c * (c - 1) * (c - 2) / 6;
   }

@@ -100,7 +100,7 @@ template <class T>
 }
 
 template <class T>
-[[gnu::cold]] void require_in(const char* name, T value, T lo, T hi) {
+void require_in(const char* name, T value, T lo, T hi) {  // every call checks: not cold
   if (!(value >= lo && value <= hi))
     fail_model(std::string(name) + " must be in [" + proxemics::detail::format_value(lo) + ", " +
                    proxemics::detail::format_value(hi) + "]",
@@ -672,10 +672,9 @@ class RelationshipModel {
         .memberships(distance_cm, mu.data() + Engine::membership_offset(1));
     return mu;
   }
-  // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds
-  // (its mean checked by the callers, its sd with the parameters).
+  // Eq. 7's Gaussian of mean `mean` at r_i: the relationship term make_relationship_engine builds.
   T relationship_membership(T mean, T relationship) const {
-    return fuzzy::Gaussian<T>::value(relationship, mean, parameters_.relationship_sd);
+    return fuzzy::Gaussian<T>(mean, parameters_.relationship_sd)(relationship);
   }
   // The rule strengths with the relationship terms Fam, Acq, Str (input 2) at the given
   // memberships.
@@ -694,14 +693,14 @@ class RelationshipModel {
   // aggregation), from the output terms' samples.
   struct DegreeOrder {
     static constexpr std::size_t terms = std::tuple_size_v<Degrees>;
-    Degrees peak{}, floor{};                           // each term's largest and smallest sample
-    std::array<std::array<bool, terms>, terms> below;  // below[k][j]: term k ≤ term j everywhere
+    Degrees peak{}, floor{};  // each term's largest and smallest sample
     // The tests drop_dominated makes: term k against term j (bit j of tests[k]) is
     // d_k ≤ min(d_j, limit[k][j]) (limit: +∞ where term k lies below term j, else j's floor). A
     // pair whose limit is below every live degree can never drop k and is left out.
     std::array<unsigned, terms> tests{};
     std::array<std::array<T, terms>, terms> limit{};
     explicit DegreeOrder(const Engine& engine) {
+      std::array<std::array<bool, terms>, terms> below{};  // term k ≤ term j everywhere
       const auto& out = std::get<0>(engine.outputs());
       const std::size_t n = out.resolution();
       for (std::size_t k = 0; k < terms; ++k) {
