@@ -37,6 +37,11 @@ Observation person(const std::string& id, double x, double r, Gender g) {
   return o;
 }
 
+// The k-th of four people at different distances, relationships and genders.
+Observation varied_person(int k) {
+  return person("a", 1.2 + 0.9 * k, 0.15 + 0.25 * k, k % 2 ? Gender::female : Gender::male);
+}
+
 // A simulated person whose B_p is `b` on the approach ray and whose band is [b, c b]: they react
 // at b inside it (when `reacts`), else say yes inside the band and no outside.
 struct Subject {
@@ -252,8 +257,7 @@ TEST_CASE("posterior_update: each hypothesis gains its answer's likelihood, stat
   };
   std::size_t cases = 0;
   for (int o_k = 0; o_k < 4; ++o_k) {
-    const Observation o =
-        person("a", 1.2 + 0.9 * o_k, 0.15 + 0.25 * o_k, o_k % 2 ? Gender::female : Gender::male);
+    const Observation o = varied_person(o_k);
     const ApproachChain chain(p.geometry, o, robot);
     const auto& nodes = chain.nodes();
     const auto& node_of = chain.node_of_index();
@@ -294,4 +298,62 @@ TEST_CASE("posterior_update: each hypothesis gains its answer's likelihood, stat
     }
   }
   CHECK(cases == 96);
+}
+
+TEST_CASE("node_odds: the runs give the sets written out; a chain out of order gets the sets",
+          "[personal]") {
+  namespace pe = proxemics::personal;
+  const MemoryParameters p;
+  const double c = band_ratio(p.geometry);
+  const auto ratios = pe::band_ratios(c);
+  const std::size_t states = p.geometry.lattice().valid_states();
+  const pe::WeightTable& exp_of = pe::weight_table();
+  for (int o_k = 0; o_k < 4; ++o_k) {
+    const Observation o = varied_person(o_k);
+    const ApproachChain chain(p.geometry, o, robot);
+    REQUIRE(chain.ascending());  // B_p follow σ_si: the run-based path
+    const auto& nodes = chain.nodes();
+    std::vector<pe::WeightCode> belief = pe::default_belief(states);
+    for (int t = 0; t < 3; ++t)  // weights that differ by node and width
+      pe::posterior_update(belief, chain, c, nodes[(nodes.size() * (t + 1)) / 4].approach_distance,
+                           std::nan(""), t != 1, false, p.posterior);
+    std::vector<double> weight(nodes.size() * pe::band_widths, 0.0);
+    double total = 0.0;
+    for (std::size_t m = 0; m < nodes.size(); ++m)
+      for (std::size_t j = 0; j < pe::band_widths; ++j) {
+        for (std::size_t k : nodes[m].indices)
+          weight[m * pe::band_widths + j] += exp_of(belief[j * states + k]);
+        total += weight[m * pe::band_widths + j];
+      }
+    pe::NodeOdds sets;
+    sets.band.resize(nodes.size());
+    sets.inside.resize(nodes.size());
+    pe::detail::odds_by_sets(nodes, weight.data(), ratios, total, sets);
+    const pe::NodeOdds runs = pe::node_odds(belief, chain, c);
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      CHECK(runs.band[k] == Approx(sets.band[k]).margin(1e-12));
+      CHECK(runs.inside[k] == Approx(sets.inside[k]).margin(1e-12));
+    }
+  }
+  // Nodes out of order (B_p 1.0, 0.9, 1.5), one weight per (node, width), band ratio 1.2: from
+  // node 0 (at 1.0), node 2 lies beyond (an approach inside its B_p), nodes 0 and 1 hold it in
+  // their bands ([1.0, 1.2] and [0.9, 1.08]); from node 1, nodes 0 and 2 lie beyond; from node 2,
+  // only node 2's own band holds it.
+  std::vector<ApproachChain::Node> nodes(3);
+  nodes[0].approach_distance = 1.0;
+  nodes[1].approach_distance = 0.9;
+  nodes[2].approach_distance = 1.5;
+  std::array<double, pe::band_widths> flat_ratios{};
+  flat_ratios.fill(1.2);
+  const std::vector<double> weight(3 * pe::band_widths, 1.0);
+  pe::NodeOdds o;
+  o.band.resize(3);
+  o.inside.resize(3);
+  pe::detail::odds_by_sets(nodes, weight.data(), flat_ratios, 3.0 * pe::band_widths, o);
+  CHECK(o.inside[0] == Approx(1.0 / 3));
+  CHECK(o.band[0] == Approx(2.0 / 3));
+  CHECK(o.inside[1] == Approx(2.0 / 3));
+  CHECK(o.band[1] == Approx(1.0 / 3));
+  CHECK(o.inside[2] == Approx(0.0).margin(1e-15));
+  CHECK(o.band[2] == Approx(1.0 / 3));
 }

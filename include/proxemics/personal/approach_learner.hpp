@@ -344,6 +344,11 @@ class ApproachChain {
   }
 
   const std::vector<Node>& nodes() const { return nodes_; }
+  /// @brief Whether the nodes' approach distances never decrease. They follow σ_si (a wider
+  /// field reaches the level farther out), but each is found by a numerical search, so two nodes
+  /// of nearly equal σ_si could come out in the other order: node_odds and posterior_update take
+  /// their run-based paths only when this holds, and write the sets out otherwise.
+  bool ascending() const { return ascending_; }
   /// σ_si [m] and the approach distance [m] a flat state gives this observation (0 for a state
   /// that is not strictly increasing).
   double sigma_si(std::size_t state) const {
@@ -463,11 +468,15 @@ class ApproachChain {
                        Members(q.states.data() + q.first[k], q.states.data() + q.first[k + 1]),
                        Members(q.indices.data() + q.first[k], q.indices.data() + q.first[k + 1])};
     }
+    ascending_ = true;
+    for (std::size_t k = 1; k < nodes_.size(); ++k)
+      if (nodes_[k].approach_distance < nodes_[k - 1].approach_distance) ascending_ = false;
   }
 
   std::shared_ptr<const Order> order_;
   std::vector<Node> nodes_;
   std::vector<double> run_distance_;
+  bool ascending_ = true;
 };
 
 /// @brief The values of the approach chain given a person's answers: average-reward relative

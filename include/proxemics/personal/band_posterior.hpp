@@ -158,6 +158,26 @@ inline PosteriorScratch& posterior_scratch() {
   thread_local PosteriorScratch s;
   return s;
 }
+
+// node_odds with its sets written out (band_side per node and width), O(n²): for nodes whose
+// B_p do not ascend (ApproachChain::ascending). weight[m · band_widths + j] is width j's weight
+// of node m, `total` their sum; o.band and o.inside hold one entry per node.
+inline void odds_by_sets(const std::vector<ApproachChain::Node>& nodes, const double* weight,
+                         const std::array<double, band_widths>& ratios, double total, NodeOdds& o) {
+  const std::size_t n = nodes.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = nodes[k].approach_distance;
+    double inside = 0.0, band = 0.0;
+    for (std::size_t m = 0; m < n; ++m)
+      for (std::size_t j = 0; j < band_widths; ++j) {
+        const BandSide side = band_side(d, nodes[m].approach_distance, ratios[j]);
+        if (side == BandSide::inside) inside += weight[m * band_widths + j];
+        if (side == BandSide::band) band += weight[m * band_widths + j];
+      }
+    o.band[k] = band / total;
+    o.inside[k] = inside / total;
+  }
+}
 }  // namespace detail
 
 /// @brief Adds the log-likelihood of one answer to `belief` (default_belief's layout). `approach`
@@ -200,9 +220,7 @@ inline void posterior_update(std::vector<WeightCode>& belief, const ApproachChai
     std::int32_t in = 0, out = 0;
   };
   std::array<Run, band_widths> runs{};
-  bool by_runs = std::isnan(reacted);
-  for (std::size_t m = 1; by_runs && m < n; ++m)
-    by_runs = !(nodes[m].approach_distance < nodes[m - 1].approach_distance);
+  const bool by_runs = std::isnan(reacted) && chain.ascending();
   std::vector<std::int32_t>& steps = detail::posterior_scratch().steps;
   if (by_runs) {
     std::size_t first_inside = 0;
@@ -300,6 +318,10 @@ inline void node_odds(const std::vector<WeightCode>& belief, const ApproachChain
       prefix[(m + 1) * band_widths + j] = run[j] = run[j] + weight[m * band_widths + j];
   double total = 0.0;
   for (std::size_t j = 0; j < band_widths; ++j) total += run[j];
+  if (!chain.ascending()) {
+    detail::odds_by_sets(nodes, weight.data(), ratios, total, o);
+    return;
+  }
   // The nodes' B_p ascend, so for an approach d the hypotheses inside (d < b) and in the band
   // (b ≤ d ≤ c b) of one width are two runs of nodes whose ends only move up as d does
   // (band_side's tests, the same sets): pointers over the nodes, `in` (the first node whose B_p
