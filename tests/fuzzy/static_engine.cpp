@@ -158,6 +158,23 @@ TEST_CASE("configuration errors name the variable and the parameter", "[fuzzy][s
   CHECK_THROWS_WITH(
       out.with_resolution(5000),
       "proxemics::fuzzy::OutputVariable 'o': resolution must be in [1, 1024], got 5000");
+  // From a named variable, a copy (the variable stays as it was); a temporary is changed in place
+  // and moved: the same samples and default either way.
+  const auto fine = out.with_resolution(7).with_default(0.5);
+  CHECK(out.resolution() == fz::default_resolution);
+  CHECK(std::isnan(out.default_value()));
+  CHECK(fine.resolution() == 7);
+  CHECK(fine.default_value() == 0.5);
+  const auto moved =
+      OutputVariable(std::string("o"), 0.0, 1.0, Centroid{}, term("A", Triangle<>(0, 1, 2)))
+          .with_resolution(7)
+          .with_default(0.5);
+  CHECK(moved.resolution() == 7);
+  CHECK(moved.default_value() == 0.5);
+  for (std::size_t i = 0; i < 7; ++i) {
+    CHECK(fine.samples(0)[i] == Triangle<>(0, 1, 2)(fz::sample_point(0.0, 1.0, 7, i)));
+    CHECK(moved.samples(0)[i] == fine.samples(0)[i]);
+  }
   CHECK_THROWS_WITH(rule(is<0, 0>(), then<0, 0>()).with(1.5),
                     "proxemics::fuzzy::Rule: weight must be in [0, 1], got 1.5");
   CHECK_THROWS_WITH(
