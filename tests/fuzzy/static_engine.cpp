@@ -158,8 +158,8 @@ TEST_CASE("configuration errors name the variable and the parameter", "[fuzzy][s
   CHECK_THROWS_WITH(
       out.with_resolution(5000),
       "proxemics::fuzzy::OutputVariable 'o': resolution must be in [1, 1024], got 5000");
-  // From a named variable, a copy (the variable stays as it was); a temporary is changed in place
-  // and moved: the same samples and default either way.
+  // A copy with the new resolution and default: the variable stays as it was, and a temporary
+  // gives the same samples and default.
   const auto fine = out.with_resolution(7).with_default(0.5);
   CHECK(out.resolution() == fz::default_resolution);
   CHECK(std::isnan(out.default_value()));

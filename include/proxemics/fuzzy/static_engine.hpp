@@ -176,28 +176,24 @@ class OutputVariable {
                               term_count);
     resample();
   }
-  /// @brief A copy with `resolution` samples (default 100); a temporary is changed and moved,
-  /// not copied (`OutputVariable(...).with_resolution(n)`).
+  /// @brief A copy with `resolution` samples (default 100).
   /// @pre 1 ≤ resolution ≤ static_engine_max_resolution.
-  OutputVariable with_resolution(std::size_t resolution) const& {
-    return OutputVariable(*this).with_resolution(resolution);
-  }
-  OutputVariable with_resolution(std::size_t resolution) && {
+  OutputVariable with_resolution(std::size_t resolution) const {
     if (resolution < 1 || resolution > static_engine_max_resolution)
       detail::fail(
           "OutputVariable '" + name_ + "'",
           "resolution must be in [1, " + std::to_string(static_engine_max_resolution) + "]",
           resolution);
-    resolution_ = resolution;
-    resample();
-    return std::move(*this);
+    OutputVariable copy = *this;
+    copy.resolution_ = resolution;
+    copy.resample();
+    return copy;
   }
-  /// @brief A copy whose value is `value` when no rule fires (or the defuzzified value is NaN); a
-  /// temporary is changed and moved.
-  OutputVariable with_default(T value) const& { return OutputVariable(*this).with_default(value); }
-  OutputVariable with_default(T value) && {
-    default_ = value;
-    return std::move(*this);
+  /// @brief A copy whose value is `value` when no rule fires (or the defuzzified value is NaN).
+  OutputVariable with_default(T value) const {
+    OutputVariable copy = *this;
+    copy.default_ = value;
+    return copy;
   }
   const std::string& name() const { return name_; }
   T minimum() const { return minimum_; }
@@ -399,15 +395,14 @@ Rule<Antecedent, Consequents...> rule(Antecedent, Consequents...) {
   return {};
 }
 
-/// @brief Groups input variables, output variables or rules for StaticEngine (variables given as
-/// temporaries are moved in, others copied).
+/// @brief Groups input variables, output variables or rules for StaticEngine.
 template <class... Xs>
-std::tuple<std::decay_t<Xs>...> inputs(Xs&&... xs) {
-  return std::tuple<std::decay_t<Xs>...>(std::forward<Xs>(xs)...);
+std::tuple<Xs...> inputs(Xs... xs) {
+  return std::tuple<Xs...>(std::move(xs)...);
 }
 template <class... Xs>
-std::tuple<std::decay_t<Xs>...> outputs(Xs&&... xs) {
-  return std::tuple<std::decay_t<Xs>...>(std::forward<Xs>(xs)...);
+std::tuple<Xs...> outputs(Xs... xs) {
+  return std::tuple<Xs...>(std::move(xs)...);
 }
 template <class... Xs>
 std::tuple<Xs...> rules(Xs... xs) {
