@@ -6,6 +6,13 @@
 # relationship model's engine, the social field and T-RRT for double. Each file is compiled
 # PROXEMICS_COMPILE_REPEAT times (default 5), interleaved, and the median is reported (the
 # <Eigen/Dense> file's over all its compiles, whatever the include directory).
+# PROXEMICS_COMPILE_PARTS=1 adds the README program's parts: its three headers and an empty
+# main (headers), its field with a fixed lateral spread instead of the fuzzy model (field_fixed),
+# that field and its T-RRT query (fixed_trrt), and the fuzzy relationship model alone, built and
+# asked one σ_si (model). The differences split the README program's cost.
+# PROXEMICS_COMPILE_COUNT=instructions counts the compiler's instructions instead (valgrind's
+# cachegrind, every process of the driver summed): the same on every run whatever the machine's
+# load, so one compile each is enough (PROXEMICS_COMPILE_REPEAT=1) and small changes show.
 # Usage: scripts/compile_time.sh [INCLUDE_DIR ...] (default: this tree's include/); several
 # directories (e.g. an older checkout's include/) are measured in the same run, side by side,
 # each with the README program of the tree it belongs to (INCLUDE_DIR/../README.md, else this
@@ -14,6 +21,15 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cxx="${CXX:-g++}"
 repeat="${PROXEMICS_COMPILE_REPEAT:-5}"
+count="${PROXEMICS_COMPILE_COUNT:-seconds}"
+case "$count" in
+  seconds) unit="s" ;;
+  instructions)
+    unit="G instructions"
+    command -v valgrind >/dev/null ||
+      { echo "compile_time.sh: PROXEMICS_COMPILE_COUNT=instructions needs valgrind (apt-get install valgrind)" >&2; exit 2; } ;;
+  *) echo "compile_time.sh: PROXEMICS_COMPILE_COUNT must be seconds or instructions, got '$count'" >&2; exit 2 ;;
+esac
 includes=("$@")
 [ ${#includes[@]} -eq 0 ] && includes=("$root/include")
 work="$(mktemp -d)"
@@ -46,32 +62,90 @@ int main() {
 }
 CPP
 
-eigen_flags=$(pkg-config --cflags eigen3 2>/dev/null || echo "-I/usr/include/eigen3")
 files=(eigen_dense readme umbrella instantiate)
+if [ "${PROXEMICS_COMPILE_PARTS:-0}" = 1 ]; then
+  files+=(headers field_fixed fixed_trrt model)
+  cat >"$work/head.inc" <<'CPP'
+#include <proxemics/constants.hpp>
+#include <proxemics/planning/trrt.hpp>
+#include <proxemics/social/field.hpp>
+
+#include <cstdio>
+
+CPP
+  cat >"$work/field.inc" <<'CPP'
+int main() {
+  using namespace proxemics;
+  using Eigen::Vector2d;
+  const Vector2d robot(0.5, 0.5), goal(4.5, 4.5);
+  const std::vector<social::Person<>> people{
+      social::Person<>(Vector2d(2.0, 2.2), pi, social::Gender::female, 0.4),
+      social::Person<>(Vector2d(3.2, 3.4), -pi / 2, social::Gender::male, 0.8)};
+  const social::SocialField<> field(people, {}, robot, social::FixedLateralSpread<>{});
+CPP
+  { cat "$work/head.inc"; echo 'int main() { return 0; }'; } >"$work/headers.cpp"
+  { cat "$work/head.inc" "$work/field.inc"; echo '  std::printf("%g\n", field.cost(goal));'; echo '}'; } \
+    >"$work/field_fixed.cpp"
+  {
+    cat "$work/head.inc" "$work/field.inc"
+    cat <<'CPP'
+  const planning::Trrt planner(field, planning::Box<2>{Vector2d(0, 0), Vector2d(5, 5)});
+  const auto result = planner.solve(robot, goal);
+  for (const Vector2d& p : result.path) std::printf("%.2f %.2f\n", p.x(), p.y());
+  return result.solved() ? 0 : 1;
+}
+CPP
+  } >"$work/fixed_trrt.cpp"
+  cat >"$work/model.cpp" <<'CPP'
+#include <proxemics/social/relationship_model.hpp>
+
+#include <cstdio>
+
+int main() {
+  const proxemics::social::RelationshipModel<> model;
+  std::printf("%g\n", model.sigma_si(proxemics::social::Gender::female, 200.0, 0.4));
+}
+CPP
+fi
+
+eigen_flags=$(pkg-config --cflags eigen3 2>/dev/null || echo "-I/usr/include/eigen3")
 for ((r = 0; r < repeat; ++r)); do
   for i in "${!includes[@]}"; do
     for f in "${files[@]}"; do
       src="$work/$f.cpp"
       [ "$f" = readme ] && src="$work/readme_$i.cpp"
-      /usr/bin/time -f "%U %S" -o "$work/t" "$cxx" -std=c++17 -O2 -I"${includes[$i]}" $eigen_flags \
-        -c "$src" -o "$work/$f.o"
-      echo "$i $f $(awk '{ print $1 + $2 }' "$work/t")" >>"$work/times"
+      if [ "$count" = instructions ]; then
+        rm -f "$work"/cg.*
+        valgrind --tool=cachegrind --cache-sim=no --trace-children=yes \
+          --cachegrind-out-file="$work/cg.%p" "$cxx" -std=c++17 -O2 -I"${includes[$i]}" \
+          $eigen_flags -c "$src" -o "$work/$f.o" 2>"$work/valgrind.log"
+        echo "$i $f $(cat "$work"/cg.* | awk '/^summary:/ { s += $2 } END { printf "%.4f", s / 1e9 }')" \
+          >>"$work/times"
+      else
+        /usr/bin/time -f "%U %S" -o "$work/t" "$cxx" -std=c++17 -O2 -I"${includes[$i]}" $eigen_flags \
+          -c "$src" -o "$work/$f.o"
+        echo "$i $f $(awk '{ print $1 + $2 }' "$work/t")" >>"$work/times"
+      fi
     done
   done
 done
-echo "$cxx -std=c++17 -O2 -c, CPU seconds (user + sys), median of $repeat; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+if [ "$count" = instructions ]; then
+  echo "$cxx -std=c++17 -O2 -c, instructions (cachegrind, all processes), median of $repeat"
+else
+  echo "$cxx -std=c++17 -O2 -c, CPU seconds (user + sys), median of $repeat; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+fi
 for i in "${!includes[@]}"; do
   echo "-- ${includes[$i]}"
   # The <Eigen/Dense> file includes nothing of the library: its median is over all its compiles.
   awk -v i="$i" '$1 == i || $2 == "eigen_dense" { t[$2] = t[$2] " " $3 }
     END {
-      n = split("eigen_dense readme umbrella instantiate", names, " ")
+      n = split(list, names, " ")
       for (k = 1; k <= n; ++k) {
         m = split(substr(t[names[k]], 2), v, " ")
         for (a = 1; a <= m; ++a) for (b = a + 1; b <= m; ++b) if (v[b] < v[a]) { x = v[a]; v[a] = v[b]; v[b] = x }
         med[names[k]] = (m % 2) ? v[(m + 1) / 2] : (v[m / 2] + v[m / 2 + 1]) / 2
       }
       for (k = 1; k <= n; ++k)
-        printf "%-12s %6.2f s  %5.2f x <Eigen/Dense>\n", names[k], med[names[k]], med[names[k]] / med["eigen_dense"]
-    }' "$work/times"
+        printf "%-12s %6.2f %s  %5.2f x <Eigen/Dense>\n", names[k], med[names[k]], unit, med[names[k]] / med["eigen_dense"]
+    }' unit="$unit" list="${files[*]}" "$work/times"
 done
