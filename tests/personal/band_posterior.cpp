@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -54,6 +55,17 @@ struct Subject {
     else
       m.feedback(id, Acceptable{in_band(d)});
   }
+};
+
+namespace pe = proxemics::personal;
+
+// The default memory's band posterior: its parameters, band ratio, the hypotheses' ratios and the
+// number of means states.
+struct PosteriorSetup {
+  MemoryParameters p;
+  double c = band_ratio(p.geometry);
+  std::array<double, pe::band_widths> ratios = pe::band_ratios(c);
+  std::size_t states = p.geometry.lattice().valid_states();
 };
 
 // The person's B_p under the means of chain node `k` (a hypothesis of the robot's own model).
@@ -246,12 +258,9 @@ TEST_CASE("posterior_update: each hypothesis gains its answer's likelihood, stat
   // a no the rest (a no inside B_p from a person who reacts does not), a reaction is a Gaussian
   // measurement of B_p; each weight code gains -log-likelihood / log_step (rounded), then all are
   // shifted so the least is 0 and capped at floor_code.
-  namespace pe = proxemics::personal;
-  const MemoryParameters p;
-  const double c = band_ratio(p.geometry);
-  const auto ratios = pe::band_ratios(c);
+  const PosteriorSetup setup;
+  const auto& [p, c, ratios, states] = setup;
   const pe::PosteriorParameters& q = p.posterior;
-  const std::size_t states = p.geometry.lattice().valid_states();
   const auto steps_of = [](double ll) {
     return static_cast<std::int32_t>(std::lround(-ll / pe::log_step));
   };
@@ -302,11 +311,8 @@ TEST_CASE("posterior_update: each hypothesis gains its answer's likelihood, stat
 
 TEST_CASE("node_odds: the runs give the sets written out; a chain out of order gets the sets",
           "[personal]") {
-  namespace pe = proxemics::personal;
-  const MemoryParameters p;
-  const double c = band_ratio(p.geometry);
-  const auto ratios = pe::band_ratios(c);
-  const std::size_t states = p.geometry.lattice().valid_states();
+  const PosteriorSetup setup;
+  const auto& [p, c, ratios, states] = setup;
   const pe::WeightTable& exp_of = pe::weight_table();
   for (int o_k = 0; o_k < 4; ++o_k) {
     const Observation o = varied_person(o_k);
@@ -356,4 +362,22 @@ TEST_CASE("node_odds: the runs give the sets written out; a chain out of order g
   CHECK(o.band[1] == Approx(1.0 / 3));
   CHECK(o.inside[2] == Approx(0.0).margin(1e-15));
   CHECK(o.band[2] == Approx(1.0 / 3));
+}
+
+TEST_CASE("approach chains: B_p ascend with σ_si, so node_odds takes its prefix sums",
+          "[personal]") {
+  // Both genders, 40 positions and facings, 21 relationships, seen from the tests' robot: every
+  // chain's approach distances ascend (ApproachChain::ascending), the order node_odds's and
+  // posterior_update's fast paths need (docs/model.md).
+  const MemoryParameters p;
+  std::size_t chains = 0, out_of_order = 0;
+  for (const Gender g : {Gender::male, Gender::female})
+    for (int ix = 0; ix < 40; ++ix)
+      for (int ir = 0; ir <= 20; ++ir, ++chains) {
+        Observation o = person("a", 0.6 + 0.1 * ix, ir / 20.0, g);
+        o.facing = 0.3 + 0.1 * ix;
+        out_of_order += ApproachChain(p.geometry, o, robot).ascending() ? 0 : 1;
+      }
+  CHECK(chains == 1680);
+  CHECK(out_of_order == 0);
 }

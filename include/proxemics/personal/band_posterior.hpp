@@ -111,9 +111,17 @@ inline constexpr std::size_t band_widths = band_width_factors.size();
 /// @brief Where an approach to `d` ends for a person whose B_p is `b` and band ratio `c`.
 enum class BandSide { inside, band, outside };
 
+/// @brief Whether an approach to `d` [m] ends inside B_p = `b` [m] (band_side's first test; a
+/// relative 1e-9 of slack, so that an approach to b itself is not inside).
+inline bool inside_bp(double d, double b) { return d < b * (1.0 - 1e-9); }
+/// @brief Whether an approach to `d` ends no farther than the band's outer edge `c` · `b`
+/// (band_side's second test).
+inline bool within_band_edge(double d, double b, double c) { return d <= c * b * (1.0 + 1e-9); }
+
+/// @brief Where an approach to `d` [m] ends for B_p = `b` [m] and band ratio `c`.
 inline BandSide band_side(double d, double b, double c) {
-  if (d < b * (1.0 - 1e-9)) return BandSide::inside;
-  return d <= c * b * (1.0 + 1e-9) ? BandSide::band : BandSide::outside;
+  if (inside_bp(d, b)) return BandSide::inside;
+  return within_band_edge(d, b, c) ? BandSide::band : BandSide::outside;
 }
 
 /// @brief The ratio B_i / B_p of the robot's model on any ray: f falls as a Gaussian along a ray
@@ -329,11 +337,11 @@ inline void node_odds(const std::vector<WeightCode>& belief, const ApproachChain
   std::array<std::size_t, band_widths> near{};
   for (std::size_t k = 0, in = 0; k < n; ++k) {
     const double d = nodes[k].approach_distance;
-    while (in < n && !(d < nodes[in].approach_distance * (1.0 - 1e-9))) ++in;
+    while (in < n && !inside_bp(d, nodes[in].approach_distance)) ++in;
     double inside = 0.0, band = 0.0;
     for (std::size_t j = 0; j < band_widths; ++j) {
       std::size_t& nr = near[j];
-      while (nr < n && !(d <= ratios[j] * nodes[nr].approach_distance * (1.0 + 1e-9))) ++nr;
+      while (nr < n && !within_band_edge(d, nodes[nr].approach_distance, ratios[j])) ++nr;
       inside += run[j] - prefix[in * band_widths + j];
       band += prefix[in * band_widths + j] - prefix[nr * band_widths + j];
     }
