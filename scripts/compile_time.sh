@@ -65,37 +65,24 @@ CPP
 files=(eigen_dense readme umbrella instantiate)
 if [ "${PROXEMICS_COMPILE_PARTS:-0}" = 1 ]; then
   files+=(headers field_fixed fixed_trrt model)
-  cat >"$work/head.inc" <<'CPP'
-#include <proxemics/constants.hpp>
-#include <proxemics/planning/trrt.hpp>
-#include <proxemics/social/field.hpp>
-
-#include <cstdio>
-
-CPP
-  cat >"$work/field.inc" <<'CPP'
-int main() {
-  using namespace proxemics;
-  using Eigen::Vector2d;
-  const Vector2d robot(0.5, 0.5), goal(4.5, 4.5);
-  const std::vector<social::Person<>> people{
-      social::Person<>(Vector2d(2.0, 2.2), pi, social::Gender::female, 0.4),
-      social::Person<>(Vector2d(3.2, 3.4), -pi / 2, social::Gender::male, 0.8)};
-  const social::SocialField<> field(people, {}, robot, social::FixedLateralSpread<>{});
-CPP
-  { cat "$work/head.inc"; echo 'int main() { return 0; }'; } >"$work/headers.cpp"
-  { cat "$work/head.inc" "$work/field.inc"; echo '  std::printf("%g\n", field.cost(goal));'; echo '}'; } \
-    >"$work/field_fixed.cpp"
+  # The parts are cut from this tree's README program (the same files for every tree measured),
+  # so that they follow it; a README program they no longer fit stops the script.
+  awk '/^```cpp$/ { if (seen++) exit; inside = 1; next } /^```$/ { if (inside) exit } inside' \
+    "$root/README.md" >"$work/program.cpp"
+  field_line='const social::SocialField<> field(people, {}, robot);'
+  grep -qF "$field_line" "$work/program.cpp" && grep -q '^int main() {$' "$work/program.cpp" || {
+    echo "compile_time.sh: the README program has no '$field_line' in main(); update the parts" >&2
+    exit 1
+  }
+  { sed '/^int main() {$/,$d' "$work/program.cpp"; echo 'int main() { return 0; }'; } \
+    >"$work/headers.cpp"
+  sed "s|$field_line|const social::SocialField<> field(people, {}, robot, social::FixedLateralSpread<>{});|" \
+    "$work/program.cpp" >"$work/fixed_trrt.cpp"
   {
-    cat "$work/head.inc" "$work/field.inc"
-    cat <<'CPP'
-  const planning::Trrt planner(field, planning::Box<2>{Vector2d(0, 0), Vector2d(5, 5)});
-  const auto result = planner.solve(robot, goal);
-  for (const Vector2d& p : result.path) std::printf("%.2f %.2f\n", p.x(), p.y());
-  return result.solved() ? 0 : 1;
-}
-CPP
-  } >"$work/fixed_trrt.cpp"
+    sed '/social::SocialField<> field(/q' "$work/fixed_trrt.cpp"
+    echo '  std::printf("%g\n", field.cost(goal));'
+    echo '}'
+  } >"$work/field_fixed.cpp"
   cat >"$work/model.cpp" <<'CPP'
 #include <proxemics/social/relationship_model.hpp>
 
